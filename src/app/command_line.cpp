@@ -72,13 +72,13 @@ int PrintFrame(const std::string& scene_name, int k) {
   return 0;
 }
 
-int NewScene(const std::string& name, bool three_d, const std::string& folder) {
+int NewScene(const std::string& name, SceneKind kind, const std::string& folder) {
   if (!std::regex_match(name, std::regex("[A-Za-z_][A-Za-z0-9_-]*")))
     throw Error("invalid scene name '" + name + "': use letters, digits, '_' and '-'");
   const std::filesystem::path path = std::filesystem::path(folder) / (name + ".cpp");
   if (std::filesystem::exists(path)) throw Error(path.string() + " exists already");
   std::ofstream out(path);
-  out << SceneTemplate(name, three_d);
+  out << SceneTemplate(name, kind);
   out.close();
   if (!out) throw Error("cannot write " + path.string());
   std::printf("%s\n", path.string().c_str());
@@ -119,11 +119,13 @@ int RunCommandLine(int argc, char** argv) {
   frame->add_flag("--json", json, "as JSON (the only format)");
 
   std::string name, folder = ".";
-  bool two_d = false, three_d = false;
+  bool two_d = false, three_d = false, koch = false, lsystem = false;
   auto* create = app.add_subcommand("new", "write a scene template NAME.cpp");
   create->add_option("name", name, "scene name")->required();
   auto* flag2d = create->add_flag("--2d", two_d, "a 2D scene (default)");
-  create->add_flag("--3d", three_d, "a 3D scene")->excludes(flag2d);
+  auto* flag3d = create->add_flag("--3d", three_d, "a 3D scene")->excludes(flag2d);
+  auto* flag_koch = create->add_flag("--koch", koch, "a Koch-type fractal with its generator")->excludes(flag2d, flag3d);
+  create->add_flag("--lsystem", lsystem, "a plant grown by an L-system")->excludes(flag2d, flag3d, flag_koch);
   create->add_option("--out", folder, "folder to write into (default .)");
 
   bool headless = false;
@@ -152,7 +154,13 @@ int RunCommandLine(int argc, char** argv) {
     if (*list) return List(details);
     if (*render) return Render(scene, render_options);
     if (*frame) return PrintFrame(scene, frame_k);
-    if (*create) return NewScene(name, three_d, folder);
+    if (*create) {
+      const SceneKind kind = three_d ? SceneKind::k3d
+                             : koch  ? SceneKind::kKoch
+                             : lsystem ? SceneKind::kLSystem
+                                       : SceneKind::k2d;
+      return NewScene(name, kind, folder);
+    }
     if (*run) {
       if (!headless) return OpenWindow(scene, "og run", "add --render to render " + scene + " headless");
       return Render(scene, run_options);

@@ -133,7 +133,7 @@ TEST(OgRun, CompilerErrorsAreOneLine) {
 
 TEST(OgNew, TemplatesRenderWithOgRun) {
   const fs::path folder = TempFolder("new");
-  for (const char* kind : {"2d", "3d"}) {
+  for (const char* kind : {"2d", "3d", "koch", "lsystem"}) {
     const std::string name = std::string("my_") + kind;
     Result r = Og("new " + name + " --" + kind + " --out '" + folder.string() + "'");
     ASSERT_EQ(r.status, 0) << r.err;
@@ -148,6 +148,14 @@ TEST(OgNew, TemplatesRenderWithOgRun) {
   const Result json = Og("frame '" + (folder / "my_2d.cpp").string() + "' --frame 3 --json");
   ASSERT_EQ(json.status, 0) << json.err;
   EXPECT_NE(json.out.find("\"text\": \"frame 3\""), std::string::npos);
+  // The Koch template: p(n) = 4 p(n-1) - 3 points from the 2-point initiator (steps 0..3: 2, 5, 17, 65).
+  const Result koch = Og("frame '" + (folder / "my_koch.cpp").string() + "' --frame 4 --json");
+  ASSERT_EQ(koch.status, 0) << koch.err;
+  EXPECT_NE(koch.out.find("\"text\": \"step 3: 65 points\""), std::string::npos) << koch.out.substr(0, 400);
+  // The plant X -> F+[[X]-X]-F[-FX]+X, F -> FF: 1, 18, 89 symbols.
+  const Result plant = Og("frame '" + (folder / "my_lsystem.cpp").string() + "' --frame 3 --json");
+  ASSERT_EQ(plant.status, 0) << plant.err;
+  EXPECT_NE(plant.out.find("\"text\": \"generation 2: 89 symbols\""), std::string::npos);
 }
 
 }  // namespace
