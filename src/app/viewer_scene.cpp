@@ -29,7 +29,8 @@ void ViewerScene::DrawWithView() {
   // Projection::Def sets the view only the first time: afterwards the viewer's copy (which the
   // user may have turned or zoomed) is what the scene keeps drawing with.
   if (has_view_) state.view = view_;
-  frame_ = runner_.Draw();
+  runner_.Draw();
+  runner_.SwapFrame(frame_);
   scene_light_ = frame_.light;
   if (light_) frame_.light = *light_;
   view_ = state.view;  // a scene that sets its view in every frame still wins

@@ -21,6 +21,12 @@ ScopedFrame::~ScopedFrame() { SetCurrentFrame(previous_); }
 
 namespace og {
 
+void Frame::Clear() {
+  for (Primitive& item : items)
+    if (auto* polyline = std::get_if<Polyline>(&item)) buffers.Keep(std::move(polyline->points));
+  items.clear();
+}
+
 void Frame::AddSegment(const P3d& a, const P3d& b, const Style& style) {
   if (style.color.none) return;
   items.push_back(Polyline{{a, b}, false, style});

@@ -67,7 +67,7 @@ void L2d::Draw(ThinOrThick weight) const { Draw(color_, weight); }
 
 void L2d::Draw(const Color& col, ThinOrThick weight) const {
   const Style style{col, static_cast<float>(weight)};
-  std::vector<P3d> run;
+  std::vector<P3d> run = CurrentFrame().NewPoints(points_.size());
   auto flush = [&] {
     CurrentFrame().AddPolyline(std::move(run), false, style);
     run.clear();

@@ -40,17 +40,17 @@ void O2d::Rotate(const P2d& center, Real degrees) {
 
 void O2d::Draw(const Color& col, ThinOrThick weight) const {
   const Style style{col, static_cast<float>(weight)};
-  std::vector<P3d> run;
-  run.reserve(points_.size());
+  Frame& frame = CurrentFrame();
+  std::vector<P3d> run = frame.NewPoints(points_.size());
   for (const auto& p : points_) {
     if (std::isfinite(p.x) && std::isfinite(p.y)) {
       run.emplace_back(p);
     } else {
-      CurrentFrame().AddPolyline(std::move(run), false, style);
+      frame.AddPolyline(std::move(run), false, style);
       run.clear();
     }
   }
-  CurrentFrame().AddPolyline(std::move(run), false, style);
+  frame.AddPolyline(std::move(run), false, style);
 }
 
 }  // namespace og

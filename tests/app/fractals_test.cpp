@@ -36,6 +36,16 @@ TEST(KochCurve, PointCountsAndLengthsFollowTheRecursion) {
   EXPECT_EQ(Teragon(runner, 10).size(), 65537u * 4 - 3);
 }
 
+TEST(KochCurve, RedrawingTheSameTeragonReusesTheFramesStorage) {
+  SceneRunner runner(*SceneRegistry::Instance().Find("koch_curve"));
+  const auto first = Teragon(runner, 8);  // step 7: 16,385 points
+  const P3d* storage = std::get<Polyline>(runner.LastFrame().items[0]).points.data();
+  runner.Draw();
+  const auto& again = std::get<Polyline>(runner.LastFrame().items[0]).points;
+  EXPECT_EQ(again.data(), storage) << "the second drawing writes into the first one's storage";
+  EXPECT_EQ(again, first);
+}
+
 TEST(KochSnowflake, PerimeterIsThreeTimesFourThirdsToTheN) {
   SceneRunner runner(*SceneRegistry::Instance().Find("koch_snowflake"));
   runner.Start();

@@ -1,6 +1,8 @@
 // SceneRunner: drives a scene frame by frame — Init, then Projection::Def + Draw for each frame,
 // Animate between frames — for the command line, the tests and the window alike.
 #pragma once
+#include <utility>
+
 #include "og/app/scene_info.h"
 #include "og/draw/frame.h"
 
@@ -25,6 +27,9 @@ class SceneRunner {
   int FrameNum() const;
   const SceneInfo& Info() const { return info_; }
   const Frame& LastFrame() const { return frame_; }
+  // Exchanges the frame drawn last with `other`: a caller that keeps frames (the window) takes the
+  // new one without copying it and hands back its old one, whose storage the next Draw reuses.
+  void SwapFrame(Frame& other) { std::swap(frame_, other); }
 
  private:
   template <class F>

@@ -9,6 +9,7 @@
 
 #include "og/core/p2d.h"
 #include "og/core/p3d.h"
+#include "og/draw/point_buffers.h"
 #include "og/draw/style.h"
 #include "og/draw/view.h"
 
@@ -90,6 +91,7 @@ class Frame {
   Color background = PureWhite;
   int number = 1;  // the handbook's FrameNum( )
   V3d light{1, 1, 1};  // direction toward the parallel light
+  PointBuffers buffers;
 
   void Add(Primitive p) { items.push_back(std::move(p)); }
   // Convenience recorders; a NoColor style records nothing.
@@ -105,7 +107,11 @@ class Frame {
                 const Style& style = Style());
   void AddImage(int width, int height, std::shared_ptr<const std::vector<std::uint8_t>> rgba, Real x1, Real x2,
                 Real y1, Real y2, const Style& style = Style());
-  void Clear() { items.clear(); }
+  // An empty point vector for a polyline of about `capacity` points, reusing the storage of the
+  // polylines of the frame's previous contents (see PointBuffers).
+  std::vector<P3d> NewPoints(std::size_t capacity) { return buffers.Take(capacity); }
+  // Removes every item; large polylines leave their storage for NewPoints.
+  void Clear();
   std::size_t Size() const { return items.size(); }
 };
 
