@@ -27,6 +27,7 @@ og_layer(app app/*.cpp)
 target_link_libraries(og_app PUBLIC og_geometry og_render og_fractals PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS})
 # The interactive window (viewer*.cpp): GLFW, Dear ImGui and its backends (copied into third_party).
 target_link_libraries(og_app PRIVATE PkgConfig::GLFW PkgConfig::IMGUI PkgConfig::EPOXY)
+target_compile_definitions(og_app PRIVATE OG_FONT_FILE="${OG_FONT_FILE}")
 file(GLOB_RECURSE og_imgui_backends CONFIGURE_DEPENDS app/third_party/imgui_backends/*.cpp)
 set_source_files_properties(${og_imgui_backends} PROPERTIES COMPILE_OPTIONS -w)
 target_compile_definitions(og_app PRIVATE

@@ -5,6 +5,8 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <cstdio>
+
 #include "og/core/error.h"
 #include "third_party/imgui_backends/imgui_impl_glfw.h"
 #include "third_party/imgui_backends/imgui_impl_opengl3.h"
@@ -77,8 +79,27 @@ void ViewerWindow::InitImGui() {
   io.IniFilename = nullptr;  // no imgui.ini in the user's folder
   ImGui::StyleColorsLight();
   ImGui::GetStyle().WindowRounding = 0;
+  LoadFont(io);
   if (!ImGui_ImplGlfw_InitForOpenGL(window_, true) || !ImGui_ImplOpenGL3_Init("#version 330 core"))
     Fail("Dear ImGui cannot use the OpenGL context");
+}
+
+// DejaVu Sans, the font of the pictures, for the menus and bars: ImGui's own font has ASCII only,
+// and scene names, messages and the source code shown may hold Greek letters, degrees and arrows.
+void ViewerWindow::LoadFont(ImGuiIO& io) {
+  static const ImWchar kRanges[] = {
+      0x0020, 0x00FF,  // Basic Latin, Latin-1 (°, ±, ×, ·)
+      0x0100, 0x017F,  // Latin Extended-A
+      0x0370, 0x03FF,  // Greek
+      0x2000, 0x206F,  // punctuation (–, —, …)
+      0x2190, 0x21FF,  // arrows
+      0x2200, 0x22FF,  // mathematical operators
+      0,
+  };
+  if (!io.Fonts->AddFontFromFileTTF(OG_FONT_FILE, 15.0f, nullptr, kRanges)) {
+    std::fprintf(stderr, "og: the window uses ImGui's ASCII font: cannot load %s\n", OG_FONT_FILE);
+    io.Fonts->AddFontDefault();
+  }
 }
 
 ViewerWindow::~ViewerWindow() { Shutdown(); }

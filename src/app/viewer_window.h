@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+struct ImGuiIO;
+
 struct GLFWwindow;
 
 namespace og {
@@ -43,6 +45,7 @@ class ViewerWindow {
  private:
   void CreateWindow(int width, int height, const std::string& title);
   void InitImGui();
+  static void LoadFont(ImGuiIO& io);
   void Shutdown();
   static void OnKey(GLFWwindow* window, int key, int scancode, int action, int mods);
   GLFWwindow* window_ = nullptr;
