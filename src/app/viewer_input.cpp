@@ -54,13 +54,15 @@ void ReadCharacters(const ImGuiIO& io, ViewerRequests& requests) {
 void ReadMouse(const ImGuiIO& io, ViewerRequests& requests) {
   const double dx = io.MouseDelta.x * io.DisplayFramebufferScale.x;
   const double dy = io.MouseDelta.y * io.DisplayFramebufferScale.y;
-  if (io.MouseDown[ImGuiMouseButton_Left]) {
+  // A button released in this frame still counts: its last movement came before the release.
+  const auto held = [&](int button) { return io.MouseDown[button] || io.MouseReleased[button]; };
+  if (held(ImGuiMouseButton_Left)) {
     requests.drag_x += dx;
     requests.drag_y += dy;
     requests.orbit_x -= dx * kDegreesPerPixel;  // dragging right turns the scene to the right
     requests.orbit_y += dy * kDegreesPerPixel;
   }
-  if (io.MouseDown[ImGuiMouseButton_Right]) requests.zoom *= std::exp(-dy * kZoomPerPixel);
+  if (held(ImGuiMouseButton_Right)) requests.zoom *= std::exp(-dy * kZoomPerPixel);
   if (io.MouseWheel != 0) requests.zoom *= std::pow(kZoomPerWheelStep, io.MouseWheel);
 }
 
