@@ -53,12 +53,16 @@
 #include "og/geo3d/conic3d.h"
 #include "og/geo3d/cubic_spline3d.h"
 #include "og/geo3d/drawing3d.h"
+#include "og/geo3d/param_curve3d.h"
 #include "og/geo3d/param_surface.h"
 #include "og/geo3d/plane.h"
 #include "og/geo3d/poly3d.h"
 #include "og/geo3d/rot_matrix.h"
 #include "og/geo3d/str_l3d.h"
 #include "og/geo3d/surf_of_revol.h"
+// splines: Bézier, rational Bézier, NUBS and NURBS in the plane and in space
+#include "og/curves/b_spline_curve.h"
+#include "og/curves/bezier_curve.h"
 // fractals (escape-time and Newton kernels, og_fractals)
 #include "og/fractals/escape_image.h"
 #include "og/fractals/mandelbrot.h"

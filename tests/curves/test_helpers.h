@@ -1,0 +1,34 @@
+// Seeded random control polygons and tolerances shared by the spline tests.
+#pragma once
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "og/core/p2d.h"
+#include "og/core/p3d.h"
+
+namespace og::test {
+
+inline std::vector<P2d> RandomPoints2d(std::mt19937_64& rng, int n, Real spread = 10) {
+  std::uniform_real_distribution<Real> x(-spread, spread);
+  std::vector<P2d> p;
+  for (int i = 0; i < n; ++i) p.emplace_back(x(rng), x(rng));
+  return p;
+}
+
+inline std::vector<P3d> RandomPoints3d(std::mt19937_64& rng, int n, Real spread = 10) {
+  std::uniform_real_distribution<Real> x(-spread, spread);
+  std::vector<P3d> p;
+  for (int i = 0; i < n; ++i) p.emplace_back(x(rng), x(rng), x(rng));
+  return p;
+}
+
+inline Real Binomial(int n, int k) {
+  Real b = 1;
+  for (int i = 1; i <= k; ++i) b = b * (n - k + i) / i;
+  return b;
+}
+
+inline Real Bernstein(int n, int i, Real u) { return Binomial(n, i) * std::pow(u, i) * std::pow(1 - u, n - i); }
+
+}  // namespace og::test
