@@ -26,5 +26,6 @@ og_test_folder(geo2d og_geometry)
 og_test_folder(canvas og_geometry)
 og_test_folder(geo3d og_geometry)
 og_test_folder(curves og_geometry)
+target_link_libraries(og_curves_tests PRIVATE og_occ)  # the differential test against OpenCASCADE
 og_test_folder(render og_render)
 og_test_folder(app og_app)
