@@ -59,6 +59,9 @@
 #include "og/geo3d/rot_matrix.h"
 #include "og/geo3d/str_l3d.h"
 #include "og/geo3d/surf_of_revol.h"
+// kinematics
+#include "og/kinematics/four_bar_linkage.h"
+#include "og/kinematics/motion2d.h"
 // fractals (escape-time and Newton kernels, og_fractals)
 #include "og/fractals/escape_image.h"
 #include "og/fractals/mandelbrot.h"

@@ -15,7 +15,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fractals.cmake)
 og_layer(draw draw/*.cpp)
 target_link_libraries(og_draw PUBLIC og_core)
 
-og_layer(geometry geo2d/*.cpp geo3d/*.cpp canvas/*.cpp)
+og_layer(geometry geo2d/*.cpp geo3d/*.cpp canvas/*.cpp kinematics/*.cpp)
 target_link_libraries(og_geometry PUBLIC og_draw)
 
 og_layer(render render/*.cpp)
