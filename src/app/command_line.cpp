@@ -1,6 +1,7 @@
 #include "og/app/command_line.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -29,15 +30,19 @@ struct RenderOptions {
   std::string out;
   std::uint64_t seed = 0;
   bool seeded = false;
+  std::string keys;
+  int fps = 30;
 };
 
 void AddRenderOptions(CLI::App* command, RenderOptions& o) {
   auto* frames = command->add_option("--frames", o.frames, "render frames 1..N into a folder")->check(CLI::PositiveNumber);
   command->add_option("--frame", o.frame, "render frame K only")->check(CLI::PositiveNumber)->excludes(frames);
   command->add_option("--size", o.size, "image size WIDTHxHEIGHT (default 1280x720)");
-  command->add_option("--format", o.format, "png, svg, pdf or eps (default png)");
+  command->add_option("--format", o.format, "png, svg, pdf, eps, or a video: mp4 or gif (default png)");
   command->add_option("--out", o.out, "output file (one frame) or folder (several frames)");
   command->add_option("--seed", o.seed, "seed of the random numbers (RandNum)");
+  command->add_option("--keys", o.keys, "keys pressed, one a frame from frame 1, e.g. \"k k j . d\" ('.': none)");
+  command->add_option("--fps", o.fps, "frames a second of a video (default 30)")->check(CLI::Range(1, 240));
 }
 
 int Render(const std::string& scene_name, const RenderOptions& o) {
@@ -45,10 +50,17 @@ int Render(const std::string& scene_name, const RenderOptions& o) {
   RenderJob job;
   job.size = ParseImageSize(o.size);
   job.format = ParseOutputFormat(o.format);
+  if (!o.keys.empty()) job.keys = ParseKeys(o.keys);
   job.scene = LoadScene(scene_name);
   job.out = o.out;
+  job.fps = o.fps;
   job.first_frame = o.frames > 0 ? 1 : o.frame;
   job.frame_count = o.frames > 0 ? o.frames : 1;
+  // a video without --frames shows the frames the scene is registered with
+  if (IsVideo(job.format) && o.frames == 0) {
+    job.first_frame = 1;
+    job.frame_count = std::max(job.scene.frames, 1);
+  }
   for (const auto& path : job.Run()) std::printf("%s\n", path.c_str());
   return 0;
 }
@@ -65,8 +77,11 @@ int List(bool details) {
   return 0;
 }
 
-int PrintFrame(const std::string& scene_name, int k) {
+int PrintFrame(const std::string& scene_name, int k, const std::string& keys) {
+  std::vector<int> script;
+  if (!keys.empty()) script = ParseKeys(keys);
   SceneRunner runner(LoadScene(scene_name));
+  runner.SetKeys(script);
   runner.Start();
   std::printf("%s\n", FrameToJson(runner.DrawFrame(k)).c_str());
   return 0;
@@ -117,6 +132,8 @@ int RunCommandLine(int argc, char** argv) {
   frame->add_option("scene", scene, "gallery name or .cpp file")->required();
   frame->add_option("--frame", frame_k, "frame number (default 1)")->check(CLI::PositiveNumber);
   frame->add_flag("--json", json, "as JSON (the only format)");
+  std::string frame_keys;
+  frame->add_option("--keys", frame_keys, "keys pressed, one a frame from frame 1 ('.': none)");
 
   std::string name, folder = ".";
   bool two_d = false, three_d = false;
@@ -151,7 +168,7 @@ int RunCommandLine(int argc, char** argv) {
   try {
     if (*list) return List(details);
     if (*render) return Render(scene, render_options);
-    if (*frame) return PrintFrame(scene, frame_k);
+    if (*frame) return PrintFrame(scene, frame_k, frame_keys);
     if (*create) return NewScene(name, three_d, folder);
     if (*run) {
       if (!headless) return OpenWindow(scene, "og run", "add --render to render " + scene + " headless");

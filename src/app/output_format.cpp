@@ -11,7 +11,9 @@ OutputFormat ParseOutputFormat(const std::string& name) {
   if (name == "svg") return OutputFormat::Svg;
   if (name == "pdf") return OutputFormat::Pdf;
   if (name == "eps") return OutputFormat::Eps;
-  throw Error("unknown format '" + name + "' (use png, svg, pdf or eps)");
+  if (name == "mp4") return OutputFormat::Mp4;
+  if (name == "gif") return OutputFormat::Gif;
+  throw Error("unknown format '" + name + "' (use png, svg, pdf, eps, mp4 or gif)");
 }
 
 const char* Extension(OutputFormat format) {
@@ -20,9 +22,13 @@ const char* Extension(OutputFormat format) {
     case OutputFormat::Svg: return "svg";
     case OutputFormat::Pdf: return "pdf";
     case OutputFormat::Eps: return "eps";
+    case OutputFormat::Mp4: return "mp4";
+    case OutputFormat::Gif: return "gif";
   }
   return "";
 }
+
+bool IsVideo(OutputFormat format) { return format == OutputFormat::Mp4 || format == OutputFormat::Gif; }
 
 namespace {
 // One offscreen context for the whole run: creating it costs far more than a frame. It is never
@@ -38,12 +44,16 @@ HeadlessGl& SharedGl(int width, int height) {
 }
 }  // namespace
 
+Image RenderImage(const Frame& frame, int width, int height) { return SharedGl(width, height).Render(frame); }
+
 void WriteFrame(const Frame& frame, OutputFormat format, int width, int height, const std::string& path) {
   switch (format) {
     case OutputFormat::Png: WritePng(SharedGl(width, height).Render(frame), path); return;
     case OutputFormat::Svg: WriteVector(frame, width, height, VectorFormat::Svg, path); return;
     case OutputFormat::Pdf: WriteVector(frame, width, height, VectorFormat::Pdf, path); return;
     case OutputFormat::Eps: WriteVector(frame, width, height, VectorFormat::Eps, path); return;
+    case OutputFormat::Mp4:
+    case OutputFormat::Gif: throw Error(std::string("cannot write one frame as ") + Extension(format) + ": " + path);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "og/app/scene_runner.h"
+#include "og/app/video_writer.h"
 #include "og/core/error.h"
 
 namespace og {
@@ -42,9 +43,14 @@ std::string NumberedName(const std::string& scene, int frame, OutputFormat forma
 std::vector<std::string> RenderJob::Run() const {
   if (frame_count < 1) throw Error("the number of frames must be at least 1");
   if (first_frame < 1) throw Error("frames count from 1");
+  if (!keys.empty() && static_cast<int>(keys.size()) > first_frame + frame_count - 1)
+    throw Error("--keys gives " + std::to_string(keys.size()) + " keys but only " +
+                std::to_string(first_frame + frame_count - 1) + " frames are shown (one key a frame)");
   std::vector<std::string> written;
   SceneRunner runner(scene);
+  runner.SetKeys(keys);
   runner.Start();
+  if (IsVideo(format)) return RunVideo(runner);
   std::error_code ec;
   if (frame_count == 1) {
     std::string path = out.empty() ? scene.name + "." + Extension(format) : out;
@@ -64,6 +70,26 @@ std::vector<std::string> RenderJob::Run() const {
     if (progress) ShowProgress(i + 1, frame_count);
   }
   return written;
+}
+
+std::string RenderJob::VideoPath() const {
+  std::string path = out.empty() ? scene.name + "." + Extension(format) : out;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) path = (fs::path(path) / (scene.name + "." + Extension(format))).string();
+  return path;
+}
+
+// All frames into one file: rendered one by one and piped to ffmpeg, so no frame files are made.
+std::vector<std::string> RenderJob::RunVideo(SceneRunner& runner) const {
+  const std::string path = VideoPath();
+  VideoWriter video(path, format == OutputFormat::Mp4 ? VideoFormat::Mp4 : VideoFormat::Gif, size.width, size.height,
+                    fps);
+  for (int i = 0; i < frame_count; ++i) {
+    video.Add(RenderImage(runner.DrawFrame(first_frame + i), size.width, size.height));
+    if (progress && frame_count > 1) ShowProgress(i + 1, frame_count);
+  }
+  video.Finish();
+  return {path};
 }
 
 }  // namespace og

@@ -1,5 +1,6 @@
 #include "og/app/scene_runner.h"
 
+#include <algorithm>
 #include <exception>
 #include <string>
 
@@ -52,6 +53,7 @@ const Frame& SceneRunner::Draw() {
   state.very_first_time = false;
   frame_.light = state.light;
   frame_.view = state.view;  // known before Draw, so curves can sample to the screen's resolution
+  PressScriptedKey();
   Call("Draw", [&] { if (info_.draw) info_.draw(); });
   frame_.number = state.frame_num;
   return frame_;
@@ -60,8 +62,36 @@ const Frame& SceneRunner::Draw() {
 void SceneRunner::Advance() {
   SceneState& state = CurrentSceneState();
   ScopedFrame scope(frame_);
+  PressScriptedKey();
   Call("Animate", [&] { if (info_.animate) info_.animate(); });
   ++state.frame_num;
+}
+
+void SceneRunner::PressScriptedKey() const {
+  if (keys_.empty()) return;
+  const int k = CurrentSceneState().frame_num;
+  CurrentSceneState().key_pressed = k >= 1 && k <= static_cast<int>(keys_.size()) ? keys_[static_cast<std::size_t>(k - 1)] : 0;
+}
+
+std::vector<int> ParseKeys(const std::string& text) {
+  std::vector<int> keys;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    if (text[i] == ' ') {
+      ++i;
+      continue;
+    }
+    const std::size_t end = std::min(text.find(' ', i), text.size());
+    const std::string token = text.substr(i, end - i);
+    const unsigned char c = static_cast<unsigned char>(token[0]);
+    if (token.size() != 1 || c < 33 || c > 126)
+      throw Error("invalid --keys '" + text + "': '" + token +
+                  "' is not one key (write printable one-character keys separated by spaces, '.' for none)");
+    keys.push_back(token == "." ? 0 : c);
+    i = end;
+  }
+  if (keys.empty()) throw Error("invalid --keys '" + text + "': no keys given");
+  return keys;
 }
 
 int SceneRunner::FrameNum() const { return CurrentSceneState().frame_num; }

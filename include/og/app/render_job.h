@@ -8,6 +8,8 @@
 
 namespace og {
 
+class SceneRunner;
+
 struct ImageSize {
   int width = 1280, height = 720;
 };
@@ -23,9 +25,15 @@ struct RenderJob {
   OutputFormat format = OutputFormat::Png;
   std::string out;      // a file for one frame, a folder for several; empty: a name from the scene
   bool progress = true; // a progress bar on stderr for more than one frame
+  std::vector<int> keys; // scripted keys, one a frame from frame 1 (SceneRunner::SetKeys)
+  int fps = 30;          // frames a second of a video
 
-  // Writes the files and returns their paths.
+  // Writes the files and returns their paths. Mp4 and Gif: all frames into one video file.
   std::vector<std::string> Run() const;
+
+ private:
+  std::string VideoPath() const;
+  std::vector<std::string> RunVideo(SceneRunner& runner) const;
 };
 
 }  // namespace og

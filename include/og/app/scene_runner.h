@@ -1,6 +1,9 @@
 // SceneRunner: drives a scene frame by frame — Init, then Projection::Def + Draw for each frame,
 // Animate between frames — for the command line, the tests and the window alike.
 #pragma once
+#include <string>
+#include <vector>
+
 #include "og/app/scene_info.h"
 #include "og/draw/frame.h"
 
@@ -23,6 +26,10 @@ class SceneRunner {
   // Draws frame k (1-based), restarting when k lies behind the current frame.
   const Frame& DrawFrame(int k);
   int FrameNum() const;
+  // A scripted keyboard: keys[k − 1] is pressed while frame k is shown — TheKeyPressed( ) returns
+  // it in that frame's Draw and in the Animate after it (0: no key). Without a script the runner
+  // leaves the key to its caller (the window).
+  void SetKeys(std::vector<int> keys) { keys_ = std::move(keys); }
   const SceneInfo& Info() const { return info_; }
   const Frame& LastFrame() const { return frame_; }
 
@@ -32,6 +39,12 @@ class SceneRunner {
   SceneInfo info_;
   Frame frame_;
   bool started_ = false;
+  std::vector<int> keys_;
+  void PressScriptedKey() const;
 };
+
+// "k k j ." → {'k', 'k', 'j', 0}: keys of one character separated by spaces, "." for no key.
+// Throws og::Error naming the bad token.
+std::vector<int> ParseKeys(const std::string& text);
 
 }  // namespace og

@@ -1,0 +1,125 @@
+// The scenes of handbook 2.2 and 2.3 (animations and kinematics), driven frame by frame and read
+// off their frames: what each mechanism or simulation must do, as the handbook states it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "og/app/scene_registry.h"
+#include "og/app/scene_runner.h"
+#include "og/core/error.h"
+
+namespace og {
+namespace {
+
+SceneRunner Runner(const std::string& name) {
+  const SceneInfo* info = SceneRegistry::Instance().Find(name);
+  if (!info) throw std::runtime_error("no scene " + name);
+  return SceneRunner(*info);
+}
+
+// Filled discs of a colour and radius: the points a scene marked.
+std::vector<P2d> Marks(const Frame& frame, const Color& col, Real radius) {
+  std::vector<P2d> points;
+  for (const auto& item : frame.items)
+    if (const auto* a = std::get_if<CircleArc>(&item))
+      if (a->filled && a->style.color == col && std::fabs(a->radius - radius) < 1e-12) points.push_back(a->center);
+  return points;
+}
+
+P2d TheMark(const Frame& frame, const Color& col, Real radius) {
+  const auto marks = Marks(frame, col, radius);
+  EXPECT_EQ(marks.size(), 1u);
+  if (marks.empty()) throw Error("no mark");
+  return marks[0];
+}
+
+bool HasText(const Frame& frame, const std::string& part) {
+  for (const auto& item : frame.items)
+    if (const auto* t = std::get_if<Text>(&item))
+      if (t->text.find(part) != std::string::npos) return true;
+  return false;
+}
+
+// Every coordinate of every primitive is finite: no NaN reaches a renderer.
+void ExpectFinite(const Frame& frame, const std::string& what) {
+  auto finite = [](const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); };
+  for (const auto& item : frame.items) {
+    if (const auto* l = std::get_if<Polyline>(&item))
+      for (const P3d& p : l->points) ASSERT_TRUE(finite(p)) << what;
+    if (const auto* f = std::get_if<FilledPolygon>(&item))
+      for (const auto& loop : f->loops)
+        for (const P3d& p : loop) ASSERT_TRUE(finite(p)) << what;
+    if (const auto* a = std::get_if<CircleArc>(&item))
+      ASSERT_TRUE(std::isfinite(a->center.x) && std::isfinite(a->center.y) && std::isfinite(a->radius)) << what;
+    if (const auto* t = std::get_if<Text>(&item)) ASSERT_TRUE(finite(t->position)) << what;
+    if (const auto* m = std::get_if<Mesh>(&item))
+      for (const P3d& p : m->vertices) ASSERT_TRUE(finite(p)) << what;
+  }
+}
+
+std::vector<int> Keys(const std::string& text) { return ParseKeys(text); }
+
+TEST(Fourbar, CouplerPointsKeepTheirDistancesToTheJointsOverAFullTurn) {
+  SceneRunner runner = Runner("fourbar");
+  runner.Start();
+  // the joints A, B are black discs of radius 0.18; the coupler points red, blue, green of 0.15
+  Real ra = -1, rb = -1;
+  for (int k = 1; k <= 181; k += 4) {  // 2° a frame: a full turn
+    const Frame& frame = runner.DrawFrame(k);
+    ExpectFinite(frame, "fourbar");
+    // A and B: the black discs of 0.18 that are not the fixed joints L (−4, −3) and M (3, −3)
+    std::vector<P2d> joints;
+    for (const P2d& p : Marks(frame, Black, 0.18))
+      if (!p.IsNear(P2d(-4, -3)) && !p.IsNear(P2d(3, -3))) joints.push_back(p);
+    ASSERT_EQ(joints.size(), 2u);
+    const P2d red = TheMark(frame, Red, 0.15);
+    if (ra < 0) {
+      ra = red.Distance(joints[0]);
+      rb = red.Distance(joints[1]);
+      EXPECT_NEAR(ra, rb, 1e-12) << "the red point is the midpoint of AB";
+    }
+    EXPECT_NEAR(red.Distance(joints[0]), ra, 1e-9) << "frame " << k;
+    EXPECT_NEAR(red.Distance(joints[1]), rb, 1e-9) << "frame " << k;
+    EXPECT_NEAR(joints[0].Distance(joints[1]), 6, 1e-9) << "the coupler rod AB";
+  }
+}
+
+TEST(Window, KeysMoveBAndCByTheirStepsAndDoubleOrHalveThem) {
+  SceneRunner runner = Runner("window");
+  // k k: B up 0.2; i: B's step 0.2; k: up 0.2 more; j: down 0.2; u: step 0.1 again; j: down 0.1
+  runner.SetKeys(Keys("k k i k j u j d d e d f r f"));
+  runner.Start();
+  const Real b0 = TheMark(runner.DrawFrame(1), Red, 0.2).y, c0 = TheMark(runner.DrawFrame(1), Green, 0.2).y;
+  const Real expected_b[] = {0, 0.1, 0.2, 0.2, 0.4, 0.2, 0.2, 0.1};
+  for (int k = 1; k <= 8; ++k)
+    EXPECT_NEAR(TheMark(runner.DrawFrame(k), Red, 0.2).y - b0, expected_b[k - 1], 1e-12) << "frame " << k;
+  // d d: C up 0.2; e: step 0.2; d: up 0.2; f: down 0.2; r: step 0.1; f: down 0.1
+  const Real expected_c[] = {0, 0.1, 0.2, 0.2, 0.4, 0.2, 0.2, 0.1};
+  for (int k = 8; k <= 15; ++k)
+    EXPECT_NEAR(TheMark(runner.DrawFrame(k), Green, 0.2).y - c0, expected_c[k - 8], 1e-12) << "frame " << k;
+}
+
+TEST(Window, AMechanismThatCannotCloseKeepsItsLastValidPosition) {
+  SceneRunner runner = Runner("window");
+  runner.SetKeys(std::vector<int>(60, 'd'));  // C up and up: A–D–C can stretch only to AD + CD = 4.4
+  runner.Start();
+  Real last = -1;
+  bool blocked = false;
+  for (int k = 1; k <= 60; ++k) {
+    const Frame& frame = runner.DrawFrame(k);
+    ExpectFinite(frame, "window");
+    const Real c = TheMark(frame, Green, 0.2).y;
+    EXPECT_LE(c, 4.4 + 1e-9) << "C beyond the reach of the arms";
+    if (HasText(frame, "won't move")) {
+      blocked = true;
+      EXPECT_NEAR(c, last, 1e-12) << "blocked: C stays where it was";
+    }
+    last = c;
+  }
+  EXPECT_TRUE(blocked);
+  EXPECT_GT(last, 4.3);
+}
+
+}  // namespace
+}  // namespace og
