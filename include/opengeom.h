@@ -61,6 +61,7 @@
 #include "og/geo3d/surf_of_revol.h"
 // kinematics
 #include "og/kinematics/four_bar_linkage.h"
+#include "og/kinematics/maltese_gear.h"
 #include "og/kinematics/motion2d.h"
 // fractals (escape-time and Newton kernels, og_fractals)
 #include "og/fractals/escape_image.h"

@@ -123,3 +123,39 @@ TEST(Window, AMechanismThatCannotCloseKeepsItsLastValidPosition) {
 
 }  // namespace
 }  // namespace og
+
+namespace og {
+namespace {
+
+// The centres of the white half discs that end the cross's four slots (radius 0.35).
+std::vector<P2d> SlotEnds(const Frame& frame) { return Marks(frame, PureWhite, 0.35); }
+
+TEST(MaltesianGear, TheDrawnCrossStandsStillThreeQuartersOfATurnAndThePinDrivesItInTheLast) {
+  SceneRunner runner = Runner("maltesian_gear");
+  runner.Start();
+  std::vector<P2d> previous = SlotEnds(runner.DrawFrame(1));
+  ASSERT_EQ(previous.size(), 4u);
+  const Real start = std::atan2(previous[0].y, previous[0].x);
+  int still = 0;
+  for (int k = 2; k <= 361; ++k) {  // 1° of the crank a frame
+    const Frame& frame = runner.DrawFrame(k);
+    const std::vector<P2d> ends = SlotEnds(frame);
+    ASSERT_EQ(ends.size(), 4u);
+    if (ends[0].IsNear(previous[0], 1e-12)) {
+      ++still;
+    } else {
+      // moving: the pin (dark blue disc of radius 0.35) lies on the axis of one slot
+      const P2d pin = TheMark(frame, DarkBlue, 0.35);
+      Real best = 1e9;
+      for (const P2d& e : ends) best = std::min(best, std::fabs(Cross(e - Origin2d, pin - Origin2d)) / e.Distance(Origin2d));
+      EXPECT_NEAR(best, 0, 1e-9) << "frame " << k;
+    }
+    previous = ends;
+  }
+  EXPECT_NEAR(still, 270, 1);
+  const Real end = std::atan2(previous[0].y, previous[0].x);
+  EXPECT_NEAR(std::remainder(Deg(end - start) + 90, 360), 0, 1e-9) << "a quarter turn clockwise";
+}
+
+}  // namespace
+}  // namespace og
