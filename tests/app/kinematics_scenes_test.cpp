@@ -159,3 +159,61 @@ TEST(MaltesianGear, TheDrawnCrossStandsStillThreeQuartersOfATurnAndThePinDrivesI
 
 }  // namespace
 }  // namespace og
+
+namespace og {
+namespace {
+
+// The length of the rope: the black polylines and arcs of weight THICK.
+Real RopeLength(const Frame& frame) {
+  Real length = 0;
+  for (const auto& item : frame.items) {
+    if (const auto* l = std::get_if<Polyline>(&item))
+      if (l->style.color == Black && l->style.weight == static_cast<float>(THICK))
+        for (std::size_t i = 0; i + 1 < l->points.size(); ++i) length += l->points[i].Distance(l->points[i + 1]);
+    if (const auto* a = std::get_if<CircleArc>(&item))
+      if (!a->filled && a->style.color == Black && a->style.weight == static_cast<float>(THICK))
+        length += a->radius * std::fabs(a->sweep);
+  }
+  return length;
+}
+
+// The top of the load: the highest point of the brown filled polygon.
+Real LoadTop(const Frame& frame) {
+  Real top = -1e9;
+  int loads = 0;
+  for (const auto& item : frame.items)
+    if (const auto* f = std::get_if<FilledPolygon>(&item))
+      if (f->style.color == Brown) {
+        ++loads;
+        for (const P3d& p : f->loops.at(0)) top = std::max(top, p.y);
+      }
+  EXPECT_EQ(loads, 1);
+  return top;
+}
+
+void ExpectLiftIsPullOver(const std::string& scene, Real ratio) {
+  SceneRunner runner = Runner(scene);
+  runner.Start();
+  const Frame& first = runner.DrawFrame(1);
+  const Real rope = RopeLength(first), load0 = LoadTop(first), d0 = TheMark(first, Red, 0.2).y;
+  ASSERT_GT(rope, 10);
+  Real largest_pull = 0;
+  for (int k = 2; k <= 300; k += 7) {
+    const Frame& frame = runner.DrawFrame(k);
+    ExpectFinite(frame, scene);
+    EXPECT_NEAR(RopeLength(frame), rope, 1e-9 * rope) << scene << " frame " << k << ": the rope keeps its length";
+    const Real pull = d0 - TheMark(frame, Red, 0.2).y, lift = LoadTop(frame) - load0;
+    EXPECT_NEAR(lift, ratio * pull, 1e-9) << scene << " frame " << k;
+    largest_pull = std::max(largest_pull, std::fabs(pull));
+  }
+  EXPECT_GT(largest_pull, 1) << scene << ": the hand really pulls";
+}
+
+TEST(PulleyBlock1, PullingTheRopeLiftsTheLoadByHalfThePulledLength) { ExpectLiftIsPullOver("pulley_block1", 0.5); }
+
+TEST(PulleyBlock2, FourLoosePulleysLiftTheLoadBy1Over2ToThe4OfThePulledLength) {
+  ExpectLiftIsPullOver("pulley_block2", 1.0 / 16);
+}
+
+}  // namespace
+}  // namespace og
