@@ -60,6 +60,7 @@
 #include "og/geo3d/str_l3d.h"
 #include "og/geo3d/surf_of_revol.h"
 // kinematics
+#include "og/kinematics/equiangular_spiral.h"
 #include "og/kinematics/four_bar_linkage.h"
 #include "og/kinematics/maltese_gear.h"
 #include "og/kinematics/motion2d.h"

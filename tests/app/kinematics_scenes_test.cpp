@@ -217,3 +217,45 @@ TEST(PulleyBlock2, FourLoosePulleysLiftTheLoadBy1Over2ToThe4OfThePulledLength) {
 
 }  // namespace
 }  // namespace og
+
+namespace og {
+namespace {
+
+TEST(RollingSnail, TheSpiralStandsOnATreadAtTheDistanceItHasRolled) {
+  SceneRunner runner = Runner("rolling_snail");
+  runner.Start();
+  // treads at the heights of the dark gray THICK segments that are horizontal
+  int up = 0, down = 0;
+  Real last_x = -1e9;
+  for (int k = 1; k <= 600; k += 3) {
+    const Frame& frame = runner.DrawFrame(k);
+    ExpectFinite(frame, "rolling_snail");
+    const P2d contact = TheMark(frame, Blue, 0.12);
+    bool on_tread = false;
+    Real x1 = 0;
+    for (const auto& item : frame.items)
+      if (const auto* l = std::get_if<Polyline>(&item))
+        if (l->style.color == DarkGray && l->points.size() == 2 && l->points[0].y == l->points[1].y &&
+            std::fabs(contact.y - l->points[0].y) < 1e-9 && contact.x >= l->points[0].x - 1e-9 &&
+            contact.x <= l->points[1].x + 1e-9) {
+          on_tread = true;
+          x1 = l->points[0].x;
+        }
+    ASSERT_TRUE(on_tread) << "frame " << k;
+    // (No check that the wheel stays out of the stair: with the handbook's leaning risers the wheel
+    // sweeps through the tip of each overhang by up to 1 % of a step just before and after it
+    // changes treads — the design's own imperfection.)
+    // the point of contact is as far from the tread's start as the spiral arc rolled so far: the
+    // scene rolls 0.07 a frame, up three treads of 7 and down again
+    const int step = (k - 1) % 600;
+    const Real rolled = step <= 300 ? 0.07 * step : 0.07 * (600 - step);
+    EXPECT_NEAR(std::remainder(contact.x - x1 - rolled, 7), 0, 1e-6) << "frame " << k;
+    (contact.x > last_x ? up : down)++;
+    last_x = contact.x;
+  }
+  EXPECT_GT(up, 50);
+  EXPECT_GT(down, 30) << "at the top it rolls back down";
+}
+
+}  // namespace
+}  // namespace og
