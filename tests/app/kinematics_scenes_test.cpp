@@ -8,6 +8,7 @@
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
 #include "og/core/error.h"
+#include "og/geo2d/param_curve2d.h"
 
 namespace og {
 namespace {
@@ -255,6 +256,72 @@ TEST(RollingSnail, TheSpiralStandsOnATreadAtTheDistanceItHasRolled) {
   }
   EXPECT_GT(up, 50);
   EXPECT_GT(down, 30) << "at the top it rolls back down";
+}
+
+}  // namespace
+}  // namespace og
+
+namespace og {
+namespace {
+
+// The reflecting ellipse of the wavefront scene (semi-axes 7 and 5, the arc from −100° to 100°).
+class WaveEllipse : public ParamCurve2d {
+ public:
+  P2d CurvePoint(Real u) override { return P2d(7 * std::cos(u), 5 * std::sin(u)); }
+};
+
+Real DistanceToChain(const std::vector<P2d>& chain, const P2d& p) {
+  Real best = 1e9;
+  for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
+    const V2d ab = chain[i + 1] - chain[i];
+    const Real t = std::clamp((p - chain[i]) * ab / std::max(ab.SquaredLength(), 1e-300), 0.0, 1.0);
+    best = std::min(best, p.Distance(chain[i] + t * ab));
+  }
+  return best;
+}
+
+TEST(Wavefront, ReflectedFrontsAreOffsetsOfTheOrthonomic) {
+  WaveEllipse c;
+  c.Def(Black, 100, Arc(-100), Arc(100));
+  const P2d E(-std::sqrt(24.0), 0);
+  L2d orthonomic;
+  orthonomic.Def(Black, 6000);
+  c.GetOrtho(E, Arc(-100), Arc(100), orthonomic);
+  SceneRunner runner = Runner("wavefront");
+  runner.Start();
+  int partly = 0, wholly = 0;
+  for (int k : {40, 120, 250, 299}) {
+    const Frame& frame = runner.DrawFrame(k);
+    ExpectFinite(frame, "wavefront");
+    for (const auto& item : frame.items) {
+      const auto* front = std::get_if<Polyline>(&item);
+      if (!front || front->style.color != Blue || front->points.size() != 240) continue;
+      // the time t of the front: the distance from E of its points not yet reflected (the others
+      // are nearer to E)
+      Real t = 0;
+      for (const P3d& p : front->points) t = std::max(t, p.XY().Distance(E));
+      std::vector<Real> offsets;
+      int direct = 0;
+      for (const P3d& p : front->points) {
+        if (std::fabs(p.XY().Distance(E) - t) < 1e-9) {
+          ++direct;
+        } else {
+          offsets.push_back(DistanceToChain(orthonomic.Points(), p.XY()));
+        }
+      }
+      if (offsets.size() < 10) continue;
+      const auto [lo, hi] = std::minmax_element(offsets.begin(), offsets.end());
+      EXPECT_LT(*hi - *lo, 1e-4) << "frame " << k << ": all reflected points at one distance from o";
+      if (direct >= 3) {
+        ++partly;
+        EXPECT_NEAR(*lo, t, 1e-4) << "frame " << k << ": at the distance the wave has travelled";
+      } else {
+        ++wholly;
+      }
+    }
+  }
+  EXPECT_GT(partly, 10);
+  EXPECT_GT(wholly, 3);
 }
 
 }  // namespace
