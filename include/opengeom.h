@@ -63,6 +63,11 @@
 // splines: Bézier, rational Bézier, NUBS and NURBS in the plane and in space
 #include "og/curves/b_spline_curve.h"
 #include "og/curves/bezier_curve.h"
+// kinematics
+#include "og/kinematics/equiangular_spiral.h"
+#include "og/kinematics/four_bar_linkage.h"
+#include "og/kinematics/maltese_gear.h"
+#include "og/kinematics/motion2d.h"
 // fractals (escape-time and Newton kernels, og_fractals)
 #include "og/fractals/escape_image.h"
 #include "og/fractals/mandelbrot.h"

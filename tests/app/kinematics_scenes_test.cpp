@@ -1,0 +1,328 @@
+// The scenes of handbook 2.2 and 2.3 (animations and kinematics), driven frame by frame and read
+// off their frames: what each mechanism or simulation must do, as the handbook states it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "og/app/scene_registry.h"
+#include "og/app/scene_runner.h"
+#include "og/core/error.h"
+#include "og/geo2d/param_curve2d.h"
+
+namespace og {
+namespace {
+
+SceneRunner Runner(const std::string& name) {
+  const SceneInfo* info = SceneRegistry::Instance().Find(name);
+  if (!info) throw std::runtime_error("no scene " + name);
+  return SceneRunner(*info);
+}
+
+// Filled discs of a colour and radius: the points a scene marked.
+std::vector<P2d> Marks(const Frame& frame, const Color& col, Real radius) {
+  std::vector<P2d> points;
+  for (const auto& item : frame.items)
+    if (const auto* a = std::get_if<CircleArc>(&item))
+      if (a->filled && a->style.color == col && std::fabs(a->radius - radius) < 1e-12) points.push_back(a->center);
+  return points;
+}
+
+P2d TheMark(const Frame& frame, const Color& col, Real radius) {
+  const auto marks = Marks(frame, col, radius);
+  EXPECT_EQ(marks.size(), 1u);
+  if (marks.empty()) throw Error("no mark");
+  return marks[0];
+}
+
+bool HasText(const Frame& frame, const std::string& part) {
+  for (const auto& item : frame.items)
+    if (const auto* t = std::get_if<Text>(&item))
+      if (t->text.find(part) != std::string::npos) return true;
+  return false;
+}
+
+// Every coordinate of every primitive is finite: no NaN reaches a renderer.
+void ExpectFinite(const Frame& frame, const std::string& what) {
+  auto finite = [](const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); };
+  for (const auto& item : frame.items) {
+    if (const auto* l = std::get_if<Polyline>(&item))
+      for (const P3d& p : l->points) ASSERT_TRUE(finite(p)) << what;
+    if (const auto* f = std::get_if<FilledPolygon>(&item))
+      for (const auto& loop : f->loops)
+        for (const P3d& p : loop) ASSERT_TRUE(finite(p)) << what;
+    if (const auto* a = std::get_if<CircleArc>(&item))
+      ASSERT_TRUE(std::isfinite(a->center.x) && std::isfinite(a->center.y) && std::isfinite(a->radius)) << what;
+    if (const auto* t = std::get_if<Text>(&item)) ASSERT_TRUE(finite(t->position)) << what;
+    if (const auto* m = std::get_if<Mesh>(&item))
+      for (const P3d& p : m->vertices) ASSERT_TRUE(finite(p)) << what;
+  }
+}
+
+std::vector<int> Keys(const std::string& text) { return ParseKeys(text); }
+
+TEST(Fourbar, CouplerPointsKeepTheirDistancesToTheJointsOverAFullTurn) {
+  SceneRunner runner = Runner("fourbar");
+  runner.Start();
+  // the joints A, B are black discs of radius 0.18; the coupler points red, blue, green of 0.15
+  Real ra = -1, rb = -1;
+  for (int k = 1; k <= 181; k += 4) {  // 2° a frame: a full turn
+    const Frame& frame = runner.DrawFrame(k);
+    ExpectFinite(frame, "fourbar");
+    // A and B: the black discs of 0.18 that are not the fixed joints L (−4, −3) and M (3, −3)
+    std::vector<P2d> joints;
+    for (const P2d& p : Marks(frame, Black, 0.18))
+      if (!p.IsNear(P2d(-4, -3)) && !p.IsNear(P2d(3, -3))) joints.push_back(p);
+    ASSERT_EQ(joints.size(), 2u);
+    const P2d red = TheMark(frame, Red, 0.15);
+    if (ra < 0) {
+      ra = red.Distance(joints[0]);
+      rb = red.Distance(joints[1]);
+      EXPECT_NEAR(ra, rb, 1e-12) << "the red point is the midpoint of AB";
+    }
+    EXPECT_NEAR(red.Distance(joints[0]), ra, 1e-9) << "frame " << k;
+    EXPECT_NEAR(red.Distance(joints[1]), rb, 1e-9) << "frame " << k;
+    EXPECT_NEAR(joints[0].Distance(joints[1]), 6, 1e-9) << "the coupler rod AB";
+  }
+}
+
+TEST(Window, KeysMoveBAndCByTheirStepsAndDoubleOrHalveThem) {
+  SceneRunner runner = Runner("window");
+  // k k: B up 0.2; i: B's step 0.2; k: up 0.2 more; j: down 0.2; u: step 0.1 again; j: down 0.1
+  runner.SetKeys(Keys("k k i k j u j d d e d f r f"));
+  runner.Start();
+  const Real b0 = TheMark(runner.DrawFrame(1), Red, 0.2).y, c0 = TheMark(runner.DrawFrame(1), Green, 0.2).y;
+  const Real expected_b[] = {0, 0.1, 0.2, 0.2, 0.4, 0.2, 0.2, 0.1};
+  for (int k = 1; k <= 8; ++k)
+    EXPECT_NEAR(TheMark(runner.DrawFrame(k), Red, 0.2).y - b0, expected_b[k - 1], 1e-12) << "frame " << k;
+  // d d: C up 0.2; e: step 0.2; d: up 0.2; f: down 0.2; r: step 0.1; f: down 0.1
+  const Real expected_c[] = {0, 0.1, 0.2, 0.2, 0.4, 0.2, 0.2, 0.1};
+  for (int k = 8; k <= 15; ++k)
+    EXPECT_NEAR(TheMark(runner.DrawFrame(k), Green, 0.2).y - c0, expected_c[k - 8], 1e-12) << "frame " << k;
+}
+
+TEST(Window, AMechanismThatCannotCloseKeepsItsLastValidPosition) {
+  SceneRunner runner = Runner("window");
+  runner.SetKeys(std::vector<int>(60, 'd'));  // C up and up: A–D–C can stretch only to AD + CD = 4.4
+  runner.Start();
+  Real last = -1;
+  bool blocked = false;
+  for (int k = 1; k <= 60; ++k) {
+    const Frame& frame = runner.DrawFrame(k);
+    ExpectFinite(frame, "window");
+    const Real c = TheMark(frame, Green, 0.2).y;
+    EXPECT_LE(c, 4.4 + 1e-9) << "C beyond the reach of the arms";
+    if (HasText(frame, "won't move")) {
+      blocked = true;
+      EXPECT_NEAR(c, last, 1e-12) << "blocked: C stays where it was";
+    }
+    last = c;
+  }
+  EXPECT_TRUE(blocked);
+  EXPECT_GT(last, 4.3);
+}
+
+}  // namespace
+}  // namespace og
+
+namespace og {
+namespace {
+
+// The centres of the white half discs that end the cross's four slots (radius 0.35).
+std::vector<P2d> SlotEnds(const Frame& frame) { return Marks(frame, PureWhite, 0.35); }
+
+TEST(MaltesianGear, TheDrawnCrossStandsStillThreeQuartersOfATurnAndThePinDrivesItInTheLast) {
+  SceneRunner runner = Runner("maltesian_gear");
+  runner.Start();
+  std::vector<P2d> previous = SlotEnds(runner.DrawFrame(1));
+  ASSERT_EQ(previous.size(), 4u);
+  const Real start = std::atan2(previous[0].y, previous[0].x);
+  int still = 0;
+  for (int k = 2; k <= 361; ++k) {  // 1° of the crank a frame
+    const Frame& frame = runner.DrawFrame(k);
+    const std::vector<P2d> ends = SlotEnds(frame);
+    ASSERT_EQ(ends.size(), 4u);
+    if (ends[0].IsNear(previous[0], 1e-12)) {
+      ++still;
+    } else {
+      // moving: the pin (dark blue disc of radius 0.35) lies on the axis of one slot
+      const P2d pin = TheMark(frame, DarkBlue, 0.35);
+      Real best = 1e9;
+      for (const P2d& e : ends) best = std::min(best, std::fabs(Cross(e - Origin2d, pin - Origin2d)) / e.Distance(Origin2d));
+      EXPECT_NEAR(best, 0, 1e-9) << "frame " << k;
+    }
+    previous = ends;
+  }
+  EXPECT_NEAR(still, 270, 1);
+  const Real end = std::atan2(previous[0].y, previous[0].x);
+  EXPECT_NEAR(std::remainder(Deg(end - start) + 90, 360), 0, 1e-9) << "a quarter turn clockwise";
+}
+
+}  // namespace
+}  // namespace og
+
+namespace og {
+namespace {
+
+// The length of the rope: the black polylines and arcs of weight THICK.
+Real RopeLength(const Frame& frame) {
+  Real length = 0;
+  for (const auto& item : frame.items) {
+    if (const auto* l = std::get_if<Polyline>(&item))
+      if (l->style.color == Black && l->style.weight == static_cast<float>(THICK))
+        for (std::size_t i = 0; i + 1 < l->points.size(); ++i) length += l->points[i].Distance(l->points[i + 1]);
+    if (const auto* a = std::get_if<CircleArc>(&item))
+      if (!a->filled && a->style.color == Black && a->style.weight == static_cast<float>(THICK))
+        length += a->radius * std::fabs(a->sweep);
+  }
+  return length;
+}
+
+// The top of the load: the highest point of the brown filled polygon.
+Real LoadTop(const Frame& frame) {
+  Real top = -1e9;
+  int loads = 0;
+  for (const auto& item : frame.items)
+    if (const auto* f = std::get_if<FilledPolygon>(&item))
+      if (f->style.color == Brown) {
+        ++loads;
+        for (const P3d& p : f->loops.at(0)) top = std::max(top, p.y);
+      }
+  EXPECT_EQ(loads, 1);
+  return top;
+}
+
+void ExpectLiftIsPullOver(const std::string& scene, Real ratio) {
+  SceneRunner runner = Runner(scene);
+  runner.Start();
+  const Frame& first = runner.DrawFrame(1);
+  const Real rope = RopeLength(first), load0 = LoadTop(first), d0 = TheMark(first, Red, 0.2).y;
+  ASSERT_GT(rope, 10);
+  Real largest_pull = 0;
+  for (int k = 2; k <= 300; k += 7) {
+    const Frame& frame = runner.DrawFrame(k);
+    ExpectFinite(frame, scene);
+    EXPECT_NEAR(RopeLength(frame), rope, 1e-9 * rope) << scene << " frame " << k << ": the rope keeps its length";
+    const Real pull = d0 - TheMark(frame, Red, 0.2).y, lift = LoadTop(frame) - load0;
+    EXPECT_NEAR(lift, ratio * pull, 1e-9) << scene << " frame " << k;
+    largest_pull = std::max(largest_pull, std::fabs(pull));
+  }
+  EXPECT_GT(largest_pull, 1) << scene << ": the hand really pulls";
+}
+
+TEST(PulleyBlock1, PullingTheRopeLiftsTheLoadByHalfThePulledLength) { ExpectLiftIsPullOver("pulley_block1", 0.5); }
+
+TEST(PulleyBlock2, FourLoosePulleysLiftTheLoadBy1Over2ToThe4OfThePulledLength) {
+  ExpectLiftIsPullOver("pulley_block2", 1.0 / 16);
+}
+
+}  // namespace
+}  // namespace og
+
+namespace og {
+namespace {
+
+TEST(RollingSnail, TheSpiralStandsOnATreadAtTheDistanceItHasRolled) {
+  SceneRunner runner = Runner("rolling_snail");
+  runner.Start();
+  // treads at the heights of the dark gray THICK segments that are horizontal
+  int up = 0, down = 0;
+  Real last_x = -1e9;
+  for (int k = 1; k <= 600; k += 3) {
+    const Frame& frame = runner.DrawFrame(k);
+    ExpectFinite(frame, "rolling_snail");
+    const P2d contact = TheMark(frame, Blue, 0.12);
+    bool on_tread = false;
+    Real x1 = 0;
+    for (const auto& item : frame.items)
+      if (const auto* l = std::get_if<Polyline>(&item))
+        if (l->style.color == DarkGray && l->points.size() == 2 && l->points[0].y == l->points[1].y &&
+            std::fabs(contact.y - l->points[0].y) < 1e-9 && contact.x >= l->points[0].x - 1e-9 &&
+            contact.x <= l->points[1].x + 1e-9) {
+          on_tread = true;
+          x1 = l->points[0].x;
+        }
+    ASSERT_TRUE(on_tread) << "frame " << k;
+    // (No check that the wheel stays out of the stair: with the handbook's leaning risers the wheel
+    // sweeps through the tip of each overhang by up to 1 % of a step just before and after it
+    // changes treads — the design's own imperfection.)
+    // the point of contact is as far from the tread's start as the spiral arc rolled so far: the
+    // scene rolls 0.07 a frame, up three treads of 7 and down again
+    const int step = (k - 1) % 600;
+    const Real rolled = step <= 300 ? 0.07 * step : 0.07 * (600 - step);
+    EXPECT_NEAR(std::remainder(contact.x - x1 - rolled, 7), 0, 1e-6) << "frame " << k;
+    (contact.x > last_x ? up : down)++;
+    last_x = contact.x;
+  }
+  EXPECT_GT(up, 50);
+  EXPECT_GT(down, 30) << "at the top it rolls back down";
+}
+
+}  // namespace
+}  // namespace og
+
+namespace og {
+namespace {
+
+// The reflecting ellipse of the wavefront scene (semi-axes 7 and 5, the arc from −100° to 100°).
+class WaveEllipse : public ParamCurve2d {
+ public:
+  P2d CurvePoint(Real u) override { return P2d(7 * std::cos(u), 5 * std::sin(u)); }
+};
+
+Real DistanceToChain(const std::vector<P2d>& chain, const P2d& p) {
+  Real best = 1e9;
+  for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
+    const V2d ab = chain[i + 1] - chain[i];
+    const Real t = std::clamp((p - chain[i]) * ab / std::max(ab.SquaredLength(), 1e-300), 0.0, 1.0);
+    best = std::min(best, p.Distance(chain[i] + t * ab));
+  }
+  return best;
+}
+
+TEST(Wavefront, ReflectedFrontsAreOffsetsOfTheOrthonomic) {
+  WaveEllipse c;
+  c.Def(Black, 100, Arc(-100), Arc(100));
+  const P2d E(-std::sqrt(24.0), 0);
+  L2d orthonomic;
+  orthonomic.Def(Black, 6000);
+  c.GetOrtho(E, Arc(-100), Arc(100), orthonomic);
+  SceneRunner runner = Runner("wavefront");
+  runner.Start();
+  int partly = 0, wholly = 0;
+  for (int k : {40, 120, 250, 299}) {
+    const Frame& frame = runner.DrawFrame(k);
+    ExpectFinite(frame, "wavefront");
+    for (const auto& item : frame.items) {
+      const auto* front = std::get_if<Polyline>(&item);
+      if (!front || front->style.color != Blue || front->points.size() != 240) continue;
+      // the time t of the front: the distance from E of its points not yet reflected (the others
+      // are nearer to E)
+      Real t = 0;
+      for (const P3d& p : front->points) t = std::max(t, p.XY().Distance(E));
+      std::vector<Real> offsets;
+      int direct = 0;
+      for (const P3d& p : front->points) {
+        if (std::fabs(p.XY().Distance(E) - t) < 1e-9) {
+          ++direct;
+        } else {
+          offsets.push_back(DistanceToChain(orthonomic.Points(), p.XY()));
+        }
+      }
+      if (offsets.size() < 10) continue;
+      const auto [lo, hi] = std::minmax_element(offsets.begin(), offsets.end());
+      EXPECT_LT(*hi - *lo, 1e-4) << "frame " << k << ": all reflected points at one distance from o";
+      if (direct >= 3) {
+        ++partly;
+        EXPECT_NEAR(*lo, t, 1e-4) << "frame " << k << ": at the distance the wave has travelled";
+      } else {
+        ++wholly;
+      }
+    }
+  }
+  EXPECT_GT(partly, 10);
+  EXPECT_GT(wholly, 3);
+}
+
+}  // namespace
+}  // namespace og
