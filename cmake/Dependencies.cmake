@@ -16,6 +16,7 @@ og_require_pkg(GLU glu libglu1-mesa-dev)
 og_require_pkg(PNG libpng libpng-dev)
 og_require_pkg(GLFW glfw3 libglfw3-dev)
 og_require_pkg(IMGUI imgui libimgui-dev)
+og_require_pkg(ASSIMP assimp libassimp-dev)
 
 find_package(CLI11 CONFIG QUIET)
 if(NOT CLI11_FOUND)

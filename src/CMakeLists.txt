@@ -17,6 +17,9 @@ target_link_libraries(og_draw PUBLIC og_core)
 
 og_layer(geometry geo2d/*.cpp geo3d/*.cpp canvas/*.cpp)
 target_link_libraries(og_geometry PUBLIC og_draw)
+# Cad3Data reads model files through assimp; relative paths fall back to examples/data.
+target_link_libraries(og_geometry PRIVATE PkgConfig::ASSIMP)
+target_compile_definitions(og_geometry PRIVATE OG_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
 
 og_layer(render render/*.cpp)
 target_link_libraries(og_render PUBLIC og_draw PRIVATE PkgConfig::EPOXY PkgConfig::EGL PkgConfig::CAIRO

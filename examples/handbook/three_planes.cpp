@@ -47,7 +47,10 @@ void Scene::Draw( )
     for ( j = i + 1; j < 3; j++ )
       if ( R[i].SectionWithOtherPoly3d( R[j], S1, S2 ) )
         StraightLine3d( Black, S1, S2, THICK, 1e-2 );
+  // Mark their intersection point. Zbuffer( false ) guarantees that it is always visible.
+  Zbuffer( false );
   S.Mark( Red, 0.3 );
+  Zbuffer( true );
 }
 
 void Scene::Animate( )

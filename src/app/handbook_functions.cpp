@@ -102,8 +102,23 @@ void ParallelLight(Real x, Real y, Real z) {
   CurrentSceneState().light = V3d(x, y, z);
 }
 
+void SetDepthRange(Real min, Real max) {
+  if (!(min < max) || !std::isfinite(min) || !std::isfinite(max))
+    throw Error("SetDepthRange: the range needs finite min < max");
+  Camera& c = CameraOf("SetDepthRange");
+  c.has_depth_range = true;
+  c.depth_min = min;
+  c.depth_max = max;
+}
+
 P3d GetPosition() { return CameraOf("GetPosition").eye; }
-V3d LightDirection() { return CurrentSceneState().light; }
+
+V3d LightDirectionAccess::operator()() const { return CurrentSceneState().light; }
+
+void LightDirectionAccess::Rotate(const StrL3d& axis, Real degrees) const {
+  V3d& light = CurrentSceneState().light;
+  light = Rotated(light, axis.GetDir(), degrees);
+}
 
 int FrameNum() { return CurrentSceneState().frame_num; }
 void HiQuality() { CurrentSceneState().hi_quality = true; }

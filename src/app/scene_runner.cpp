@@ -38,21 +38,29 @@ void SceneRunner::Start() {
   SceneState& state = CurrentSceneState();
   state = SceneState();
   frame_ = Frame();
+  projected_frame_ = 0;
   SetRandomSeed(RandomSeed());  // a restarted scene draws the same random numbers again
   started_ = true;
   ScopedFrame scope(frame_);
   Call("Init", [&] { if (info_.init) info_.init(); });
 }
 
+void SceneRunner::Project() {
+  SceneState& state = CurrentSceneState();
+  Call("Projection::Def", [&] { if (info_.projection) info_.projection(); });
+  state.very_first_time = false;
+  projected_frame_ = state.frame_num;
+}
+
 const Frame& SceneRunner::Draw() {
   SceneState& state = CurrentSceneState();
   frame_.Clear();
   ScopedFrame scope(frame_);
-  Call("Projection::Def", [&] { if (info_.projection) info_.projection(); });
-  state.very_first_time = false;
+  Project();
   frame_.light = state.light;
   frame_.view = state.view;  // known before Draw, so curves can sample to the screen's resolution
   Call("Draw", [&] { if (info_.draw) info_.draw(); });
+  frame_.EndRecording();
   frame_.number = state.frame_num;
   return frame_;
 }
@@ -60,6 +68,7 @@ const Frame& SceneRunner::Draw() {
 void SceneRunner::Advance() {
   SceneState& state = CurrentSceneState();
   ScopedFrame scope(frame_);
+  if (projected_frame_ != state.frame_num) Project();
   Call("Animate", [&] { if (info_.animate) info_.animate(); });
   ++state.frame_num;
 }

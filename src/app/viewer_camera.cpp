@@ -98,6 +98,11 @@ std::string ProjectionCode(const View& view) {
   std::string code = Format(c.ortho ? "DefaultOrthoProj( %.3f, %.3f, %.3f );\n" : "DefaultCamera( %.3f, %.3f, %.3f );\n",
                             c.eye.x, c.eye.y, c.eye.z);
   if (!(c.target == P3d(0, 0, 0))) code += Format("ChangeTarget( %.3f, %.3f, %.3f );\n", c.target.x, c.target.y, c.target.z);
+  if (c.has_depth_range) {
+    char line[120];
+    std::snprintf(line, sizeof line, "SetDepthRange( %.3f, %.3f );\n", c.depth_min, c.depth_max);
+    code += line;
+  }
   return code;
 }
 

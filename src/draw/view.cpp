@@ -38,6 +38,18 @@ Real Camera::HalfHeightAtTarget() const {
   return ortho ? ortho_height / 2 : eye.Distance(target) * std::tan(Arc(fov_degrees) / 2);
 }
 
+void Camera::NearFar(Real& near, Real& far) const {
+  const Real distance = eye.Distance(target);
+  const Real closest = std::max(distance * 0.01, 1e-3);  // a perspective needs near > 0
+  near = closest;
+  far = distance * 100 + 1000;
+  if (!has_depth_range) return;
+  near = distance - depth_max;
+  far = distance - depth_min;
+  if (!ortho) near = std::max(near, closest);
+  if (!(far > near)) far = near + 1e-3;  // a slab behind the eye: nothing to see, but no NaN
+}
+
 namespace {
 
 Mat4 LookAt(const Camera& c) {
@@ -64,8 +76,8 @@ Mat4 View::WorldToClip(int width, int height) const {
     r.m[2][2] = -1;  // z toward the viewer is in front
     return r;
   }
-  const Real distance = camera.eye.Distance(camera.target);
-  const Real near = std::max(distance * 0.01, 1e-3), far = distance * 100 + 1000;
+  Real near, far;
+  camera.NearFar(near, far);
   Mat4 p;
   if (camera.ortho) {
     const Real h = camera.ortho_height / 2, w = h * aspect;

@@ -1,5 +1,7 @@
 #include "og/geo3d/box.h"
 
+#include <algorithm>
+
 #include "og/core/error.h"
 #include "og/draw/frame.h"
 
@@ -15,6 +17,20 @@ Box& Box::Def(const Color& col, Real x, Real y, Real z) {
   if (!(x > 0) || !(y > 0) || !(z > 0)) throw Error("Box::Def: the sizes must be positive");
   color_ = col;
   for (int i = 0; i < 8; ++i) corners_[static_cast<std::size_t>(i)] = P3d(i & 1 ? x : 0, i & 2 ? y : 0, i & 4 ? z : 0);
+  return *this;
+}
+
+Box& Box::Def(const Color& col, const P3d& a, const P3d& b) {
+  const P3d lo(std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z));
+  const P3d hi(std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z));
+  if (!(hi.x > lo.x) || !(hi.y > lo.y) || !(hi.z > lo.z))
+    throw Error("Box::Def: the two corners must differ in x, y and z");
+  Def(col, hi.x - lo.x, hi.y - lo.y, hi.z - lo.z);
+  return Translate(lo.ToVector());
+}
+
+Box& Box::MatrixMult(const RotMatrix& m) {
+  for (auto& c : corners_) c = m * c;
   return *this;
 }
 

@@ -1,5 +1,6 @@
 #include "og/geo3d/drawing3d.h"
 
+#include <cmath>
 #include <vector>
 
 #include "og/core/error.h"
@@ -8,6 +9,19 @@
 #include "og/geo3d/str_l3d.h"
 
 namespace og {
+
+namespace {
+Real g_offset_factor = 1;
+}  // namespace
+
+void ChangeDefaultOffset(Real factor) {
+  if (!(factor > 0) || !std::isfinite(factor)) throw Error("ChangeDefaultOffset: the factor must be positive");
+  g_offset_factor = factor;
+}
+
+Real DefaultOffset() { return STD_OFFSET * g_offset_factor; }
+
+void Zbuffer(bool on_off) { CurrentFrame().SetZbuffer(on_off); }
 
 void StraightLine3d(const Color& col, const P3d& p, const P3d& q, ThinOrThick weight, Real offset) {
   Style style{col, static_cast<float>(weight)};

@@ -1,5 +1,6 @@
 #include "og/geo3d/param_surface.h"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,48 @@ void ParamSurface::Def(const Color& col, int n1, int n2, Real a1, Real a2, Real 
   v2 = b2;
 }
 
+ParamSurface& ParamSurface::Translate(const V3d& v) {
+  shift_ += v;
+  placed_ = true;
+  return *this;
+}
+
+ParamSurface& ParamSurface::Rotate(const StrL3d& axis, Real degrees) {
+  RotMatrix r;
+  r.Def(Arc(degrees), axis.GetDir());
+  const V3d a = axis.GetPoint().ToVector();
+  placement_ = r * placement_;
+  shift_ = r * (shift_ - a) + a;
+  placed_ = true;
+  return *this;
+}
+
+ParamSurface& ParamSurface::MatrixMult(const RotMatrix& m) {
+  const V3d c0(m(0, 0), m(1, 0), m(2, 0)), c1(m(0, 1), m(1, 1), m(2, 1)), c2(m(0, 2), m(1, 2), m(2, 2));
+  const Real det = c0 * (c1 ^ c2);
+  if (!(std::fabs(det) > 1e-12) || !std::isfinite(det)) throw Error("ParamSurface::MatrixMult: the matrix is singular");
+  placement_ = m * placement_;
+  shift_ = m * shift_;
+  placed_ = true;
+  return *this;
+}
+
+P3d ParamSurface::Point(Real u, Real v) {
+  const P3d p = SurfacePoint(u, v);
+  return placed_ ? placement_ * p + shift_ : p;
+}
+
+V3d ParamSurface::Normal(Real u, Real v) {
+  const V3d n = NormalVector(u, v);
+  if (!placed_) return n;
+  // Normals go with the cofactor matrix det·M^-T: columns c_i give Σ n_i (c_{i+1} × c_{i+2}).
+  const RotMatrix& m = placement_;
+  const V3d c0(m(0, 0), m(1, 0), m(2, 0)), c1(m(0, 1), m(1, 1), m(2, 1)), c2(m(0, 2), m(1, 2), m(2, 2));
+  const Real det = c0 * (c1 ^ c2);
+  const V3d w = n.x * (c1 ^ c2) + n.y * (c2 ^ c0) + n.z * (c0 ^ c1);
+  return w.Length() > 0 ? (det < 0 ? -1.0 : 1.0) * w.Normalized() : V3d(0, 0, 0);
+}
+
 V3d ParamSurface::NormalVector(Real u, Real v) {
   const Real hu = 1e-5 * (u2 - u1), hv = 1e-5 * (v2 - v1);
   const V3d du = (SurfacePoint(u + hu, v) - SurfacePoint(u - hu, v)) / (2 * hu);
@@ -37,8 +80,8 @@ void ParamSurface::Shade(ShadeMode mode, Reflection reflection) {
   auto v_at = [&](int j) { return v1 + (v2 - v1) * j / (n2_ - 1); };
   for (int i = 0; i < n1_; ++i)
     for (int j = 0; j < n2_; ++j) {
-      mesh.vertices.push_back(SurfacePoint(u_at(i), v_at(j)));
-      if (mode == SMOOTH) mesh.normals.push_back(NormalVector(u_at(i), v_at(j)));
+      mesh.vertices.push_back(Point(u_at(i), v_at(j)));
+      if (mode == SMOOTH) mesh.normals.push_back(Normal(u_at(i), v_at(j)));
     }
   for (int i = 0; i + 1 < n1_; ++i)
     for (int j = 0; j + 1 < n2_; ++j) {
@@ -51,7 +94,7 @@ void ParamSurface::Shade(ShadeMode mode, Reflection reflection) {
 void ParamSurface::ULine(const Color& col, Real u, ThinOrThick weight) {
   std::vector<P3d> points;
   const int n = 4 * n2_;
-  for (int j = 0; j <= n; ++j) points.push_back(SurfacePoint(u, v1 + (v2 - v1) * j / n));
+  for (int j = 0; j <= n; ++j) points.push_back(Point(u, v1 + (v2 - v1) * j / n));
   Style style{col, static_cast<float>(weight)};
   style.offset = 0.02f;
   CurrentFrame().AddPolyline(std::move(points), false, style);
@@ -60,7 +103,7 @@ void ParamSurface::ULine(const Color& col, Real u, ThinOrThick weight) {
 void ParamSurface::VLine(const Color& col, Real v, ThinOrThick weight) {
   std::vector<P3d> points;
   const int n = 4 * n1_;
-  for (int i = 0; i <= n; ++i) points.push_back(SurfacePoint(u1 + (u2 - u1) * i / n, v));
+  for (int i = 0; i <= n; ++i) points.push_back(Point(u1 + (u2 - u1) * i / n, v));
   Style style{col, static_cast<float>(weight)};
   style.offset = 0.02f;
   CurrentFrame().AddPolyline(std::move(points), false, style);

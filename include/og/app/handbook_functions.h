@@ -2,6 +2,7 @@
 #pragma once
 #include "og/core/p3d.h"
 #include "og/core/real.h"
+#include "og/geo3d/str_l3d.h"
 
 namespace og {
 
@@ -21,9 +22,36 @@ void ZoomIn(Real factor = 1.1);           // closer (perspective) or a smaller w
 void ZoomOut(Real factor = 1.1);
 void RotateHorizontally(Real degrees);    // the eye about the vertical line through the target
 void RotateVertically(Real degrees);      // the eye up or down about the horizontal axis
+// Depth range (handbook 3.2): signed distances from the plane through the target normal to the
+// principal ray, positive toward the eye; throws og::Error unless min < max.
+void SetDepthRange(Real min, Real max);
 void ParallelLight(Real x, Real y, Real z);  // light from the direction (x, y, z)
 P3d GetPosition();                        // the eye point
-V3d LightDirection();
+
+// The camera functions as members, callable anywhere (handbook 3.2: TheCamera.ZoomIn( 1.02 )).
+struct CameraAccess {
+  void ChangeTarget(Real x, Real y, Real z) const { og::ChangeTarget(x, y, z); }
+  void ChangeFocus(Real focal_length) const { og::ChangeFocus(focal_length); }
+  void SwitchToNormalProjection() const { og::SwitchToNormalProjection(); }
+  void SwitchToPerspective() const { og::SwitchToPerspective(); }
+  void ZoomIn(Real factor = 1.1) const { og::ZoomIn(factor); }
+  void ZoomOut(Real factor = 1.1) const { og::ZoomOut(factor); }
+  void RotateHorizontally(Real degrees) const { og::RotateHorizontally(degrees); }
+  void RotateVertically(Real degrees) const { og::RotateVertically(degrees); }
+  void SetDepthRange(Real min, Real max) const { og::SetDepthRange(min, max); }
+  P3d GetPosition() const { return og::GetPosition(); }
+};
+inline constexpr CameraAccess TheCamera{};
+
+// The direction toward the parallel light, as the handbook's global LightDirection:
+// LightDirection( ) reads it, LightDirection.Rotate( Zaxis, 5 ) turns it.
+struct LightDirectionAccess {
+  V3d operator()() const;
+  operator V3d() const { return (*this)(); }  // NOLINT: used where the handbook reads the vector
+  // Turns the direction about the axis's direction (its position does not matter for a direction).
+  void Rotate(const StrL3d& axis, Real degrees) const;
+};
+inline constexpr LightDirectionAccess LightDirection{};
 
 // Scene
 int FrameNum();        // 1 for the first frame, +1 after each Animate

@@ -18,7 +18,9 @@ class SceneRunner {
   void Start();
   // The frame as drawn now (Projection::Def, then Draw).
   const Frame& Draw();
-  // Animate, then the next frame number.
+  // Animate, then the next frame number. A frame that was not drawn still gets its call of
+  // Projection::Def first, so the camera exists for Animate and changes made there frame by
+  // frame (handbook 3.2, manipulate_camera1) add up as in the window.
   void Advance();
   // Draws frame k (1-based), restarting when k lies behind the current frame.
   const Frame& DrawFrame(int k);
@@ -29,6 +31,8 @@ class SceneRunner {
  private:
   template <class F>
   void Call(const char* phase, F&& f);
+  void Project();  // Projection::Def for the current frame
+  int projected_frame_ = 0;  // the frame whose Projection::Def ran last
   SceneInfo info_;
   Frame frame_;
   bool started_ = false;

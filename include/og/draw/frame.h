@@ -105,8 +105,22 @@ class Frame {
                 const Style& style = Style());
   void AddImage(int width, int height, std::shared_ptr<const std::vector<std::uint8_t>> rgba, Real x1, Real x2,
                 Real y1, Real y2, const Style& style = Style());
-  void Clear() { items.clear(); }
+  void Clear() {
+    items.clear();
+    zbuffer_off_from_ = kZbufferOn;
+  }
   std::size_t Size() const { return items.size(); }
+
+  // The handbook's Zbuffer( on_off ): items recorded while it is off are drawn on top of what came
+  // before, in drawing order, without the depth test. Each mesh among them is reordered back to
+  // front for the frame's camera, so a convex solid drawn alone still hides its own back faces.
+  void SetZbuffer(bool on);
+  // Closes a Zbuffer( false ) that Draw left open.
+  void EndRecording() { SetZbuffer(true); }
+
+ private:
+  static constexpr std::size_t kZbufferOn = static_cast<std::size_t>(-1);
+  std::size_t zbuffer_off_from_ = kZbufferOn;
 };
 
 // The frame that Draw/Mark/Shade calls append to. A default frame exists so that drawing outside

@@ -20,12 +20,20 @@ struct Camera {
   Real fov_degrees = 30;   // vertical opening angle of the perspective
   bool ortho = false;
   Real ortho_height = 20;  // visible height of an orthographic view in world units
+  // The handbook's SetDepthRange( min, max ): what lies nearer than `depth_max` or farther than
+  // `depth_min` from the plane through the target normal to the principal ray (distances
+  // positive toward the eye) is clipped, and the depth buffer's precision spans only that slab.
+  // Without it the range reaches from just in front of the eye to far behind the target.
+  bool has_depth_range = false;
+  Real depth_min = -40, depth_max = 40;
   bool operator==(const Camera&) const = default;
   // The unit directions of the image: right, up, and forward (from the eye to the target);
   // throws og::Error when the eye equals the target.
   void Basis(V3d& right, V3d& top, V3d& forward) const;
   // Half the visible height at the target, in world units.
   Real HalfHeightAtTarget() const;
+  // The distances from the eye along the principal ray where the view begins and ends.
+  void NearFar(Real& near, Real& far) const;
 };
 
 class View {

@@ -6,6 +6,16 @@
 
 namespace og {
 
+// The default move of lines toward the eye (world units) that keeps them visible on surfaces
+// (handbook 3.2); ChangeDefaultOffset( 2 ) doubles it for the rest of the program run.
+inline constexpr Real STD_OFFSET = 0.001;
+void ChangeDefaultOffset(Real factor);  // throws og::Error unless factor > 0
+Real DefaultOffset();                   // STD_OFFSET times the factor
+
+// The handbook's Zbuffer( on_off ): what is drawn while it is off is not hidden by what was drawn
+// before (and hides it), in drawing order — the trick of the impossible figures.
+void Zbuffer(bool on_off);
+
 // The segment PQ; `offset` moves it toward the eye (world units) so that it shows on surfaces.
 void StraightLine3d(const Color& col, const P3d& p, const P3d& q, ThinOrThick weight, Real offset = 0);
 // The angle at `vertex` between the rays to a and b, as an arc of radius r in their plane;

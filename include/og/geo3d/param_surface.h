@@ -1,9 +1,15 @@
 // ParamSurface: a parametrised surface. Derive and write SurfacePoint( u, v ); it is then shaded
 // (flat or smooth, optionally reflecting), drawn as a wire frame or with its parameter lines.
 #pragma once
+#include <vector>
+
 #include "og/core/color.h"
+#include "og/core/p2d.h"
 #include "og/core/p3d.h"
+#include "og/draw/view.h"
 #include "og/geo2d/fill.h"
+#include "og/geo3d/rot_matrix.h"
+#include "og/geo3d/str_l3d.h"
 
 namespace og {
 
@@ -20,7 +26,26 @@ class ParamSurface {
 
   // n1 × n2 grid over [u1, u2] × [v1, v2]; throws og::Error for n < 2 or empty intervals.
   void Def(const Color& col, int n1, int n2, Real u1, Real u2, Real v1, Real v2);
+
+  // Placement: SurfacePoint stays the user's definition; what is drawn (and Point, Normal) is
+  // moved by these, in the order called. MatrixMult throws og::Error for a singular matrix.
+  ParamSurface& Translate(const V3d& v);
+  ParamSurface& Translate(Real dx, Real dy, Real dz) { return Translate(V3d(dx, dy, dz)); }
+  ParamSurface& Rotate(const StrL3d& axis, Real degrees);
+  ParamSurface& MatrixMult(const RotMatrix& m);
+  P3d Point(Real u, Real v);    // the placed surface point
+  V3d Normal(Real u, Real v);   // the placed unit normal
+
   void Shade(ShadeMode mode = SMOOTH, Reflection reflection = NOT_REFLECTING);
+  // The silhouette for the current camera: the curves where the normal is perpendicular to the
+  // ray from the eye (parallel to the image plane in an orthographic view), found on the grid and
+  // refined on the surface; `offset` < 0 means 10·DefaultOffset( ).
+  void Contour(const Color& col, ThinOrThick weight, Real offset = -1);
+  // The silhouette as chains of parameters (u, v), and of the placed points (what Contour draws),
+  // for the given camera; og::Error when its eye equals its target.
+  std::vector<std::vector<P2d>> ContourParameters(const Camera& camera);
+  std::vector<std::vector<P3d>> ContourPoints(const Camera& camera);
+  void ShadeWithContour(const Color& col, ThinOrThick weight, ShadeMode mode = SMOOTH, Reflection reflection = NOT_REFLECTING);
   // The parameter lines of the grid (every `every`-th one).
   void WireFrame(const Color& col, ThinOrThick weight, int every = 1);
   void ULine(const Color& col, Real u, ThinOrThick weight);  // v varies
@@ -30,6 +55,11 @@ class ParamSurface {
  protected:
   Color color_ = Yellow;
   int n1_ = 20, n2_ = 20;
+
+ private:
+  RotMatrix placement_;  // drawn point = placement_ · SurfacePoint + shift_
+  V3d shift_;
+  bool placed_ = false;
 };
 
 }  // namespace og

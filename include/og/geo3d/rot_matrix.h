@@ -14,6 +14,10 @@ class RotMatrix {
   RotMatrix& Def(Real radians, const V3d& axis);
   // The rotation taking the z-direction to `dir` (the shortest one).
   RotMatrix& FromDirection(const V3d& dir);
+  // The handbook's r.Def( TheCamera.GetPosition( ) ): the z-direction turned to the direction
+  // from the origin toward the point (or along the vector).
+  RotMatrix& Def(const V3d& dir) { return FromDirection(dir); }
+  RotMatrix& Def(const P3d& toward) { return FromDirection(toward.ToVector()); }
 
   V3d operator*(const V3d& v) const;
   P3d operator*(const P3d& p) const;  // about the origin

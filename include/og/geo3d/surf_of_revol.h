@@ -35,6 +35,9 @@ class Torus : public ParamSurface {
  public:
   // Axis z through `center`, distance R of the tube's centre line, tube radius r.
   void Def(const Color& col, const P3d& center, Real R, Real r, int n1 = 60, int n2 = 30);
+  // The handbook's T.Def( Blue, 20, 40, 2, 1 ): n_parallels circles about the axis z through the
+  // origin, n_meridians meridian circles of radius r, the midcircle of radius R.
+  void Def(const Color& col, int n_parallels, int n_meridians, Real R, Real r) { Def(col, Origin, R, r, n_meridians, n_parallels); }
   P3d SurfacePoint(Real u, Real v) override;  // u around the axis, v around the tube (radians)
 
  private:

@@ -1,0 +1,3 @@
+// dodecahedron.h: the handbook's header for RegDodecahedron, now part of opengeom.h.
+#pragma once
+#include "opengeom.h"

@@ -1,0 +1,3 @@
+// torus.h: the handbook's header for Torus, now part of opengeom.h.
+#pragma once
+#include "opengeom.h"

@@ -1,0 +1,170 @@
+#include "og/geo3d/cad3_data.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <assimp/Importer.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <tuple>
+
+#include "og/core/error.h"
+
+#ifndef OG_DATA_DIR
+#define OG_DATA_DIR ""
+#endif
+
+namespace og {
+
+namespace {
+
+constexpr const char* kWho = "Cad3Data::ReadNewMember";
+
+// assimp's messages may run over several lines; the error stays one line.
+std::string OneLine(std::string s) {
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+// Collects every mesh of the node tree in world coordinates, welding equal positions.
+struct Collector {
+  const aiScene* scene;
+  std::vector<P3d> vertices;
+  std::vector<O3d::Face> faces;
+  std::map<std::tuple<Real, Real, Real>, std::uint32_t> index_of;
+
+  void Node(const aiNode* node, const aiMatrix4x4& parent) {
+    const aiMatrix4x4 m = parent * node->mTransformation;
+    for (unsigned k = 0; k < node->mNumMeshes; ++k) Mesh(scene->mMeshes[node->mMeshes[k]], m);
+    for (unsigned k = 0; k < node->mNumChildren; ++k) Node(node->mChildren[k], m);
+  }
+  void Mesh(const aiMesh* mesh, const aiMatrix4x4& m) {
+    std::vector<std::uint32_t> local(mesh->mNumVertices);
+    for (unsigned i = 0; i < mesh->mNumVertices; ++i) {
+      const aiVector3D p = m * mesh->mVertices[i];
+      const auto key = std::make_tuple(Real(p.x), Real(p.y), Real(p.z));
+      auto [it, fresh] = index_of.try_emplace(key, static_cast<std::uint32_t>(vertices.size()));
+      if (fresh) vertices.emplace_back(p.x, p.y, p.z);
+      local[i] = it->second;
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices < 3) continue;  // points and lines of the file are not faces
+      O3d::Face out;
+      for (unsigned k = 0; k < face.mNumIndices; ++k) {
+        const std::uint32_t i = local[face.mIndices[k]];
+        if (out.empty() || (out.back() != i && out.front() != i)) out.push_back(i);
+      }
+      if (out.size() >= 3) faces.push_back(std::move(out));
+    }
+  }
+};
+
+}  // namespace
+
+void Cad3Data::Def(int n) {
+  if (n < 0) throw Error("Cad3Data::Def: the number of members must not be negative");
+  members_.reserve(static_cast<std::size_t>(n));
+}
+
+void Cad3Data::Delete() { members_.clear(); }
+
+std::string Cad3Data::FindFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> tried{fs::path(path)};
+  if (fs::path(path).is_relative()) {
+    if (const char* dir = std::getenv("OG_DATA_DIR"); dir && *dir) tried.push_back(fs::path(dir) / path);
+    if (*OG_DATA_DIR) tried.push_back(fs::path(OG_DATA_DIR) / path);
+  }
+  std::error_code ec;
+  for (const fs::path& p : tried)
+    if (fs::is_regular_file(p, ec)) return p.string();
+  throw Error(std::string(kWho) + ": cannot find the model file '" + path + "'");
+}
+
+void Cad3Data::ReadNewMember(const std::string& path, Real scale) {
+  if (!(scale != 0) || !std::isfinite(scale)) throw Error(std::string(kWho) + ": the scale must be finite and not zero");
+  const std::string file = FindFile(path);
+  if (!std::ifstream(file, std::ios::binary)) throw Error(std::string(kWho) + ": cannot open '" + file + "'");
+  Assimp::Importer importer;
+  // Triangulated, without points and lines; positions only: normals come from the faces.
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene = importer.ReadFile(file, aiProcess_Triangulate | aiProcess_SortByPType);
+  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+    throw Error(std::string(kWho) + ": '" + file + "' is not a readable model (" + OneLine(importer.GetErrorString()) + ")");
+  Collector collect{scene, {}, {}, {}};
+  collect.Node(scene->mRootNode, aiMatrix4x4());
+  if (collect.faces.empty()) throw Error(std::string(kWho) + ": '" + file + "' holds no faces");
+  Cad3Member member;
+  member.Set(kWho, std::move(collect.vertices), std::move(collect.faces));
+  member.Scale(scale);
+  member.SetColor(color_);
+  member.SetFileName(file);
+  members_.push_back(std::move(member));
+}
+
+Cad3Member& Cad3Data::operator[](int i) {
+  if (i < 1 || i > NumberOfMembers())
+    throw Error("Cad3Data: member " + std::to_string(i) + " is out of range 1.." + std::to_string(NumberOfMembers()));
+  return members_[static_cast<std::size_t>(i - 1)];
+}
+
+const Cad3Member& Cad3Data::operator[](int i) const { return const_cast<Cad3Data&>(*this)[i]; }
+
+int Cad3Data::NumberOfVertices() const {
+  int n = 0;
+  for (const auto& m : members_) n += m.NumberOfVertices();
+  return n;
+}
+
+int Cad3Data::NumberOfFaces() const {
+  int n = 0;
+  for (const auto& m : members_) n += m.NumberOfFaces();
+  return n;
+}
+
+void Cad3Data::GetBoundingBox(P3d& min, P3d& max) const {
+  if (members_.empty()) throw Error("Cad3Data::GetBoundingBox: no members");
+  members_.front().GetBoundingBox(min, max);
+  for (const auto& m : members_) {
+    P3d a, b;
+    m.GetBoundingBox(a, b);
+    min = P3d(std::min(min.x, a.x), std::min(min.y, a.y), std::min(min.z, a.z));
+    max = P3d(std::max(max.x, b.x), std::max(max.y, b.y), std::max(max.z, b.z));
+  }
+}
+
+void Cad3Data::SetAllColors(const Color& col) {
+  color_ = col;
+  for (auto& m : members_) m.SetColor(col);
+}
+
+Cad3Data& Cad3Data::Translate(const V3d& v) {
+  for (auto& m : members_) m.Translate(v);
+  return *this;
+}
+
+Cad3Data& Cad3Data::Rotate(const StrL3d& axis, Real degrees) {
+  for (auto& m : members_) m.Rotate(axis, degrees);
+  return *this;
+}
+
+Cad3Data& Cad3Data::MatrixMult(const RotMatrix& m) {
+  for (auto& member : members_) member.MatrixMult(m);
+  return *this;
+}
+
+void Cad3Data::Shade(ShadeMode mode, Reflection reflection) const {
+  for (const auto& m : members_) m.Shade(mode, reflection);
+}
+
+void Cad3Data::Contour(const Color& col, ThinOrThick weight) const {
+  for (const auto& m : members_) m.Contour(col, weight);
+}
+
+}  // namespace og
