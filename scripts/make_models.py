@@ -55,14 +55,18 @@ def ellipsoid(c, r, nu=16, nv=24):
 
 
 def frustum(p, q, r1, r2, n=16):
-    """A capped frustum of revolution from p (radius r1) to q (radius r2)."""
+    """A capped frustum of revolution from p (radius r1) to q (radius r2); r2 = 0 is a cone with
+    one apex vertex."""
     axis = tuple(b - a for a, b in zip(p, q))
     e1, e2 = frame(axis)
-    verts = []
-    for c, r in ((p, r1), (q, r2)):
-        for j in range(n):
-            th = 2 * math.pi * j / n
-            verts.append(tuple(c[k] + r * (math.cos(th) * e1[k] + math.sin(th) * e2[k]) for k in range(3)))
+    ring = lambda c, r: [tuple(c[k] + r * (math.cos(2 * math.pi * j / n) * e1[k] + math.sin(2 * math.pi * j / n) * e2[k])
+                               for k in range(3)) for j in range(n)]
+    verts = ring(p, r1)
+    if r2 == 0:
+        verts.append(tuple(q))
+        faces = [[j, (j + 1) % n, n] for j in range(n)]
+        return verts, faces + [list(reversed(range(n)))]
+    verts += ring(q, r2)
     faces = [[j, (j + 1) % n, n + (j + 1) % n, n + j] for j in range(n)]
     faces += [list(reversed(range(n))), list(range(n, 2 * n))]
     return verts, faces
