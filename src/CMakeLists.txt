@@ -19,6 +19,9 @@ og_layer(geometry geo2d/*.cpp geo3d/*.cpp canvas/*.cpp curves/*.cpp kinematics/*
 target_link_libraries(og_geometry PUBLIC og_draw)
 # The spline batch kernels choose their instruction set with og_fractals' processor check.
 target_link_libraries(og_geometry PRIVATE og_fractals)
+# Cad3Data reads model files through assimp; relative paths fall back to examples/data.
+target_link_libraries(og_geometry PRIVATE PkgConfig::ASSIMP)
+target_compile_definitions(og_geometry PRIVATE OG_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
 
 og_layer(render render/*.cpp)
 target_link_libraries(og_render PUBLIC og_draw PRIVATE PkgConfig::EPOXY PkgConfig::EGL PkgConfig::CAIRO

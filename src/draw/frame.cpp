@@ -25,6 +25,7 @@ void Frame::Clear() {
   for (Primitive& item : items)
     if (auto* polyline = std::get_if<Polyline>(&item)) buffers.Keep(std::move(polyline->points));
   items.clear();
+  zbuffer_off_from_ = kZbufferOn;
 }
 
 void Frame::AddSegment(const P3d& a, const P3d& b, const Style& style) {

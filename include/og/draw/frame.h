@@ -113,6 +113,17 @@ class Frame {
   // Removes every item; large polylines leave their storage for NewPoints.
   void Clear();
   std::size_t Size() const { return items.size(); }
+
+  // The handbook's Zbuffer( on_off ): items recorded while it is off are drawn on top of what came
+  // before, in drawing order, without the depth test. Each mesh among them is reordered back to
+  // front for the frame's camera, so a convex solid drawn alone still hides its own back faces.
+  void SetZbuffer(bool on);
+  // Closes a Zbuffer( false ) that Draw left open.
+  void EndRecording() { SetZbuffer(true); }
+
+ private:
+  static constexpr std::size_t kZbufferOn = static_cast<std::size_t>(-1);
+  std::size_t zbuffer_off_from_ = kZbufferOn;
 };
 
 // The frame that Draw/Mark/Shade calls append to. A default frame exists so that drawing outside
