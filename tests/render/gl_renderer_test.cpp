@@ -321,6 +321,26 @@ TEST_F(GlRendererTest, DepthHidesFartherSurfacesButNotItemsOnTop) {
   EXPECT_LT(line[0], 30);
 }
 
+TEST_F(GlRendererTest, ADenseThickChainInSpaceHasNoLightSpecksAtItsJoints) {
+  Frame frame = Frame3d();
+  // An ellipse turned out of the image plane, so neighbouring segments lie at different depths.
+  std::vector<P3d> points;
+  const int n = 3000;
+  for (int i = 0; i <= n; ++i) {
+    const Real t = 2 * PI * i / n;
+    points.emplace_back(8 * std::cos(t), 6 * std::sin(t), 5 * std::sin(t));
+  }
+  frame.Add(Line(points, PureRed, 10));  // 3.3 pixels wide at 240 pixels height
+  const Image image = gl_.Render(frame);
+  Dump(image, "dense_chain");
+  int probes = 0, light = 0;
+  for (int i = 0; i < n; i += 7, ++probes) {
+    const auto pixel = At(image, PixelOf(frame, points[static_cast<std::size_t>(i)]));
+    if (!IsRed(pixel)) ++light;
+  }
+  EXPECT_EQ(light, 0) << "of " << probes << " pixels on the centre line";
+}
+
 TEST_F(GlRendererTest, NonFinitePointsAreSkipped) {
   Frame frame = WhiteFrame2d();
   frame.Add(Line({{-5, 0, 0}, {kNaN, 0, 0}, {5, 0, 0}}, Black, 10));  // both segments touch NaN

@@ -37,6 +37,7 @@ flat out vec2 v_a;
 flat out vec2 v_b;
 flat out float v_half_width;
 flat out vec4 v_color;
+flat out float v_true_depth;  // 1 in 3D, where the depth buffer orders the segments
 
 // Moves a clip-space end point that lies in front of the near plane onto it, along the segment.
 vec4 ClipToNear(vec4 p, vec4 other) {
@@ -49,6 +50,7 @@ void main() {
   vec4 c1 = u_world_to_clip * vec4(a_p1 + a_offset * TowardEye(a_p1), 1.0);
   v_color = a_color;
   v_half_width = a_half_width;
+  v_true_depth = a_layer > 1.5 ? 1.0 : 0.0;
   if (u_clip_near && c0.z + c0.w < 0.0 && c1.z + c1.w < 0.0) {
     gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // wholly behind: a degenerate quad outside the view
     return;
@@ -79,6 +81,7 @@ flat in vec2 v_a;
 flat in vec2 v_b;
 flat in float v_half_width;
 flat in vec4 v_color;
+flat in float v_true_depth;
 uniform int u_samples;
 out vec4 o_color;
 
@@ -89,16 +92,19 @@ void main() {
   // Lines thinner than a pixel are drawn one pixel wide and correspondingly fainter.
   float coverage = clamp(max(v_half_width, 0.5) + 0.5 - d, 0.0, 1.0) * min(1.0, 2.0 * v_half_width);
   if (coverage <= 0.0) discard;
-#if OG_TRANSLUCENT && OG_SAMPLE_MASK
-  if (u_samples > 1) {
+#if OG_SAMPLE_MASK
+  if (u_samples > 1 && (OG_TRANSLUCENT != 0 || v_true_depth > 0.5)) {
     // Coverage as samples, colour alpha for blending: overlapping parts of one item (the joins)
     // then blend once per sample, because the item's depth is written and tested with GL_LESS.
+    // In 3D an opaque segment needs it too: its faint rim would write depth in front of the
+    // next segment of the chain, which then fails the test there and leaves light specks.
     int k = int(coverage * float(u_samples) + 0.5);
     if (k == 0) discard;
     gl_SampleMask[0] = (1 << k) - 1;
     o_color = v_color;
     return;
   }
+  gl_SampleMask[0] = -1;  // every sample: a shader that writes the mask somewhere must write it always
 #endif
   o_color = vec4(v_color.rgb, v_color.a * coverage);
 }
