@@ -57,6 +57,7 @@ class ParamSurface {
   int n1_ = 20, n2_ = 20;
 
  private:
+  P3d OutlinePoint(const Camera& camera, Real u, Real v, Real half_width_reference);
   RotMatrix placement_;  // drawn point = placement_ · SurfacePoint + shift_
   V3d shift_;
   bool placed_ = false;

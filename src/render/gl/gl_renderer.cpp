@@ -115,7 +115,16 @@ void GlRenderer::Impl::DrawOpaque(const gl::FrameUniforms& u) {
   // one-pixel rim, which is not noticeable.)
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  segments.DrawOpaque(u, stats);
+  if (!u.clip_near) {  // 2D: one layer an item, the joins of a line share its depth
+    segments.DrawOpaque(u, stats);
+    return;
+  }
+  // 3D: along a line that recedes from the eye each segment lies a little deeper than the one
+  // before, so a rim written first would punch holes into its neighbour: cores, then rims.
+  segments.DrawOpaque(u, stats, 1);
+  glDepthMask(GL_FALSE);
+  segments.DrawOpaque(u, stats, 2);
+  glDepthMask(GL_TRUE);
 }
 
 void GlRenderer::Impl::DrawTranslucent(const gl::FrameBatches& batches, const gl::FrameUniforms& u) {

@@ -35,16 +35,19 @@ void SegmentPipeline::Upload(const FrameBatches& batches) {
   buffer_.Upload(batches.opaque_segments, batches.translucent_segments);
 }
 
-void SegmentPipeline::DrawOpaque(const FrameUniforms& u, GlStats& stats) { Draw(opaque_, u, 0, opaque_count_, stats); }
+void SegmentPipeline::DrawOpaque(const FrameUniforms& u, GlStats& stats, int pass) {
+  Draw(opaque_, u, 0, opaque_count_, stats, pass);
+}
 
 void SegmentPipeline::DrawTranslucent(const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats) {
   Draw(translucent_, u, opaque_count_ + first, count, stats);
 }
 
 void SegmentPipeline::Draw(ShaderProgram& program, const FrameUniforms& u, std::size_t first, std::size_t count,
-                           GlStats& stats) {
+                           GlStats& stats, int pass) {
   if (count == 0) return;
   u.ApplyTo(program);
+  glUniform1i(program.Uniform("u_coverage_pass"), pass);
   glBindVertexArray(vao_);
   buffer_.Bind();
   // GL 3.3 has no base instance, so a range of instances is selected by where the attributes point.

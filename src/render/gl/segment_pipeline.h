@@ -18,13 +18,15 @@ class SegmentPipeline {
   SegmentPipeline& operator=(const SegmentPipeline&) = delete;
 
   void Upload(const FrameBatches& batches);
-  void DrawOpaque(const FrameUniforms& u, GlStats& stats);
+  // pass: 0 all of each line; in 3D 1 the cores, then 2 the rims (see the fragment shader).
+  void DrawOpaque(const FrameUniforms& u, GlStats& stats, int pass = 0);
   void DrawTranslucent(const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats);
   // Whether layered translucent lines may write depth (and test with GL_LESS) without seams.
   bool TranslucentWritesDepth(int samples) const { return sample_mask_ && samples > 1; }
 
  private:
-  void Draw(ShaderProgram& program, const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats);
+  void Draw(ShaderProgram& program, const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats,
+            int pass = 0);
 
   bool sample_mask_;
   ShaderProgram opaque_, translucent_;
