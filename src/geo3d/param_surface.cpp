@@ -78,6 +78,10 @@ void ParamSurface::Shade(ShadeMode mode, Reflection reflection) {
   mesh.style = Style{color_, 0};
   auto u_at = [&](int i) { return u1 + (u2 - u1) * i / (n1_ - 1); };
   auto v_at = [&](int j) { return v1 + (v2 - v1) * j / (n2_ - 1); };
+  const auto count = static_cast<std::size_t>(n1_) * static_cast<std::size_t>(n2_);
+  mesh.vertices.reserve(count);
+  if (mode == SMOOTH) mesh.normals.reserve(count);
+  mesh.indices.reserve(6 * count);
   for (int i = 0; i < n1_; ++i)
     for (int j = 0; j < n2_; ++j) {
       mesh.vertices.push_back(Point(u_at(i), v_at(j)));

@@ -605,5 +605,30 @@ TEST_F(ViewerXvfb, RunsCircumference) {
   EXPECT_LT(seconds, 60);
 }
 
+// A missing model file: the error shows (status line and message box), the window keeps
+// answering — the animation refuses to start with a hint, Escape closes the box, Ctrl+Q quits.
+TEST_F(ViewerXvfb, MissingModelIsShownAndTheWindowStaysUsable) {
+  const fs::path scene = folder_ / "missing_model.cpp";
+  std::ofstream(scene) << "#include \"opengeom.h\"\n#include \"defaults3d.h\"\nCad3Data D;\n"
+                          "void Scene::Init( ) { D.ReadNewMember( \"no_such_model.obj\" ); }\n"
+                          "void Scene::Draw( ) { D.Shade( ); }\n";
+  StartOg(scene.string());
+  window_ = X("xdotool search --sync --name 'opengeom'");
+  window_ = window_.substr(0, window_.find('\n'));
+  ASSERT_FALSE(window_.empty()) << Log();
+  X("xdotool windowfocus --sync " + window_);
+  ASSERT_TRUE(StatusHas("error: missing_model: Cad3Data::ReadNewMember: cannot find the model file 'no_such_model.obj'", 30))
+      << Log();
+  if (OnPath("import")) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    EXPECT_GT(Screenshot("error").image.width, 0);
+  }
+  Key("Escape");  // closes the message box, not the window
+  Key("ctrl+f");
+  EXPECT_TRUE(StatusHas("the scene is stopped by its error")) << Log();
+  Key("ctrl+q");
+  EXPECT_EQ(og_->WaitExit(5), 0) << Log();
+}
+
 }  // namespace
 }  // namespace og
