@@ -1,7 +1,12 @@
-// tribar: the impossible tribar — three boxes along the axes, seen along the line through two
-// points E and T of different boxes whose images coincide (handbook 3.2, Example 3.4, Figures
-// 3.7 and 3.8). In normal projection along ET the three bars seem to close into a triangle of
-// right angles; the animation turns the camera and gives the trick away.
+// tribar: the impossible tribar — three boxes along the axes, seen in normal projection along the
+// line through two points E and T of different boxes whose images coincide (handbook 3.2,
+// Example 3.4, Figures 3.7 and 3.8). The animation turns the camera and gives the trick away.
+//
+// The listing is only partly legible (DefaultCamera( H, B, 0.5H ), ChangeTarget( 0, H - B, ... )),
+// so the view follows the mathematics instead: bar 1 runs along x, bar 2 along y from its start,
+// bar 3 down along z from the end of bar 2. The last B-cube of bar 1 and the lowest B-cube of
+// bar 3 differ by (H - B)·(1, -1, 1); seen along that direction they have the same image, and bar
+// 1's cube, nearer to the eye, hides bar 3's: the bars seem to close into a triangle.
 #include "opengeom.h"
 
 const Real B = 1;  // cross section B × B
@@ -10,11 +15,11 @@ Box Bar[3];
 
 void Scene::Init( )
 {
-  // Bar 1 along x, bar 2 along y from its start, bar 3 down along z from the end of bar 2
-  // (Figure 3.8); E = ( H, B, 0 ) on bar 1 and T = ( 0, H - B, 2B - H ) on bar 3 look the same.
+  // One colour: faces of equal direction get equal shades, so no seam shows where bar 1's end
+  // face continues the front face of bar 3.
   Bar[0].Def( Yellow, P3d( 0, 0, 0 ), P3d( H, B, B ) );
-  Bar[1].Def( Red, P3d( 0, B, 0 ), P3d( B, H, B ) );
-  Bar[2].Def( Blue, P3d( 0, H - B, 2 * B - H ), P3d( B, H, 0 ) );
+  Bar[1].Def( Yellow, P3d( 0, B, 0 ), P3d( B, H, B ) );
+  Bar[2].Def( Yellow, P3d( 0, H - B, B - H ), P3d( B, H, 0 ) );
   AllowRestart( );
 }
 
@@ -22,10 +27,12 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    // The listing's DefaultCamera( H, B, 0.5 * H ) with target ( 0, H - B, -H + 2B + 0.5H ):
-    // the eye-target direction is E - T, the points of Figure 3.8, lifted by 0.5H.
-    DefaultCamera( H, B, 0.5 * H );
-    ChangeTarget( 0, H - B, -H + 2 * B + 0.5 * H );
+    // E = ( H, B, 0 ) on bar 1 and T = ( B, H, B - H ) on bar 3: looking along TE (from E's
+    // side), aimed at the middle of the seeming triangle (the mean of its three corner cubes).
+    const P3d E( H, B, 0 ), T( B, H, B - H ), Middle( ( H + 0.5 * B ) / 3, ( H + 0.5 * B ) / 3, 0.5 * B );
+    const P3d eye = Middle + 1.5 * ( E - T );
+    DefaultCamera( eye.x, eye.y, eye.z );
+    ChangeTarget( Middle.x, Middle.y, Middle.z );
     ChangeFocus( 30 );
     SwitchToNormalProjection( );
     ParallelLight( 0.72, 0.35, 0.60 );

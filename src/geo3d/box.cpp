@@ -4,6 +4,7 @@
 
 #include "og/core/error.h"
 #include "og/draw/frame.h"
+#include "og/geo3d/drawing3d.h"
 
 namespace og {
 
@@ -65,6 +66,14 @@ void Box::WireFrame(const Color& col, ThinOrThick weight) const {
   for (const auto& e : kEdges)
     CurrentFrame().AddSegment(corners_[static_cast<std::size_t>(e[0])], corners_[static_cast<std::size_t>(e[1])],
                               Style{col, static_cast<float>(weight)});
+}
+
+void Box::ShadeWithContour(const Color& col, ThinOrThick weight) const {
+  Shade();
+  Style style{col, static_cast<float>(weight)};
+  style.offset = static_cast<float>(10 * DefaultOffset());
+  for (const auto& e : kEdges)
+    CurrentFrame().AddSegment(corners_[static_cast<std::size_t>(e[0])], corners_[static_cast<std::size_t>(e[1])], style);
 }
 
 }  // namespace og

@@ -81,18 +81,24 @@ TEST(SolidsScenes, SomeObjectsShadesSixSolids) {
   EXPECT_EQ(meshes, 6);
 }
 
-// The tribar works because E = ( H, B, 0 ) and T = ( 0, H − B, 2B − H ) have the same image.
-TEST(SolidsScenes, TribarPointsEAndTCoincideInTheImage) {
+// The tribar works because the last cube of bar 1 and the lowest cube of bar 3 have the same
+// image: all eight corners coincide, E = ( H, B, 0 ) with T = ( B, H, B − H ) among them.
+TEST(SolidsScenes, TribarEndCubesCoincideInTheImage) {
   SceneRunner runner(*SceneRegistry::Instance().Find("tribar"));
   const Frame& frame = Scene(runner);
   const Real H = 6, B = 1;
-  const P3d e = frame.view.ToPixel(P3d(H, B, 0), 1280, 720), t = frame.view.ToPixel(P3d(0, H - B, 2 * B - H), 1280, 720);
   EXPECT_EQ(frame.view.Name(), std::string("Ortho3d"));
-  EXPECT_NEAR(e.x, t.x, 1e-9);
-  EXPECT_NEAR(e.y, t.y, 1e-9);
+  for (int i = 0; i < 8; ++i) {
+    const V3d c(i & 1 ? B : 0, i & 2 ? B : 0, i & 4 ? B : 0);
+    const P3d e = frame.view.ToPixel(P3d(H - B, 0, 0) + c, 1280, 720);
+    const P3d t = frame.view.ToPixel(P3d(0, H - B, B - H) + c, 1280, 720);
+    EXPECT_NEAR(e.x, t.x, 1e-9) << i;
+    EXPECT_NEAR(e.y, t.y, 1e-9) << i;
+    EXPECT_LT(e.z, t.z) << i;  // bar 1's cube is the nearer one: it hides bar 3's
+  }
   // and the animation gives the trick away
   const Frame& later = runner.DrawFrame(30);
-  EXPECT_GT(later.view.ToPixel(P3d(H, B, 0), 1280, 720).Distance(later.view.ToPixel(P3d(0, H - B, 2 * B - H), 1280, 720)), 20);
+  EXPECT_GT(later.view.ToPixel(P3d(H, B, 0), 1280, 720).Distance(later.view.ToPixel(P3d(B, H, B - H), 1280, 720)), 20);
 }
 
 // In frame 1 the three squares show as one cube: their common corner's images coincide.

@@ -138,6 +138,22 @@ TEST(O3d, ContourOfAPrismIsItsOutline) {
   EXPECT_EQ(vertical, 2);
 }
 
+TEST(Box, ShadeWithContourAddsTheTwelveEdgesTowardTheEye) {
+  Frame frame;
+  ScopedFrame scope(frame);
+  Box b;
+  b.Def(Green, P3d(-1, -2, -3), P3d(1, 2, 3));
+  b.ShadeWithContour(Black, THICK);
+  ASSERT_EQ(frame.items.size(), 13u);
+  Real length = 0;
+  for (std::size_t i = 1; i < 13; ++i) {
+    const auto& line = std::get<Polyline>(frame.items[i]);
+    EXPECT_GT(line.style.offset, 0);
+    length += line.points[0].Distance(line.points[1]);
+  }
+  EXPECT_NEAR(length, 4 * (2 + 4 + 6), 1e-12);
+}
+
 TEST(Zbuffer, ItemsDrawnWhileOffAreMarkedAndSortedBackToFront) {
   Frame frame;
   frame.view.kind = View::ThreeD;

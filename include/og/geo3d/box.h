@@ -23,6 +23,8 @@ class Box {
   const std::array<P3d, 8>& Corners() const { return corners_; }
   void Shade() const;
   void WireFrame(const Color& col, ThinOrThick weight) const;
+  // Shaded, with its twelve edges moved a little toward the eye (the hidden ones stay hidden).
+  void ShadeWithContour(const Color& col, ThinOrThick weight) const;
 
  private:
   Color color_ = Black;
