@@ -165,7 +165,8 @@ def askew_teddy():
     Translate( -1, 0, 1.61 ) — seats it with its bottom and both legs on the floor z = 0."""
     m = scaled(teddy(), 0.08)
     low = min(p[2] for p in m.v)
-    seated = [(x, y, z - low) for x, y, z in m.v]
+    face = rotation("z", 135)  # from looking along -y to looking toward the scene's eye (18, 18, 12)
+    seated = [apply(face, (x, y, z - low)) for x, y, z in m.v]
     r = rotation("z", 50)
     for axis, deg in (("x", 97), ("z", 60)):
         r = tuple(tuple(sum(r[i][k] * rotation(axis, deg)[k][j] for k in range(3)) for j in range(3)) for i in range(3))

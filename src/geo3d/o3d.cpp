@@ -115,6 +115,16 @@ void O3d::Shade(ShadeMode mode, Reflection reflection) const {
     if (!(nf.Length() > 0)) continue;  // degenerate: nothing to see
     const Face& face = faces_[f];
     const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+    // Faces of many vertices (the caps of a 100-sided prism) are fanned from their centre: no
+    // long slivers, which a depth sort of the vector formats would order badly.
+    const bool centred = face.size() > 4;
+    if (centred) {
+      V3d sum;
+      for (const std::uint32_t i : face) sum += vertices_[i].ToVector();
+      mesh.vertices.push_back(P3d(sum / static_cast<Real>(face.size())));
+      mesh.normals.push_back(nf);
+    }
+    const auto first = static_cast<std::uint32_t>(mesh.vertices.size());
     for (const std::uint32_t i : face) {
       mesh.vertices.push_back(vertices_[i]);
       V3d n = nf;
@@ -127,7 +137,12 @@ void O3d::Shade(ShadeMode mode, Reflection reflection) const {
       mesh.normals.push_back(n);
     }
     // A fan: the faces of the solids are convex, and Cad3Data's are triangles.
-    for (std::uint32_t k = 1; k + 1 < face.size(); ++k) mesh.indices.insert(mesh.indices.end(), {base, base + k, base + k + 1});
+    const auto n = static_cast<std::uint32_t>(face.size());
+    if (centred) {
+      for (std::uint32_t k = 0; k < n; ++k) mesh.indices.insert(mesh.indices.end(), {base, first + k, first + (k + 1) % n});
+    } else {
+      for (std::uint32_t k = 1; k + 1 < n; ++k) mesh.indices.insert(mesh.indices.end(), {first, first + k, first + k + 1});
+    }
   }
   CurrentFrame().items.push_back(std::move(mesh));
 }
