@@ -168,10 +168,16 @@ template <class Point, bool Rational>
 typename BSpline<Point, Rational>::Vector BSpline<Point, Rational>::Derivative(Real u, int order) {
   CheckDefined("Derivative");
   if (order < 0) throw Error(Name<Point, Rational>() + "::Derivative: the order must be ≥ 0");
-  std::vector<H> a(static_cast<std::size_t>(order + 1));
-  core_.Derivatives(u, order, a.data());
-  if constexpr (Rational) return Space::MakeVector(RationalDerivative<kH>(a.data(), order).data());
-  return Space::MakeVector(a[static_cast<std::size_t>(order)].data());
+  std::array<H, 8> small;
+  std::vector<H> big;
+  H* a = small.data();
+  if (order >= static_cast<int>(small.size())) {
+    big.resize(static_cast<std::size_t>(order + 1));
+    a = big.data();
+  }
+  core_.Derivatives(u, order, a);
+  if constexpr (Rational) return Space::MakeVector(RationalDerivative<kH>(a, order).data());
+  return Space::MakeVector(a[order].data());
 }
 
 template <class Point, bool Rational>
@@ -208,6 +214,21 @@ template <class Point, bool Rational>
 std::vector<Point> BSpline<Point, Rational>::CurvePoints(Real a, Real b, int n) const {
   std::vector<Point> out(static_cast<std::size_t>(std::max(n, 0)));
   CurvePoints(a, b, n, out.data());
+  return out;
+}
+
+template <class Point, bool Rational>
+void BSpline<Point, Rational>::FirstDerivatives(std::span<const Real> u, Vector* out) const {
+  CheckDefined("FirstDerivatives");
+  static_assert(sizeof(Vector) == kDim * sizeof(Real));
+  core_.EvaluateDerivative(u, Rational, reinterpret_cast<Real*>(out));
+}
+
+template <class Point, bool Rational>
+std::vector<typename BSpline<Point, Rational>::Vector> BSpline<Point, Rational>::FirstDerivatives(
+    std::span<const Real> u) const {
+  std::vector<Vector> out(u.size());
+  FirstDerivatives(u, out.data());
   return out;
 }
 

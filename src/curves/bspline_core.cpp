@@ -19,7 +19,11 @@ std::string Num(Real x) {
 // (The NURBS Book, A2.3): ders[j*(p+1) + i] is the j-th derivative of N_{r−p+i}.
 void BasisDerivatives(const std::vector<Real>& t, int r, int p, Real u, int nd, std::vector<Real>& ders) {
   const int w = p + 1;
-  std::vector<Real> ndu(static_cast<std::size_t>(w * w)), left(static_cast<std::size_t>(w)), right(static_cast<std::size_t>(w));
+  // Scratch kept per thread: single-point derivatives allocate nothing after the first call.
+  thread_local std::vector<Real> ndu, left, right, a;
+  ndu.resize(static_cast<std::size_t>(w * w));
+  left.resize(static_cast<std::size_t>(w));
+  right.resize(static_cast<std::size_t>(w));
   auto NDU = [&](int i, int j) -> Real& { return ndu[static_cast<std::size_t>(i * w + j)]; };
   NDU(0, 0) = 1;
   for (int j = 1; j <= p; ++j) {
@@ -36,7 +40,7 @@ void BasisDerivatives(const std::vector<Real>& t, int r, int p, Real u, int nd, 
   }
   ders.assign(static_cast<std::size_t>((nd + 1) * w), 0);
   for (int j = 0; j <= p; ++j) ders[j] = NDU(j, p);
-  std::vector<Real> a(static_cast<std::size_t>(2 * w));
+  a.resize(static_cast<std::size_t>(2 * w));
   auto A = [&](int s, int j) -> Real& { return a[static_cast<std::size_t>(s * w + j)]; };
   for (int q = 0; q <= p; ++q) {
     int s1 = 0, s2 = 1;
@@ -164,7 +168,7 @@ template <int D>
 void BSplineCore<D>::Derivatives(Real u, int nd, H* out) const {
   CheckDomain(u);
   const int r = FindSpan(u), p = k_ - 1;
-  std::vector<Real> ders;
+  thread_local std::vector<Real> ders;
   BasisDerivatives(t_, r, p, u, std::min(nd, p), ders);
   for (int j = 0; j <= nd; ++j) {
     H sum{};
@@ -221,6 +225,7 @@ void BSplineCore<D>::BuildCache() const {
   cache_.clear();
   cache_span_.clear();
   cache_center_.clear();
+  cache_d1_.clear();
   std::vector<Real> ders;
   for (int r = k_ - 1; r <= n; ++r) {
     if (!(t_[r] < t_[r + 1])) continue;
@@ -263,17 +268,19 @@ void GridKernel(bool rational, const Real* coef, int degree, Real center, Real u
 }  // namespace
 
 template <int D>
-void BSplineCore<D>::Evaluate(std::span<const Real> u, bool rational, Real* out) const {
-  if (u.empty()) return;
-  for (std::size_t i = 0; i < u.size(); ++i) {
-    if (i > 0 && !(u[i] >= u[i - 1]))
+void BSplineCore<D>::CheckSorted(std::span<const Real> u) const {
+  for (std::size_t i = 1; i < u.size(); ++i)
+    if (!(u[i] >= u[i - 1]))
       throw Error(name_ + ": batch parameters must be sorted, but u[" + std::to_string(i) + "] = " + Num(u[i]) +
                   " < u[" + std::to_string(i - 1) + "] = " + Num(u[i - 1]));
-  }
   CheckDomain(u.front());
   CheckDomain(u.back());
   if (!cache_valid_) BuildCache();
-  const int dim = rational ? D - 1 : D, k = k_;
+}
+
+template <int D>
+template <class F>
+void BSplineCore<D>::ForEachSpanRun(std::span<const Real> u, F f) const {
   const std::size_t spans = cache_span_.size();
   std::size_t begin = 0;
   // Walk the spans once: each takes the parameters below its right knot (the last takes the rest).
@@ -284,11 +291,60 @@ void BSplineCore<D>::Evaluate(std::span<const Real> u, bool rational, Real* out)
       end = begin;
       while (end < u.size() && u[end] < right) ++end;
     }
-    if (end > begin)
-      Kernel<D>(rational, &cache_[s * k * D], k - 1, cache_center_[s], u.data() + begin, static_cast<int>(end - begin),
-                out + begin * dim);
+    if (end > begin) f(s, begin, end - begin);
     begin = end;
   }
+}
+
+template <int D>
+void BSplineCore<D>::Evaluate(std::span<const Real> u, bool rational, Real* out) const {
+  if (u.empty()) return;
+  CheckSorted(u);
+  const int dim = rational ? D - 1 : D, k = k_;
+  ForEachSpanRun(u, [&](std::size_t s, std::size_t first, std::size_t count) {
+    Kernel<D>(rational, &cache_[s * k * D], k - 1, cache_center_[s], u.data() + first, static_cast<int>(count),
+              out + first * dim);
+  });
+}
+
+template <int D>
+void BSplineCore<D>::EvaluateDerivative(std::span<const Real> u, bool rational, Real* out) const {
+  if (u.empty()) return;
+  CheckSorted(u);
+  const int k = k_, p = k - 1;
+  if (p == 0) {  // piecewise constant
+    std::fill(out, out + u.size() * (rational ? D - 1 : D), Real(0));
+    return;
+  }
+  if (cache_d1_.empty()) {
+    cache_d1_.resize(cache_span_.size() * p * D);
+    for (std::size_t s = 0; s < cache_span_.size(); ++s)
+      for (int j = 0; j < p; ++j)
+        for (int c = 0; c < D; ++c) cache_d1_[(s * p + j) * D + c] = (j + 1) * cache_[(s * k + j + 1) * D + c];
+  }
+  if (!rational) {
+    ForEachSpanRun(u, [&](std::size_t s, std::size_t first, std::size_t count) {
+      EvaluatePolynomial<D, false>(&cache_d1_[s * p * D], p - 1, cache_center_[s], u.data() + first,
+                                   static_cast<int>(count), out + first * D);
+    });
+    return;
+  }
+  // C' = (A' − w' C) / w from the homogeneous A and A', a block of parameters at a time.
+  constexpr int kBlock = 512;
+  Real a[kBlock * D], da[kBlock * D];
+  ForEachSpanRun(u, [&](std::size_t s, std::size_t first, std::size_t count) {
+    for (std::size_t b = 0; b < count; b += kBlock) {
+      const int m = static_cast<int>(std::min<std::size_t>(kBlock, count - b));
+      const Real* x = u.data() + first + b;
+      EvaluatePolynomial<D, false>(&cache_[s * k * D], p, cache_center_[s], x, m, a);
+      EvaluatePolynomial<D, false>(&cache_d1_[s * p * D], p - 1, cache_center_[s], x, m, da);
+      Real* o = out + (first + b) * (D - 1);
+      for (int i = 0; i < m; ++i) {
+        const Real inv = 1 / a[i * D + D - 1], dw = da[i * D + D - 1] * inv;
+        for (int c = 0; c < D - 1; ++c) o[i * (D - 1) + c] = (da[i * D + c] - dw * a[i * D + c]) * inv;
+      }
+    }
+  });
 }
 
 template <int D>

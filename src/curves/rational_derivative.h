@@ -12,7 +12,13 @@ namespace og::curves {
 template <int D>
 std::array<Real, D - 1> RationalDerivative(const HPoint<D>* a, int order) {
   constexpr int kDim = D - 1;
-  std::vector<std::array<Real, kDim>> c(static_cast<std::size_t>(order + 1));
+  std::array<std::array<Real, kDim>, 8> small;
+  std::vector<std::array<Real, kDim>> big;
+  std::array<Real, kDim>* c = small.data();
+  if (order >= static_cast<int>(small.size())) {
+    big.resize(static_cast<std::size_t>(order + 1));
+    c = big.data();
+  }
   const Real w = a[0][kDim];
   for (int k = 0; k <= order; ++k) {
     Real binom = 1;
@@ -23,7 +29,7 @@ std::array<Real, D - 1> RationalDerivative(const HPoint<D>* a, int order) {
     }
     for (int i = 0; i < kDim; ++i) c[k][i] /= w;
   }
-  return c[static_cast<std::size_t>(order)];
+  return c[order];
 }
 
 }  // namespace og::curves

@@ -117,6 +117,7 @@ TEST(OpenCascade, BSplineCurvesInSpaceAgree) {
     u.push_back(ours.u2);
     std::sort(u.begin(), u.end());
     const auto batch = ours.CurvePoints(u);
+    const auto batch_d1 = ours.FirstDerivatives(u);
     for (std::size_t i = 0; i < u.size(); ++i) {
       gp_Pnt q;
       gp_Vec d1, d2;
@@ -127,6 +128,7 @@ TEST(OpenCascade, BSplineCurvesInSpaceAgree) {
       EXPECT_CLOSE(ours.CurvePoint(u[i]).ToVector(), point.ToVector(), scale, "de Boor, trial " << trial << " u " << u[i]);
       EXPECT_CLOSE(batch[i].ToVector(), point.ToVector(), scale, "batch, trial " << trial << " u " << u[i]);
       EXPECT_CLOSE(ours.FirstDerivative(u[i]), v1, scale, "D1, trial " << trial << " u " << u[i]);
+      EXPECT_CLOSE(batch_d1[i], v1, scale, "batch D1, trial " << trial << " u " << u[i]);
       if (degree >= 2) EXPECT_CLOSE(ours.SecondDerivative(u[i]), v2, scale, "D2, trial " << trial << " u " << u[i]);
     }
     ++curves;

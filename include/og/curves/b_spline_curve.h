@@ -72,6 +72,9 @@ class BSpline : public CurveSpace<Point>::Base {
   std::vector<Point> CurvePoints(std::span<const Real> u) const;
   void CurvePoints(Real a, Real b, int n, Point* out) const;
   std::vector<Point> CurvePoints(Real a, Real b, int n) const;
+  // The first derivatives at sorted parameters, batch-wise like CurvePoints.
+  void FirstDerivatives(std::span<const Real> u, Vector* out) const;
+  std::vector<Vector> FirstDerivatives(std::span<const Real> u) const;
 
   const BSplineCore<kH>& Core() const { return core_; }
 

@@ -73,8 +73,14 @@ class BSplineCore {
   // allocation per point. Throws og::Error for unsorted parameters or ones outside the domain.
   void Evaluate(std::span<const Real> u, bool rational, Real* out) const;
   void EvaluateGrid(Real a, Real b, int n, bool rational, Real* out) const;
+  // The first derivatives at sorted parameters the same way (the Taylor polynomials differentiated).
+  void EvaluateDerivative(std::span<const Real> u, bool rational, Real* out) const;
 
  private:
+  void CheckSorted(std::span<const Real> u) const;
+  // Calls f( span index, first, count ) for the runs of sorted parameters in each span.
+  template <class F>
+  void ForEachSpanRun(std::span<const Real> u, F f) const;
   void CheckDomain(Real u) const;
   void BuildCache() const;
   int k_ = 0;
@@ -85,6 +91,7 @@ class BSplineCore {
   mutable std::vector<Real> cache_;        // span after span: k·D reals
   mutable std::vector<int> cache_span_;    // the knot index r of each cached span
   mutable std::vector<Real> cache_center_;
+  mutable std::vector<Real> cache_d1_;  // the derivative's coefficients: (k − 1)·D reals a span
   mutable bool cache_valid_ = false;
 };
 
