@@ -296,6 +296,14 @@ void BSpline<Point, Rational>::SetControlPoint(int i, const Point& p) {
     if (!std::isfinite(Space::Get(p, c)))
       throw Error(Name<Point, Rational>() + "::SetControlPoint: the point is not finite");
   core_.SetPoint(i, ToH(p, GetWeight(i)));
+  Changed();
+}
+
+template <class Point, bool Rational>
+void BSpline<Point, Rational>::Changed() {
+  // ParamCurve2d is also an L2d of its first samples (the handbook's curve[ i ]): keep them true.
+  if constexpr (kDim == 2)
+    if (!this->points_.empty()) this->points_ = CurvePoints(this->u1, this->u2, static_cast<int>(this->points_.size()));
 }
 
 template <class Point, bool Rational>
@@ -315,6 +323,7 @@ void BSpline<Point, Rational>::SetWeight(int i, Real w) {
       throw Error(Name<Point, Rational>() + "::SetWeight: weights must be finite and non-negative, got " +
                   std::to_string(w));
     core_.SetPoint(i, ToH(GetControlPoint(i), w));
+    Changed();
   }
 }
 
@@ -330,6 +339,7 @@ void BSpline<Point, Rational>::InsertKnot(Real u) {
   core_.InsertKnot(u);
   this->u1 = core_.Lo();
   this->u2 = core_.Hi();
+  Changed();
 }
 
 template class BSpline<P2d, false>;

@@ -89,7 +89,9 @@ void Bezier<Point, Rational>::Def(const Color& col, int size, int pnum, const Po
 template <class Point, bool Rational>
 void Bezier<Point, Rational>::Changed() {
   taylor_.clear();
-  // The sampled chain of the base class is not used for drawing; Draw samples afresh.
+  // ParamCurve2d is also an L2d of its first samples (the handbook's curve[ i ]): keep them true.
+  if constexpr (kDim == 2)
+    if (!this->points_.empty()) this->points_ = CurvePoints(this->u1, this->u2, static_cast<int>(this->points_.size()));
 }
 
 template <class Point, bool Rational>

@@ -11,7 +11,7 @@ namespace og::curves {
 Real DrawTolerance() {
   const View& view = CurrentFrame().view;
   const Real per_pixel = view.Is2d() ? (view.window.y2 - view.window.y1) / kReferenceHeight
-                                     : view.camera.eye.Distance(view.camera.target) / kReferenceHeight;
+                                     : 2 * view.camera.HalfHeightAtTarget() / kReferenceHeight;
   return 0.1 * per_pixel;
 }
 

@@ -23,7 +23,7 @@ bool Finite(const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && s
 Real WorldPerReferencePixel() {
   const View& view = CurrentFrame().view;
   if (view.Is2d()) return (view.window.y2 - view.window.y1) / kReferenceHeight;
-  return view.camera.eye.Distance(view.camera.target) / kReferenceHeight;
+  return 2 * view.camera.HalfHeightAtTarget() / kReferenceHeight;
 }
 
 Real DistanceToChord(const P3d& p, const P3d& a, const P3d& b) {

@@ -84,6 +84,7 @@ class BSpline : public CurveSpace<Point>::Base {
   H ToH(const Point& p, Real w) const;
   Point FromH(const H& h, bool control) const;
   void Finish(const Color& col, int size, int order, std::vector<Real> knots, std::vector<H> points);
+  void Changed();  // refreshes the base class's samples
   BSplineCore<kH> core_;
   bool closed_ = false;
   std::vector<Real> interpolation_params_;

@@ -70,7 +70,7 @@ class Bezier : public CurveSpace<Point>::Base {
 
  private:
   void Check(int i, const char* what) const;
-  void Changed();
+  void Changed();  // drops the batch coefficients and refreshes the base class's samples
   H ToH(const Point& p, Real w) const;
   Point FromH(const H& h, bool control) const;
   BezierCore<kH> core_;
