@@ -161,7 +161,17 @@ void BSpline<Point, Rational>::CheckDefined(const char* what) const {
 template <class Point, bool Rational>
 Point BSpline<Point, Rational>::CurvePoint(Real u) {
   CheckDefined("CurvePoint");
-  return FromH(core_.DeBoor(u), false);
+  return FromH(core_.DeBoor(Periodic(u)), false);
+}
+
+template <class Point, bool Rational>
+Real BSpline<Point, Rational>::Periodic(Real u) const {
+  // A closed curve is periodic: any parameter is taken modulo the domain.
+  if (!closed_ || !std::isfinite(u) || (u >= this->u1 && u <= this->u2)) return u;
+  const Real period = this->u2 - this->u1;
+  Real r = std::fmod(u - this->u1, period);
+  if (r < 0) r += period;
+  return this->u1 + r;
 }
 
 template <class Point, bool Rational>
@@ -175,7 +185,7 @@ typename BSpline<Point, Rational>::Vector BSpline<Point, Rational>::Derivative(R
     big.resize(static_cast<std::size_t>(order + 1));
     a = big.data();
   }
-  core_.Derivatives(u, order, a);
+  core_.Derivatives(Periodic(u), order, a);
   if constexpr (Rational) return Space::MakeVector(RationalDerivative<kH>(a, order).data());
   return Space::MakeVector(a[order].data());
 }

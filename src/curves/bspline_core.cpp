@@ -225,7 +225,6 @@ void BSplineCore<D>::BuildCache() const {
   cache_.clear();
   cache_span_.clear();
   cache_center_.clear();
-  cache_d1_.clear();
   std::vector<Real> ders;
   for (int r = k_ - 1; r <= n; ++r) {
     if (!(t_[r] < t_[r + 1])) continue;
@@ -311,39 +310,16 @@ template <int D>
 void BSplineCore<D>::EvaluateDerivative(std::span<const Real> u, bool rational, Real* out) const {
   if (u.empty()) return;
   CheckSorted(u);
-  const int k = k_, p = k - 1;
-  if (p == 0) {  // piecewise constant
-    std::fill(out, out + u.size() * (rational ? D - 1 : D), Real(0));
-    return;
-  }
-  if (cache_d1_.empty()) {
-    cache_d1_.resize(cache_span_.size() * p * D);
-    for (std::size_t s = 0; s < cache_span_.size(); ++s)
-      for (int j = 0; j < p; ++j)
-        for (int c = 0; c < D; ++c) cache_d1_[(s * p + j) * D + c] = (j + 1) * cache_[(s * k + j + 1) * D + c];
-  }
-  if (!rational) {
-    ForEachSpanRun(u, [&](std::size_t s, std::size_t first, std::size_t count) {
-      EvaluatePolynomial<D, false>(&cache_d1_[s * p * D], p - 1, cache_center_[s], u.data() + first,
-                                   static_cast<int>(count), out + first * D);
-    });
-    return;
-  }
-  // C' = (A' − w' C) / w from the homogeneous A and A', a block of parameters at a time.
-  constexpr int kBlock = 512;
-  Real a[kBlock * D], da[kBlock * D];
+  const int dim = rational ? D - 1 : D, k = k_;
   ForEachSpanRun(u, [&](std::size_t s, std::size_t first, std::size_t count) {
-    for (std::size_t b = 0; b < count; b += kBlock) {
-      const int m = static_cast<int>(std::min<std::size_t>(kBlock, count - b));
-      const Real* x = u.data() + first + b;
-      EvaluatePolynomial<D, false>(&cache_[s * k * D], p, cache_center_[s], x, m, a);
-      EvaluatePolynomial<D, false>(&cache_d1_[s * p * D], p - 1, cache_center_[s], x, m, da);
-      Real* o = out + (first + b) * (D - 1);
-      for (int i = 0; i < m; ++i) {
-        const Real inv = 1 / a[i * D + D - 1], dw = da[i * D + D - 1] * inv;
-        for (int c = 0; c < D - 1; ++c) o[i * (D - 1) + c] = (da[i * D + c] - dw * a[i * D + c]) * inv;
-      }
+    const Real* coef = &cache_[s * k * D];
+    if constexpr (D >= 3) {
+      if (rational)
+        return EvaluatePolynomialDerivative<D, true>(coef, k - 1, cache_center_[s], u.data() + first,
+                                                     static_cast<int>(count), out + first * dim);
     }
+    EvaluatePolynomialDerivative<D, false>(coef, k - 1, cache_center_[s], u.data() + first, static_cast<int>(count),
+                                           out + first * dim);
   });
 }
 

@@ -12,7 +12,7 @@ namespace og::curves {
 template <int D>
 std::array<Real, D - 1> RationalDerivative(const HPoint<D>* a, int order) {
   constexpr int kDim = D - 1;
-  std::array<std::array<Real, kDim>, 8> small;
+  std::array<std::array<Real, kDim>, 8> small{};
   std::vector<std::array<Real, kDim>> big;
   std::array<Real, kDim>* c = small.data();
   if (order >= static_cast<int>(small.size())) {

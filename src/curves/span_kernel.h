@@ -15,6 +15,7 @@ constexpr int KindIndex(int d, bool rational) { return d == 2 ? 0 : d == 3 ? (ra
 struct KernelTable {
   ArrayFn array[5];
   GridFn grid[5];
+  ArrayFn derivative[5];  // the first derivative (of the projected curve for the rational kinds)
 };
 
 const KernelTable& PortableKernels();
@@ -74,6 +75,59 @@ void SpanKernel(const Real* coef, int degree, Real center, const Real* u, Real u
   }
 }
 
+// The first derivative by Horner's scheme for the polynomial and its derivative at once; for a
+// rational curve C = A / w it is C' = (A' − w' C) / w.
+template <class L, int D, bool Rational>
+void DerivativeKernel(const Real* coef, int degree, Real center, const Real* u, int m, Real* out) {
+  constexpr int W = L::kWidth;
+  constexpr int O = Rational ? D - 1 : D;
+  const typename L::V c0 = L::Set(center);
+  int i = 0;
+  for (; i + W <= m; i += W) {
+    const typename L::V s = L::Sub(L::Load(u + i), c0);
+    typename L::V p[D], d[D];
+    for (int c = 0; c < D; ++c) {
+      p[c] = L::Set(coef[degree * D + c]);
+      d[c] = L::Set(0);
+    }
+    for (int j = degree - 1; j >= 0; --j)
+      for (int c = 0; c < D; ++c) {
+        d[c] = L::Fma(d[c], s, p[c]);
+        p[c] = L::Fma(p[c], s, L::Set(coef[j * D + c]));
+      }
+    if constexpr (Rational) {
+      const typename L::V inv = L::Div(L::Set(1), p[D - 1]);
+      const typename L::V dw = L::Mul(d[D - 1], inv);
+      for (int c = 0; c < O; ++c) d[c] = L::Mul(L::Sub(d[c], L::Mul(dw, p[c])), inv);
+    }
+    alignas(64) Real lanes[O][W];
+    for (int c = 0; c < O; ++c) L::Store(d[c], lanes[c]);
+    Real* q = out + static_cast<long>(i) * O;
+    for (int l = 0; l < W; ++l)
+      for (int c = 0; c < O; ++c) q[l * O + c] = lanes[c][l];
+  }
+  for (; i < m; ++i) {
+    const Real s = u[i] - center;
+    Real p[D], d[D];
+    for (int c = 0; c < D; ++c) {
+      p[c] = coef[degree * D + c];
+      d[c] = 0;
+    }
+    for (int j = degree - 1; j >= 0; --j)
+      for (int c = 0; c < D; ++c) {
+        d[c] = d[c] * s + p[c];
+        p[c] = p[c] * s + coef[j * D + c];
+      }
+    Real* q = out + static_cast<long>(i) * O;
+    if constexpr (Rational) {
+      const Real inv = 1 / p[D - 1], dw = d[D - 1] * inv;
+      for (int c = 0; c < O; ++c) q[c] = (d[c] - dw * p[c]) * inv;
+    } else {
+      for (int c = 0; c < O; ++c) q[c] = d[c];
+    }
+  }
+}
+
 template <class L, int D, bool Rational>
 void ArrayKernel(const Real* coef, int degree, Real center, const Real* u, int m, Real* out) {
   SpanKernel<L, D, Rational, false>(coef, degree, center, u, 0, 0, 0, m, out);
@@ -88,7 +142,9 @@ KernelTable MakeTable() {
   return {{ArrayKernel<L, 2, false>, ArrayKernel<L, 3, false>, ArrayKernel<L, 3, true>, ArrayKernel<L, 4, false>,
            ArrayKernel<L, 4, true>},
           {GridKernel<L, 2, false>, GridKernel<L, 3, false>, GridKernel<L, 3, true>, GridKernel<L, 4, false>,
-           GridKernel<L, 4, true>}};
+           GridKernel<L, 4, true>},
+          {DerivativeKernel<L, 2, false>, DerivativeKernel<L, 3, false>, DerivativeKernel<L, 3, true>,
+           DerivativeKernel<L, 4, false>, DerivativeKernel<L, 4, true>}};
 }
 
 }  // namespace

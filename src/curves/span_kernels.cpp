@@ -34,6 +34,16 @@ void EvaluatePolynomialGrid(const Real* coef, int degree, Real center, Real u0, 
   Table().grid[detail::KindIndex(D, Rational)](coef, degree, center, u0, h, i0, m, out);
 }
 
+template <int D, bool Rational>
+void EvaluatePolynomialDerivative(const Real* coef, int degree, Real center, const Real* u, int m, Real* out) {
+  Table().derivative[detail::KindIndex(D, Rational)](coef, degree, center, u, m, out);
+}
+
+template void EvaluatePolynomialDerivative<2, false>(const Real*, int, Real, const Real*, int, Real*);
+template void EvaluatePolynomialDerivative<3, false>(const Real*, int, Real, const Real*, int, Real*);
+template void EvaluatePolynomialDerivative<3, true>(const Real*, int, Real, const Real*, int, Real*);
+template void EvaluatePolynomialDerivative<4, false>(const Real*, int, Real, const Real*, int, Real*);
+template void EvaluatePolynomialDerivative<4, true>(const Real*, int, Real, const Real*, int, Real*);
 template void EvaluatePolynomial<2, false>(const Real*, int, Real, const Real*, int, Real*);
 template void EvaluatePolynomial<3, false>(const Real*, int, Real, const Real*, int, Real*);
 template void EvaluatePolynomial<3, true>(const Real*, int, Real, const Real*, int, Real*);

@@ -66,7 +66,9 @@ TEST(NUBS2d, TheBasisIsAPartitionOfUnityAndNonNegative) {
         const Real n = c.BaseFunction(i, u);
         EXPECT_GE(n, 0) << "N_" << i << " at " << u;
         // The support of N_i is [t_i, t_{i+k}].
-        if (u < t[i] || u > t[i + k]) EXPECT_EQ(n, 0);
+        if (u < t[i] || u > t[i + k]) {
+          EXPECT_EQ(n, 0);
+        }
         sum += n;
       }
       EXPECT_NEAR(sum, 1, 1e-13) << "order " << k << " u " << u;
@@ -105,8 +107,14 @@ TEST(NUBS3d, ClosedSplinesJoinWithContinuityKMinus2) {
     for (int j = 0; j <= k - 2; ++j)
       EXPECT_LT((c.Derivative(c.u1, j) - c.Derivative(c.u2, j)).Length(), 1e-10 * (1 + c.Derivative(c.u1, j).Length()))
           << "C^" << continuity << " derivative " << j;
+    // Periodic: parameters beyond the domain wrap around.
+    const Real period = c.u2 - c.u1;
+    EXPECT_LT(c.CurvePoint(c.u1 + 0.3 + 2 * period).Distance(c.CurvePoint(c.u1 + 0.3)), 1e-12);
+    EXPECT_LT(c.CurvePoint(c.u1 - 0.3).Distance(c.CurvePoint(c.u2 - 0.3)), 1e-12);
     // One order more jumps (in general).
-    if (k >= 2) EXPECT_GT((c.Derivative(c.u1, k - 1) - c.Derivative(c.u2, k - 1)).Length(), 1e-6);
+    if (k >= 2) {
+      EXPECT_GT((c.Derivative(c.u1, k - 1) - c.Derivative(c.u2, k - 1)).Length(), 1e-6);
+    }
   }
 }
 

@@ -129,7 +129,9 @@ TEST(OpenCascade, BSplineCurvesInSpaceAgree) {
       EXPECT_CLOSE(batch[i].ToVector(), point.ToVector(), scale, "batch, trial " << trial << " u " << u[i]);
       EXPECT_CLOSE(ours.FirstDerivative(u[i]), v1, scale, "D1, trial " << trial << " u " << u[i]);
       EXPECT_CLOSE(batch_d1[i], v1, scale, "batch D1, trial " << trial << " u " << u[i]);
-      if (degree >= 2) EXPECT_CLOSE(ours.SecondDerivative(u[i]), v2, scale, "D2, trial " << trial << " u " << u[i]);
+      if (degree >= 2) {
+        EXPECT_CLOSE(ours.SecondDerivative(u[i]), v2, scale, "D2, trial " << trial << " u " << u[i]);
+      }
     }
     ++curves;
   }
@@ -176,7 +178,9 @@ TEST(OpenCascade, BSplineCurvesInThePlaneAgree) {
       EXPECT_CLOSE(ours.CurvePoint(u).ToVector(), point, scale, "trial " << trial << " u " << u);
       EXPECT_CLOSE(grid[s].ToVector(), point, scale, "grid, trial " << trial << " u " << u);
       EXPECT_CLOSE(ours.FirstDerivative(u), v1, scale, "D1, trial " << trial << " u " << u);
-      if (!rational) EXPECT_CLOSE(integral.CurvePoint(u).ToVector(), point, scale, "NUBS, trial " << trial);
+      if (!rational) {
+        EXPECT_CLOSE(integral.CurvePoint(u).ToVector(), point, scale, "NUBS, trial " << trial);
+      }
     }
   }
 }

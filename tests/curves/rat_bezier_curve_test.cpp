@@ -46,9 +46,15 @@ TEST(RatBezierCurve2d, TheMiddleWeightGivesEllipseParabolaOrHyperbola) {
     RatBezierCurve2d c;
     c.Def(Black, 50, 3, p, weights);
     const Real d = Discriminant(c);
-    if (w < 1) EXPECT_LT(d, -1e-6) << "w = " << w << ": an ellipse";
-    if (w == 1) EXPECT_NEAR(d, 0, 1e-10) << "w = 1: a parabola";
-    if (w > 1) EXPECT_GT(d, 1e-6) << "w = " << w << ": a hyperbola";
+    if (w < 1) {
+      EXPECT_LT(d, -1e-6) << "w = " << w << ": an ellipse";
+    }
+    if (w == 1) {
+      EXPECT_NEAR(d, 0, 1e-10) << "w = 1: a parabola";
+    }
+    if (w > 1) {
+      EXPECT_GT(d, 1e-6) << "w = " << w << ": a hyperbola";
+    }
   }
 }
 

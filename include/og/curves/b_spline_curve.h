@@ -44,7 +44,7 @@ class BSpline : public CurveSpace<Point>::Base {
   void DefInterpolating(const Color& col, int size, int pnum, const Point points[], int continuity);
   Real GetInterpolationParameter(int i) const;
 
-  Point CurvePoint(Real u) override;  // de Boor
+  Point CurvePoint(Real u) override;  // de Boor; closed curves take any u (periodic)
   Vector FirstDerivative(Real u) override;
   Vector SecondDerivative(Real u) override;
   Vector Derivative(Real u, int order);  // exact, any order (zero above the degree)
@@ -85,6 +85,7 @@ class BSpline : public CurveSpace<Point>::Base {
   Point FromH(const H& h, bool control) const;
   void Finish(const Color& col, int size, int order, std::vector<Real> knots, std::vector<H> points);
   void Changed();  // refreshes the base class's samples
+  Real Periodic(Real u) const;  // u modulo the domain for closed curves
   BSplineCore<kH> core_;
   bool closed_ = false;
   std::vector<Real> interpolation_params_;

@@ -91,7 +91,6 @@ class BSplineCore {
   mutable std::vector<Real> cache_;        // span after span: k·D reals
   mutable std::vector<int> cache_span_;    // the knot index r of each cached span
   mutable std::vector<Real> cache_center_;
-  mutable std::vector<Real> cache_d1_;  // the derivative's coefficients: (k − 1)·D reals a span
   mutable bool cache_valid_ = false;
 };
 
@@ -99,6 +98,9 @@ class BSplineCore {
 // (AVX-512, AVX2 or portable, chosen at run time); out gets D or D − 1 (rational) reals a point.
 template <int D, bool Rational>
 void EvaluatePolynomial(const Real* coef, int degree, Real center, const Real* u, int m, Real* out);
+// Its first derivative (of the projected curve when rational), D or D − 1 reals a point.
+template <int D, bool Rational>
+void EvaluatePolynomialDerivative(const Real* coef, int degree, Real center, const Real* u, int m, Real* out);
 // The same on the grid u_i = u0 + (i0 + i)·h, i = 0 … m − 1.
 template <int D, bool Rational>
 void EvaluatePolynomialGrid(const Real* coef, int degree, Real center, Real u0, Real h, long i0, int m,
