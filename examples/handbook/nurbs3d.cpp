@@ -10,11 +10,11 @@ int Insertions;
 void DefCurve( )
 {
   P3d P[PNum];
-  Real W[PNum] = { 1, 2, 0.5, 3, 0.5, 2, 1 };
+  Real W[PNum] = { 1, 1.5, 0.7, 1, 0.7, 1.5, 1 };
   for ( int i = 0; i < PNum; i++ )
   {
     Real t = 1.5 * PI * i / ( PNum - 1 );
-    P[i]( 9 * cos( t ), 9 * sin( t ), 2.5 * i - 6 );
+    P[i]( 9 * cos( t ), 9 * sin( t ), 1.5 * i - 5 + ( i % 2 ? 4 : -4 ) );
   }
   Curve.Def( Red, 300, PNum, P, W, 2 );
   Insertions = 0;
