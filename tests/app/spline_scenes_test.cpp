@@ -2,7 +2,14 @@
 // the keys of the Bézier manipulator, the osculating circles of the GC² transition.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "og/app/scene_registry.h"
@@ -103,6 +110,39 @@ TEST(SplineScenes, Gc2TransitionSharesTheOsculatingCirclesOfBothCurves) {
   EXPECT_NEAR(circles[0].radius, kc.GetRadius(), 1e-9);
   EXPECT_TRUE(circles[1].center.IsNear(kd.GetCenter(), 1e-9));
   EXPECT_NEAR(circles[1].radius, kd.GetRadius(), 1e-9);
+}
+
+// A user's scene with a knot vector that decreases: one line on stderr naming the scene, the
+// curve and the rule, a non-zero status, and no picture.
+TEST(SplineScenes, BadKnotsInAUsersSceneAreOneLineError) {
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::temp_directory_path() / ("og_spline_test_" + std::to_string(getpid()));
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  std::ofstream(folder / "bad_knots.cpp") << R"(#include "opengeom.h"
+#include "defaults2d.h"
+NUBS2d Spline;
+void Scene::Init( )
+{
+  P2d P[4] = { P2d( 0, 0 ), P2d( 1, 2 ), P2d( 3, 2 ), P2d( 4, 0 ) };
+  Real T[7] = { 0, 0, 0, 2, 1, 1, 1 };
+  Spline.Def( Black, 100, 7, T, 4, P );
+}
+void Scene::Draw( ) { Spline.Draw( THIN ); }
+)";
+  const fs::path png = folder / "bad_knots.png";
+  const std::string command = std::string("'") + OG_EXE + "' run '" + (folder / "bad_knots.cpp").string() +
+                              "' --render --out '" + png.string() + "' > /dev/null 2> '" + (folder / "err").string() + "'";
+  const int raw = std::system(command.c_str());
+  std::ifstream in(folder / "err");
+  std::stringstream err;
+  err << in.rdbuf();
+  const std::string text = err.str();
+  EXPECT_NE(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, 0);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+  EXPECT_NE(text.find("og: error: bad_knots: NUBS2d::Def: the knots must not decrease"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(png));
+  fs::remove_all(folder);
 }
 
 }  // namespace
