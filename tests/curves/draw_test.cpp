@@ -98,3 +98,38 @@ TEST(BezierCurve2d, DefinedFromACoordinateArray) {
 
 }  // namespace
 }  // namespace og
+
+namespace og {
+namespace {
+
+// The splines are ParamCurve2d / ParamCurve3d successors: the associated curves work on them,
+// here with their exact derivatives.
+TEST(SplineAssociatedCurves, TheEvoluteOfTheNurbsCircleIsItsCentreAndItsOffsetsAreCircles) {
+  const Real s = std::sqrt(0.5), r = 2;
+  const P2d p[9] = {{r, 0}, {r, r}, {0, r}, {-r, r}, {-r, 0}, {-r, -r}, {0, -r}, {r, -r}, {r, 0}};
+  const Real w[9] = {1, s, 1, s, 1, s, 1, s, 1};
+  const Real t[12] = {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1};
+  NURBS2d c;
+  c.Def(Black, 20, 12, t, 9, p, w);
+  L2d evolute, offset;
+  evolute.Def(Black, 50);
+  offset.Def(Black, 50);
+  c.GetEvolute(0.01, 0.99, evolute);
+  c.GetOffset(0.5, 0.01, 0.99, offset);
+  for (int i = 1; i <= 50; ++i) {
+    EXPECT_LT(evolute[i].Distance(P2d(0, 0)), 1e-10) << i;
+    EXPECT_NEAR(offset[i].Distance(P2d(0, 0)), r - 0.5, 1e-12) << i;  // counter-clockwise: the normal points in
+  }
+}
+
+TEST(SplineAssociatedCurves, APlanarSpaceCurveHasNoTorsion) {
+  BezierCurve3d c;
+  c.Def(Black, 50, {{0, 0, 1}, {2, 3, 1}, {5, -1, 1}, {7, 2, 1}});
+  for (Real u : {0.1, 0.3, 0.7, 0.9}) {  // the S has its inflection at 1/2
+    EXPECT_NEAR(c.Torsion(u), 0, 1e-9);
+    EXPECT_NEAR(std::fabs(c.Binormal(u).z), 1, 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace og
