@@ -161,17 +161,33 @@ void BSpline<Point, Rational>::CheckDefined(const char* what) const {
 template <class Point, bool Rational>
 Point BSpline<Point, Rational>::CurvePoint(Real u) {
   CheckDefined("CurvePoint");
-  return FromH(core_.DeBoor(u), false);
+  return FromH(core_.DeBoor(Periodic(u)), false);
+}
+
+template <class Point, bool Rational>
+Real BSpline<Point, Rational>::Periodic(Real u) const {
+  // A closed curve is periodic: any parameter is taken modulo the domain.
+  if (!closed_ || !std::isfinite(u) || (u >= this->u1 && u <= this->u2)) return u;
+  const Real period = this->u2 - this->u1;
+  Real r = std::fmod(u - this->u1, period);
+  if (r < 0) r += period;
+  return this->u1 + r;
 }
 
 template <class Point, bool Rational>
 typename BSpline<Point, Rational>::Vector BSpline<Point, Rational>::Derivative(Real u, int order) {
   CheckDefined("Derivative");
   if (order < 0) throw Error(Name<Point, Rational>() + "::Derivative: the order must be ≥ 0");
-  std::vector<H> a(static_cast<std::size_t>(order + 1));
-  core_.Derivatives(u, order, a.data());
-  if constexpr (Rational) return Space::MakeVector(RationalDerivative<kH>(a.data(), order).data());
-  return Space::MakeVector(a[static_cast<std::size_t>(order)].data());
+  std::array<H, 8> small;
+  std::vector<H> big;
+  H* a = small.data();
+  if (order >= static_cast<int>(small.size())) {
+    big.resize(static_cast<std::size_t>(order + 1));
+    a = big.data();
+  }
+  core_.Derivatives(Periodic(u), order, a);
+  if constexpr (Rational) return Space::MakeVector(RationalDerivative<kH>(a, order).data());
+  return Space::MakeVector(a[order].data());
 }
 
 template <class Point, bool Rational>
@@ -208,6 +224,21 @@ template <class Point, bool Rational>
 std::vector<Point> BSpline<Point, Rational>::CurvePoints(Real a, Real b, int n) const {
   std::vector<Point> out(static_cast<std::size_t>(std::max(n, 0)));
   CurvePoints(a, b, n, out.data());
+  return out;
+}
+
+template <class Point, bool Rational>
+void BSpline<Point, Rational>::FirstDerivatives(std::span<const Real> u, Vector* out) const {
+  CheckDefined("FirstDerivatives");
+  static_assert(sizeof(Vector) == kDim * sizeof(Real));
+  core_.EvaluateDerivative(u, Rational, reinterpret_cast<Real*>(out));
+}
+
+template <class Point, bool Rational>
+std::vector<typename BSpline<Point, Rational>::Vector> BSpline<Point, Rational>::FirstDerivatives(
+    std::span<const Real> u) const {
+  std::vector<Vector> out(u.size());
+  FirstDerivatives(u, out.data());
   return out;
 }
 
@@ -275,6 +306,14 @@ void BSpline<Point, Rational>::SetControlPoint(int i, const Point& p) {
     if (!std::isfinite(Space::Get(p, c)))
       throw Error(Name<Point, Rational>() + "::SetControlPoint: the point is not finite");
   core_.SetPoint(i, ToH(p, GetWeight(i)));
+  Changed();
+}
+
+template <class Point, bool Rational>
+void BSpline<Point, Rational>::Changed() {
+  // ParamCurve2d is also an L2d of its first samples (the handbook's curve[ i ]): keep them true.
+  if constexpr (kDim == 2)
+    if (!this->points_.empty()) this->points_ = CurvePoints(this->u1, this->u2, static_cast<int>(this->points_.size()));
 }
 
 template <class Point, bool Rational>
@@ -294,6 +333,7 @@ void BSpline<Point, Rational>::SetWeight(int i, Real w) {
       throw Error(Name<Point, Rational>() + "::SetWeight: weights must be finite and non-negative, got " +
                   std::to_string(w));
     core_.SetPoint(i, ToH(GetControlPoint(i), w));
+    Changed();
   }
 }
 
@@ -309,6 +349,7 @@ void BSpline<Point, Rational>::InsertKnot(Real u) {
   core_.InsertKnot(u);
   this->u1 = core_.Lo();
   this->u2 = core_.Hi();
+  Changed();
 }
 
 template class BSpline<P2d, false>;

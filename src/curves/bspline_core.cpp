@@ -19,7 +19,11 @@ std::string Num(Real x) {
 // (The NURBS Book, A2.3): ders[j*(p+1) + i] is the j-th derivative of N_{r−p+i}.
 void BasisDerivatives(const std::vector<Real>& t, int r, int p, Real u, int nd, std::vector<Real>& ders) {
   const int w = p + 1;
-  std::vector<Real> ndu(static_cast<std::size_t>(w * w)), left(static_cast<std::size_t>(w)), right(static_cast<std::size_t>(w));
+  // Scratch kept per thread: single-point derivatives allocate nothing after the first call.
+  thread_local std::vector<Real> ndu, left, right, a;
+  ndu.resize(static_cast<std::size_t>(w * w));
+  left.resize(static_cast<std::size_t>(w));
+  right.resize(static_cast<std::size_t>(w));
   auto NDU = [&](int i, int j) -> Real& { return ndu[static_cast<std::size_t>(i * w + j)]; };
   NDU(0, 0) = 1;
   for (int j = 1; j <= p; ++j) {
@@ -36,7 +40,7 @@ void BasisDerivatives(const std::vector<Real>& t, int r, int p, Real u, int nd, 
   }
   ders.assign(static_cast<std::size_t>((nd + 1) * w), 0);
   for (int j = 0; j <= p; ++j) ders[j] = NDU(j, p);
-  std::vector<Real> a(static_cast<std::size_t>(2 * w));
+  a.resize(static_cast<std::size_t>(2 * w));
   auto A = [&](int s, int j) -> Real& { return a[static_cast<std::size_t>(s * w + j)]; };
   for (int q = 0; q <= p; ++q) {
     int s1 = 0, s2 = 1;
@@ -164,7 +168,7 @@ template <int D>
 void BSplineCore<D>::Derivatives(Real u, int nd, H* out) const {
   CheckDomain(u);
   const int r = FindSpan(u), p = k_ - 1;
-  std::vector<Real> ders;
+  thread_local std::vector<Real> ders;
   BasisDerivatives(t_, r, p, u, std::min(nd, p), ders);
   for (int j = 0; j <= nd; ++j) {
     H sum{};
@@ -263,17 +267,19 @@ void GridKernel(bool rational, const Real* coef, int degree, Real center, Real u
 }  // namespace
 
 template <int D>
-void BSplineCore<D>::Evaluate(std::span<const Real> u, bool rational, Real* out) const {
-  if (u.empty()) return;
-  for (std::size_t i = 0; i < u.size(); ++i) {
-    if (i > 0 && !(u[i] >= u[i - 1]))
+void BSplineCore<D>::CheckSorted(std::span<const Real> u) const {
+  for (std::size_t i = 1; i < u.size(); ++i)
+    if (!(u[i] >= u[i - 1]))
       throw Error(name_ + ": batch parameters must be sorted, but u[" + std::to_string(i) + "] = " + Num(u[i]) +
                   " < u[" + std::to_string(i - 1) + "] = " + Num(u[i - 1]));
-  }
   CheckDomain(u.front());
   CheckDomain(u.back());
   if (!cache_valid_) BuildCache();
-  const int dim = rational ? D - 1 : D, k = k_;
+}
+
+template <int D>
+template <class F>
+void BSplineCore<D>::ForEachSpanRun(std::span<const Real> u, F f) const {
   const std::size_t spans = cache_span_.size();
   std::size_t begin = 0;
   // Walk the spans once: each takes the parameters below its right knot (the last takes the rest).
@@ -284,11 +290,37 @@ void BSplineCore<D>::Evaluate(std::span<const Real> u, bool rational, Real* out)
       end = begin;
       while (end < u.size() && u[end] < right) ++end;
     }
-    if (end > begin)
-      Kernel<D>(rational, &cache_[s * k * D], k - 1, cache_center_[s], u.data() + begin, static_cast<int>(end - begin),
-                out + begin * dim);
+    if (end > begin) f(s, begin, end - begin);
     begin = end;
   }
+}
+
+template <int D>
+void BSplineCore<D>::Evaluate(std::span<const Real> u, bool rational, Real* out) const {
+  if (u.empty()) return;
+  CheckSorted(u);
+  const int dim = rational ? D - 1 : D, k = k_;
+  ForEachSpanRun(u, [&](std::size_t s, std::size_t first, std::size_t count) {
+    Kernel<D>(rational, &cache_[s * k * D], k - 1, cache_center_[s], u.data() + first, static_cast<int>(count),
+              out + first * dim);
+  });
+}
+
+template <int D>
+void BSplineCore<D>::EvaluateDerivative(std::span<const Real> u, bool rational, Real* out) const {
+  if (u.empty()) return;
+  CheckSorted(u);
+  const int dim = rational ? D - 1 : D, k = k_;
+  ForEachSpanRun(u, [&](std::size_t s, std::size_t first, std::size_t count) {
+    const Real* coef = &cache_[s * k * D];
+    if constexpr (D >= 3) {
+      if (rational)
+        return EvaluatePolynomialDerivative<D, true>(coef, k - 1, cache_center_[s], u.data() + first,
+                                                     static_cast<int>(count), out + first * dim);
+    }
+    EvaluatePolynomialDerivative<D, false>(coef, k - 1, cache_center_[s], u.data() + first, static_cast<int>(count),
+                                           out + first * dim);
+  });
 }
 
 template <int D>

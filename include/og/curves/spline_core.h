@@ -73,8 +73,14 @@ class BSplineCore {
   // allocation per point. Throws og::Error for unsorted parameters or ones outside the domain.
   void Evaluate(std::span<const Real> u, bool rational, Real* out) const;
   void EvaluateGrid(Real a, Real b, int n, bool rational, Real* out) const;
+  // The first derivatives at sorted parameters the same way (the Taylor polynomials differentiated).
+  void EvaluateDerivative(std::span<const Real> u, bool rational, Real* out) const;
 
  private:
+  void CheckSorted(std::span<const Real> u) const;
+  // Calls f( span index, first, count ) for the runs of sorted parameters in each span.
+  template <class F>
+  void ForEachSpanRun(std::span<const Real> u, F f) const;
   void CheckDomain(Real u) const;
   void BuildCache() const;
   int k_ = 0;
@@ -92,6 +98,9 @@ class BSplineCore {
 // (AVX-512, AVX2 or portable, chosen at run time); out gets D or D − 1 (rational) reals a point.
 template <int D, bool Rational>
 void EvaluatePolynomial(const Real* coef, int degree, Real center, const Real* u, int m, Real* out);
+// Its first derivative (of the projected curve when rational), D or D − 1 reals a point.
+template <int D, bool Rational>
+void EvaluatePolynomialDerivative(const Real* coef, int degree, Real center, const Real* u, int m, Real* out);
 // The same on the grid u_i = u0 + (i0 + i)·h, i = 0 … m − 1.
 template <int D, bool Rational>
 void EvaluatePolynomialGrid(const Real* coef, int degree, Real center, Real u0, Real h, long i0, int m,
