@@ -48,6 +48,7 @@
 #include "og/geo2d/reg_poly2d.h"
 #include "og/geo2d/sector2d.h"
 #include "og/geo2d/str_l2d.h"
+#include "og/geo2d/texture_map.h"
 // geometry in space
 #include "og/geo3d/box.h"
 #include "og/geo3d/conic3d.h"

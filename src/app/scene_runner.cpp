@@ -39,7 +39,8 @@ void SceneRunner::Start() {
   SceneState& state = CurrentSceneState();
   state = SceneState();
   frame_ = Frame();
-  SetRandomSeed(RandomSeed());  // a restarted scene draws the same random numbers again
+  SetRandomSeed(RandomSeed());  // a restarted scene draws the same random numbers again,
+  ResetRandomStreams();         // also from the generators it makes in Init
   started_ = true;
   ScopedFrame scope(frame_);
   Call("Init", [&] { if (info_.init) info_.init(); });

@@ -8,6 +8,9 @@ namespace og {
 namespace {
 std::atomic<std::uint64_t> g_seed{20260101};
 std::atomic<std::uint64_t> g_counter{0};
+// Generators made after ResetRandomStreams count from here: far from the program's global ones
+// (counted from 0 at start-up), so the two never share a stream.
+constexpr std::uint64_t kAfterReset = std::uint64_t(1) << 40;
 std::atomic<std::uint64_t> g_generation{1};
 }  // namespace
 
@@ -15,6 +18,8 @@ void SetRandomSeed(std::uint64_t seed) {
   g_seed = seed;
   ++g_generation;
 }
+
+void ResetRandomStreams() { g_counter = kAfterReset; }
 std::uint64_t RandomSeed() { return g_seed; }
 
 // Each generator gets its own stream, derived from the global seed and its creation order,

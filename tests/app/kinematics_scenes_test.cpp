@@ -8,6 +8,7 @@
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
 #include "og/core/error.h"
+#include "og/core/rand_num.h"
 #include "og/geo2d/param_curve2d.h"
 
 namespace og {
@@ -322,6 +323,99 @@ TEST(Wavefront, ReflectedFrontsAreOffsetsOfTheOrthonomic) {
   }
   EXPECT_GT(partly, 10);
   EXPECT_GT(wholly, 3);
+}
+
+}  // namespace
+}  // namespace og
+
+namespace og {
+namespace {
+
+// The one segment of a colour and weight in the frame.
+std::pair<P2d, P2d> TheSegment(const Frame& frame, const Color& col, Real weight) {
+  std::vector<std::pair<P2d, P2d>> found;
+  for (const auto& item : frame.items)
+    if (const auto* l = std::get_if<Polyline>(&item))
+      if (l->style.color == col && l->style.weight == static_cast<float>(weight) && l->points.size() == 2)
+        found.emplace_back(l->points[0].XY(), l->points[1].XY());
+  EXPECT_EQ(found.size(), 1u);
+  if (found.empty()) throw Error("no segment");
+  return found[0];
+}
+
+TEST(CatsAndDog, TheAttractorIsATrochoidAndTheDogEndsUpOnIt) {
+  for (std::uint64_t seed : {1u, 2u, 3u, 20260101u}) {
+    SetRandomSeed(seed);
+    SceneRunner runner = Runner("cats_and_dog2");
+    runner.Start();
+    // the two rods of the trochoid: the cats' rods M2C2 and M1C1 translated to O and to its end
+    Real len1 = -1, len2 = -1, turn1 = 0, turn2 = 0;
+    V2d last1, last2;
+    for (int k = 1; k <= 600; ++k) {
+      const Frame& frame = runner.DrawFrame(k);
+      const auto [o, c2s] = TheSegment(frame, DarkGreen, MEDIUM);
+      const auto [c2s_again, c1s] = TheSegment(frame, DarkBlue, MEDIUM);
+      ASSERT_TRUE(c2s.IsNear(c2s_again, 1e-12));
+      const V2d rod1 = c2s - o, rod2 = c1s - c2s;
+      const auto cats = Marks(frame, Blue, 0.15), cats2 = Marks(frame, Green, 0.15);
+      ASSERT_EQ(cats.size(), 1u);
+      ASSERT_EQ(cats2.size(), 1u);
+      const P2d M = TheMark(frame, Magenta, 0.14);
+      // the end of the generation is the cats' midpoint
+      EXPECT_TRUE(M.IsNear(0.5 * (cats[0] + cats2[0]), 1e-12)) << "seed " << seed << " frame " << k;
+      EXPECT_TRUE(M.IsNear(o + 0.5 * (rod1 + rod2), 1e-12));
+      if (len1 < 0) {
+        len1 = rod1.Length();
+        len2 = rod2.Length();
+      } else {
+        // rods of constant length turning with constant angular speed: M runs on a trochoid
+        EXPECT_NEAR(rod1.Length(), len1, 1e-9);
+        EXPECT_NEAR(rod2.Length(), len2, 1e-9);
+        const Real a1 = Angle(last1, rod1), a2 = Angle(last2, rod2);
+        if (k == 2) {
+          turn1 = a1;
+          turn2 = a2;
+        }
+        EXPECT_NEAR(a1, turn1, 1e-9) << "seed " << seed << " frame " << k;
+        EXPECT_NEAR(a2, turn2, 1e-9);
+      }
+      last1 = rod1;
+      last2 = rod2;
+      if (k > 450) EXPECT_TRUE(TheMark(frame, Red, 0.15).IsNear(M, 1e-9)) << "seed " << seed << ": the dog sits on M";
+    }
+    EXPECT_GT(std::fabs(turn1), 0.5);
+  }
+  SetRandomSeed(20260101);
+}
+
+TEST(CatsAndDog, TheChaseIsReproducibleFromTheSeed) {
+  auto dog_at = [](const char* scene, std::uint64_t seed, int k) {
+    SetRandomSeed(seed);
+    SceneRunner runner = Runner(scene);
+    runner.Start();
+    return TheMark(runner.DrawFrame(k), Red, 0.15);
+  };
+  for (const char* scene : {"cats_and_dog1", "cats_and_dog2"}) {
+    EXPECT_EQ(dog_at(scene, 7, 300), dog_at(scene, 7, 300)) << scene;
+    EXPECT_FALSE(dog_at(scene, 7, 300).IsNear(dog_at(scene, 8, 300), 1e-3)) << scene;
+  }
+  SetRandomSeed(20260101);
+}
+
+TEST(CatsAndDog, ThePicturesAreOnTheAnimals) {
+  SceneRunner runner = Runner("cats_and_dog1");
+  runner.Start();
+  const Frame& frame = runner.DrawFrame(50);
+  std::vector<const PixelImage*> images;
+  for (const auto& item : frame.items)
+    if (const auto* m = std::get_if<PixelImage>(&item)) images.push_back(m);
+  ASSERT_EQ(images.size(), 3u) << "two cats and a dog";
+  const P2d dog = TheMark(frame, Red, 0.15);
+  const PixelImage& d = *images[2];
+  EXPECT_NEAR(0.5 * (d.x1 + d.x2), dog.x, 1e-9);
+  EXPECT_NEAR(d.y1, dog.y, 1e-9);
+  EXPECT_FALSE(d.IsOpaque()) << "a silhouette on a transparent ground";
+  EXPECT_EQ(images[0]->rgba, images[1]->rgba) << "one picture shared by both cats";
 }
 
 }  // namespace

@@ -12,6 +12,11 @@ namespace og {
 // run, or a restarted scene, is repeatable.
 void SetRandomSeed(std::uint64_t seed);
 std::uint64_t RandomSeed();
+// Generators made after this call get the streams that generators made after the previous call
+// got, in the same order: the scene runner calls it before Init, so that the generators a scene
+// makes in Init repeat themselves when the scene runs again in the same program. Generators
+// still alive from before may then share a stream with new ones; global ones never do.
+void ResetRandomStreams();
 
 class RandNum {
  public:

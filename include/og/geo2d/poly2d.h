@@ -4,6 +4,8 @@
 
 namespace og {
 
+class TextureMap;
+
 class Poly2d : public L2d {
  public:
   Poly2d() = default;
@@ -19,6 +21,9 @@ class Poly2d : public L2d {
   void Draw(ThinOrThick weight = THIN) const override;
   void Shade() const;
   void Outline(const Color& col, ThinOrThick weight) const;
+  // Lays the picture on the polygon, an axis-parallel rectangle (og::Error otherwise), with the
+  // given opacity; the picture's transparent pixels let the scene show through.
+  void ShadeWithTexture(const TextureMap& map, Real opacity = 1) const;
 
  protected:
   bool filled_ = false;
