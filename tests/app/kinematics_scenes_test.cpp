@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "og/app/frame_json.h"
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
 #include "og/core/error.h"
@@ -388,17 +389,49 @@ TEST(CatsAndDog, TheAttractorIsATrochoidAndTheDogEndsUpOnIt) {
   SetRandomSeed(20260101);
 }
 
-TEST(CatsAndDog, TheChaseIsReproducibleFromTheSeed) {
-  auto dog_at = [](const char* scene, std::uint64_t seed, int k) {
+TEST(RandomScenes, AreReproducibleFromTheSeedAndDifferForAnother) {
+  auto frame_at = [](const char* scene, std::uint64_t seed, int k) {
     SetRandomSeed(seed);
     SceneRunner runner = Runner(scene);
     runner.Start();
-    return TheMark(runner.DrawFrame(k), Red, 0.15);
+    const Frame& frame = runner.DrawFrame(k);
+    ExpectFinite(frame, scene);
+    return FrameToJson(frame);
   };
-  for (const char* scene : {"cats_and_dog1", "cats_and_dog2"}) {
-    EXPECT_EQ(dog_at(scene, 7, 300), dog_at(scene, 7, 300)) << scene;
-    EXPECT_FALSE(dog_at(scene, 7, 300).IsNear(dog_at(scene, 8, 300), 1e-3)) << scene;
+  for (const char* scene : {"cats_and_dog1", "cats_and_dog2", "rabbit_and_dogs", "comets_fate"}) {
+    const std::string a = frame_at(scene, 7, 150);
+    EXPECT_EQ(a, frame_at(scene, 7, 150)) << scene;
+    EXPECT_NE(a, frame_at(scene, 8, 150)) << scene;
   }
+  SetRandomSeed(20260101);
+}
+
+TEST(RabbitAndDogs, TheHuntEndsCaughtOrSafeAndThenStops) {
+  int endings = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    SetRandomSeed(seed);
+    SceneRunner runner = Runner("rabbit_and_dogs");
+    runner.Start();
+    std::string ending;
+    for (const auto& item : runner.DrawFrame(400).items)
+      if (const auto* t = std::get_if<Text>(&item))
+        if (t->text == "HIT" || t->text == "SAFE") ending = t->text;
+    ASSERT_FALSE(ending.empty()) << "seed " << seed << ": the hunt is over after 400 frames";
+    ++endings;
+    // over: the rabbit (a disc of radius 0.4 when hit, 0.3 when safe) no longer moves
+    const Real r = ending == "HIT" ? 0.4 : 0.3;
+    const Color col = ending == "HIT" ? Red : Green;
+    std::vector<P2d> a = Marks(runner.DrawFrame(410), col, r), b = Marks(runner.DrawFrame(440), col, r);
+    if (ending == "HIT") {
+      // it blinks: shown in frames with FrameNum % 20 < 10
+      a = Marks(runner.DrawFrame(401), col, r);
+      b = Marks(runner.DrawFrame(441), col, r);
+    }
+    ASSERT_EQ(a.size(), 1u);
+    ASSERT_EQ(b.size(), 1u);
+    EXPECT_EQ(a[0], b[0]);
+  }
+  EXPECT_EQ(endings, 6);
   SetRandomSeed(20260101);
 }
 
