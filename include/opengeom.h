@@ -55,6 +55,7 @@
 #include "og/geo3d/cubic_spline3d.h"
 #include "og/geo3d/drawing3d.h"
 #include "og/geo3d/param_surface.h"
+#include "og/geo3d/path_curve3d.h"
 #include "og/geo3d/plane.h"
 #include "og/geo3d/poly3d.h"
 #include "og/geo3d/rot_matrix.h"
@@ -63,6 +64,7 @@
 // kinematics
 #include "og/kinematics/equiangular_spiral.h"
 #include "og/kinematics/four_bar_linkage.h"
+#include "og/kinematics/kinematic_map.h"
 #include "og/kinematics/maltese_gear.h"
 #include "og/kinematics/motion2d.h"
 // fractals (escape-time and Newton kernels, og_fractals)
