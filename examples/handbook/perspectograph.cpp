@@ -24,7 +24,7 @@ P2d PathPoint( Real t )
   return P2d( -r * pow( cos( t ), 3 ) - 6, r * pow( sin( t ), 3 ) - 3.2 );
 }
 
-const P2d Q1( 4.5, 4 ), Q2( Q1.x, -6 );  // the sleeves
+const P2d Q1( 4.5, 4 ), Q2( Q1.x, -5 );  // the sleeves
 const Real RodLength = 16;
 
 void ComputeAndMark( P2d M, Boolean add_point )

@@ -453,3 +453,35 @@ TEST(CatsAndDog, ThePicturesAreOnTheAnimals) {
 
 }  // namespace
 }  // namespace og
+
+namespace og {
+namespace {
+
+TEST(Perspectograph, NRunsOnAFigurePerspectiveToTheOneOfM) {
+  SceneRunner runner = Runner("perspectograph");
+  runner.Start();
+  // corresponding points M (red) and N (magenta) are joined by lines through one centre
+  std::vector<StrL2d> joins;
+  std::vector<std::pair<P2d, P2d>> pairs;
+  for (int k = 1; k <= 320; k += 9) {
+    const Frame& frame = runner.DrawFrame(k);
+    ExpectFinite(frame, "perspectograph");
+    const auto m = Marks(frame, Red, 0.18), n = Marks(frame, Magenta, 0.18);
+    if (m.size() != 1 || n.size() != 1) continue;  // an invalid position draws nothing
+    pairs.emplace_back(m[0], n[0]);
+    joins.emplace_back(m[0], n[0]);
+  }
+  ASSERT_GT(joins.size(), 20u);
+  const P2d centre = joins[0] * joins[joins.size() / 2];
+  for (const StrL2d& l : joins) EXPECT_LT(l.Distance(centre), 1e-6);
+  // and the guiding line s (the y-axis) is the axis: a line through two points M meets the line
+  // through their N on it
+  for (std::size_t i = 0; i + 7 < pairs.size(); i += 3) {
+    const StrL2d lm(pairs[i].first, pairs[i + 7].first), ln(pairs[i].second, pairs[i + 7].second);
+    if (lm.IsParallel(ln, 1e-6)) continue;
+    EXPECT_NEAR((lm * ln).x, 0, 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace og
