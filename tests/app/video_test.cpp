@@ -138,4 +138,18 @@ TEST(OgKeys, KeysMoveTheWindowsSlidersAsTheHandbookSays) {
   EXPECT_EQ(found, 1);
 }
 
+TEST(OgSeed, TheSameSeedGivesTheSameChaseAndAnotherSeedAnother) {
+  const fs::path folder = TempFolder("seed");
+  auto render = [&](int seed, const std::string& name) {
+    const fs::path file = folder / name;
+    const Result r = Og("render comets_fate --frame 120 --size 320x180 --seed " + std::to_string(seed) + " --out '" +
+                        file.string() + "'");
+    EXPECT_EQ(r.status, 0) << r.err;
+    return og::ReadPng(file.string());
+  };
+  const og::Image a = render(3, "a.png"), b = render(3, "b.png"), c = render(4, "c.png");
+  EXPECT_EQ(og::CompareImages(a, b).max, 0);
+  EXPECT_GT(og::CompareImages(a, c).fraction_over, 0.0005);
+}
+
 }  // namespace
