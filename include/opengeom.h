@@ -48,6 +48,7 @@
 #include "og/geo2d/reg_poly2d.h"
 #include "og/geo2d/sector2d.h"
 #include "og/geo2d/str_l2d.h"
+#include "og/geo2d/texture_map.h"
 // geometry in space
 #include "og/geo3d/box.h"
 #include "og/geo3d/cad3_data.h"
@@ -57,6 +58,7 @@
 #include "og/geo3d/o3d.h"
 #include "og/geo3d/param_curve3d.h"
 #include "og/geo3d/param_surface.h"
+#include "og/geo3d/path_curve3d.h"
 #include "og/geo3d/plane.h"
 #include "og/geo3d/poly3d.h"
 #include "og/geo3d/reg_dodecahedron.h"
@@ -70,6 +72,7 @@
 // kinematics
 #include "og/kinematics/equiangular_spiral.h"
 #include "og/kinematics/four_bar_linkage.h"
+#include "og/kinematics/kinematic_map.h"
 #include "og/kinematics/maltese_gear.h"
 #include "og/kinematics/motion2d.h"
 // fractals (escape-time and Newton kernels, og_fractals)

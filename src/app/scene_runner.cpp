@@ -40,7 +40,8 @@ void SceneRunner::Start() {
   state = SceneState();
   frame_ = Frame();
   projected_frame_ = 0;
-  SetRandomSeed(RandomSeed());  // a restarted scene draws the same random numbers again
+  SetRandomSeed(RandomSeed());  // a restarted scene draws the same random numbers again,
+  ResetRandomStreams();         // also from the generators it makes in Init
   started_ = true;
   ScopedFrame scope(frame_);
   Call("Init", [&] { if (info_.init) info_.init(); });
