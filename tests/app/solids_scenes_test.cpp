@@ -76,7 +76,9 @@ TEST(SolidsScenes, SomeObjectsShadesSixSolids) {
     if (const auto* m = std::get_if<Mesh>(&item)) {
       ++meshes;
       // every object stands on the tray (the torus as a polygon of 20 points about its tube)
-      if (m->style.color != Gray) EXPECT_NEAR(MinZ(*m), 0, 0.02);
+      if (m->style.color != Gray) {
+        EXPECT_NEAR(MinZ(*m), 0, 0.02);
+      }
     }
   EXPECT_EQ(meshes, 6);
 }
