@@ -18,7 +18,10 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (!fs::is_directory(folder, ec)) throw Error("cannot write " + path_ + ": folder " + folder.string() + " does not exist");
   if (access(folder.c_str(), W_OK) != 0) throw Error("cannot write " + path_ + ": folder " + folder.string() + " is not writable");
   if (fs::is_directory(p, ec)) throw Error("cannot write " + path_ + ": it is a folder");
-  temp_ = (folder / ("." + p.filename().string() + ".tmp" + std::to_string(getpid()))).string();
+  std::string hidden = ".";  // built by appending: GCC 12 warns falsely (-Wrestrict) about "." + string
+  hidden += p.filename().string();
+  hidden += ".tmp" + std::to_string(getpid());
+  temp_ = (folder / hidden).string();
 }
 
 AtomicFile::~AtomicFile() {

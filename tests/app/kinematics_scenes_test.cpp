@@ -48,16 +48,22 @@ bool HasText(const Frame& frame, const std::string& part) {
 void ExpectFinite(const Frame& frame, const std::string& what) {
   auto finite = [](const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); };
   for (const auto& item : frame.items) {
-    if (const auto* l = std::get_if<Polyline>(&item))
+    if (const auto* l = std::get_if<Polyline>(&item)) {
       for (const P3d& p : l->points) ASSERT_TRUE(finite(p)) << what;
-    if (const auto* f = std::get_if<FilledPolygon>(&item))
+    }
+    if (const auto* f = std::get_if<FilledPolygon>(&item)) {
       for (const auto& loop : f->loops)
         for (const P3d& p : loop) ASSERT_TRUE(finite(p)) << what;
-    if (const auto* a = std::get_if<CircleArc>(&item))
+    }
+    if (const auto* a = std::get_if<CircleArc>(&item)) {
       ASSERT_TRUE(std::isfinite(a->center.x) && std::isfinite(a->center.y) && std::isfinite(a->radius)) << what;
-    if (const auto* t = std::get_if<Text>(&item)) ASSERT_TRUE(finite(t->position)) << what;
-    if (const auto* m = std::get_if<Mesh>(&item))
+    }
+    if (const auto* t = std::get_if<Text>(&item)) {
+      ASSERT_TRUE(finite(t->position)) << what;
+    }
+    if (const auto* m = std::get_if<Mesh>(&item)) {
       for (const P3d& p : m->vertices) ASSERT_TRUE(finite(p)) << what;
+    }
   }
 }
 
@@ -382,7 +388,9 @@ TEST(CatsAndDog, TheAttractorIsATrochoidAndTheDogEndsUpOnIt) {
       }
       last1 = rod1;
       last2 = rod2;
-      if (k > 450) EXPECT_TRUE(TheMark(frame, Red, 0.15).IsNear(M, 1e-9)) << "seed " << seed << ": the dog sits on M";
+      if (k > 450) {
+        EXPECT_TRUE(TheMark(frame, Red, 0.15).IsNear(M, 1e-9)) << "seed " << seed << ": the dog sits on M";
+      }
     }
     EXPECT_GT(std::fabs(turn1), 0.5);
   }
