@@ -333,9 +333,10 @@ TEST(PixelCanvas, DrawnPixelsStayAsTheyWereAndUnchangedOnesAreShared) {
   canvas.Set(1, 0, PureBlue);  // copies: the frame keeps what was drawn
   EXPECT_EQ(first.Pixel(1, 0)[3], 0);
   EXPECT_EQ(canvas.Pixel(1, 0)[3], 255);
+  const auto first_pixels = first.rgba;  // the next Draw may move the frame's items
   canvas.Draw(0.5);
   const auto& third = std::get<PixelImage>(frame.items[2]);
-  EXPECT_NE(third.rgba.get(), first.rgba.get());
+  EXPECT_NE(third.rgba.get(), first_pixels.get());
   EXPECT_FLOAT_EQ(third.style.color.a, 0.5f);
 }
 
