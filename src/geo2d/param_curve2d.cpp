@@ -1,10 +1,10 @@
 #include "og/geo2d/param_curve2d.h"
 
-#include <array>
 #include <limits>
 #include <string>
 
 #include "og/core/error.h"
+#include "og/core/gauss_legendre.h"
 #include "og/core/ridders.h"
 #include "og/draw/frame.h"
 
@@ -92,19 +92,7 @@ Circ2d ParamCurve2d::OsculatingCircle(const Color& col, Real u) {
 }
 
 Real ParamCurve2d::ArcLength(Real a, Real b, int accuracy) {
-  if (accuracy < 1) accuracy = 1;
-  // Five-point Gauss–Legendre on each sub-interval: exact for polynomial speeds up to degree 9.
-  static constexpr std::array<Real, 5> x = {0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
-                                            0.9061798459386640};
-  static constexpr std::array<Real, 5> w = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
-                                            0.2369268850561891, 0.2369268850561891};
-  const Real h = (b - a) / accuracy;
-  Real sum = 0;
-  for (int i = 0; i < accuracy; ++i) {
-    const Real mid = a + (i + 0.5) * h;
-    for (std::size_t k = 0; k < 5; ++k) sum += w[k] * FirstDerivative(mid + 0.5 * h * x[k]).Length();
-  }
-  return 0.5 * h * sum;
+  return GaussLegendre5([&](Real u) { return FirstDerivative(u).Length(); }, a, b, accuracy);
 }
 
 // The envelope of lines X(u) + t·r(u): the point where (Y - X) × r has a vanishing derivative,
