@@ -1,60 +1,20 @@
 // The og program as a user meets it: its output, its files and its errors.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+
+#include "og_command.h"
 
 namespace {
 
-namespace fs = std::filesystem;
-
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path TempFolder(const std::string& name) {
-  // Per process: ctest runs tests in parallel processes.
-  const fs::path folder = fs::temp_directory_path() / ("og_cli_test_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
-
-Result Og(const std::string& args) {
-  static const fs::path folder = TempFolder("io");
-  const std::string command = std::string("'") + OG_EXE + "' " + args + " > '" + (folder / "out").string() +
-                              "' 2> '" + (folder / "err").string() + "'";
-  Result r;
-  const int raw = std::system(command.c_str());
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = Slurp(folder / "out");
-  r.err = Slurp(folder / "err");
-  return r;
-}
+using namespace og::og_command;
 
 int Lines(const std::string& text) {
   int n = 0;
   for (char c : text) n += c == '\n';
   return n;
-}
-
-void ExpectOneLineError(const Result& r, const std::string& needle) {
-  EXPECT_NE(r.status, 0);
-  EXPECT_EQ(Lines(r.err), 1) << r.err;
-  EXPECT_EQ(r.err.rfind("og: error: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
 }
 
 TEST(OgList, NamesTheFirstScenes) {

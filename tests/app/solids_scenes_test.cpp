@@ -1,18 +1,17 @@
 // The solids and camera scenes of handbook 3.1–3.2: reference images, the facts each picture
 // rests on (coinciding images, floor contact, accumulated camera moves), and their errors.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
 #include "og/render/image.h"
+#include "og_command.h"
 
 namespace og {
 namespace {
@@ -30,15 +29,9 @@ fs::path Folder() {
 }
 
 int RunOg(const std::string& args, std::string* err = nullptr) {
-  const fs::path e = Folder() / "err";
-  const int raw = std::system((std::string("'") + OG_EXE + "' " + args + " > /dev/null 2> '" + e.string() + "'").c_str());
-  if (err) {
-    std::ifstream in(e);
-    std::ostringstream s;
-    s << in.rdbuf();
-    *err = s.str();
-  }
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  const og_command::Result r = og_command::Og(args);
+  if (err) *err = r.err;
+  return r.status;
 }
 
 // The committed references were rendered by this renderer on Mesa llvmpipe; other rasterisers

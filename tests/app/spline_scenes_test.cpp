@@ -2,20 +2,19 @@
 // the keys of the Bézier manipulator, the osculating circles of the GC² transition.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
 #include "og/app/scene_state.h"
 #include "og/curves/bezier_curve.h"
+#include "og_command.h"
 
 namespace og {
 namespace {
@@ -131,16 +130,9 @@ void Scene::Init( )
 void Scene::Draw( ) { Spline.Draw( THIN ); }
 )";
   const fs::path png = folder / "bad_knots.png";
-  const std::string command = std::string("'") + OG_EXE + "' run '" + (folder / "bad_knots.cpp").string() +
-                              "' --render --out '" + png.string() + "' > /dev/null 2> '" + (folder / "err").string() + "'";
-  const int raw = std::system(command.c_str());
-  std::ifstream in(folder / "err");
-  std::stringstream err;
-  err << in.rdbuf();
-  const std::string text = err.str();
-  EXPECT_NE(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, 0);
-  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
-  EXPECT_NE(text.find("og: error: bad_knots: NUBS2d::Def: the knots must not decrease"), std::string::npos) << text;
+  og_command::ExpectOneLineError(
+      og_command::Og("run '" + (folder / "bad_knots.cpp").string() + "' --render --out '" + png.string() + "'"),
+      "og: error: bad_knots: NUBS2d::Def: the knots must not decrease");
   EXPECT_FALSE(fs::exists(png));
   fs::remove_all(folder);
 }

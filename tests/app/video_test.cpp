@@ -2,55 +2,20 @@
 // size asked for (read back with ffprobe), a scripted key changes the picture as the scene says,
 // and bad input gives one line and no file.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "og/render/image.h"
+#include "og_command.h"
 
 namespace {
 
-namespace fs = std::filesystem;
-
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path TempFolder(const std::string& name) {
-  const fs::path folder = fs::temp_directory_path() / ("og_video_test_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
-
-Result Shell(const std::string& command_line) {
-  static const fs::path folder = TempFolder("io");
-  const std::string command =
-      command_line + " > '" + (folder / "out").string() + "' 2> '" + (folder / "err").string() + "'";
-  Result r;
-  const int raw = std::system(command.c_str());
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = Slurp(folder / "out");
-  r.err = Slurp(folder / "err");
-  return r;
-}
-
-Result Og(const std::string& args) { return Shell(std::string("'") + OG_EXE + "' " + args); }
+using namespace og::og_command;
 
 // "width,height,frames" of the first video stream, counted by decoding.
 std::string Probe(const fs::path& video) {
@@ -60,13 +25,6 @@ std::string Probe(const fs::path& video) {
   std::string s = r.out;
   while (!s.empty() && (s.back() == '\n' || s.back() == ',')) s.pop_back();
   return s;
-}
-
-void ExpectOneLineError(const Result& r, const std::string& needle) {
-  EXPECT_NE(r.status, 0);
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_EQ(r.err.rfind("og: error: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
 }
 
 TEST(OgVideo, Mp4HasTheFramesAndTheSizeAskedFor) {
