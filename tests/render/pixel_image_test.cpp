@@ -93,39 +93,6 @@ void ExpectTestImage(const Image& image, const std::string& what, bool sharp = t
 
 // ---- files and tools ----
 
-fs::path FolderPath() { return fs::temp_directory_path() / ("og_pixel_image_test_" + std::to_string(getpid())); }
-
-fs::path Folder() {
-  static const fs::path folder = [] {
-    const fs::path f = FolderPath();
-    fs::remove_all(f);
-    fs::create_directories(f);
-    return f;
-  }();
-  return folder;
-}
-
-class RemoveFolder : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(FolderPath(), ignored);
-  }
-};
-[[maybe_unused]] ::testing::Environment* const kRemoveFolder = ::testing::AddGlobalTestEnvironment(new RemoveFolder);
-
-
-
-std::string Slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-
-
-
 struct Output {
   VectorFormat format;
   vector::VectorBackend backend;

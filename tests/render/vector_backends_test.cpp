@@ -85,32 +85,6 @@ Frame Frame3d() {
 
 // ---- files and tools -------------------------------------------------------------------------
 
-fs::path FolderPath() { return fs::temp_directory_path() / ("og_vector_backends_test_" + std::to_string(getpid())); }
-
-fs::path Folder() {
-  static const fs::path folder = [] {
-    const fs::path f = FolderPath();
-    fs::remove_all(f);
-    fs::create_directories(f);
-    return f;
-  }();
-  return folder;
-}
-
-class RemoveFolder : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(FolderPath(), ignored);
-  }
-};
-[[maybe_unused]] ::testing::Environment* const kRemoveFolder = ::testing::AddGlobalTestEnvironment(new RemoveFolder);
-
-
-
-
-
-
 Image Picture(const Frame& frame, VectorFormat format, VectorBackend backend, const std::string& name) {
   const fs::path file = Folder() / (name + (backend == VectorBackend::Direct ? "_direct." : "_cairo.") + Extension(format));
   vector::WriteVectorWith(backend, frame, kWidth, kHeight, format, file.string());

@@ -17,46 +17,18 @@
 #include "og/core/error.h"
 #include "og/render/vector_writer.h"
 
+#include "vector_tools.h"
+
 namespace og {
 namespace {
+
+using namespace vector_tools;
 
 namespace fs = std::filesystem;
 
 constexpr int kWidth = 960, kHeight = 640;
 
 // ---- files and tools -------------------------------------------------------------------------
-
-fs::path FolderPath() { return fs::temp_directory_path() / ("og_vector_formats_test_" + std::to_string(getpid())); }
-
-fs::path Folder() {
-  static const fs::path folder = [] {
-    const fs::path f = FolderPath();
-    fs::remove_all(f);
-    fs::create_directories(f);
-    return f;
-  }();
-  return folder;
-}
-
-class RemoveFolder : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(FolderPath(), ignored);
-  }
-};
-[[maybe_unused]] ::testing::Environment* const kRemoveFolder = ::testing::AddGlobalTestEnvironment(new RemoveFolder);
-
-std::string Slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool HasTool(const std::string& name) { return std::system(("command -v " + name + " > /dev/null 2>&1").c_str()) == 0; }
-
-int RunTool(const std::string& command) { return std::system((command + " > /dev/null 2>&1").c_str()); }
 
 // A path quoted for the shell (built by appending: GCC 12 warns falsely about "'" + string).
 std::string Quote(const fs::path& path) {

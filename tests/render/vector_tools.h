@@ -1,16 +1,52 @@
-// Test tools shared by the vector-output tests: external rasterisers (librsvg, poppler,
-// ghostscript) turning SVG, PDF and EPS files back into pixels.
+// Test tools shared by the vector-output tests: a scratch folder per test process, and external
+// rasterisers (librsvg, poppler, ghostscript) turning SVG, PDF and EPS files back into pixels.
 #pragma once
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "og/render/image.h"
 #include "og/render/vector_writer.h"
 
 namespace og::vector_tools {
+
+inline std::filesystem::path FolderPath() {
+  return std::filesystem::temp_directory_path() / ("og_render_test_" + std::to_string(getpid()));
+}
+
+// The folder the files of this test process go to, removed when the tests end.
+inline std::filesystem::path Folder() {
+  static const std::filesystem::path folder = [] {
+    const std::filesystem::path f = FolderPath();
+    std::filesystem::remove_all(f);
+    std::filesystem::create_directories(f);
+    return f;
+  }();
+  return folder;
+}
+
+class RemoveFolder : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ignored;
+    std::filesystem::remove_all(FolderPath(), ignored);
+  }
+};
+inline ::testing::Environment* const kRemoveFolder = ::testing::AddGlobalTestEnvironment(new RemoveFolder);
+
+inline std::string Slurp(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline int RunTool(const std::string& command) { return std::system((command + " > /dev/null 2>&1").c_str()); }
 
 inline bool HasTool(const std::string& name) {
   return std::system(("command -v " + name + " > /dev/null 2>&1").c_str()) == 0;

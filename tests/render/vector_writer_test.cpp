@@ -22,8 +22,12 @@
 
 #include "og/core/error.h"
 
+#include "vector_tools.h"
+
 namespace og {
 namespace {
+
+using namespace vector_tools;
 
 namespace fs = std::filesystem;
 
@@ -84,39 +88,6 @@ Frame TestFrame() {
 P3d Pixel(const P2d& world) { return TestView().ToPixel(world, kWidth, kHeight); }
 
 // ---- files and tools -------------------------------------------------------------------------
-
-fs::path FolderPath() { return fs::temp_directory_path() / ("og_vector_writer_test_" + std::to_string(getpid())); }
-
-// The folder the files of this test process go to, removed when the tests end.
-fs::path Folder() {
-  static const fs::path folder = [] {
-    const fs::path f = FolderPath();
-    fs::remove_all(f);
-    fs::create_directories(f);
-    return f;
-  }();
-  return folder;
-}
-
-class RemoveFolder : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(FolderPath(), ignored);
-  }
-};
-[[maybe_unused]] ::testing::Environment* const kRemoveFolder = ::testing::AddGlobalTestEnvironment(new RemoveFolder);
-
-std::string Slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool HasTool(const std::string& name) { return std::system(("command -v " + name + " > /dev/null 2>&1").c_str()) == 0; }
-
-int RunTool(const std::string& command) { return std::system((command + " > /dev/null 2>&1").c_str()); }
 
 fs::path Write(const Frame& frame, VectorFormat format, const std::string& name) {
   const fs::path path = Folder() / name;
