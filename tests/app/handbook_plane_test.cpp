@@ -8,24 +8,12 @@
 #include "og/app/scene_runner.h"
 #include "og/geo2d/conic.h"
 #include "og/geo2d/str_l2d.h"
+#include "scene_tools.h"
 
 namespace og {
 namespace {
 
-SceneRunner Runner(const std::string& name) {
-  const SceneInfo* info = SceneRegistry::Instance().Find(name);
-  if (!info) throw std::runtime_error("no scene " + name);
-  return SceneRunner(*info);
-}
-
-// Filled discs of a colour and radius: the points a scene marked.
-std::vector<P2d> Marks(const Frame& frame, const Color& col, Real radius) {
-  std::vector<P2d> points;
-  for (const auto& item : frame.items)
-    if (const auto* a = std::get_if<CircleArc>(&item))
-      if (a->filled && a->style.color == col && std::fabs(a->radius - radius) < 1e-12) points.push_back(a->center);
-  return points;
-}
+using namespace scene_tools;
 
 std::vector<CircleArc> Circles(const Frame& frame, float weight) {
   std::vector<CircleArc> circles;
@@ -132,7 +120,6 @@ TEST(ConfocalConics, MarkedPointsAreTheIntersectionsOfTheDrawnEllipseAndHyperbol
     }
   }
 }
-
 
 std::vector<std::string> Texts(const Frame& frame) {
   std::vector<std::string> texts;

@@ -15,15 +15,12 @@
 #include "og/app/scene_state.h"
 #include "og/curves/bezier_curve.h"
 #include "og_command.h"
+#include "scene_tools.h"
 
 namespace og {
 namespace {
 
-SceneRunner Runner(const std::string& name) {
-  const SceneInfo* info = SceneRegistry::Instance().Find(name);
-  if (!info) throw std::runtime_error("no scene " + name);
-  return SceneRunner(*info);
-}
+using namespace scene_tools;
 
 // The number printed after `label` in the frame's text, NaN when there is none.
 Real Printed(const Frame& frame, const std::string& label) {
@@ -31,14 +28,6 @@ Real Printed(const Frame& frame, const std::string& label) {
     if (const auto* t = std::get_if<Text>(&item))
       if (t->text.rfind(label, 0) == 0) return std::stod(t->text.substr(label.size()));
   return std::nan("");
-}
-
-std::vector<P2d> Marks(const Frame& frame, const Color& col, Real radius) {
-  std::vector<P2d> points;
-  for (const auto& item : frame.items)
-    if (const auto* a = std::get_if<CircleArc>(&item))
-      if (a->filled && a->style.color == col && std::fabs(a->radius - radius) < 1e-12) points.push_back(a->center);
-  return points;
 }
 
 void ExpectScoresNeverIncrease(const char* scene, const char* label, int frames) {
