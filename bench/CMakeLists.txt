@@ -6,3 +6,12 @@ target_link_libraries(og_bench PRIVATE og_occ)  # OpenCASCADE side by side in sp
 # scene3d_bench.cpp draws the bare OpenGL reference itself.
 target_link_libraries(og_bench PRIVATE PkgConfig::EPOXY)
 set_target_properties(og_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# cpu_renderer_bench.cpp renders the peer figures of bench/scenes/ as user scenes, which resolve
+# the library's symbols from this program, as they do from og (tools/CMakeLists.txt).
+target_compile_definitions(og_bench PRIVATE OG_BENCH_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+set(og_bench_archives)
+foreach(layer IN ITEMS og_app og_render og_geometry og_draw og_fractals og_core)
+  list(APPEND og_bench_archives $<TARGET_FILE:${layer}>)
+endforeach()
+target_link_options(og_bench PRIVATE "LINKER:--whole-archive" ${og_bench_archives} "LINKER:--no-whole-archive")
+set_target_properties(og_bench PROPERTIES ENABLE_EXPORTS ON)

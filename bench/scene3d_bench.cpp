@@ -19,6 +19,10 @@ namespace og {
 namespace {
 
 constexpr int kWidth = 1280, kHeight = 720;
+// llvmpipe on this machine takes a few hundred frames to reach its steady pace (frame times fall
+// from about 18 ms to 13.5 ms over the first 300 frames of some_objects, in the bare program too),
+// so every benchmark below draws this many frames before it measures.
+constexpr int kWarmUpFrames = 300;
 
 const SceneInfo& SceneNamed(const char* name) {
   const SceneInfo* info = SceneRegistry::Instance().Find(name);
@@ -31,7 +35,11 @@ void BM_SceneFrame(benchmark::State& state, const char* name) {
   SceneRunner runner(SceneNamed(name));
   runner.Start();
   HeadlessGl gl(kWidth, kHeight);
-  gl.Render(runner.Draw());  // warm up: shaders, glyph atlas
+  gl.Render(runner.Draw());  // shaders, glyph atlas
+  for (int i = 0; i < kWarmUpFrames; ++i) {
+    gl.Draw(runner.Draw());
+    gl.Finish();
+  }
   for (auto _ : state) {
     gl.Draw(runner.Draw());
     gl.Finish();
@@ -49,6 +57,10 @@ void BM_SceneGlOnly(benchmark::State& state, const char* name) {
   const Frame frame = runner.Draw();
   HeadlessGl gl(kWidth, kHeight);
   gl.Render(frame);
+  for (int i = 0; i < kWarmUpFrames; ++i) {
+    gl.Draw(frame);
+    gl.Finish();
+  }
   for (auto _ : state) {
     gl.Draw(frame);
     gl.Finish();
@@ -178,13 +190,15 @@ void BM_BareGl(benchmark::State& state, const char* name, bool upload_each_frame
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glClearColor(1, 1, 1, 1);
-  for (auto _ : state) {
+  const auto draw = [&] {
     if (upload_each_frame) glBufferData(GL_ARRAY_BUFFER, bytes, all.data(), GL_STREAM_DRAW);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(triangles.size()));
     glDrawArrays(GL_LINES, static_cast<GLint>(triangles.size()), static_cast<GLsizei>(lines.size()));
     glFinish();
-  }
+  };
+  for (int i = 0; i < kWarmUpFrames; ++i) draw();
+  for (auto _ : state) draw();
   state.counters["triangles"] = static_cast<double>(triangles.size() / 3);
   state.counters["segments"] = static_cast<double>(lines.size() / 2);
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);

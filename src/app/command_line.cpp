@@ -32,6 +32,7 @@ struct RenderOptions {
   bool seeded = false;
   std::string keys;
   int fps = 30;
+  std::string renderer = "auto";
 };
 
 void AddRenderOptions(CLI::App* command, RenderOptions& o) {
@@ -43,6 +44,8 @@ void AddRenderOptions(CLI::App* command, RenderOptions& o) {
   command->add_option("--seed", o.seed, "seed of the random numbers (RandNum)");
   command->add_option("--keys", o.keys, "keys pressed, one a frame from frame 1, e.g. \"k k j . d\" ('.': none)");
   command->add_option("--fps", o.fps, "frames a second of a video (default 30)")->check(CLI::Range(1, 240));
+  command->add_option("--renderer", o.renderer,
+                      "pixels from: auto (the CPU for pictures, OpenGL for huge frames and videos), gl or cpu");
 }
 
 int Render(const std::string& scene_name, const RenderOptions& o) {
@@ -54,6 +57,7 @@ int Render(const std::string& scene_name, const RenderOptions& o) {
   job.scene = LoadScene(scene_name);
   job.out = o.out;
   job.fps = o.fps;
+  job.renderer = ParsePixelRenderer(o.renderer);
   job.first_frame = o.frames > 0 ? 1 : o.frame;
   job.frame_count = o.frames > 0 ? o.frames : 1;
   // a video without --frames shows the frames the scene is registered with

@@ -55,7 +55,7 @@ std::vector<std::string> RenderJob::Run() const {
   if (frame_count == 1) {
     std::string path = out.empty() ? scene.name + "." + Extension(format) : out;
     if (fs::is_directory(path, ec)) path = (fs::path(path) / (scene.name + "." + Extension(format))).string();
-    WriteFrame(runner.DrawFrame(first_frame), format, size.width, size.height, path);
+    WriteFrame(runner.DrawFrame(first_frame), format, size.width, size.height, path, renderer);
     written.push_back(path);
     return written;
   }
@@ -65,7 +65,7 @@ std::vector<std::string> RenderJob::Run() const {
   for (int i = 0; i < frame_count; ++i) {
     const int k = first_frame + i;
     const std::string path = (folder / NumberedName(scene.name, k, format)).string();
-    WriteFrame(runner.DrawFrame(k), format, size.width, size.height, path);
+    WriteFrame(runner.DrawFrame(k), format, size.width, size.height, path, renderer);
     written.push_back(path);
     if (progress) ShowProgress(i + 1, frame_count);
   }
@@ -85,7 +85,8 @@ std::vector<std::string> RenderJob::RunVideo(SceneRunner& runner) const {
   VideoWriter video(path, format == OutputFormat::Mp4 ? VideoFormat::Mp4 : VideoFormat::Gif, size.width, size.height,
                     fps);
   for (int i = 0; i < frame_count; ++i) {
-    video.Add(RenderImage(runner.DrawFrame(first_frame + i), size.width, size.height));
+    const PixelRenderer pixels = renderer == PixelRenderer::Cpu ? PixelRenderer::Cpu : PixelRenderer::Gl;
+    video.Add(RenderImage(runner.DrawFrame(first_frame + i), size.width, size.height, pixels));
     if (progress && frame_count > 1) ShowProgress(i + 1, frame_count);
   }
   video.Finish();

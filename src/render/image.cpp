@@ -10,6 +10,8 @@
 
 #include "og/core/atomic_file.h"
 #include "og/core/error.h"
+#include "vector/file_writer.h"
+#include "vector/png_memory.h"
 
 namespace og {
 
@@ -34,19 +36,26 @@ png_image DescribeRgba(int width, int height) {
   return description;
 }
 
+bool IsOpaque(const Image& image) {
+  std::uint8_t all = 255;
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) all &= image.rgba[i];
+  return all == 255;
+}
+
 }  // namespace
 
 void WritePng(const Image& image, const std::string& path) {
   if (!IsConsistent(image)) throw Error("cannot write " + path + ": image " + SizeText(image) + " is empty or inconsistent");
   AtomicFile file(path);
-  png_image description = DescribeRgba(image.width, image.height);
-  errno = 0;
-  if (!png_image_write_to_file(&description, file.TempPath().c_str(), 0, image.rgba.data(), 0, nullptr)) {
-    // libpng's message is generic for I/O failures; errno says what really happened (e.g. disk full).
-    std::string reason = description.message;
-    if (errno != 0) reason += std::string(" (") + std::strerror(errno) + ")";
-    png_image_free(&description);
-    throw Error("cannot write " + path + ": " + reason);
+  // Opaque pictures (all that the renderers make) need no alpha channel: a quarter less to compress.
+  const vector::PngChannels channels = IsOpaque(image) ? vector::PngChannels::Rgb : vector::PngChannels::Rgba;
+  const std::string png = vector::EncodePng(image.rgba.data(), image.width, image.height, channels, 6);
+  try {
+    vector::FileWriter out(file.TempPath());
+    out.Write(png);
+    out.Close();
+  } catch (const Error& e) {
+    throw Error("cannot write " + path + ": " + e.what());
   }
   file.Commit();
 }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "og/render/image.h"
 #include "og_command.h"
 
 namespace {
@@ -59,12 +60,33 @@ TEST(OgRender, WritesEachVectorFormat) {
   }
 }
 
+// Both pixel renderers make the same picture of a 3D scene (OpenGL on llvmpipe, and the CPU
+// rasteriser that `auto` picks for it), written as opaque RGB.
+TEST(OgRender, GlAndCpuRenderersAgree) {
+  const fs::path folder = TempFolder("renderers");
+  og::Image images[2];
+  int i = 0;
+  for (const char* renderer : {"gl", "cpu"}) {
+    const fs::path file = folder / (std::string(renderer) + ".png");
+    const Result r = Og(std::string("render torus_as_locus2 --size 400x300 --renderer ") + renderer + " --out '" +
+                        file.string() + "'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(Slurp(file)[25], 2) << "PNG colour type RGB";
+    images[i++] = og::ReadPng(file.string());
+  }
+  const og::ImageDifference d = og::CompareImages(images[0], images[1]);
+  EXPECT_LT(d.mean, 0.5);
+  EXPECT_LT(d.fraction_over, 0.001);
+}
+
 TEST(OgRender, BadInputGivesOneLineAndNoFile) {
   const fs::path folder = TempFolder("bad");
   ExpectOneLineError(Og("render no_such_scene"), "unknown scene 'no_such_scene'");
   ExpectOneLineError(Og("render circumcircle --size 0x0 --out '" + (folder / "a.png").string() + "'"), "invalid size '0x0'");
   ExpectOneLineError(Og("render circumcircle --size big --out '" + (folder / "a.png").string() + "'"), "invalid size 'big'");
   ExpectOneLineError(Og("render circumcircle --format bmp --out '" + (folder / "a.bmp").string() + "'"), "unknown format 'bmp'");
+  ExpectOneLineError(Og("render circumcircle --renderer vulkan --out '" + (folder / "a.png").string() + "'"),
+                     "unknown renderer 'vulkan'");
   ExpectOneLineError(Og("render circumcircle --out /nonexistent_og_dir/a.png"), "/nonexistent_og_dir");
   ExpectOneLineError(Og("render missing_file.cpp"), "cannot read missing_file.cpp");
   EXPECT_TRUE(fs::is_empty(folder));

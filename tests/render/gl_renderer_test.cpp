@@ -7,8 +7,11 @@
 #include <cstdlib>
 #include <limits>
 #include <set>
+#include <string>
+#include <type_traits>
 
 #include "og/core/error.h"
+#include "og/render/cpu_renderer.h"
 #include "og/render/headless_gl.h"
 #include "og/render/image.h"
 
@@ -82,6 +85,39 @@ class GlRendererTest : public ::testing::Test {
   HeadlessGl gl_{kWidth, kHeight};
 };
 
+// The facts below hold for both renderers: OpenGL, and the CPU rasteriser that follows its rules.
+struct GlTarget {
+  HeadlessGl gl{kWidth, kHeight};
+  Image Render(const Frame& frame) { return gl.Render(frame); }
+  void Draw(const Frame& frame) { gl.Draw(frame); }
+  void Resize(int width, int height) { gl.Resize(width, height); }
+};
+struct CpuTarget {
+  CpuRenderer cpu;
+  int width = kWidth, height = kHeight;
+  Image Render(const Frame& frame) { return cpu.Render(frame, width, height); }
+  void Draw(const Frame& frame) { Render(frame); }
+  void Resize(int w, int h) {
+    width = w;
+    height = h;
+  }
+};
+
+template <class Target>
+class RendererTest : public ::testing::Test {
+ protected:
+  Target target_;
+};
+using Targets = ::testing::Types<GlTarget, CpuTarget>;
+class TargetNames {
+ public:
+  template <class T>
+  static std::string GetName(int) {
+    return std::is_same_v<T, GlTarget> ? "Gl" : "Cpu";
+  }
+};
+TYPED_TEST_SUITE(RendererTest, Targets, TargetNames);
+
 // Darkness summed down one column is the line's thickness in pixels; its centroid is where it is.
 struct ColumnInk {
   double thickness = 0, centre = 0;
@@ -97,14 +133,14 @@ ColumnInk MeasureColumn(const Image& image, int x) {
   return ink;
 }
 
-TEST_F(GlRendererTest, ThickLineHasItsWeightInReferencePixels) {
+TYPED_TEST(RendererTest, ThickLineHasItsWeightInReferencePixels) {
   for (const int height : {240, 720}) {
     const int width = height * 4 / 3;
-    gl_.Resize(width, height);
+    this->target_.Resize(width, height);
     Frame frame = WhiteFrame2d();
     frame.view.window = {-12, 12, -9.3, 10.7};  // the line's row is not a pixel boundary
     frame.Add(Line({{-10, 0, 0}, {10, 0, 0}}, Black, THICK));
-    const Image image = gl_.Render(frame);
+    const Image image = this->target_.Render(frame);
     Dump(image, height == 240 ? "thick_line_240" : "thick_line_720");
 
     const P3d centre = PixelOf(frame, {0, 0, 0}, width, height);
@@ -118,10 +154,10 @@ TEST_F(GlRendererTest, ThickLineHasItsWeightInReferencePixels) {
   }
 }
 
-TEST_F(GlRendererTest, LineEndsAreRoundCaps) {
+TYPED_TEST(RendererTest, LineEndsAreRoundCaps) {
   Frame frame = WhiteFrame2d();
   frame.Add(Line({{-5, 0, 0}, {5, 0, 0}}, Black, 60));  // 20 px wide at 240 px
-  const Image image = gl_.Render(frame);
+  const Image image = this->target_.Render(frame);
   const P3d end = PixelOf(frame, {5, 0, 0});
   EXPECT_TRUE(IsDark(At(image, {end.x + 7, end.y, 0})));       // the cap reaches 10 px beyond the end
   EXPECT_TRUE(IsWhite(At(image, {end.x + 8, end.y - 8, 0})));  // but is round: its corner stays white
@@ -141,10 +177,10 @@ TEST(GlRendererEdgeTest, LineEdgesAreSmoothEvenWithoutMultisampling) {
   }
 }
 
-TEST_F(GlRendererTest, FilledDiscCoversItsArea) {
+TYPED_TEST(RendererTest, FilledDiscCoversItsArea) {
   Frame frame = WhiteFrame2d();
   frame.Add(Disc({0, 0}, 5, PureRed));
-  const Image image = gl_.Render(frame);
+  const Image image = this->target_.Render(frame);
   Dump(image, "disc");
   const Real r = 5 * frame.view.PixelsPerUnit(kWidth, kHeight);
   EXPECT_NEAR(CountIf(image, [](const auto& p) { return p[0] > 200 && p[1] < 128; }), PI * r * r, 0.05 * PI * r * r);
@@ -152,7 +188,7 @@ TEST_F(GlRendererTest, FilledDiscCoversItsArea) {
   EXPECT_TRUE(IsWhite(At(image, PixelOf(frame, {5.5, 0, 0}))));
 }
 
-TEST_F(GlRendererTest, SectorAndArcOutline) {
+TYPED_TEST(RendererTest, SectorAndArcOutline) {
   Frame frame = WhiteFrame2d();
   CircleArc sector = Disc({0, 0}, 8, PureRed);
   sector.start = 0;
@@ -163,7 +199,7 @@ TEST_F(GlRendererTest, SectorAndArcOutline) {
   outline.radius = 6;
   outline.style = Colored(PureBlue, 6);
   frame.Add(outline);
-  const Image image = gl_.Render(frame);
+  const Image image = this->target_.Render(frame);
   EXPECT_TRUE(IsRed(At(image, PixelOf(frame, {3, 3, 0}))));
   EXPECT_TRUE(IsWhite(At(image, PixelOf(frame, {-3, -3, 0}))));
   EXPECT_TRUE(AnyNear(image, PixelOf(frame, {-6, 0, 0}), IsBlue));  // full circle outline, also outside the sector
@@ -171,7 +207,7 @@ TEST_F(GlRendererTest, SectorAndArcOutline) {
   EXPECT_FALSE(AnyNear(image, PixelOf(frame, {0, -6.5, 0}), IsBlue));  // 2 px wide, not more
 }
 
-TEST_F(GlRendererTest, NonConvexPolygonWithHoleLeavesTheHoleWhite) {
+TYPED_TEST(RendererTest, NonConvexPolygonWithHoleLeavesTheHoleWhite) {
   Frame frame = WhiteFrame2d();
   FilledPolygon polygon;
   // A "U" with a square hole in its base; the notch between the arms is concave.
@@ -179,7 +215,7 @@ TEST_F(GlRendererTest, NonConvexPolygonWithHoleLeavesTheHoleWhite) {
   polygon.loops.push_back({{-2, -6, 0}, {2, -6, 0}, {2, -4, 0}, {-2, -4, 0}});
   polygon.style = Colored(PureRed);
   frame.Add(polygon);
-  const Image image = gl_.Render(frame);
+  const Image image = this->target_.Render(frame);
   Dump(image, "polygon");
   EXPECT_TRUE(IsWhite(At(image, PixelOf(frame, {0, -5, 0}))));  // the hole
   EXPECT_TRUE(IsWhite(At(image, PixelOf(frame, {0, 4, 0}))));   // the notch
@@ -188,13 +224,13 @@ TEST_F(GlRendererTest, NonConvexPolygonWithHoleLeavesTheHoleWhite) {
   EXPECT_TRUE(IsRed(At(image, PixelOf(frame, {-5, -5, 0}))));   // base beside the hole
 }
 
-TEST_F(GlRendererTest, LaterItemsCoverEarlierOnesAcrossBatches) {
+TYPED_TEST(RendererTest, LaterItemsCoverEarlierOnesAcrossBatches) {
   const P3d overlap{0, 0, 0};
   {
     Frame frame = WhiteFrame2d();
     frame.Add(Disc({-2, 0}, 4, PureRed));
     frame.Add(Disc({2, 0}, 4, PureBlue));
-    const Image image = gl_.Render(frame);
+    const Image image = this->target_.Render(frame);
     Dump(image, "discs");
     EXPECT_TRUE(IsBlue(At(image, PixelOf(frame, overlap))));
   }
@@ -202,13 +238,13 @@ TEST_F(GlRendererTest, LaterItemsCoverEarlierOnesAcrossBatches) {
     Frame frame = WhiteFrame2d();
     frame.Add(Disc({0, 0}, 4, PureRed));
     frame.Add(Line({{-6, 0, 0}, {6, 0, 0}}, PureBlue, 30));
-    EXPECT_TRUE(IsBlue(At(gl_.Render(frame), PixelOf(frame, overlap))));
+    EXPECT_TRUE(IsBlue(At(this->target_.Render(frame), PixelOf(frame, overlap))));
     std::swap(frame.items[0], frame.items[1]);
-    EXPECT_TRUE(IsRed(At(gl_.Render(frame), PixelOf(frame, overlap))));
+    EXPECT_TRUE(IsRed(At(this->target_.Render(frame), PixelOf(frame, overlap))));
   }
 }
 
-TEST_F(GlRendererTest, TranslucentColoursBlendInFrameOrder) {
+TYPED_TEST(RendererTest, TranslucentColoursBlendInFrameOrder) {
   Frame frame = WhiteFrame2d();
   frame.Add(Disc({0, 0}, 4, PureRed));
   Color half_blue = PureBlue;
@@ -216,7 +252,7 @@ TEST_F(GlRendererTest, TranslucentColoursBlendInFrameOrder) {
   frame.Add(Disc({0, 0}, 2, half_blue));
   frame.Add(Line({{-6, -3, 0}, {6, -3, 0}}, half_blue, 30));
   frame.Add(Disc({0, -3}, 1, PureRed));  // opaque, after the translucent line: stays pure red
-  const Image image = gl_.Render(frame);
+  const Image image = this->target_.Render(frame);
   Dump(image, "translucent");
   const auto mixed = At(image, PixelOf(frame, {0, 0.5, 0}));
   EXPECT_NEAR(mixed[0], 128, 12);
@@ -228,18 +264,18 @@ TEST_F(GlRendererTest, TranslucentColoursBlendInFrameOrder) {
   // Joins of a translucent polyline are blended once, not twice.
   Frame zigzag = WhiteFrame2d();
   zigzag.Add(Line({{-6, 0, 0}, {0, 0, 0}, {0, 6, 0}}, half_blue, 30));
-  const Image z = gl_.Render(zigzag);
+  const Image z = this->target_.Render(zigzag);
   EXPECT_EQ(int{At(z, PixelOf(zigzag, {0, 0, 0}))[0]}, int{At(z, PixelOf(zigzag, {-3, 0, 0}))[0]});
 }
 
-TEST_F(GlRendererTest, GreekTextDrawsInkAtItsAnchor) {
+TYPED_TEST(RendererTest, GreekTextDrawsInkAtItsAnchor) {
   Frame frame = WhiteFrame2d();
   Text text;
   text.position = {0, 0, 0};
   text.text = "γ";
   text.size = 90;  // 30 px at 240 px
   frame.Add(text);
-  const Image image = gl_.Render(frame);
+  const Image image = this->target_.Render(frame);
   Dump(image, "gamma");
   const P3d anchor = PixelOf(frame, {0, 0, 0});
   int near = 0, far = 0;
@@ -253,7 +289,7 @@ TEST_F(GlRendererTest, GreekTextDrawsInkAtItsAnchor) {
   EXPECT_EQ(far, 0);
 }
 
-TEST_F(GlRendererTest, AlignedTextAndSymbols) {
+TYPED_TEST(RendererTest, AlignedTextAndSymbols) {
   Frame frame = WhiteFrame2d();
   Text text;
   text.position = {0, 0, 0};
@@ -261,7 +297,7 @@ TEST_F(GlRendererTest, AlignedTextAndSymbols) {
   text.size = 60;
   text.align = TextAlign::Right;
   frame.Add(text);
-  const Image image = gl_.Render(frame);
+  const Image image = this->target_.Render(frame);
   Dump(image, "text_right");
   const P3d anchor = PixelOf(frame, {0, 0, 0});
   int left = 0, right = 0;
@@ -290,13 +326,13 @@ Mesh Triangle(P3d a, P3d b, P3d c, const Color& color) {
   return mesh;
 }
 
-TEST_F(GlRendererTest, MeshFacingTheLightIsBrighter) {
+TYPED_TEST(RendererTest, MeshFacingTheLightIsBrighter) {
   Frame frame = Frame3d();
   const Color grey{0.8f, 0.8f, 0.8f};
   // Both face the camera; the left one is turned toward the light (+x), the right one away.
   frame.Add(Triangle({-7, -2, -3}, {-3, 2, -3}, {-5, 0, 3}, grey));
   frame.Add(Triangle({3, 2, -3}, {7, -2, -3}, {5, 0, 3}, grey));
-  const Image image = gl_.Render(frame);
+  const Image image = this->target_.Render(frame);
   Dump(image, "mesh");
   const int lit = Luminance(At(image, PixelOf(frame, {-5, 0, -1})));
   const int unlit = Luminance(At(image, PixelOf(frame, {5, 0, -1})));
@@ -304,14 +340,14 @@ TEST_F(GlRendererTest, MeshFacingTheLightIsBrighter) {
   EXPECT_NEAR(unlit, 0.8 * 0.3 * 255, 10);  // ambient only
 }
 
-TEST_F(GlRendererTest, DepthHidesFartherSurfacesButNotItemsOnTop) {
+TYPED_TEST(RendererTest, DepthHidesFartherSurfacesButNotItemsOnTop) {
   Frame frame = Frame3d();
   frame.Add(Triangle({-4, -5, -4}, {4, -5, -4}, {0, -5, 4}, PureRed));  // near
   frame.Add(Triangle({-6, 5, -6}, {6, 5, -6}, {0, 5, 6}, PureBlue));    // far, drawn later
   Polyline on_top = Line({{-8, 10, 0}, {8, 10, 0}}, PureGreen, 20);      // behind both, but on top
   on_top.style.zbuffer = false;
   frame.Add(on_top);
-  const Image image = gl_.Render(frame);
+  const Image image = this->target_.Render(frame);
   Dump(image, "depth");
   const auto centre = At(image, PixelOf(frame, {0, -5, -1}));
   EXPECT_GT(centre[0], 50);  // the red triangle, shaded
@@ -321,7 +357,7 @@ TEST_F(GlRendererTest, DepthHidesFartherSurfacesButNotItemsOnTop) {
   EXPECT_LT(line[0], 30);
 }
 
-TEST_F(GlRendererTest, ADenseThickChainInSpaceHasNoLightSpecksAtItsJoints) {
+TYPED_TEST(RendererTest, ADenseThickChainInSpaceHasNoLightSpecksAtItsJoints) {
   Frame frame = Frame3d();
   // An ellipse turned out of the image plane, so neighbouring segments lie at different depths.
   std::vector<P3d> points;
@@ -331,7 +367,7 @@ TEST_F(GlRendererTest, ADenseThickChainInSpaceHasNoLightSpecksAtItsJoints) {
     points.emplace_back(8 * std::cos(t), 6 * std::sin(t), 5 * std::sin(t));
   }
   frame.Add(Line(points, PureRed, 10));  // 3.3 pixels wide at 240 pixels height
-  const Image image = gl_.Render(frame);
+  const Image image = this->target_.Render(frame);
   Dump(image, "dense_chain");
   int probes = 0, light = 0;
   for (int i = 0; i < n; i += 7, ++probes) {
@@ -341,7 +377,7 @@ TEST_F(GlRendererTest, ADenseThickChainInSpaceHasNoLightSpecksAtItsJoints) {
   EXPECT_EQ(light, 0) << "of " << probes << " pixels on the centre line";
 }
 
-TEST_F(GlRendererTest, NonFinitePointsAreSkipped) {
+TYPED_TEST(RendererTest, NonFinitePointsAreSkipped) {
   Frame frame = WhiteFrame2d();
   frame.Add(Line({{-5, 0, 0}, {kNaN, 0, 0}, {5, 0, 0}}, Black, 10));  // both segments touch NaN
   frame.Add(Line({{1e300, 0, 0}, {0, 5, 0}}, Black, 10));              // beyond float range
@@ -357,25 +393,25 @@ TEST_F(GlRendererTest, NonFinitePointsAreSkipped) {
   text.position = {kNaN, 0, 0};
   text.text = "x";
   frame.Add(text);
-  const Image image = gl_.Render(frame);
+  const Image image = this->target_.Render(frame);
   EXPECT_EQ(CountIf(image, IsWhite), kWidth * kHeight);
 
   frame.Add(Line({{-5, 5, 0}, {5, 5, 0}, {kNaN, kNaN, 0}}, Black, 10));  // the finite segment shows
-  EXPECT_TRUE(IsDark(At(gl_.Render(frame), PixelOf(frame, {0, 5, 0}))));
+  EXPECT_TRUE(IsDark(At(this->target_.Render(frame), PixelOf(frame, {0, 5, 0}))));
 }
 
-TEST_F(GlRendererTest, BrokenCameraShowsOnlyTheBackground) {
+TYPED_TEST(RendererTest, BrokenCameraShowsOnlyTheBackground) {
   Frame frame = Frame3d();
   frame.background = PureWhite;
   frame.Add(Triangle({-4, 0, -4}, {4, 0, -4}, {0, 0, 4}, Black));
   frame.view.camera.ortho = true;
   frame.view.camera.ortho_height = 0;  // an infinite scale
-  EXPECT_EQ(CountIf(gl_.Render(frame), IsWhite), kWidth * kHeight);
+  EXPECT_EQ(CountIf(this->target_.Render(frame), IsWhite), kWidth * kHeight);
   frame.view.camera.ortho = false;
   frame.view.camera.eye = frame.view.camera.target;  // the view itself refuses this one
-  EXPECT_THROW(gl_.Draw(frame), Error);
+  EXPECT_THROW(this->target_.Draw(frame), Error);
   frame.view.camera.eye = {0, -30, 0};
-  EXPECT_LT(CountIf(gl_.Render(frame), IsWhite), kWidth * kHeight);  // and the renderer carries on
+  EXPECT_LT(CountIf(this->target_.Render(frame), IsWhite), kWidth * kHeight);  // and the renderer carries on
 }
 
 TEST(HeadlessGlTest, InvalidSizesThrow) {

@@ -27,6 +27,8 @@ struct RenderJob {
   bool progress = true; // a progress bar on stderr for more than one frame
   std::vector<int> keys; // scripted keys, one a frame from frame 1 (SceneRunner::SetKeys)
   int fps = 30;          // frames a second of a video
+  // What makes the pixels of PNG files; videos use OpenGL unless Cpu is asked for.
+  PixelRenderer renderer = PixelRenderer::Auto;
 
   // Writes the files and returns their paths. Mp4 and Gif: all frames into one video file.
   std::vector<std::string> Run() const;

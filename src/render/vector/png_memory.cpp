@@ -44,6 +44,9 @@ std::string EncodePng(const std::uint8_t* rgba, int width, int height, PngChanne
   }
   png_set_write_fn(png, &out, Append, Flush);
   png_set_compression_level(png, level);
+  // No row filters: on rendered pictures (flat areas, lines, shading, fractal colours) zlib alone
+  // gives files as small as libpng's adaptive filtering, or smaller, in a third of the time.
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   const int type = channels == PngChannels::Rgb ? PNG_COLOR_TYPE_RGB
                    : channels == PngChannels::Rgba ? PNG_COLOR_TYPE_RGB_ALPHA
                                                    : PNG_COLOR_TYPE_GRAY;

@@ -1,0 +1,142 @@
+#include "og/render/cpu_renderer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../gl/frame_batcher.h"
+#include "glyph_stage.h"
+#include "image_stage.h"
+#include "og/core/error.h"
+#include "sample_buffer.h"
+#include "segment_stage.h"
+#include "triangle_stage.h"
+
+namespace og {
+
+namespace {
+
+constexpr int kMaxSize = 16384;
+constexpr int kMaxThreads = 8;
+
+void RequireValidSize(int width, int height) {
+  if (width <= 0 || height <= 0 || width > kMaxSize || height > kMaxSize)
+    throw Error("CpuRenderer: image size " + std::to_string(width) + "x" + std::to_string(height) + " is invalid");
+}
+
+int ThreadsFor(int bands) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::clamp(std::min(cores, bands), 1, kMaxThreads);
+}
+
+}  // namespace
+
+struct CpuRenderer::Impl {
+  explicit Impl(int s) : samples(s >= 4 ? 4 : 1), atlas(OG_FONT_FILE) {}
+
+  Image Render(const Frame& frame, int width, int height);
+  // Everything GlRenderer draws, as draw calls in its order and with its GL state.
+  void PrepareCommands(const gl::FrameBatches& batches, const cpu::Uniforms& u, const cpu::BandLayout& layout);
+  void PrepareTranslucentRun(const gl::FrameBatches& batches, const gl::BatchRun& run, const cpu::Uniforms& u,
+                             const cpu::BandLayout& layout);
+
+  int samples;
+  gl::GlyphAtlas atlas;
+  gl::FrameBatcher batcher;
+  cpu::ImageStage images;
+  std::vector<std::unique_ptr<cpu::DrawCommand>> commands;
+};
+
+CpuRenderer::CpuRenderer(int samples) : impl_(std::make_unique<Impl>(samples)) {}
+
+CpuRenderer::~CpuRenderer() = default;
+
+Image CpuRenderer::Render(const Frame& frame, int width, int height) {
+  RequireValidSize(width, height);
+  return impl_->Render(frame, width, height);
+}
+
+Image CpuRenderer::Impl::Render(const Frame& frame, int width, int height) {
+  const gl::FrameBatches& batches = batcher.Build(frame, width, height, atlas);
+  const cpu::Uniforms u = cpu::Uniforms::For(frame, width, height, samples);
+  const cpu::BandLayout layout = cpu::BandLayout::For(width, height, samples);
+  images.Prepare(batches);
+  PrepareCommands(batches, u, layout);
+
+  // Bands are taken by the threads one after the other; each fills its band with every draw
+  // call in order, so the picture does not depend on the number of threads.
+  Image image(width, height);
+  const Color background = frame.background.none ? PureWhite : frame.background;
+  std::atomic<int> next{0};
+  const auto work = [&] {
+    cpu::SampleBuffer target(width, layout.rows, samples);
+    for (int b = next++; b < layout.Count(); b = next++) {
+      const cpu::Band band{b, b * layout.rows, std::min(height, (b + 1) * layout.rows)};
+      target.Begin(band.y0, band.y1 - band.y0, background, 1.0f);
+      for (const auto& command : commands) command->Draw(band, target);
+      target.Resolve(image);
+    }
+  };
+  {
+    std::vector<std::jthread> workers;
+    for (int k = 1; k < ThreadsFor(layout.Count()); ++k) workers.emplace_back(work);
+    work();
+  }
+  commands.clear();
+  return image;
+}
+
+void CpuRenderer::Impl::PrepareCommands(const gl::FrameBatches& b, const cpu::Uniforms& u,
+                                        const cpu::BandLayout& layout) {
+  using cpu::Blend;
+  using cpu::DepthFunc;
+  using Mode = cpu::SegmentStage::Mode;
+  commands.clear();
+  const cpu::MergeState opaque{DepthFunc::LessEqual, true, Blend::None};
+  commands.push_back(cpu::TriangleStage::Prepare(b.opaque_triangles, 0, b.opaque_triangles.size(), u, layout, opaque));
+  commands.push_back(images.Prepare(b.opaque_images, 0, b.opaque_images.size(), u, layout, opaque));
+  // Line rims are blended (alpha = coverage); in 3D cores first, then rims without depth writes
+  // (see GlRenderer::Impl::DrawOpaque for why).
+  const auto lines = cpu::SegmentStage::Prepare(b.opaque_segments, 0, b.opaque_segments.size(), u, layout);
+  if (!u.clip_near) {
+    commands.push_back(cpu::SegmentStage::Command(lines, Mode::All, samples, {DepthFunc::LessEqual, true, Blend::Alpha}));
+  } else {
+    commands.push_back(cpu::SegmentStage::Command(lines, Mode::Cores, samples, {DepthFunc::LessEqual, true, Blend::Alpha}));
+    commands.push_back(cpu::SegmentStage::Command(lines, Mode::Rims, samples, {DepthFunc::LessEqual, false, Blend::Alpha}));
+  }
+  // Truly depth-tested translucent parts first: items on top must blend over them.
+  for (const bool layered : {false, true})
+    for (const gl::BatchRun& run : b.translucent_runs)
+      if (run.layered == layered) PrepareTranslucentRun(b, run, u, layout);
+}
+
+void CpuRenderer::Impl::PrepareTranslucentRun(const gl::FrameBatches& b, const gl::BatchRun& run,
+                                              const cpu::Uniforms& u, const cpu::BandLayout& layout) {
+  // A layered item writes its depth and tests with "less", so it blends only once where its own
+  // parts overlap; segments can do so only when their coverage is a sample mask.
+  const bool segments_may = run.kind == gl::BatchKind::Segments && u.samples > 1;
+  const bool writes =
+      run.layered && (run.kind == gl::BatchKind::Triangles || run.kind == gl::BatchKind::Images || segments_may);
+  cpu::MergeState state{writes ? cpu::DepthFunc::Less : cpu::DepthFunc::LessEqual, writes, cpu::Blend::Alpha};
+  switch (run.kind) {
+    case gl::BatchKind::Segments: {
+      const auto prepared = cpu::SegmentStage::Prepare(b.translucent_segments, run.first, run.count, u, layout);
+      commands.push_back(cpu::SegmentStage::Command(prepared, cpu::SegmentStage::Mode::Translucent, samples, state));
+      break;
+    }
+    case gl::BatchKind::Triangles:
+      commands.push_back(cpu::TriangleStage::Prepare(b.translucent_triangles, run.first, run.count, u, layout, state));
+      break;
+    case gl::BatchKind::Glyphs:
+      commands.push_back(cpu::GlyphStage::Prepare(b.glyphs, run.first, run.count, atlas, u, layout, state));
+      break;
+    case gl::BatchKind::Images:
+      state.blend = cpu::Blend::Premultiplied;
+      commands.push_back(images.Prepare(b.translucent_images, run.first, run.count, u, layout, state));
+      break;
+  }
+}
+
+}  // namespace og

@@ -1,0 +1,38 @@
+// ImageStage: the CPU twin of the image pipeline — a pixel image as a textured quad: nearest
+// texels when enlarged (or at 1:1), trilinear from box-filtered mipmaps when reduced,
+// premultiplied colours for images with transparent pixels.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+#include "../gl/frame_batches.h"
+#include "rasteriser.h"
+#include "uniforms.h"
+
+namespace og::cpu {
+
+class ImageStage {
+ public:
+  // Prepares the textures of this frame's images (kept from the last frame when unchanged).
+  void Prepare(const gl::FrameBatches& batches);
+  // The draw call of quads [first, first + count); the textures must stay until it is drawn.
+  std::unique_ptr<DrawCommand> Prepare(const std::vector<gl::ImageQuad>& quads, std::size_t first, std::size_t count,
+                                       const Uniforms& u, const BandLayout& layout, const MergeState& state) const;
+
+  // One image with its mipmap levels, RGBA bytes (premultiplied where the image has transparency).
+  struct Texture {
+    std::shared_ptr<const std::vector<std::uint8_t>> source;  // keeps the key's address unique
+    std::vector<std::vector<std::uint8_t>> levels;
+    std::vector<int> widths, heights;
+    std::uint64_t frame = 0;
+  };
+
+ private:
+  std::unordered_map<const void*, Texture> textures_;
+  std::uint64_t frame_ = 0;
+};
+
+}  // namespace og::cpu

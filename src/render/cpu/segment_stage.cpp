@@ -1,0 +1,115 @@
+#include "segment_stage.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace og::cpu {
+
+namespace {
+
+using Capsule = SegmentStage::Capsule;
+using Mode = SegmentStage::Mode;
+
+Vec4 ToClip(const float (&p)[3], float offset, const Uniforms& u) {
+  const V3d world = ToV3d(p) + static_cast<Real>(offset) * u.TowardEye(ToV3d(p));
+  return u.world_to_clip.Apply(P3d(world.x, world.y, world.z));
+}
+
+// Moves a clip-space end point that lies in front of the near plane onto it, along the segment.
+Vec4 ClipToNear(const Vec4& p, const Vec4& other, bool clip_near) {
+  const double dp = p.z + p.w, dother = other.z + other.w;
+  if (!(clip_near && dp < 0 && dother > 0)) return p;
+  const double t = dp / (dp - dother);
+  return {p.x + t * (other.x - p.x), p.y + t * (other.y - p.y), p.z + t * (other.z - p.z), p.w + t * (other.w - p.w)};
+}
+
+// The fragment shader; the flat value is the segment's index among the capsules.
+struct Shade {
+  std::shared_ptr<const std::vector<Capsule>> capsules;
+  Mode mode;
+  int samples;
+
+  bool operator()(int px, int py, const TriangleWeights&, const float (&)[3], float (&rgba)[4], unsigned& mask,
+                  std::uint32_t index) const {
+    const Capsule& k = (*capsules)[index];
+    const double x = px + 0.5, y = py + 0.5;
+    const double abx = k.bx - k.ax, aby = k.by - k.ay;
+    const double t = std::clamp(((x - k.ax) * abx + (y - k.ay) * aby) / std::max(abx * abx + aby * aby, 1e-12), 0.0, 1.0);
+    const double d = std::hypot(x - (k.ax + t * abx), y - (k.ay + t * aby));
+    // Lines thinner than a pixel are drawn one pixel wide and correspondingly fainter.
+    double coverage = std::clamp(std::max(k.half_width, 0.5) + 0.5 - d, 0.0, 1.0) * std::min(1.0, 2.0 * k.half_width);
+    if (coverage <= 0) return false;
+    if ((mode == Mode::Cores && coverage < 0.5) || (mode == Mode::Rims && coverage >= 0.5)) return false;
+    if (mode == Mode::Cores) coverage = 1;
+    std::copy(k.rgba, k.rgba + 4, rgba);
+    if (mode == Mode::Translucent && samples > 1) {
+      const int n = static_cast<int>(coverage * samples + 0.5);
+      if (n == 0) return false;
+      mask &= (1u << n) - 1;
+      return true;
+    }
+    rgba[3] = static_cast<float>(k.rgba[3] * coverage);
+    return true;
+  }
+};
+
+// The vertex shader for one segment: its capsule, and its quad (as clip-space corners) added.
+void AddSegment(const gl::SegmentInstance& s, const Uniforms& u, Geometry& geometry, std::vector<Capsule>& capsules) {
+  const Vec4 c0 = ToClip(s.p0, s.offset, u), c1 = ToClip(s.p1, s.offset, u);
+  if (u.clip_near && c0.z + c0.w < 0 && c1.z + c1.w < 0) return;  // wholly behind the near plane
+  const Vec4 n0 = ClipToNear(c0, c1, u.clip_near), n1 = ClipToNear(c1, c0, u.clip_near);
+  Capsule k;
+  k.ax = (n0.x / n0.w * 0.5 + 0.5) * u.viewport[0];
+  k.ay = (n0.y / n0.w * 0.5 + 0.5) * u.viewport[1];
+  k.bx = (n1.x / n1.w * 0.5 + 0.5) * u.viewport[0];
+  k.by = (n1.y / n1.w * 0.5 + 0.5) * u.viewport[1];
+  k.half_width = s.half_width;
+  for (int i = 0; i < 4; ++i) k.rgba[i] = Unorm(s.color[i]);
+  if (!std::isfinite(k.ax) || !std::isfinite(k.ay) || !std::isfinite(k.bx) || !std::isfinite(k.by)) return;
+
+  // The quad covers the capsule plus one pixel for the antialiased rim.
+  double dx = k.bx - k.ax, dy = k.by - k.ay;
+  const double length = std::hypot(dx, dy);
+  if (length > 1e-6) {
+    dx /= length;
+    dy /= length;
+  } else {
+    dx = 1;
+    dy = 0;
+  }
+  const double r = std::max(k.half_width, 0.5) + 1.0;
+  const double z0 = LayerDepth(n0.z / n0.w, s.layer), z1 = LayerDepth(n1.z / n1.w, s.layer);
+  ClipVertex corner[4];
+  for (int i = 0; i < 4; ++i) {
+    const bool at_end = i >= 2;
+    const double side = (i & 1) == 0 ? -1.0 : 1.0;
+    const double x = (at_end ? k.bx + dx * r : k.ax - dx * r) - dy * side * r;
+    const double y = (at_end ? k.by + dy * r : k.ay - dy * r) + dx * side * r;
+    corner[i].c[0] = x / u.viewport[0] * 2 - 1;
+    corner[i].c[1] = y / u.viewport[1] * 2 - 1;
+    corner[i].c[2] = at_end ? z1 : z0;
+    corner[i].c[3] = 1;
+  }
+  const auto index = static_cast<std::uint32_t>(capsules.size());
+  capsules.push_back(k);
+  geometry.Add(Clip(corner[0], corner[1], corner[2], false), index);
+  geometry.Add(Clip(corner[2], corner[1], corner[3], false), index);
+}
+
+}  // namespace
+
+SegmentStage::Prepared SegmentStage::Prepare(const std::vector<gl::SegmentInstance>& segments, std::size_t first,
+                                             std::size_t count, const Uniforms& u, const BandLayout& layout) {
+  auto geometry = std::make_shared<Geometry>(layout, 0);
+  auto capsules = std::make_shared<std::vector<Capsule>>();
+  capsules->reserve(count);
+  for (std::size_t i = first; i < first + count && i < segments.size(); ++i) AddSegment(segments[i], u, *geometry, *capsules);
+  return {std::move(geometry), std::move(capsules)};
+}
+
+std::unique_ptr<DrawCommand> SegmentStage::Command(const Prepared& prepared, Mode mode, int samples,
+                                                   const MergeState& state) {
+  return MakeCommand(prepared.geometry, Shade{prepared.capsules, mode, samples}, state);
+}
+
+}  // namespace og::cpu

@@ -1,0 +1,38 @@
+// SegmentStage: the CPU twin of the segment pipeline — every segment a screen-space quad around a
+// capsule with round caps, its coverage an antialiased distance at the pixel centre.
+#pragma once
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "../gl/frame_batches.h"
+#include "rasteriser.h"
+#include "uniforms.h"
+
+namespace og::cpu {
+
+class SegmentStage {
+ public:
+  // Which fragments a draw call keeps, as the shader's u_coverage_pass and OG_TRANSLUCENT: all
+  // (2D), the cores of opaque 3D lines (coverage ≥ ½, drawn solid), their rims, or translucent
+  // lines (coverage as a sample mask when there are several samples).
+  enum class Mode { All, Cores, Rims, Translucent };
+
+  // The segment's ends in window pixels and its flat values: the vertex shader's outputs.
+  struct Capsule {
+    double ax, ay, bx, by;
+    double half_width;
+    float rgba[4];
+  };
+
+  // The quads of segments [first, first + count), to be drawn by one or more Commands.
+  struct Prepared {
+    std::shared_ptr<const Geometry> geometry;
+    std::shared_ptr<const std::vector<Capsule>> capsules;
+  };
+  static Prepared Prepare(const std::vector<gl::SegmentInstance>& segments, std::size_t first, std::size_t count,
+                          const Uniforms& u, const BandLayout& layout);
+  static std::unique_ptr<DrawCommand> Command(const Prepared& prepared, Mode mode, int samples, const MergeState& state);
+};
+
+}  // namespace og::cpu

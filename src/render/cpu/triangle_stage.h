@@ -1,0 +1,21 @@
+// TriangleStage: the CPU twin of the triangle pipeline — filled 2D areas and lit meshes
+// (ambient, diffuse, and the specular term of REFLECTING surfaces, two-sided).
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "../gl/frame_batches.h"
+#include "rasteriser.h"
+#include "uniforms.h"
+
+namespace og::cpu {
+
+class TriangleStage {
+ public:
+  // The draw call of vertices [first, first + count) of `vertices`, three a triangle.
+  static std::unique_ptr<DrawCommand> Prepare(const std::vector<gl::TriangleVertex>& vertices, std::size_t first,
+                                              std::size_t count, const Uniforms& u, const BandLayout& layout,
+                                              const MergeState& state);
+};
+
+}  // namespace og::cpu

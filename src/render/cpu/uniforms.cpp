@@ -1,0 +1,31 @@
+#include "uniforms.h"
+
+namespace og::cpu {
+
+namespace {
+
+// A unit vector, or `fallback` for the zero vector (or garbage), as GlRenderer's uniforms.
+V3d UnitOr(const V3d& v, const V3d& fallback) {
+  const Real length = v.Length();
+  return length > 0 && std::isfinite(length) ? v / length : fallback;
+}
+
+}  // namespace
+
+Uniforms Uniforms::For(const Frame& frame, int width, int height, int samples) {
+  Uniforms u;
+  u.world_to_clip = frame.view.WorldToClip(width, height);
+  u.viewport[0] = width;
+  u.viewport[1] = height;
+  const Camera& camera = frame.view.camera;
+  const bool is_2d = frame.view.Is2d();
+  u.eye = is_2d ? V3d(0, 0, 0) : camera.eye.ToVector();
+  u.toward_eye = is_2d ? V3d(0, 0, 1) : UnitOr(camera.eye - camera.target, V3d(0, 0, 1));
+  u.light = UnitOr(frame.light, V3d(0, 0, 1));
+  u.ortho = is_2d || camera.ortho;
+  u.clip_near = !is_2d;
+  u.samples = samples;
+  return u;
+}
+
+}  // namespace og::cpu
