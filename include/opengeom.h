@@ -55,6 +55,7 @@
 #include "og/geo3d/conic3d.h"
 #include "og/geo3d/cubic_spline3d.h"
 #include "og/geo3d/drawing3d.h"
+#include "og/geo3d/l3d.h"
 #include "og/geo3d/o3d.h"
 #include "og/geo3d/param_curve3d.h"
 #include "og/geo3d/param_surface.h"

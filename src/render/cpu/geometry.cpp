@@ -23,24 +23,31 @@ BandLayout BandLayout::For(int width, int height, int samples) {
 Geometry::Geometry(const BandLayout& layout, int stride)
     : layout_(layout), stride_(stride), bins_(static_cast<std::size_t>(layout.Count())) {}
 
+void Geometry::Reserve(std::size_t n) {
+  triangles_.reserve(n);
+  attributes_.reserve(n * 3 * static_cast<std::size_t>(stride_));
+}
+
 void Geometry::Add(const ClipPolygon& polygon, std::uint32_t flat) {
   if (polygon.count < 3) return;
   ScreenCorner s[10];
   for (int i = 0; i < polygon.count; ++i) {
     const ClipVertex& v = polygon.corners[i];
     const double inv_w = 1.0 / v.c[3];
-    s[i].x = (v.c[0] * inv_w * 0.5 + 0.5) * layout_.width;
-    s[i].y = (v.c[1] * inv_w * 0.5 + 0.5) * layout_.height;
+    const double x = (v.c[0] * inv_w * 0.5 + 0.5) * layout_.width, y = (v.c[1] * inv_w * 0.5 + 0.5) * layout_.height;
+    // The guard band keeps x and y within a few view sizes; anything else is garbage.
+    if (!(std::fabs(x) < 1e6) || !(std::fabs(y) < 1e6) || !std::isfinite(inv_w)) return;
+    s[i].x = static_cast<std::int32_t>(std::lround(x * 256));
+    s[i].y = static_cast<std::int32_t>(std::lround(y * 256));
     s[i].depth = static_cast<float>(v.c[2] * inv_w * 0.5 + 0.5);
-    s[i].inv_w = inv_w;
-    if (!std::isfinite(s[i].x) || !std::isfinite(s[i].y) || !std::isfinite(inv_w)) return;
+    s[i].inv_w = static_cast<float>(inv_w);
   }
   for (int i = 1; i + 1 < polygon.count; ++i) {
     const int corner[3] = {0, i, i + 1};
     ScreenTriangle t;
     t.attributes = static_cast<std::uint32_t>(attributes_.size());
     t.flat = flat;
-    double y_low = s[0].y, y_high = s[0].y;
+    std::int32_t y_low = s[0].y, y_high = s[0].y;
     for (int k = 0; k < 3; ++k) {
       t.v[k] = s[corner[k]];
       y_low = std::min(y_low, t.v[k].y);
@@ -49,8 +56,8 @@ void Geometry::Add(const ClipPolygon& polygon, std::uint32_t flat) {
       attributes_.insert(attributes_.end(), a, a + stride_);
     }
     // Rows whose samples the triangle may cover.
-    const int first = std::max(0, static_cast<int>(std::floor(y_low)) / layout_.rows);
-    const int last = std::min(layout_.Count() - 1, static_cast<int>(std::floor(y_high)) / layout_.rows);
+    const int first = std::max(0, (y_low >> 8) / layout_.rows);
+    const int last = std::min(layout_.Count() - 1, (y_high >> 8) / layout_.rows);
     if (y_high < 0 || first > last) continue;
     const auto index = static_cast<std::uint32_t>(triangles_.size());
     triangles_.push_back(t);

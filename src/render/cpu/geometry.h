@@ -15,11 +15,12 @@ struct BandLayout {
   static BandLayout For(int width, int height, int samples);
 };
 
-// A corner in window coordinates (x right, y up, pixels), window depth and 1/w.
+// A corner in window coordinates (x right, y up) snapped to 1/256 pixel as GL snaps it, window
+// depth and 1/w. Small, as a million segments make two million triangles.
 struct ScreenCorner {
-  double x = 0, y = 0;
+  std::int32_t x = 0, y = 0;  // 1/256 pixel
   float depth = 0;
-  double inv_w = 1;
+  float inv_w = 1;
 };
 
 struct ScreenTriangle {
@@ -32,6 +33,8 @@ class Geometry {
  public:
   Geometry(const BandLayout& layout, int stride);
 
+  // Room for n triangles, so that large batches grow without copying.
+  void Reserve(std::size_t n);
   // Adds a clipped polygon (as a fan) whose attributes 0..stride−1 are used.
   void Add(const ClipPolygon& polygon, std::uint32_t flat);
 

@@ -55,6 +55,7 @@ std::unique_ptr<DrawCommand> GlyphStage::Prepare(const std::vector<gl::GlyphVert
                                                  std::size_t count, const gl::GlyphAtlas& atlas, const Uniforms& u,
                                                  const BandLayout& layout, const MergeState& state) {
   auto geometry = std::make_shared<Geometry>(layout, 6);
+  geometry->Reserve(count / 3);
   for (std::size_t i = first; i + 2 < first + count && i + 2 < vertices.size(); i += 3)
     geometry->Add(Clip(Transform(vertices[i], u), Transform(vertices[i + 1], u), Transform(vertices[i + 2], u), false), 0);
   return MakeCommand(std::move(geometry), Shade{atlas}, state);

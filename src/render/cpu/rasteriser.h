@@ -29,7 +29,8 @@ class TriangleWeights {
     for (int i = 0; i < 3; ++i) {
       const ScreenCorner& p = *v_[(i + 1) % 3];
       const ScreenCorner& q = *v_[(i + 2) % 3];
-      w[i] = ((q.x - p.x) * (y - p.y) - (q.y - p.y) * (x - p.x)) / area2_ * v_[i]->inv_w;
+      const double px = p.x / 256.0, py = p.y / 256.0, qx = q.x / 256.0, qy = q.y / 256.0;
+      w[i] = ((qx - px) * (y - py) - (qy - py) * (x - px)) / area2_ * v_[i]->inv_w;
       sum += w[i];
     }
     for (int i = 0; i < 3; ++i) b[i] = static_cast<float>(sum != 0 ? w[i] / sum : 1.0 / 3);
@@ -52,8 +53,8 @@ void RasteriseTriangle(const ScreenTriangle& t, const float* attributes, int str
   const float* attr[3] = {attributes, attributes + stride, attributes + 2 * stride};
   std::int64_t X[3], Y[3];
   for (int i = 0; i < 3; ++i) {
-    X[i] = std::llround(v[i]->x * 256);
-    Y[i] = std::llround(v[i]->y * 256);
+    X[i] = v[i]->x;
+    Y[i] = v[i]->y;
   }
   std::int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
   if (area2 == 0) return;

@@ -35,7 +35,8 @@ struct Shade {
     const double x = px + 0.5, y = py + 0.5;
     const double abx = k.bx - k.ax, aby = k.by - k.ay;
     const double t = std::clamp(((x - k.ax) * abx + (y - k.ay) * aby) / std::max(abx * abx + aby * aby, 1e-12), 0.0, 1.0);
-    const double d = std::hypot(x - (k.ax + t * abx), y - (k.ay + t * aby));
+    const double dx = x - (k.ax + t * abx), dy = y - (k.ay + t * aby);
+    const double d = std::sqrt(dx * dx + dy * dy);
     // Lines thinner than a pixel are drawn one pixel wide and correspondingly fainter.
     double coverage = std::clamp(std::max(k.half_width, 0.5) + 0.5 - d, 0.0, 1.0) * std::min(1.0, 2.0 * k.half_width);
     if (coverage <= 0) return false;
@@ -69,7 +70,7 @@ void AddSegment(const gl::SegmentInstance& s, const Uniforms& u, Geometry& geome
 
   // The quad covers the capsule plus one pixel for the antialiased rim.
   double dx = k.bx - k.ax, dy = k.by - k.ay;
-  const double length = std::hypot(dx, dy);
+  const double length = std::sqrt(dx * dx + dy * dy);
   if (length > 1e-6) {
     dx /= length;
     dy /= length;
@@ -103,6 +104,7 @@ SegmentStage::Prepared SegmentStage::Prepare(const std::vector<gl::SegmentInstan
   auto geometry = std::make_shared<Geometry>(layout, 0);
   auto capsules = std::make_shared<std::vector<Capsule>>();
   capsules->reserve(count);
+  geometry->Reserve(2 * count);
   for (std::size_t i = first; i < first + count && i < segments.size(); ++i) AddSegment(segments[i], u, *geometry, *capsules);
   return {std::move(geometry), std::move(capsules)};
 }

@@ -89,6 +89,7 @@ std::unique_ptr<DrawCommand> TriangleStage::Prepare(const std::vector<gl::Triang
                                                     std::size_t count, const Uniforms& u, const BandLayout& layout,
                                                     const MergeState& state) {
   auto geometry = std::make_shared<Geometry>(layout, 10);
+  geometry->Reserve(count / 3);
   for (std::size_t i = first; i + 2 < first + count && i + 2 < vertices.size(); i += 3) {
     const ClipPolygon polygon = Clip(Transform(vertices[i], u), Transform(vertices[i + 1], u),
                                      Transform(vertices[i + 2], u), u.clip_near);
