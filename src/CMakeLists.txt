@@ -27,6 +27,10 @@ og_layer(render render/*.cpp)
 target_link_libraries(og_render PUBLIC og_draw PRIVATE PkgConfig::EPOXY PkgConfig::EGL PkgConfig::CAIRO
   PkgConfig::FREETYPE PkgConfig::GLU PkgConfig::PNG)
 target_compile_definitions(og_render PRIVATE OG_FONT_FILE="${OG_FONT_FILE}")
+# zlib (which libpng needs anyway) compresses PDF content streams and the images of EPS files.
+find_package(ZLIB REQUIRED)
+target_link_libraries(og_render PRIVATE ZLIB::ZLIB)
+target_compile_definitions(og_render PRIVATE OG_WITH_ZLIB)
 
 og_layer(app app/*.cpp)
 target_link_libraries(og_app PUBLIC og_geometry og_render og_fractals PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS})

@@ -347,8 +347,10 @@ TEST(PixelImageFiles, WriteOnlyTheVisiblePartAndTheirImageOperators) {
   EXPECT_NE(pdf.find("/SMask"), std::string::npos);  // the pixels are translucent
   EXPECT_LT(pdf.size(), 2000u * 2000u / 4u);
   const std::string eps = Slurp(WriteFile(frame, {VectorFormat::Eps, vector::VectorBackend::Direct}, "big"));
-  EXPECT_NE(eps.find("/ASCII85Decode filter >> image"), std::string::npos);
-  EXPECT_LT(eps.size(), 2000u * 2000u / 2u);
+  // Compressed (LanguageLevel 3): zlib, then ASCII85 for 7-bit text.
+  EXPECT_NE(eps.find("/ASCII85Decode filter /FlateDecode filter >> image"), std::string::npos);
+  EXPECT_NE(eps.find("%%LanguageLevel: 3"), std::string::npos);
+  EXPECT_LT(eps.size(), 2000u * 2000u / 4u);
 }
 
 TEST(PixelImageFiles, MagnifiedImagesArePixelatedInSvg) {

@@ -251,9 +251,10 @@ TEST(VectorWriters, LabelOfSpacesIsValidEverywhere) {
 
 TEST(PdfWriter, XrefStreamsAndQpdf) {
   const fs::path path = Write(SmallFrame(), VectorFormat::Pdf, "small.pdf");
-  const std::string pdf = Slurp(path);
-  ExpectValidXref(pdf);
-  ExpectContentLength(pdf);
+  const std::string raw = Slurp(path), pdf = InflatePdfStreams(raw);
+  ExpectValidXref(raw);
+  ExpectContentLength(raw);
+  EXPECT_NE(raw.find("/Filter /FlateDecode"), std::string::npos) << "the content is compressed";
   EXPECT_NE(pdf.find("/MediaBox [0 0 960 640]"), std::string::npos);
   EXPECT_NE(pdf.find("1 0 0 -1 0 640 cm\n"), std::string::npos) << "pixel coordinates";
   ExpectQpdfAccepts(path);
@@ -261,15 +262,15 @@ TEST(PdfWriter, XrefStreamsAndQpdf) {
 
 TEST(PdfWriter, BigFrameAcrossManyPieces) {
   const fs::path path = Write(BigFrame(), VectorFormat::Pdf, "big.pdf");
-  const std::string pdf = Slurp(path);
+  const std::string raw = Slurp(path), pdf = InflatePdfStreams(raw);
   EXPECT_GT(pdf.size(), 300'000u) << "written in several pieces";
-  ExpectValidXref(pdf);
-  ExpectContentLength(pdf);
+  ExpectValidXref(raw);
+  ExpectContentLength(raw);
   ExpectQpdfAccepts(path);
 }
 
 TEST(PdfWriter, CircleIsTheUnitCircleFormPlacedWithCm) {
-  const std::string pdf = Slurp(Write(SmallFrame(), VectorFormat::Pdf, "circle.pdf"));
+  const std::string pdf = InflatePdfStreams(Slurp(Write(SmallFrame(), VectorFormat::Pdf, "circle.pdf")));
   const P3d c = Pixel({0, 0});
   const Real r = 5 * PixelsPerUnit(), width = 2.0 * kHeight / 720;
   const std::regex place(R"(\nq ([\d.]+) 0 0 ([\d.]+) ([\d.]+) ([\d.]+) cm ([\d.]+) w /C Do Q\n)");
@@ -286,14 +287,14 @@ TEST(PdfWriter, CircleIsTheUnitCircleFormPlacedWithCm) {
 }
 
 TEST(PdfWriter, OpacityIsAnExtGState) {
-  const std::string pdf = Slurp(Write(SmallFrame(), VectorFormat::Pdf, "alpha.pdf"));
+  const std::string pdf = InflatePdfStreams(Slurp(Write(SmallFrame(), VectorFormat::Pdf, "alpha.pdf")));
   EXPECT_NE(pdf.find("<< /Type /ExtGState /CA 0.5 /ca 0.5 >>"), std::string::npos);
   EXPECT_NE(pdf.find("\n/a0 gs\n"), std::string::npos);
 }
 
 TEST(PdfWriter, TextIsAType3FontOfOutlinesWithToUnicode) {
   const fs::path path = Write(SmallFrame(), VectorFormat::Pdf, "text.pdf");
-  const std::string pdf = Slurp(path);
+  const std::string pdf = InflatePdfStreams(Slurp(path));
   EXPECT_NE(pdf.find("/Subtype /Type3"), std::string::npos);
   EXPECT_EQ(pdf.find("/FontFile"), std::string::npos) << "no embedded font program";
   EXPECT_NE(pdf.find("<01> <03B3>"), std::string::npos) << "γ in the ToUnicode map";
@@ -317,9 +318,9 @@ TEST(PdfWriter, ManyGlyphsSpanSeveralFonts) {
   frame.view = Window();
   frame.AddText({-11, 0, 0}, text, 4, TextAlign::Left, Pen(Black));
   const fs::path path = Write(frame, VectorFormat::Pdf, "many.pdf");
-  const std::string pdf = Slurp(path);
+  const std::string raw = Slurp(path), pdf = InflatePdfStreams(raw);
   EXPECT_NE(pdf.find("/T1 "), std::string::npos) << "a second font";
-  ExpectValidXref(pdf);
+  ExpectValidXref(raw);
   ExpectQpdfAccepts(path);
   if (!HasTool("pdftotext")) GTEST_SKIP() << "pdftotext is not installed";
   const fs::path txt = Folder() / "many.txt";

@@ -3,6 +3,7 @@
 #pragma once
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -44,6 +45,45 @@ inline std::string Slurp(const std::filesystem::path& file) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The PDF file with every /FlateDecode stream inflated in place, so that tests can read the
+// content streams' operators. (Lengths and the cross-reference table no longer fit: for reading only.)
+inline std::string InflatePdfStreams(const std::string& pdf) {
+  std::string out;
+  std::size_t at = 0;
+  for (std::size_t start; (start = pdf.find("stream\n", at)) != std::string::npos;) {
+    const std::size_t data = start + 7;
+    const std::size_t end = pdf.find("\nendstream", data);
+    if (end == std::string::npos || (start > 0 && pdf[start - 1] == 'd')) {  // "endstream"
+      out.append(pdf, at, data - at);
+      at = data;
+      continue;
+    }
+    const std::size_t dictionary = pdf.rfind("<<", start);
+    const bool flate = dictionary != std::string::npos && pdf.find("/FlateDecode", dictionary) < start;
+    out.append(pdf, at, data - at);
+    if (!flate) {
+      out.append(pdf, data, end - data);
+    } else {
+      z_stream z{};
+      inflateInit(&z);
+      z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(pdf.data() + data));
+      z.avail_in = static_cast<uInt>(end - data);
+      char buffer[65536];
+      int status = Z_OK;
+      while (status == Z_OK) {
+        z.next_out = reinterpret_cast<Bytef*>(buffer);
+        z.avail_out = sizeof buffer;
+        status = inflate(&z, Z_NO_FLUSH);
+        out.append(buffer, sizeof buffer - z.avail_out);
+      }
+      inflateEnd(&z);
+    }
+    at = end;
+  }
+  out.append(pdf, at, std::string::npos);
+  return out;
 }
 
 inline int RunTool(const std::string& command) { return std::system((command + " > /dev/null 2>&1").c_str()); }

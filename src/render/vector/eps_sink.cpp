@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <string>
 #include <vector>
 
+#include "ascii85_encoder.h"
+#include "deflate.h"
 #include "glyph_path.h"
 #include "outline_font.h"
 #include "text_layout.h"
@@ -39,6 +43,8 @@ EpsSink::EpsSink(const std::string& file, const Frame& frame) : file_(file), out
       if (font == nullptr) font = &OutlineFont::DejaVuSans();
       for (std::uint32_t code : DecodeUtf8(ValidUtf8(text->text))) glyphs_.push_back(font->GlyphIndex(code));
     }
+  // Pixel images are compressed (FlateDecode, PostScript LanguageLevel 3); the rest is level 2.
+  for (const Primitive& item : frame.items) deflate_images_ |= std::holds_alternative<PixelImage>(item) && CanDeflate();
   std::sort(glyphs_.begin(), glyphs_.end());
   glyphs_.erase(std::unique(glyphs_.begin(), glyphs_.end()), glyphs_.end());
 }
@@ -142,44 +148,30 @@ void EpsSink::Image(const ImageRun& image) {
   out_.Integer(image.width) << " /Height ";
   out_.Integer(image.height) << " /BitsPerComponent 8 /Decode [0 1 0 1 0 1] /ImageMatrix [1 0 0 1 0 0]";
   if (image.Reduced()) out_ << " /Interpolate true";
-  out_ << "\n/DataSource currentfile /ASCII85Decode filter >> image\n";
-  // ASCII85: four bytes as five characters '!' + base-85 digits ("z" for four zeros), in lines
-  // of 75 characters; the end of data is "~>".
-  const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  out_ << "\n/DataSource currentfile /ASCII85Decode filter" << (deflate_images_ ? " /FlateDecode filter" : "")
+       << " >> image\n";
   const float opacity = std::clamp(image.opacity, 0.0f, 1.0f);
-  const auto channel = [&](std::size_t k) -> std::uint8_t {
-    const std::uint8_t* p = image.rgba + (k / 3) * 4;
-    const std::size_t c = k % 3;
+  const auto channel = [&](const std::uint8_t* p, int c) -> std::uint8_t {
     if (image.opaque && opacity >= 1) return p[c];
     const float a = opacity * static_cast<float>(p[3]) / 255.0f;
     const float paper = c == 0 ? paper_.r : c == 1 ? paper_.g : paper_.b;
     return static_cast<std::uint8_t>(std::lround(std::clamp(static_cast<float>(p[c]) / 255.0f * a + paper * (1 - a), 0.0f, 1.0f) * 255.0f));
   };
-  const std::size_t bytes = pixels * 3;
-  int column = 0;
-  const auto put = [&](char ch) {
-    out_ << ch;
-    if (++column == 75) {
-      out_ << '\n';
-      column = 0;
-    }
-  };
-  for (std::size_t k = 0; k < bytes; k += 4) {
-    const std::size_t n = std::min<std::size_t>(4, bytes - k);
-    std::uint32_t v = 0;
-    for (std::size_t i = 0; i < 4; ++i) v = v << 8 | (i < n ? channel(k + i) : 0u);
-    if (n == 4 && v == 0) {
-      put('z');
-      continue;
-    }
-    char digits[5];
-    for (int i = 4; i >= 0; --i) {
-      digits[i] = static_cast<char>('!' + v % 85);
-      v /= 85;
-    }
-    for (std::size_t i = 0; i < n + 1; ++i) put(digits[i]);
+  // Row by row, RGB (over the paper where the image is translucent), compressed when it can be.
+  Ascii85Encoder text(out_);
+  std::unique_ptr<Deflater> deflater;
+  if (deflate_images_) deflater = std::make_unique<Deflater>(text, 6);
+  ByteSink& data = deflater ? static_cast<ByteSink&>(*deflater) : text;
+  std::string row(static_cast<std::size_t>(image.width) * 3, '\0');
+  for (int j = 0; j < image.height; ++j) {
+    const std::uint8_t* p = image.rgba + static_cast<std::size_t>(j) * static_cast<std::size_t>(image.width) * 4;
+    for (int i = 0; i < image.width; ++i, p += 4)
+      for (int c = 0; c < 3; ++c) row[static_cast<std::size_t>(i) * 3 + static_cast<std::size_t>(c)] = static_cast<char>(channel(p, c));
+    data.Write(row);
   }
-  out_ << "~>\ngrestore\n";
+  if (deflater) deflater->Finish();
+  text.Finish();
+  out_ << "grestore\n";
 }
 
 void EpsSink::Prolog(int width, int height) {
@@ -187,7 +179,7 @@ void EpsSink::Prolog(int width, int height) {
   out_.Integer(width) << ' ';
   out_.Integer(height) << "\n%%HiResBoundingBox: 0 0 ";
   out_.Integer(width) << ' ';
-  out_.Integer(height) << "\n%%LanguageLevel: 2\n%%DocumentData: Clean7Bit\n%%EndComments\n%%BeginProlog\n/ogdict ";
+  out_.Integer(height) << "\n%%LanguageLevel: " << (deflate_images_ ? "3" : "2") << "\n%%DocumentData: Clean7Bit\n%%EndComments\n%%BeginProlog\n/ogdict ";
   out_.Integer(static_cast<long long>(glyphs_.size()) + 20) << " dict def\nogdict begin\n"
           "/m /moveto load def /l /lineto load def /C /curveto load def /h /closepath load def\n"
           "/a /arc load def /k /setrgbcolor load def /w /setlinewidth load def\n"

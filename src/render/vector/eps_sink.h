@@ -41,6 +41,7 @@ class EpsSink final : public VectorSink {
   void SetWidth(Real width);       // `w` unless it is already current
   void Prolog(int width, int height);
 
+  bool deflate_images_ = false;
   FileWriter file_;
   OutputBuffer out_;
   Color paper_ = {1, 1, 1};  // what translucent colours are blended with
