@@ -1,5 +1,5 @@
-// Uniforms: the per-frame values of the CPU pipelines, the twins of the shaders' uniforms
-// (src/render/gl/shaders.h), with the shaders' small helper functions.
+// Uniforms: the per-frame values every pipeline reads — the CPU ones directly, the GL shaders as
+// floats (gl::FrameUniforms) — with the shaders' small helper functions.
 #pragma once
 #include <cmath>
 

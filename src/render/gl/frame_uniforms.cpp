@@ -1,6 +1,6 @@
 #include "frame_uniforms.h"
 
-#include <cmath>
+#include "../cpu/uniforms.h"
 
 namespace og::gl {
 
@@ -12,33 +12,25 @@ void Store(const V3d& v, float (&out)[3]) {
   out[2] = static_cast<float>(v.z);
 }
 
-// A unit vector, or `fallback` for the zero vector (or garbage).
-V3d UnitOr(const V3d& v, const V3d& fallback) {
-  const Real length = v.Length();
-  return length > 0 && std::isfinite(length) ? v / length : fallback;
-}
-
 }  // namespace
 
+// The values are those of the CPU pipelines (one definition), as floats in GL's layout.
 FrameUniforms FrameUniforms::For(const Frame& frame, int width, int height, int samples) {
+  const cpu::Uniforms v = cpu::Uniforms::For(frame, width, height, samples > 0 ? samples : 1);
   FrameUniforms u;
-  const Mat4 m = frame.view.WorldToClip(width, height);
   for (int row = 0; row < 4; ++row)
     for (int column = 0; column < 4; ++column)
-      u.world_to_clip[column * 4 + row] = static_cast<float>(m.m[row][column]);  // row-major → column-major
+      u.world_to_clip[column * 4 + row] = static_cast<float>(v.world_to_clip.m[row][column]);  // row-major → column-major
   u.viewport[0] = static_cast<float>(width);
   u.viewport[1] = static_cast<float>(height);
-  const Camera& camera = frame.view.camera;
-  const bool is_2d = frame.view.Is2d();
-  Store(is_2d ? V3d(0, 0, 0) : camera.eye.ToVector(), u.eye);
-  Store(is_2d ? V3d(0, 0, 1) : UnitOr(camera.eye - camera.target, V3d(0, 0, 1)), u.toward_eye);
-  Store(UnitOr(frame.light, V3d(0, 0, 1)), u.light);
-  u.ortho = is_2d || camera.ortho;
-  u.clip_near = !is_2d;
-  u.samples = samples > 0 ? samples : 1;
+  Store(v.eye, u.eye);
+  Store(v.toward_eye, u.toward_eye);
+  Store(v.light, u.light);
+  u.ortho = v.ortho;
+  u.clip_near = v.clip_near;
+  u.samples = v.samples;
   return u;
 }
-
 void FrameUniforms::ApplyTo(ShaderProgram& program) const {
   program.Use();
   glUniformMatrix4fv(program.Uniform("u_world_to_clip"), 1, GL_FALSE, world_to_clip);
