@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace og::cpu {
 
@@ -9,23 +10,36 @@ namespace {
 
 using Texture = ImageStage::Texture;
 
+// Level 0 only: the image's own pixels, or a premultiplied copy where it has transparency.
 ImageStage::Texture MakeTexture(const PixelImage& image) {
   Texture t;
   t.source = image.rgba;
-  std::vector<std::uint8_t> base = *image.rgba;
+  const std::vector<std::uint8_t>& pixels = *image.rgba;
   bool translucent = false;
-  for (std::size_t i = 3; i < base.size(); i += 4) translucent |= base[i] != 255;
-  if (translucent)  // straight alpha → premultiplied, as the GL pipeline uploads it
+  for (std::size_t i = 3; i < pixels.size(); i += 4) translucent |= pixels[i] != 255;
+  t.levels.emplace_back();  // empty: level 0 is the source
+  if (translucent) {  // straight alpha → premultiplied, as the GL pipeline uploads it
+    std::vector<std::uint8_t> base = pixels;
     for (std::size_t i = 0; i + 3 < base.size(); i += 4)
       for (std::size_t k = 0; k < 3; ++k) base[i + k] = static_cast<std::uint8_t>((base[i + k] * base[i + 3] + 127u) / 255u);
-  t.levels.push_back(std::move(base));
+    t.levels[0] = std::move(base);
+  }
   t.widths.push_back(image.width);
   t.heights.push_back(image.height);
-  // Each level the 2 × 2 box average of the one before, down to 1 × 1 (glGenerateMipmap).
+  return t;
+}
+
+const std::uint8_t* LevelData(const Texture& t, int level) {
+  return level == 0 && t.levels[0].empty() ? t.source->data() : t.levels[static_cast<std::size_t>(level)].data();
+}
+
+// Each level the 2 × 2 box average of the one before, down to 1 × 1 (glGenerateMipmap); made
+// the first time a reduced image needs them.
+void MakeMipmaps(Texture& t) {
   while (t.widths.back() > 1 || t.heights.back() > 1) {
     const int w = t.widths.back(), h = t.heights.back();
     const int nw = std::max(1, w / 2), nh = std::max(1, h / 2);
-    const std::vector<std::uint8_t>& in = t.levels.back();
+    const std::uint8_t* in = LevelData(t, static_cast<int>(t.levels.size()) - 1);
     std::vector<std::uint8_t> out(static_cast<std::size_t>(nw) * nh * 4);
     for (int y = 0; y < nh; ++y)
       for (int x = 0; x < nw; ++x)
@@ -42,14 +56,13 @@ ImageStage::Texture MakeTexture(const PixelImage& image) {
     t.widths.push_back(nw);
     t.heights.push_back(nh);
   }
-  return t;
 }
 
 void Fetch(const Texture& t, int level, int x, int y, float (&out)[4]) {
   const int w = t.widths[level], h = t.heights[level];
   x = std::clamp(x, 0, w - 1);
   y = std::clamp(y, 0, h - 1);
-  const std::uint8_t* p = &t.levels[level][(static_cast<std::size_t>(y) * w + x) * 4];
+  const std::uint8_t* p = LevelData(t, level) + (static_cast<std::size_t>(y) * w + x) * 4;
   for (int k = 0; k < 4; ++k) out[k] = Unorm(p[k]);
 }
 
@@ -100,28 +113,54 @@ ClipVertex Corner(Real x, Real y, float s, float t, const gl::ImageQuad& q, cons
   return v;
 }
 
-// The texture and opacity of each quad, by the quad's flat value.
+// The texture and opacity of each quad, by the quad's flat value, and its level of detail where
+// it is the same at every pixel (a quad drawn without perspective), NaN otherwise.
 struct QuadLook {
   const Texture* texture;
   float opacity;
+  double lod;
 };
+
+// log2 of texels a pixel of an image quad mapped affinely: corners c0 (texel 0, 1), c1 (1, 1) and
+// c2 (0, 0) in pixels; NaN under perspective, where it changes from pixel to pixel.
+double AffineLod(const ClipVertex& c0, const ClipVertex& c1, const ClipVertex& c2, const ClipVertex& c3,
+                 const Texture& t, const Uniforms& u) {
+  if (!(c0.c[3] == c1.c[3] && c1.c[3] == c2.c[3] && c2.c[3] == c3.c[3]) || !(c0.c[3] > 0))
+    return std::numeric_limits<double>::quiet_NaN();
+  const double sx = u.viewport[0] / 2 / c0.c[3], sy = u.viewport[1] / 2 / c0.c[3];
+  // Pixels moved when s grows by 1 (e) and when t falls by 1 (f).
+  const double ex = (c1.c[0] - c0.c[0]) * sx, ey = (c1.c[1] - c0.c[1]) * sy;
+  const double fx = (c2.c[0] - c0.c[0]) * sx, fy = (c2.c[1] - c0.c[1]) * sy;
+  const double det = ex * fy - ey * fx;
+  if (!(std::fabs(det) > 0)) return std::numeric_limits<double>::quiet_NaN();
+  // Inverse map: (s, −t) per pixel step in x and in y, scaled to texels.
+  const double ds_dx = fy / det, dt_dx = -(-ey / det), ds_dy = -fx / det, dt_dy = -(ex / det);
+  const double tw = t.widths[0], th = t.heights[0];
+  const double rx = std::sqrt(ds_dx * ds_dx * tw * tw + dt_dx * dt_dx * th * th);
+  const double ry = std::sqrt(ds_dy * ds_dy * tw * tw + dt_dy * dt_dy * th * th);
+  return std::log2(std::max(rx, ry));
+}
 
 struct Shade {
   std::shared_ptr<const std::vector<QuadLook>> looks;
 
   bool operator()(int px, int py, const TriangleWeights& w, const float (&b)[3], float (&rgba)[4], unsigned&,
                   std::uint32_t index) const {
-    const Texture& texture = *(*looks)[index].texture;
-    const float opacity = (*looks)[index].opacity;
+    const QuadLook& look = (*looks)[index];
+    const Texture& texture = *look.texture;
+    const float opacity = look.opacity;
     const double s = w.Attr(b, 0), t = w.Attr(b, 1);
-    // The level of detail from the change of texel position to the next pixel right and up.
-    float bx[3], by[3];
-    w.At(px + 1.5, py + 0.5, bx);
-    w.At(px + 0.5, py + 1.5, by);
-    const double tw = texture.widths[0], th = texture.heights[0];
-    const double dx = std::hypot((w.Attr(bx, 0) - s) * tw, (w.Attr(bx, 1) - t) * th);
-    const double dy = std::hypot((w.Attr(by, 0) - s) * tw, (w.Attr(by, 1) - t) * th);
-    Sample(texture, s, t, std::log2(std::max(dx, dy)), rgba);
+    double lod = look.lod;
+    if (std::isnan(lod)) {  // from the change of texel position to the next pixel right and up
+      float bx[3], by[3];
+      w.At(px + 1.5, py + 0.5, bx);
+      w.At(px + 0.5, py + 1.5, by);
+      const double tw = texture.widths[0], th = texture.heights[0];
+      const double dx = std::hypot((w.Attr(bx, 0) - s) * tw, (w.Attr(bx, 1) - t) * th);
+      const double dy = std::hypot((w.Attr(by, 0) - s) * tw, (w.Attr(by, 1) - t) * th);
+      lod = std::log2(std::max(dx, dy));
+    }
+    Sample(texture, s, t, lod, rgba);
     for (float& c : rgba) c *= opacity;  // premultiplied
     return rgba[3] > 0;  // transparent pixels leave the depth alone, too
   }
@@ -142,19 +181,22 @@ void ImageStage::Prepare(const gl::FrameBatches& batches) {
 
 std::unique_ptr<DrawCommand> ImageStage::Prepare(const std::vector<gl::ImageQuad>& quads, std::size_t first,
                                                  std::size_t count, const Uniforms& u, const BandLayout& layout,
-                                                 const MergeState& state) const {
+                                                 const MergeState& state) {
   auto geometry = std::make_shared<Geometry>(layout, 2);
   auto looks = std::make_shared<std::vector<QuadLook>>();
   for (std::size_t i = first; i < first + count && i < quads.size(); ++i) {
     const gl::ImageQuad& q = quads[i];
     const auto found = textures_.find(q.image->rgba.get());
     if (found == textures_.end()) continue;
+    Texture& texture = found->second;
     const PixelImage& m = *q.image;
     // Texel (0, 0) is the top left corner: x1, y2.
     const ClipVertex c0 = Corner(m.x1, m.y1, 0, 1, q, u), c1 = Corner(m.x2, m.y1, 1, 1, q, u);
     const ClipVertex c2 = Corner(m.x1, m.y2, 0, 0, q, u), c3 = Corner(m.x2, m.y2, 1, 0, q, u);
+    const double lod = AffineLod(c0, c1, c2, c3, texture, u);
+    if (!(lod <= 0) && texture.levels.size() == 1) MakeMipmaps(texture);  // reduced, or perspective
     const auto index = static_cast<std::uint32_t>(looks->size());
-    looks->push_back({&found->second, q.opacity});
+    looks->push_back({&texture, q.opacity, lod});
     geometry->Add(Clip(c0, c1, c2, u.clip_near), index);
     geometry->Add(Clip(c2, c1, c3, u.clip_near), index);
   }

@@ -19,13 +19,14 @@ class ImageStage {
   // Prepares the textures of this frame's images (kept from the last frame when unchanged).
   void Prepare(const gl::FrameBatches& batches);
   // The draw call of quads [first, first + count); the textures must stay until it is drawn.
+  // Makes the mipmaps of a reduced image the first time they are needed.
   std::unique_ptr<DrawCommand> Prepare(const std::vector<gl::ImageQuad>& quads, std::size_t first, std::size_t count,
-                                       const Uniforms& u, const BandLayout& layout, const MergeState& state) const;
+                                       const Uniforms& u, const BandLayout& layout, const MergeState& state);
 
   // One image with its mipmap levels, RGBA bytes (premultiplied where the image has transparency).
   struct Texture {
     std::shared_ptr<const std::vector<std::uint8_t>> source;  // keeps the key's address unique
-    std::vector<std::vector<std::uint8_t>> levels;
+    std::vector<std::vector<std::uint8_t>> levels;  // level 0 empty when it is the source itself
     std::vector<int> widths, heights;
     std::uint64_t frame = 0;
   };
