@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "arc_tessellation.h"
+#include "bsp_order.h"
 #include "flat_shading.h"
 #include "near_clip.h"
 
@@ -50,9 +51,9 @@ void DepthList::Add(const Primitive& item) {
       item);
 }
 
-void DepthList::SortBackToFront() {
-  std::stable_sort(shapes_.begin(), shapes_.end(),
-                   [](const DepthShape& a, const DepthShape& b) { return a.depth > b.depth; });
+void DepthList::OrderBackToFront() {
+  BspOrder order(loops_, points_, paints_, std::max(mapper_.Width(), mapper_.Height()));
+  shapes_ = order.Order(shapes_);
 }
 
 Vec4 DepthList::ToClip(const P3d& world, Real offset) const {
@@ -165,7 +166,8 @@ void DepthList::AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1
 
 void DepthList::StartShape(const PathPaint& paint) {
   if (paints_.empty() || !(paints_.back() == paint)) paints_.push_back(paint);
-  shapes_.push_back({0, static_cast<std::uint32_t>(paints_.size() - 1), static_cast<std::uint32_t>(loops_.size()), 0});
+  shapes_.push_back({0, static_cast<std::uint32_t>(paints_.size() - 1), static_cast<std::uint32_t>(loops_.size()), 0,
+                     static_cast<std::uint32_t>(shapes_.size())});
 }
 
 void DepthList::AddLoop(std::vector<Vec4> clip_loop, bool orient) {

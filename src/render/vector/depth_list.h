@@ -20,27 +20,27 @@ struct DepthShape {
   Real depth;                            // mean pixel depth of its points; larger is farther
   std::uint32_t paint;                   // index of its PathPaint
   std::uint32_t first_loop, loop_count;  // its PointRanges
+  std::uint32_t order;                   // its place in drawing order (shared by its pieces)
 };
 
 // Vector formats have no depth buffer, so 3D frames are painted back to front. Lines are cut into
-// single segments and meshes into triangles, and these are sorted together so that a line in front
-// of a surface is painted after it.
+// single segments and meshes into triangles, and these are ordered together (BspOrder) so that a
+// line in front of a surface is painted after it.
 class DepthList {
  public:
   // `light` points toward the frame's parallel light.
   DepthList(const PixelMapper& mapper, const V3d& light);
 
-  // Cuts segments into pieces at most this long on screen (0: never). Sorting by mean depth
-  // treats a segment as one point; short pieces let a line pass in front of a surface and behind
-  // it again, which matters when the frame has surfaces.
+  // Cuts segments into pieces at most this long on screen (0: never). The order cuts segments
+  // where they cross a surface's plane anyway; short pieces still help two lines that cross,
+  // which are ordered by mean depth.
   void SetMaxSegmentPixels(Real length) { max_segment_px_ = length; }
 
   // Projects an item and appends its shapes in drawing order. Text is not a shape and is ignored.
   void Add(const Primitive& item);
-  // The simple version of the painter's algorithm: whole shapes sorted by mean depth, back to front
-  // (stable, so that equal depths keep the drawing order). Shapes whose depth ranges overlap can
-  // come out in the wrong order; a depth sort that splits such shapes is still to come.
-  void SortBackToFront();
+  // Puts the shapes in visibility order, back to front (BspOrder): exact among filled shapes, which
+  // are split where no order is right; coplanar shapes keep their drawing order.
+  void OrderBackToFront();
 
   const std::vector<DepthShape>& Shapes() const { return shapes_; }
   const PathPaint& PaintOf(const DepthShape& s) const { return paints_[s.paint]; }

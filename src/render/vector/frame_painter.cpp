@@ -20,7 +20,8 @@ bool Visible(const Color& c) { return !c.none && c.a > 0; }
 // instead of written as arcs.
 constexpr Real kMaxArcExtent = 1e6;
 
-// Lines in front of surfaces are cut into pieces this long for the depth sort.
+// Lines among surfaces are cut into pieces this long, so that lines crossing each other, which
+// the depth order sorts by mean depth, come out right at the crossing.
 constexpr Real kMaxSortedSegmentPx = 8;
 
 const Style& StyleOf(const Primitive& item) {
@@ -75,8 +76,8 @@ void FramePainter::Paint2d() {
 }
 
 void FramePainter::Paint3d() {
-  // Meshes and lines that use the z-buffer are sorted together; the others follow in drawing
-  // order, as they would in OpenGL with the depth test off; texts come last. Images are not
+  // Meshes and lines that use the z-buffer are ordered together (BspOrder); the others follow
+  // in drawing order, as they would in OpenGL with the depth test off; texts come last. Images are not
   // sorted: those that use the z-buffer lie beneath everything, like a floor in z = 0, the
   // others beneath what is drawn on top.
   DepthList sorted(mapper_, frame_.light), on_top(mapper_, frame_.light);
@@ -85,7 +86,7 @@ void FramePainter::Paint3d() {
     if (std::holds_alternative<Text>(item) || std::holds_alternative<PixelImage>(item)) continue;
     (StyleOf(item).zbuffer ? sorted : on_top).Add(item);
   }
-  sorted.SortBackToFront();
+  sorted.OrderBackToFront();
   for (const bool zbuffer : {true, false}) {
     for (const Primitive& item : frame_.items)
       if (const PixelImage* image = std::get_if<PixelImage>(&item); image && image->style.zbuffer == zbuffer)
@@ -254,7 +255,7 @@ void FramePainter::PaintImagePart(const PixelImage& image, int u0, int u1, int v
 void FramePainter::PaintMesh(const Mesh& mesh) {
   DepthList list(mapper_, frame_.light);
   list.Add(mesh);
-  list.SortBackToFront();
+  list.OrderBackToFront();
   PaintShapes(list);
 }
 

@@ -1,0 +1,366 @@
+#include "bsp_order.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace og::vector {
+
+namespace {
+
+// "On the plane" within this fraction of the image size (in the scaled pixel/depth space). Lines
+// on faces are offset toward the eye by about a pixel in that space, far more than this.
+constexpr Real kEpsilon = 1e-7;
+// Segments are moved toward the eye by this much depth after the perspective divide (of [-1, 1]),
+// about the resolution of a 16-bit depth buffer: near the target that is 0.15% of the eye
+// distance, in perspective and in orthographic views alike (the near plane is at 1% of it).
+constexpr Real kSegmentBias = 3e-5;
+// A filled shape that crosses a plane by less than this fraction of the image size (in the scaled
+// space) on one side is put on the other side whole instead of being cut: the neighbours of a
+// triangle on a curved mesh reach through its plane by about the sagitta of the curvature, and
+// cutting them would add pieces for no visible gain. The depth error stays below this fraction of
+// the frame's depth range, less than one step of a 16-bit depth buffer.
+constexpr Real kGraze = 3e-4;
+// A polygon whose points leave its mean plane by more than this fraction of the image size is
+// not planar: it is cut like a segment instead of cutting others.
+constexpr Real kPlanarity = 1e-5;
+// Pieces of split areas smaller than this on screen (px²) are slivers that show nothing.
+constexpr Real kMinPieceArea = 1e-9;
+// Cells larger than this also try a plane along the view rays, to stay balanced.
+constexpr std::size_t kBalancedCell = 192;
+// Cells are scored on a sample of this many pieces, with at most this many candidate planes.
+constexpr std::size_t kSample = 32, kCandidates = 5;
+// A cut costs as much as this much imbalance within the sample.
+constexpr Real kCutCost = 8;
+// Splitting stops (remaining cells are sorted by mean depth) beyond this many pieces a shape,
+// so that no frame can make the order take unbounded time or memory (smooth surfaces need 2).
+constexpr std::size_t kMaxPiecesPerShape = 4;
+
+Real SignedArea(const std::vector<PixelPoint>& loop) {
+  Real area = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const PixelPoint& a = loop[i];
+    const PixelPoint& b = loop[(i + 1) % loop.size()];
+    area += a.x * b.y - b.x * a.y;
+  }
+  return 0.5 * area;
+}
+
+PixelPoint Between(const PixelPoint& p, const PixelPoint& q, Real t) {
+  return {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), p.z + t * (q.z - p.z)};
+}
+
+}  // namespace
+
+BspOrder::BspOrder(std::vector<PointRange>& loops, std::vector<PixelPoint>& points, std::span<const PathPaint> paints,
+                   Real image_size)
+    : loops_(loops), points_(points), paints_(paints), image_size_(std::max<Real>(image_size, 1)) {}
+
+std::vector<DepthShape> BspOrder::Order(const std::vector<DepthShape>& shapes) {
+  FindDepthScale(shapes);
+  epsilon_ = kEpsilon * image_size_;
+  graze_ = kGraze * image_size_;
+  MoveSegmentsForward(shapes);
+  max_pieces_ = kMaxPiecesPerShape * shapes.size() + 1024;
+  pieces_.reserve(shapes.size() * 2);
+  std::vector<std::uint32_t> all;
+  all.reserve(shapes.size());
+  for (const DepthShape& s : shapes) {
+    all.push_back(static_cast<std::uint32_t>(pieces_.size()));
+    pieces_.push_back({s, IsArea(s) ? MakePlane(s) : kNoPlane});
+  }
+  out_.reserve(shapes.size() * 2);
+  stack_.push_back({Task::Cell, std::move(all)});
+  while (!stack_.empty()) {
+    Task task = std::move(stack_.back());
+    stack_.pop_back();
+    switch (task.kind) {
+      case Task::Cell: Partition(std::move(task.ids)); break;
+      case Task::Emit:
+        for (const std::uint32_t id : task.ids) out_.push_back(pieces_[id].shape);
+        break;
+      case Task::Mark: marks_[task.first] = out_.size(); break;
+      case Task::Merge: MergeSides(marks_[task.first], marks_[task.second]); break;
+    }
+  }
+  return std::move(out_);
+}
+
+// A stable merge of out_[begin, middle) and out_[middle, end) by mean depth, farther first.
+void BspOrder::MergeSides(std::size_t begin, std::size_t middle) {
+  merged_.clear();
+  std::size_t i = begin, j = middle;
+  const std::size_t end = out_.size();
+  while (i < middle && j < end) merged_.push_back(out_[j].depth > out_[i].depth ? out_[j++] : out_[i++]);
+  merged_.insert(merged_.end(), out_.begin() + static_cast<std::ptrdiff_t>(i), out_.begin() + static_cast<std::ptrdiff_t>(middle));
+  merged_.insert(merged_.end(), out_.begin() + static_cast<std::ptrdiff_t>(j), out_.end());
+  std::copy(merged_.begin(), merged_.end(), out_.begin() + static_cast<std::ptrdiff_t>(begin));
+}
+
+// Depths after the perspective divide crowd near 1; scaling them to the image size makes the
+// space roughly isotropic, so that one tolerance fits x, y and z.
+void BspOrder::FindDepthScale(const std::vector<DepthShape>& shapes) {
+  Real low = INFINITY, high = -INFINITY;
+  for (const DepthShape& s : shapes)
+    for (std::uint32_t l = 0; l < s.loop_count; ++l) {
+      const PointRange& r = loops_[s.first_loop + l];
+      for (std::uint32_t i = r.first; i < r.first + r.count; ++i)
+        if (std::isfinite(points_[i].z)) low = std::min(low, points_[i].z), high = std::max(high, points_[i].z);
+    }
+  depth_scale_ = high > low ? image_size_ / (high - low) : 1;
+}
+
+// Only the order reads the depths, so they may be changed.
+void BspOrder::MoveSegmentsForward(const std::vector<DepthShape>& shapes) {
+  const Real shift = kSegmentBias;
+  for (const DepthShape& s : shapes)
+    if (!IsArea(s))
+      for (std::uint32_t l = 0; l < s.loop_count; ++l) {
+        const PointRange& r = loops_[s.first_loop + l];
+        for (std::uint32_t i = r.first; i < r.first + r.count; ++i) points_[i].z -= shift;
+      }
+}
+
+std::uint32_t BspOrder::MakePlane(const DepthShape& shape) {
+  // Newell's normal and the mean point, in the scaled space.
+  Real nx = 0, ny = 0, nz = 0, cx = 0, cy = 0, cz = 0;
+  std::size_t count = 0;
+  for (std::uint32_t l = 0; l < shape.loop_count; ++l) {
+    const PointRange& r = loops_[shape.first_loop + l];
+    for (std::uint32_t k = 0; k < r.count; ++k) {
+      const PixelPoint& p = points_[r.first + k];
+      const PixelPoint& q = points_[r.first + (k + 1) % r.count];
+      const Real pz = p.z * depth_scale_, qz = q.z * depth_scale_;
+      nx += (p.y - q.y) * (pz + qz);
+      ny += (pz - qz) * (p.x + q.x);
+      nz += (p.x - q.x) * (p.y + q.y);
+      cx += p.x, cy += p.y, cz += pz;
+      ++count;
+    }
+  }
+  const Real length = std::sqrt(nx * nx + ny * ny + nz * nz);
+  if (!(length > 0) || !std::isfinite(length) || count < 3) return kNoPlane;
+  nx /= length, ny /= length, nz /= length;
+  Plane plane{nx, ny, nz * depth_scale_, -(nx * cx + ny * cy + nz * cz) / count};
+  const Real tolerance = kPlanarity * image_size_;
+  for (std::uint32_t l = 0; l < shape.loop_count; ++l) {
+    const PointRange& r = loops_[shape.first_loop + l];
+    for (std::uint32_t i = r.first; i < r.first + r.count; ++i)
+      if (!(std::abs(plane.At(points_[i])) <= tolerance)) return kNoPlane;
+  }
+  planes_.push_back(plane);
+  return static_cast<std::uint32_t>(planes_.size() - 1);
+}
+
+void BspOrder::Partition(std::vector<std::uint32_t> ids) {
+  Choice choice;
+  if (ids.size() <= 1 || pieces_.size() > max_pieces_ || !ChoosePlane(ids, choice)) {
+    EmitLeaf(ids);
+    return;
+  }
+  std::vector<std::uint32_t> positive, negative, coplanar;
+  if (choice.id == kNoPlane && !Separates(ids, choice.plane)) choice = FirstSplitter(ids);
+  const bool along_rays = choice.id == kNoPlane;
+  for (const std::uint32_t id : ids) {
+    switch (Classify(id, choice.plane, choice.id)) {
+      case Coplanar:
+        // Beside a plane along the view rays nothing is in front of anything: what lies in it may
+        // go to either side.
+        (along_rays ? positive : coplanar).push_back(id);
+        break;
+      case Positive: positive.push_back(id); break;
+      case Negative: negative.push_back(id); break;
+      case Straddles: {
+        std::uint32_t p, n;
+        Split(id, p, n);
+        if (p != kNoPlane) positive.push_back(p);
+        if (n != kNoPlane) negative.push_back(n);
+        break;
+      }
+    }
+  }
+  if (along_rays) {
+    // Both sides are ordered, then merged (the top of the stack is done first).
+    const std::size_t first = marks_.size();
+    marks_.push_back(out_.size());
+    marks_.push_back(0);
+    stack_.push_back({Task::Merge, {}, first, first + 1});
+    stack_.push_back({Task::Cell, std::move(positive)});
+    stack_.push_back({Task::Mark, {}, first + 1});
+    stack_.push_back({Task::Cell, std::move(negative)});
+    return;
+  }
+  // The eye is at z → −∞: on the negative side when c > 0.
+  const bool positive_is_far = choice.plane.c > 0;
+  std::vector<std::uint32_t>& far = positive_is_far ? positive : negative;
+  std::vector<std::uint32_t>& near = positive_is_far ? negative : positive;
+  std::stable_sort(coplanar.begin(), coplanar.end(), [this](std::uint32_t a, std::uint32_t b) {
+    return pieces_[a].shape.order < pieces_[b].shape.order;
+  });
+  // The top of the stack is done first: far side, the plane, near side.
+  if (!near.empty()) stack_.push_back({Task::Cell, std::move(near)});
+  if (!coplanar.empty()) stack_.push_back({Task::Emit, std::move(coplanar)});
+  if (!far.empty()) stack_.push_back({Task::Cell, std::move(far)});
+}
+
+// Whether a plane along the view rays leaves something on each side (else the cell would come
+// back unchanged, as when all of it lies in that plane).
+bool BspOrder::Separates(const std::vector<std::uint32_t>& ids, const Plane& plane) {
+  bool positive = false, negative = false;
+  for (const std::uint32_t id : ids) {
+    const Side side = Classify(id, plane, kNoPlane);
+    positive = positive || side != Negative;
+    negative = negative || side == Negative || side == Straddles;
+    if (positive && negative) return true;
+  }
+  return false;
+}
+
+BspOrder::Choice BspOrder::FirstSplitter(const std::vector<std::uint32_t>& ids) const {
+  for (const std::uint32_t id : ids)
+    if (pieces_[id].plane != kNoPlane) return {planes_[pieces_[id].plane], pieces_[id].plane};
+  return {};
+}
+
+// Segments and non-planar polygons that no plane separates: by mean depth, then drawing order.
+void BspOrder::EmitLeaf(std::vector<std::uint32_t>& ids) {
+  std::sort(ids.begin(), ids.end(), [this](std::uint32_t a, std::uint32_t b) {
+    const DepthShape &s = pieces_[a].shape, &t = pieces_[b].shape;
+    return s.depth != t.depth ? s.depth > t.depth : s.order < t.order;
+  });
+  for (const std::uint32_t id : ids) out_.push_back(pieces_[id].shape);
+}
+
+bool BspOrder::ChoosePlane(const std::vector<std::uint32_t>& ids, Choice& choice) {
+  std::vector<std::uint32_t> splitters;
+  for (const std::uint32_t id : ids)
+    if (pieces_[id].plane != kNoPlane) splitters.push_back(id);
+  if (splitters.empty()) return false;
+  choice = {planes_[pieces_[splitters.front()].plane], pieces_[splitters.front()].plane};
+  if (ids.size() <= 2 || splitters.size() == 1) return true;
+  std::vector<std::uint32_t> sample;
+  const std::size_t step = std::max<std::size_t>(1, ids.size() / kSample);
+  for (std::size_t i = 0; i < ids.size() && sample.size() < kSample; i += step) sample.push_back(ids[i]);
+  const bool large = ids.size() > kBalancedCell;
+  Real best = INFINITY;
+  const std::size_t candidates = std::min(kCandidates, splitters.size());
+  for (std::size_t k = 0; k < candidates; ++k) {
+    const std::uint32_t plane_id = pieces_[splitters[k * splitters.size() / candidates]].plane;
+    const Real score = Score(sample, planes_[plane_id], plane_id, large);
+    if (score < best) best = score, choice = {planes_[plane_id], plane_id};
+    if (!large && best == 0) return true;  // nothing cut: as good as it gets in a small cell
+  }
+  if (!large) return true;
+  // A plane along the view rays through the median of the sample, across its wider extent.
+  std::vector<Real> xs, ys;
+  for (const std::uint32_t id : sample) {
+    const DepthShape& s = pieces_[id].shape;
+    const PixelPoint& p = points_[loops_[s.first_loop].first];
+    xs.push_back(p.x);
+    ys.push_back(p.y);
+  }
+  const auto [x0, x1] = std::minmax_element(xs.begin(), xs.end());
+  const auto [y0, y1] = std::minmax_element(ys.begin(), ys.end());
+  const bool across_x = *x1 - *x0 >= *y1 - *y0;
+  std::vector<Real>& values = across_x ? xs : ys;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  const Real median = values[values.size() / 2];
+  const Plane along = across_x ? Plane{1, 0, 0, -median} : Plane{0, 1, 0, -median};
+  if (Score(sample, along, kNoPlane, true) < best) choice = {along, kNoPlane};
+  return true;
+}
+
+Real BspOrder::Score(const std::vector<std::uint32_t>& sample, const Plane& plane, std::uint32_t plane_id, bool balance) {
+  Real cuts = 0, positive = 0, negative = 0;
+  for (const std::uint32_t id : sample) {
+    switch (Classify(id, plane, plane_id)) {
+      case Coplanar: break;
+      case Positive: ++positive; break;
+      case Negative: ++negative; break;
+      case Straddles: ++cuts, ++positive, ++negative; break;
+    }
+  }
+  return kCutCost * cuts + (balance ? std::abs(positive - negative) : 0);
+}
+
+BspOrder::Side BspOrder::Classify(std::uint32_t id, const Plane& plane, std::uint32_t plane_id) {
+  const Piece& piece = pieces_[id];
+  if (plane_id != kNoPlane && piece.plane == plane_id) return Coplanar;
+  Real high = 0, low = 0;  // the farthest points on either side
+  dist_.clear();
+  for (std::uint32_t l = 0; l < piece.shape.loop_count; ++l) {
+    const PointRange& r = loops_[piece.shape.first_loop + l];
+    for (std::uint32_t i = r.first; i < r.first + r.count; ++i) {
+      const Real d = plane.At(points_[i]);
+      dist_.push_back(d);
+      high = std::max(high, d);
+      low = std::min(low, d);
+    }
+  }
+  const bool positive = high > epsilon_, negative = low < -epsilon_;
+  if (positive && negative && piece.plane != kNoPlane) {
+    // An area that only grazes the plane is not cut (see kGraze).
+    if (-low <= graze_) return Positive;
+    if (high <= graze_) return Negative;
+  }
+  return positive ? (negative ? Straddles : Positive) : (negative ? Negative : Coplanar);
+}
+
+void BspOrder::Split(std::uint32_t id, std::uint32_t& positive, std::uint32_t& negative) {
+  const Piece piece = pieces_[id];  // a copy: AddPiece grows pieces_
+  const bool segment = !IsArea(piece.shape);
+  const auto side = [this](Real d) { return d > epsilon_ ? 1 : d < -epsilon_ ? -1 : 0; };
+  positive_loops_.clear();
+  negative_loops_.clear();
+  std::size_t k = 0;  // index into dist_, which Classify filled for this piece
+  for (std::uint32_t l = 0; l < piece.shape.loop_count; ++l) {
+    const PointRange r = loops_[piece.shape.first_loop + l];
+    std::vector<PixelPoint> pos, neg;
+    // Sutherland–Hodgman: points on the plane belong to both pieces; an edge from one side to
+    // the other gets a point where it crosses (|d| > ε at both ends, so no division by zero).
+    const std::uint32_t edges = segment ? r.count - 1 : r.count;
+    for (std::uint32_t i = 0; i < r.count; ++i) {
+      const PixelPoint& p = points_[r.first + i];
+      const Real dp = dist_[k + i];
+      const int sp = side(dp);
+      if (sp >= 0) pos.push_back(p);
+      if (sp <= 0) neg.push_back(p);
+      if (i >= edges) continue;
+      const std::uint32_t j = (i + 1) % r.count;
+      const Real dq = dist_[k + j];
+      const int sq = side(dq);
+      if (sp * sq < 0) {
+        const PixelPoint x = Between(p, points_[r.first + j], dp / (dp - dq));
+        pos.push_back(x);
+        neg.push_back(x);
+      }
+    }
+    k += r.count;
+    const auto keep = [segment](const std::vector<PixelPoint>& loop) {
+      return segment ? loop.size() == 2 : loop.size() >= 3 && std::abs(SignedArea(loop)) > kMinPieceArea;
+    };
+    if (keep(pos)) positive_loops_.push_back(std::move(pos));
+    if (keep(neg)) negative_loops_.push_back(std::move(neg));
+  }
+  positive = positive_loops_.empty() ? kNoPlane : AddPiece(piece, positive_loops_);
+  negative = negative_loops_.empty() ? kNoPlane : AddPiece(piece, negative_loops_);
+}
+
+std::uint32_t BspOrder::AddPiece(const Piece& parent, const std::vector<std::vector<PixelPoint>>& loops) {
+  Piece piece = parent;
+  piece.shape.first_loop = static_cast<std::uint32_t>(loops_.size());
+  piece.shape.loop_count = static_cast<std::uint32_t>(loops.size());
+  Real sum = 0;
+  std::size_t count = 0;
+  for (const std::vector<PixelPoint>& loop : loops) {
+    loops_.push_back({static_cast<std::uint32_t>(points_.size()), static_cast<std::uint32_t>(loop.size())});
+    points_.insert(points_.end(), loop.begin(), loop.end());
+    for (const PixelPoint& p : loop) sum += p.z;
+    count += loop.size();
+  }
+  piece.shape.depth = sum / static_cast<Real>(count);
+  pieces_.push_back(piece);
+  return static_cast<std::uint32_t>(pieces_.size() - 1);
+}
+
+}  // namespace og::vector

@@ -1,0 +1,113 @@
+// BspOrder: the visibility order of a DepthList's shapes, from a binary space partition.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "depth_list.h"
+
+namespace og::vector {
+
+// Orders projected shapes back to front exactly, splitting those that no order can paint right
+// (triangles piercing each other, cyclic overlaps).
+//
+// The partition is built in pixel/depth space (x, y in pixels, z the depth after the perspective
+// divide). The projective map keeps planes planar, and it turns every view ray into a line
+// parallel to the z axis with the eye at z → −∞, for perspective and orthographic views alike;
+// so of two half-spaces of a plane a·x + b·y + c·z + d = 0 the far one is the side c points to,
+// and nothing on one side of a plane with c = 0 can hide anything on the other.
+//
+// Planar filled shapes (triangles, polygons, discs) are the splitters: each node takes the plane
+// of one of them, cuts the shapes that straddle it, and is painted far side, shapes in the plane
+// (in drawing order: coplanar shapes stay stable), near side. Segments and non-planar polygons
+// never split anything; they are cut by the planes they cross and end in leaves, painted by mean
+// depth. A split piece keeps its parent's paint (colour, shade, seam), so no new edges show.
+//
+// Splitting planes: a few candidates, scored on a sample of the cell by the shapes they would cut.
+// Tangent planes of a convex patch cut nothing but leave everything on one side, which makes a
+// chain of nodes whose cost grows with the square of the patch; large cells therefore also try
+// a plane through the median of the sample parallel to the view rays, scored by cuts and balance,
+// which halves the cell. Order across such a plane does not matter, so the two sides' orders are
+// merged by mean depth (each side's own order kept): painted one side after the other, hidden
+// shapes of the second side would show along the cut through their antialiased edges and seams.
+//
+// Segments are moved toward the eye by a fraction of a pixel in the scaled depth before they are
+// placed, as a depth buffer's finite resolution does: a curve drawn on a surface without an
+// offset (its chords and the surface's triangles each a little inside the true surface) then
+// shows whole, as in OpenGL, instead of in dashes.
+class BspOrder {
+ public:
+  // `loops` and `points` are the DepthList's: the pieces of split shapes are appended to them.
+  // `paints` tells segments (strokes) from areas. `image_size` (the larger side in pixels) sets
+  // the scale of the tolerances.
+  BspOrder(std::vector<PointRange>& loops, std::vector<PixelPoint>& points, std::span<const PathPaint> paints,
+           Real image_size);
+
+  // The shapes (in drawing order) back to front, those that straddle a splitting plane replaced
+  // by their pieces.
+  std::vector<DepthShape> Order(const std::vector<DepthShape>& shapes);
+
+ private:
+  // a·x + b·y + c·z + d, with z the raw depth (c includes the depth scale); distances are in
+  // pixel-like units: (a, b, c / depth scale) is a unit vector.
+  struct Plane {
+    Real a = 0, b = 0, c = 0, d = 0;
+    Real At(const PixelPoint& p) const { return a * p.x + b * p.y + c * p.z + d; }
+  };
+  static constexpr std::uint32_t kNoPlane = 0xffffffff;
+  struct Piece {
+    DepthShape shape;
+    std::uint32_t plane;  // of its own, shared with its pieces; kNoPlane for non-splitters
+  };
+  enum Side { Coplanar, Positive, Negative, Straddles };
+  // A cell's splitting plane; `splitter` is kNoPlane for a plane along the view rays.
+  struct Choice {
+    Plane plane;
+    std::uint32_t id = kNoPlane;
+  };
+
+  void FindDepthScale(const std::vector<DepthShape>& shapes);
+  void MoveSegmentsForward(const std::vector<DepthShape>& shapes);
+  std::uint32_t MakePlane(const DepthShape& shape);
+  bool IsArea(const DepthShape& s) const { return paints_[s.paint].op != PathPaint::Stroke; }
+
+  // One cell: its pieces are emitted at once (a leaf) or partitioned into sub-cells on `stack_`.
+  void Partition(std::vector<std::uint32_t> ids);
+  void EmitLeaf(std::vector<std::uint32_t>& ids);
+  bool ChoosePlane(const std::vector<std::uint32_t>& ids, Choice& choice);
+  bool Separates(const std::vector<std::uint32_t>& ids, const Plane& plane);
+  Choice FirstSplitter(const std::vector<std::uint32_t>& ids) const;
+  Real Score(const std::vector<std::uint32_t>& sample, const Plane& plane, std::uint32_t plane_id, bool balance);
+  Side Classify(std::uint32_t id, const Plane& plane, std::uint32_t plane_id);
+  // Cuts piece `id` by the plane it was last classified against (distances in dist_); the
+  // pieces, or kNoPlane for one that would be empty.
+  void Split(std::uint32_t id, std::uint32_t& positive, std::uint32_t& negative);
+  std::uint32_t AddPiece(const Piece& parent, const std::vector<std::vector<PixelPoint>>& loops);
+
+  std::vector<PointRange>& loops_;
+  std::vector<PixelPoint>& points_;
+  std::span<const PathPaint> paints_;
+  Real image_size_;
+  Real depth_scale_ = 1;
+  Real epsilon_ = 0, graze_ = 0;
+  std::size_t max_pieces_ = 0;
+  std::vector<Plane> planes_;
+  std::vector<Piece> pieces_;
+  std::vector<DepthShape> out_;
+  // What is still to do, the top of the stack next: order a cell; paint pieces as they are;
+  // note where the output of a cell begins; merge the outputs of the two sides of a plane along
+  // the view rays (which begin at marks `first` and `second` and run to the end of out_).
+  struct Task {
+    enum Kind { Cell, Emit, Mark, Merge } kind;
+    std::vector<std::uint32_t> ids;
+    std::size_t first = 0, second = 0;  // Mark: the mark to set; Merge: the two marks
+  };
+  void MergeSides(std::size_t begin, std::size_t middle);
+  std::vector<Task> stack_;
+  std::vector<std::size_t> marks_;
+  std::vector<DepthShape> merged_;
+  std::vector<Real> dist_;  // distances of the points of the piece last classified
+  std::vector<std::vector<PixelPoint>> positive_loops_, negative_loops_;
+};
+
+}  // namespace og::vector
