@@ -51,8 +51,8 @@ double SvgAgainstGl(const std::string& scene, bool surfaces_only) {
 
 // The torus lies on the tray and pierces nothing, but its triangles and the tray's overlap in
 // depth, and a sort by mean depth let the tray show through the torus along their contact.
-// Measured at 640 × 360: 0.0112 of the pixels differed with the mean-depth sort, 0.0079 with the
-// BSP order (what remains is antialiasing along the outlines and flat against smooth shading).
+// Measured at 640 × 360: 0.0112 of the pixels differed with the mean-depth sort, 0.0080 with the
+// new order (what remains is antialiasing along the outlines and flat against smooth shading).
 TEST(DepthOrderScenes, SomeObjectsSvgAgreesWithOpenGl) {
   if (!vector_tools::HasTool("rsvg-convert")) GTEST_SKIP() << "rsvg-convert is not installed";
   const double fraction = SvgAgainstGl("some_objects", false);
@@ -62,13 +62,14 @@ TEST(DepthOrderScenes, SomeObjectsSvgAgreesWithOpenGl) {
 
 // The surface of revolution overlaps itself; the mean-depth sort happened to paint it right at
 // this size, so this guards against a regression: of its surfaces alone 0.00469 of the pixels
-// differed with the mean-depth sort and 0.00473 with the BSP order (outlines and shading). With
-// the lines the BSP order differs more (0.0053 against 0.0048), because it paints the thin circle
+// differed with the mean-depth sort and 0.00474 with the new order (outlines and shading). With
+// the lines the new order differs more (0.0052 against 0.0048), because it paints the thin circle
 // lying on the surface whole, darker than OpenGL's faint line, where the sort hid parts of it.
 TEST(DepthOrderScenes, TorusAsLocus2SvgAgreesWithOpenGl) {
   if (!vector_tools::HasTool("rsvg-convert")) GTEST_SKIP() << "rsvg-convert is not installed";
   const double fraction = SvgAgainstGl("torus_as_locus2", true);
   RecordProperty("fraction", std::to_string(fraction));
+  RecordProperty("with_lines", std::to_string(SvgAgainstGl("torus_as_locus2", false)));
   EXPECT_LT(fraction, 0.0055);
 }
 

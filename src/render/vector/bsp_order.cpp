@@ -70,7 +70,7 @@ std::vector<DepthShape> BspOrder::Order(const std::vector<DepthShape>& shapes) {
     pieces_.push_back({s, IsArea(s) ? MakePlane(s) : kNoPlane});
   }
   out_.reserve(shapes.size() * 2);
-  stack_.push_back({Task::Cell, std::move(all)});
+  stack_.push_back({Task::Cell, Peel(std::move(all))});
   while (!stack_.empty()) {
     Task task = std::move(stack_.back());
     stack_.pop_back();
@@ -150,6 +150,182 @@ std::uint32_t BspOrder::MakePlane(const DepthShape& shape) {
   }
   planes_.push_back(plane);
   return static_cast<std::uint32_t>(planes_.size() - 1);
+}
+
+std::vector<std::uint32_t> BspOrder::Peel(std::vector<std::uint32_t> ids) {
+  const std::size_t n = ids.size();
+  if (n < 2) return ids;
+  std::vector<Box> boxes(n);
+  Real x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (std::size_t i = 0; i < n; ++i) {
+    boxes[i] = BoxOf(ids[i]);
+    x0 = std::min(x0, boxes[i].x0), y0 = std::min(y0, boxes[i].y0);
+    x1 = std::max(x1, boxes[i].x1), y1 = std::max(y1, boxes[i].y1);
+  }
+  // A grid over the shapes' boxes (points far outside the image in the border cells) with about
+  // one cell a shape finds the pairs whose boxes meet.
+  x0 = std::max(x0, -image_size_), y0 = std::max(y0, -image_size_);
+  x1 = std::min(x1, 2 * image_size_), y1 = std::min(y1, 2 * image_size_);
+  const Real cell = std::max<Real>(4, std::sqrt(std::max<Real>((x1 - x0) * (y1 - y0), 1) / static_cast<Real>(n))) * 2;
+  const int columns = std::clamp(static_cast<int>((x1 - x0) / cell) + 1, 1, 4096);
+  const int rows = std::clamp(static_cast<int>((y1 - y0) / cell) + 1, 1, 4096);
+  const auto column = [&](Real x) { return std::clamp(static_cast<int>((x - x0) / cell), 0, columns - 1); };
+  const auto row = [&](Real y) { return std::clamp(static_cast<int>((y - y0) / cell), 0, rows - 1); };
+  std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows));
+  for (std::size_t i = 0; i < n; ++i)
+    for (int r = row(boxes[i].y0); r <= row(boxes[i].y1); ++r)
+      for (int c = column(boxes[i].x0); c <= column(boxes[i].x1); ++c)
+        grid[static_cast<std::size_t>(r) * columns + c].push_back(static_cast<std::uint32_t>(i));
+  // "i must be painted before j" for every pair that overlaps on screen; a conflict both ways.
+  std::vector<std::vector<std::uint32_t>> after(n);
+  std::vector<std::uint32_t> before_count(n, 0);
+  const auto must_precede = [&](std::uint32_t i, std::uint32_t j) {
+    after[i].push_back(j);
+    ++before_count[j];
+  };
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < columns; ++c) {
+      // Sorted by left edge, each box meets only the following ones that start before it ends.
+      std::vector<std::uint32_t>& here = grid[static_cast<std::size_t>(r) * columns + c];
+      std::sort(here.begin(), here.end(), [&](std::uint32_t i, std::uint32_t j) { return boxes[i].x0 < boxes[j].x0; });
+      for (std::size_t u = 0; u < here.size(); ++u)
+        for (std::size_t v = u + 1; v < here.size() && boxes[here[v]].x0 <= boxes[here[u]].x1; ++v) {
+          const std::uint32_t i = std::min(here[u], here[v]), j = std::max(here[u], here[v]);
+          const Box &a = boxes[i], &b = boxes[j];
+          if (a.y0 > b.y1 || b.y0 > a.y1) continue;
+          // Each pair once: in the cell of the corner of the two boxes' intersection.
+          if (column(std::max(a.x0, b.x0)) != c || row(std::max(a.y0, b.y0)) != r) continue;
+          switch (Relate(ids[i], ids[j], a, b)) {
+            case Unrelated: break;
+            case FirstBehind: must_precede(i, j); break;
+            case SecondBehind: must_precede(j, i); break;
+            case Conflict: must_precede(i, j), must_precede(j, i); break;
+          }
+        }
+    }
+  // Kahn's topological order, farthest mean depth first among the shapes that are free.
+  const auto later = [&](std::uint32_t i, std::uint32_t j) {
+    const DepthShape &s = pieces_[ids[i]].shape, &t = pieces_[ids[j]].shape;
+    return s.depth != t.depth ? s.depth < t.depth : s.order > t.order;
+  };
+  std::vector<std::uint32_t> free;
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (before_count[i] == 0) free.push_back(i);
+  std::make_heap(free.begin(), free.end(), later);
+  std::vector<bool> done(n, false);
+  while (!free.empty()) {
+    std::pop_heap(free.begin(), free.end(), later);
+    const std::uint32_t i = free.back();
+    free.pop_back();
+    done[i] = true;
+    out_.push_back(pieces_[ids[i]].shape);
+    for (const std::uint32_t j : after[i])
+      if (--before_count[j] == 0) {
+        free.push_back(j);
+        std::push_heap(free.begin(), free.end(), later);
+      }
+  }
+  std::vector<std::uint32_t> rest;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!done[i]) rest.push_back(ids[i]);
+  return rest;
+}
+
+BspOrder::Box BspOrder::BoxOf(std::uint32_t id) const {
+  const DepthShape& s = pieces_[id].shape;
+  Box box{INFINITY, INFINITY, -INFINITY, -INFINITY, INFINITY, -INFINITY, s.loop_count == 1};
+  for (std::uint32_t l = 0; l < s.loop_count; ++l) {
+    const PointRange& r = loops_[s.first_loop + l];
+    for (std::uint32_t i = r.first; i < r.first + r.count; ++i) {
+      const PixelPoint& p = points_[i];
+      box.x0 = std::min(box.x0, p.x), box.x1 = std::max(box.x1, p.x);
+      box.y0 = std::min(box.y0, p.y), box.y1 = std::max(box.y1, p.y);
+      box.z0 = std::min(box.z0, p.z), box.z1 = std::max(box.z1, p.z);
+    }
+  }
+  if (!IsArea(s)) {
+    const Real widen = 0.5 * paints_[s.paint].width + 1;
+    box.x0 -= widen, box.y0 -= widen, box.x1 += widen, box.y1 += widen;
+    return box;
+  }
+  // Convex: every turn of the loop the same way.
+  const PointRange& r = loops_[s.first_loop];
+  int sign = 0;
+  for (std::uint32_t k = 0; k < r.count && box.convex; ++k) {
+    const PixelPoint &a = points_[r.first + k], &b = points_[r.first + (k + 1) % r.count],
+                     &c = points_[r.first + (k + 2) % r.count];
+    const Real turn = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
+    const int t = turn > 0 ? 1 : turn < 0 ? -1 : 0;
+    if (t != 0 && sign != 0 && t != sign) box.convex = false;
+    if (t != 0) sign = t;
+  }
+  return box;
+}
+
+BspOrder::Relation BspOrder::Relate(std::uint32_t a, std::uint32_t b, const Box& box_a, const Box& box_b) {
+  const DepthShape &s = pieces_[a].shape, &t = pieces_[b].shape;
+  const bool area_a = IsArea(s), area_b = IsArea(t);
+  if (!area_a && !area_b) {
+    // Two lines: by mean depth, which is the order of the leaves too.
+    return s.depth > t.depth || (s.depth == t.depth && s.order < t.order) ? FirstBehind : SecondBehind;
+  }
+  // Apart in depth: the farther first, whether or not they overlap on screen (a needless
+  // constraint of this kind agrees with every order by depth, and is cheaper than the test).
+  const Real tolerance = epsilon_ / depth_scale_;
+  if (box_a.z0 >= box_b.z1 - tolerance && box_a.z1 > box_b.z0) return FirstBehind;
+  if (box_b.z0 >= box_a.z1 - tolerance && box_b.z1 > box_a.z0) return SecondBehind;
+  if (box_a.convex && box_b.convex) {
+    const Real margin = !area_a ? 0.5 * paints_[s.paint].width + 1 : !area_b ? 0.5 * paints_[t.paint].width + 1 : 0;
+    if (!Overlap(a, b, margin)) return Unrelated;
+  }
+  // Where two shapes overlap on screen, one wholly in front of the other's plane is in front.
+  const int b_of_a = SideOf(b, a), a_of_b = SideOf(a, b);
+  if (b_of_a == 0 && a_of_b == 0) return s.order < t.order ? FirstBehind : SecondBehind;  // coplanar
+  if (b_of_a == 1 || a_of_b == -1) return FirstBehind;
+  if (b_of_a == -1 || a_of_b == 1) return SecondBehind;
+  return Conflict;
+}
+
+int BspOrder::SideOf(std::uint32_t id, std::uint32_t by) {
+  const std::uint32_t plane_id = pieces_[by].plane;
+  if (plane_id == kNoPlane) return 2;
+  const Plane& plane = planes_[plane_id];
+  if (plane.c == 0) return 2;  // seen edge-on: no side is in front
+  const Side side = Classify(id, plane, plane_id);
+  if (side == Coplanar) return 0;
+  if (side == Straddles) return 2;
+  // The eye is at z → −∞: on the negative side when c > 0.
+  return (side == Negative) == (plane.c > 0) ? 1 : -1;
+}
+
+// The separating axis test of two convex outlines (a segment is one of two points), apart by
+// `margin` (a stroke's half width); touching counts as apart.
+bool BspOrder::Overlap(std::uint32_t a, std::uint32_t b, Real margin) const {
+  const PointRange ra = loops_[pieces_[a].shape.first_loop], rb = loops_[pieces_[b].shape.first_loop];
+  const Real tolerance = epsilon_;
+  const auto separated_along = [&](Real nx, Real ny) {
+    const Real length = std::sqrt(nx * nx + ny * ny);
+    if (!(length > 0)) return false;
+    Real a0 = INFINITY, a1 = -INFINITY, b0 = INFINITY, b1 = -INFINITY;
+    for (std::uint32_t i = ra.first; i < ra.first + ra.count; ++i) {
+      const Real d = nx * points_[i].x + ny * points_[i].y;
+      a0 = std::min(a0, d), a1 = std::max(a1, d);
+    }
+    for (std::uint32_t i = rb.first; i < rb.first + rb.count; ++i) {
+      const Real d = nx * points_[i].x + ny * points_[i].y;
+      b0 = std::min(b0, d), b1 = std::max(b1, d);
+    }
+    return std::max(b0 - a1, a0 - b1) >= (margin - tolerance) * length;
+  };
+  for (const PointRange& r : {ra, rb}) {
+    for (std::uint32_t k = 0; k < r.count; ++k) {
+      const PixelPoint &p = points_[r.first + k], &q = points_[r.first + (k + 1) % r.count];
+      if (separated_along(q.y - p.y, p.x - q.x)) return false;
+      if (r.count == 2 && separated_along(q.x - p.x, q.y - p.y)) return false;  // a segment's ends
+      if (r.count == 2) break;
+    }
+  }
+  return true;
 }
 
 void BspOrder::Partition(std::vector<std::uint32_t> ids) {

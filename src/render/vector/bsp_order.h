@@ -1,4 +1,5 @@
-// BspOrder: the visibility order of a DepthList's shapes, from a binary space partition.
+// BspOrder: the visibility order of a DepthList's shapes: a topological sort, then a binary space
+// partition for what it cannot order.
 #pragma once
 #include <cstdint>
 #include <span>
@@ -11,17 +12,29 @@ namespace og::vector {
 // Orders projected shapes back to front exactly, splitting those that no order can paint right
 // (triangles piercing each other, cyclic overlaps).
 //
-// The partition is built in pixel/depth space (x, y in pixels, z the depth after the perspective
+// Everything happens in pixel/depth space (x, y in pixels, z the depth after the perspective
 // divide). The projective map keeps planes planar, and it turns every view ray into a line
 // parallel to the z axis with the eye at z → −∞, for perspective and orthographic views alike;
 // so of two half-spaces of a plane a·x + b·y + c·z + d = 0 the far one is the side c points to,
 // and nothing on one side of a plane with c = 0 can hide anything on the other.
 //
-// Planar filled shapes (triangles, polygons, discs) are the splitters: each node takes the plane
-// of one of them, cuts the shapes that straddle it, and is painted far side, shapes in the plane
-// (in drawing order: coplanar shapes stay stable), near side. Segments and non-planar polygons
-// never split anything; they are cut by the planes they cross and end in leaves, painted by mean
-// depth. A split piece keeps its parent's paint (colour, shade, seam), so no new edges show.
+// Two stages. A BSP tree alone cuts a smooth closed surface into about twice its triangles (the
+// planes of its saddle-shaped parts cross it everywhere), although from most viewpoints the
+// triangles of a surface have an order without any cut. So first every pair of shapes that
+// overlap on screen (found through a grid of their boxes; overlap decided exactly, by separating
+// axes, for convex outlines) gets the constraint "the one behind first": apart in depth, or one
+// wholly in front of the other's plane, or in the same plane (drawing order); pairs that pierce
+// each other conflict. A topological order of these constraints (Kahn's, farthest mean depth
+// first among the free shapes) paints everything that has no cycle behind it, cut-free. Whatever
+// is left (cycles, intersections and all that lies in front of them) goes to the BSP tree, which
+// is exact for any set.
+//
+// The BSP tree: planar filled shapes (triangles, polygons, discs) are the splitters: each node
+// takes the plane of one of them, cuts the shapes that straddle it, and is painted far side,
+// shapes in the plane (in drawing order: coplanar shapes stay stable), near side. Segments and
+// non-planar polygons never split anything; they are cut by the planes they cross and end in
+// leaves, painted by mean depth. A split piece keeps its parent's paint (colour, shade, seam),
+// so no new edges show.
 //
 // Splitting planes: a few candidates, scored on a sample of the cell by the shapes they would cut.
 // Tangent planes of a convex patch cut nothing but leave everything on one side, which makes a
@@ -31,8 +44,8 @@ namespace og::vector {
 // merged by mean depth (each side's own order kept): painted one side after the other, hidden
 // shapes of the second side would show along the cut through their antialiased edges and seams.
 //
-// Segments are moved toward the eye by a fraction of a pixel in the scaled depth before they are
-// placed, as a depth buffer's finite resolution does: a curve drawn on a surface without an
+// Segments are moved toward the eye by a small depth (about a step of a 16-bit depth buffer) before
+// they are placed, as a depth buffer's finite resolution does: a curve drawn on a surface without an
 // offset (its chords and the surface's triangles each a little inside the true surface) then
 // shows whole, as in OpenGL, instead of in dashes.
 class BspOrder {
@@ -70,6 +83,23 @@ class BspOrder {
   void MoveSegmentsForward(const std::vector<DepthShape>& shapes);
   std::uint32_t MakePlane(const DepthShape& shape);
   bool IsArea(const DepthShape& s) const { return paints_[s.paint].op != PathPaint::Stroke; }
+
+  // The first stage: emits every shape that nothing overlapping it on screen must precede, and
+  // then those that only emitted ones had to precede, and so on; returns the rest (the shapes
+  // of cycles and intersections, and all in front of them) for the partition.
+  std::vector<std::uint32_t> Peel(std::vector<std::uint32_t> ids);
+  struct Box {
+    Real x0, y0, x1, y1;  // on screen, strokes widened by half their width and a pixel
+    Real z0, z1;          // depth range
+    bool convex;          // one convex loop (or a segment): overlap is tested exactly
+  };
+  Box BoxOf(std::uint32_t id) const;
+  enum Relation { Unrelated, FirstBehind, SecondBehind, Conflict };
+  Relation Relate(std::uint32_t a, std::uint32_t b, const Box& box_a, const Box& box_b);
+  bool Overlap(std::uint32_t a, std::uint32_t b, Real margin) const;
+  // Where `id` lies relative to the plane of `by`: -1 wholly behind, 1 wholly in front, 0 in it,
+  // 2 across or undecided.
+  int SideOf(std::uint32_t id, std::uint32_t by);
 
   // One cell: its pieces are emitted at once (a leaf) or partitioned into sub-cells on `stack_`.
   void Partition(std::vector<std::uint32_t> ids);
