@@ -70,7 +70,10 @@ std::vector<DepthShape> BspOrder::Order(const std::vector<DepthShape>& shapes) {
     pieces_.push_back({s, IsArea(s) ? MakePlane(s) : kNoPlane});
   }
   out_.reserve(shapes.size() * 2);
-  stack_.push_back({Task::Cell, Peel(std::move(all))});
+  std::vector<std::uint32_t> last;
+  std::vector<std::uint32_t> rest = Peel(std::move(all), last);
+  stack_.push_back({Task::Emit, std::move(last)});
+  stack_.push_back({Task::Cell, std::move(rest)});
   while (!stack_.empty()) {
     Task task = std::move(stack_.back());
     stack_.pop_back();
@@ -107,7 +110,8 @@ void BspOrder::FindDepthScale(const std::vector<DepthShape>& shapes) {
       for (std::uint32_t i = r.first; i < r.first + r.count; ++i)
         if (std::isfinite(points_[i].z)) low = std::min(low, points_[i].z), high = std::max(high, points_[i].z);
     }
-  depth_scale_ = high > low ? image_size_ / (high - low) : 1;
+  // (Depth differences below 1e-12 are rounding noise: no scale blows them up.)
+  depth_scale_ = high - low > 1e-12 ? image_size_ / (high - low) : 1;
 }
 
 // Only the order reads the depths, so they may be changed.
@@ -152,7 +156,7 @@ std::uint32_t BspOrder::MakePlane(const DepthShape& shape) {
   return static_cast<std::uint32_t>(planes_.size() - 1);
 }
 
-std::vector<std::uint32_t> BspOrder::Peel(std::vector<std::uint32_t> ids) {
+std::vector<std::uint32_t> BspOrder::Peel(std::vector<std::uint32_t> ids, std::vector<std::uint32_t>& last) {
   const std::size_t n = ids.size();
   if (n < 2) return ids;
   std::vector<Box> boxes(n);
@@ -177,10 +181,11 @@ std::vector<std::uint32_t> BspOrder::Peel(std::vector<std::uint32_t> ids) {
       for (int c = column(boxes[i].x0); c <= column(boxes[i].x1); ++c)
         grid[static_cast<std::size_t>(r) * columns + c].push_back(static_cast<std::uint32_t>(i));
   // "i must be painted before j" for every pair that overlaps on screen; a conflict both ways.
-  std::vector<std::vector<std::uint32_t>> after(n);
+  std::vector<std::vector<std::uint32_t>> after(n), before(n);
   std::vector<std::uint32_t> before_count(n, 0);
   const auto must_precede = [&](std::uint32_t i, std::uint32_t j) {
     after[i].push_back(j);
+    before[j].push_back(i);
     ++before_count[j];
   };
   for (int r = 0; r < rows; ++r)
@@ -225,6 +230,28 @@ std::vector<std::uint32_t> BspOrder::Peel(std::vector<std::uint32_t> ids) {
         std::push_heap(free.begin(), free.end(), later);
       }
   }
+  // The same from the front: what nothing left must follow is painted last, nearest at the end.
+  std::vector<std::uint32_t> after_count(n, 0);
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (!done[i])
+      for (const std::uint32_t j : after[i]) after_count[i] += !done[j];
+  const auto sooner = [&](std::uint32_t i, std::uint32_t j) { return later(j, i); };
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (!done[i] && after_count[i] == 0) free.push_back(i);
+  std::make_heap(free.begin(), free.end(), sooner);
+  while (!free.empty()) {
+    std::pop_heap(free.begin(), free.end(), sooner);
+    const std::uint32_t i = free.back();
+    free.pop_back();
+    done[i] = true;
+    last.push_back(ids[i]);
+    for (const std::uint32_t j : before[i])
+      if (!done[j] && --after_count[j] == 0) {
+        free.push_back(j);
+        std::push_heap(free.begin(), free.end(), sooner);
+      }
+  }
+  std::reverse(last.begin(), last.end());
   std::vector<std::uint32_t> rest;
   for (std::size_t i = 0; i < n; ++i)
     if (!done[i]) rest.push_back(ids[i]);
@@ -280,7 +307,8 @@ BspOrder::Relation BspOrder::Relate(std::uint32_t a, std::uint32_t b, const Box&
   }
   // Where two shapes overlap on screen, one wholly in front of the other's plane is in front.
   const int b_of_a = SideOf(b, a), a_of_b = SideOf(a, b);
-  if (b_of_a == 0 && a_of_b == 0) return s.order < t.order ? FirstBehind : SecondBehind;  // coplanar
+  // In one plane (a segment in an area's plane included): drawing order.
+  if ((b_of_a == 0 && (a_of_b == 0 || !area_b)) || (a_of_b == 0 && !area_a)) return s.order < t.order ? FirstBehind : SecondBehind;
   if (b_of_a == 1 || a_of_b == -1) return FirstBehind;
   if (b_of_a == -1 || a_of_b == 1) return SecondBehind;
   return Conflict;

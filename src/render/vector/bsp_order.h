@@ -25,9 +25,9 @@ namespace og::vector {
 // axes, for convex outlines) gets the constraint "the one behind first": apart in depth, or one
 // wholly in front of the other's plane, or in the same plane (drawing order); pairs that pierce
 // each other conflict. A topological order of these constraints (Kahn's, farthest mean depth
-// first among the free shapes) paints everything that has no cycle behind it, cut-free. Whatever
-// is left (cycles, intersections and all that lies in front of them) goes to the BSP tree, which
-// is exact for any set.
+// first among the free shapes) paints everything that has no cycle behind it, cut-free, and the
+// same order from the front everything that has no cycle in front of it. Whatever is left (cycles,
+// intersections and what lies between them) goes to the BSP tree, which is exact for any set.
 //
 // The BSP tree: planar filled shapes (triangles, polygons, discs) are the splitters: each node
 // takes the plane of one of them, cuts the shapes that straddle it, and is painted far side,
@@ -85,9 +85,10 @@ class BspOrder {
   bool IsArea(const DepthShape& s) const { return paints_[s.paint].op != PathPaint::Stroke; }
 
   // The first stage: emits every shape that nothing overlapping it on screen must precede, and
-  // then those that only emitted ones had to precede, and so on; returns the rest (the shapes
-  // of cycles and intersections, and all in front of them) for the partition.
-  std::vector<std::uint32_t> Peel(std::vector<std::uint32_t> ids);
+  // then those that only emitted ones had to precede, and so on; the same from the front into
+  // `last` (in painting order, to follow everything else); returns the rest (the shapes of
+  // cycles and intersections, and what lies between them) for the partition.
+  std::vector<std::uint32_t> Peel(std::vector<std::uint32_t> ids, std::vector<std::uint32_t>& last);
   struct Box {
     Real x0, y0, x1, y1;  // on screen, strokes widened by half their width and a pixel
     Real z0, z1;          // depth range
