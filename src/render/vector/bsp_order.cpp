@@ -176,10 +176,13 @@ std::vector<std::uint32_t> BspOrder::Peel(std::vector<std::uint32_t> ids, std::v
   const auto column = [&](Real x) { return std::clamp(static_cast<int>((x - x0) / cell), 0, columns - 1); };
   const auto row = [&](Real y) { return std::clamp(static_cast<int>((y - y0) / cell), 0, rows - 1); };
   std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows));
-  for (std::size_t i = 0; i < n; ++i)
-    for (int r = row(boxes[i].y0); r <= row(boxes[i].y1); ++r)
-      for (int c = column(boxes[i].x0); c <= column(boxes[i].x1); ++c)
+  std::vector<std::pair<int, int>> first_cell(n);  // column and row of each box's corner
+  for (std::size_t i = 0; i < n; ++i) {
+    first_cell[i] = {column(boxes[i].x0), row(boxes[i].y0)};
+    for (int r = first_cell[i].second; r <= row(boxes[i].y1); ++r)
+      for (int c = first_cell[i].first; c <= column(boxes[i].x1); ++c)
         grid[static_cast<std::size_t>(r) * columns + c].push_back(static_cast<std::uint32_t>(i));
+  }
   // "i must be painted before j" for every pair that overlaps on screen; a conflict both ways.
   std::vector<std::vector<std::uint32_t>> after(n), before(n);
   std::vector<std::uint32_t> before_count(n, 0);
@@ -199,7 +202,9 @@ std::vector<std::uint32_t> BspOrder::Peel(std::vector<std::uint32_t> ids, std::v
           const Box &a = boxes[i], &b = boxes[j];
           if (a.y0 > b.y1 || b.y0 > a.y1) continue;
           // Each pair once: in the cell of the corner of the two boxes' intersection.
-          if (column(std::max(a.x0, b.x0)) != c || row(std::max(a.y0, b.y0)) != r) continue;
+          if (std::max(first_cell[i].first, first_cell[j].first) != c ||
+              std::max(first_cell[i].second, first_cell[j].second) != r)
+            continue;
           switch (Relate(ids[i], ids[j], a, b)) {
             case Unrelated: break;
             case FirstBehind: must_precede(i, j); break;
