@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <string>
 
 #include "og/render/headless_gl.h"
@@ -105,6 +106,21 @@ TEST_P(DepthOrder, IntersectingTrianglesShowEachInFrontOnItsSide) {
   frame_.Add(Triangles({{-4, -4, -2}, {4, -4, 2}, {0, 4, 0}}, Red));
   frame_.Add(Triangles({{-4, -4, 2}, {4, -4, -2}, {0, 4, 0}}, Blue));
   ExpectInFront(frame_, {{{1.5, -1, 0.75}, Hue::Red}, {{-1.5, -1, 0.75}, Hue::Blue}}, Name("intersecting"));
+}
+
+// 2,000 lines through one point make too many overlapping pairs for the topological sort, which
+// then leaves the whole frame to the BSP tree: the piercing triangles still come out right.
+TEST_P(DepthOrder, ManyLinesThroughOnePointLeaveTheOrderToTheBspTree) {
+  frame_.Add(Triangles({{-4, -4, -2}, {4, -4, 2}, {0, 4, 0}}, Red));
+  frame_.Add(Triangles({{-4, -4, 2}, {4, -4, -2}, {0, 4, 0}}, Blue));
+  for (int k = 0; k < 2000; ++k) {
+    const Real angle = 2 * PI * k / 2000;
+    Polyline spoke = Line({6, 5, 0}, {6 + std::cos(angle), 5 + std::sin(angle), 0.5 * std::sin(3 * angle)}, Green);
+    spoke.style.weight = 1;
+    frame_.Add(spoke);
+  }
+  ExpectInFront(frame_, {{{1.5, -1, 0.75}, Hue::Red}, {{-1.5, -1, 0.75}, Hue::Blue}, {{6, 5, 0}, Hue::Green}},
+                Name("pile_up"));
 }
 
 // A long triangle reaching far back has the farther mean depth (−4), but where a small triangle

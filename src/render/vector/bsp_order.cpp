@@ -32,6 +32,8 @@ constexpr std::size_t kBalancedCell = 192;
 constexpr std::size_t kSample = 32, kCandidates = 5;
 // A cut costs as much as this much imbalance within the sample.
 constexpr Real kCutCost = 8;
+// The pair search of the topological sort gives up beyond this many box pairs a shape.
+constexpr std::size_t kPairsPerShape = 256;
 // Splitting stops (remaining cells are sorted by mean depth) beyond this many pieces a shape,
 // so that no frame can make the order take unbounded time or memory (smooth surfaces need 2).
 constexpr std::size_t kMaxPiecesPerShape = 4;
@@ -191,6 +193,9 @@ std::vector<std::uint32_t> BspOrder::Peel(std::vector<std::uint32_t> ids, std::v
     before[j].push_back(i);
     ++before_count[j];
   };
+  // A frame whose shapes pile up in one spot (thousands of lines through one point) would make
+  // the pairs quadratic: beyond this budget the BSP tree orders everything.
+  std::size_t budget = kPairsPerShape * n + 1000000;
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < columns; ++c) {
       // Sorted by left edge, each box meets only the following ones that start before it ends.
@@ -198,6 +203,7 @@ std::vector<std::uint32_t> BspOrder::Peel(std::vector<std::uint32_t> ids, std::v
       std::sort(here.begin(), here.end(), [&](std::uint32_t i, std::uint32_t j) { return boxes[i].x0 < boxes[j].x0; });
       for (std::size_t u = 0; u < here.size(); ++u)
         for (std::size_t v = u + 1; v < here.size() && boxes[here[v]].x0 <= boxes[here[u]].x1; ++v) {
+          if (budget-- == 0) return ids;
           const std::uint32_t i = std::min(here[u], here[v]), j = std::max(here[u], here[v]);
           const Box &a = boxes[i], &b = boxes[j];
           if (a.y0 > b.y1 || b.y0 > a.y1) continue;
