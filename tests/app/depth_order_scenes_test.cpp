@@ -51,7 +51,7 @@ double SvgAgainstGl(const std::string& scene, bool surfaces_only) {
 
 // The torus lies on the tray and pierces nothing, but its triangles and the tray's overlap in
 // depth, and a sort by mean depth let the tray show through the torus along their contact.
-// Measured at 640 × 360: 0.0112 of the pixels differed with the mean-depth sort, 0.0080 with the
+// Measured at 640 × 360: 0.0112 of the pixels differed with the mean-depth sort, 0.0079 with the
 // new order (what remains is antialiasing along the outlines and flat against smooth shading).
 TEST(DepthOrderScenes, SomeObjectsSvgAgreesWithOpenGl) {
   if (!vector_tools::HasTool("rsvg-convert")) GTEST_SKIP() << "rsvg-convert is not installed";
@@ -60,9 +60,19 @@ TEST(DepthOrderScenes, SomeObjectsSvgAgreesWithOpenGl) {
   EXPECT_LT(fraction, 0.0095);
 }
 
+// The floor is a large slab under the horse whose faces' mean depths lie among the horse's, so the
+// sort by mean depth painted the floor over most of the far rocker. Measured at 640 × 360: 0.0123
+// of the pixels differed with the mean-depth sort, 0.0074 with the new order.
+TEST(DepthOrderScenes, RockingHorseSvgAgreesWithOpenGl) {
+  if (!vector_tools::HasTool("rsvg-convert")) GTEST_SKIP() << "rsvg-convert is not installed";
+  const double fraction = SvgAgainstGl("rocking_horse", false);
+  RecordProperty("fraction", std::to_string(fraction));
+  EXPECT_LT(fraction, 0.0095);
+}
+
 // The surface of revolution overlaps itself; the mean-depth sort happened to paint it right at
 // this size, so this guards against a regression: of its surfaces alone 0.00469 of the pixels
-// differed with the mean-depth sort and 0.00474 with the new order (outlines and shading). With
+// differed with the mean-depth sort and 0.00471 with the new order (outlines and shading). With
 // the lines the new order differs more (0.0052 against 0.0048), because it paints the thin circle
 // lying on the surface whole, darker than OpenGL's faint line, where the sort hid parts of it.
 TEST(DepthOrderScenes, TorusAsLocus2SvgAgreesWithOpenGl) {
