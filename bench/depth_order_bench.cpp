@@ -1,6 +1,7 @@
 // The visibility order of 3D frames in the vector path: projecting a frame's items into a
 // DepthList, ordering it (BspOrder), and the mean-depth sort it replaced, for the torus of
-// bench/scenes/torus.cpp (100 × 50 patches) at 802 × 444 and some_objects at 1280 × 720.
+// bench/scenes/torus.cpp (100 × 50 patches) at 802 × 444, and some_objects, torus_as_locus2 and
+// rocking_horse at 1280 × 720.
 // Results: bench/README.md.
 #include <benchmark/benchmark.h>
 
@@ -100,6 +101,11 @@ const Frame& TorusAsLocus2() {
   return frame;
 }
 
+const Frame& RockingHorse() {
+  static const Frame frame = SceneFrame("rocking_horse");
+  return frame;
+}
+
 BENCHMARK_CAPTURE(BM_DepthOrder, torus_project, Torus, 802, 444, What::Project)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DepthOrder, torus_mean_depth_sort, Torus, 802, 444, What::MeanDepthSort)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DepthOrder, torus_bsp, Torus, 802, 444, What::Order)->Unit(benchmark::kMillisecond);
@@ -111,6 +117,10 @@ BENCHMARK_CAPTURE(BM_DepthOrder, torus_as_locus2_project, TorusAsLocus2, 1280, 7
 BENCHMARK_CAPTURE(BM_DepthOrder, torus_as_locus2_mean_depth_sort, TorusAsLocus2, 1280, 720, What::MeanDepthSort)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DepthOrder, torus_as_locus2_bsp, TorusAsLocus2, 1280, 720, What::Order)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DepthOrder, rocking_horse_project, RockingHorse, 1280, 720, What::Project)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DepthOrder, rocking_horse_mean_depth_sort, RockingHorse, 1280, 720, What::MeanDepthSort)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DepthOrder, rocking_horse_bsp, RockingHorse, 1280, 720, What::Order)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace og
