@@ -72,10 +72,12 @@ std::vector<DepthShape> BspOrder::Order(const std::vector<DepthShape>& shapes) {
     pieces_.push_back({s, IsArea(s) ? MakePlane(s) : kNoPlane});
   }
   out_.reserve(shapes.size() * 2);
-  std::vector<std::uint32_t> last;
-  std::vector<std::uint32_t> rest = Peel(std::move(all), last);
-  stack_.push_back({Task::Emit, std::move(last)});
-  stack_.push_back({Task::Cell, std::move(rest)});
+  Sort(std::move(all));
+  return std::move(out_);
+}
+
+void BspOrder::Partitioned(std::vector<std::uint32_t> ids) {
+  stack_.push_back({Task::Cell, std::move(ids)});
   while (!stack_.empty()) {
     Task task = std::move(stack_.back());
     stack_.pop_back();
@@ -88,7 +90,6 @@ std::vector<DepthShape> BspOrder::Order(const std::vector<DepthShape>& shapes) {
       case Task::Merge: MergeSides(marks_[task.first], marks_[task.second]); break;
     }
   }
-  return std::move(out_);
 }
 
 // A stable merge of out_[begin, middle) and out_[middle, end) by mean depth, farther first.
@@ -158,9 +159,12 @@ std::uint32_t BspOrder::MakePlane(const DepthShape& shape) {
   return static_cast<std::uint32_t>(planes_.size() - 1);
 }
 
-std::vector<std::uint32_t> BspOrder::Peel(std::vector<std::uint32_t> ids, std::vector<std::uint32_t>& last) {
+void BspOrder::Sort(std::vector<std::uint32_t> ids) {
   const std::size_t n = ids.size();
-  if (n < 2) return ids;
+  if (n < 2) {
+    Partitioned(std::move(ids));
+    return;
+  }
   std::vector<Box> boxes(n);
   Real x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
   for (std::size_t i = 0; i < n; ++i) {
@@ -186,13 +190,8 @@ std::vector<std::uint32_t> BspOrder::Peel(std::vector<std::uint32_t> ids, std::v
         grid[static_cast<std::size_t>(r) * columns + c].push_back(static_cast<std::uint32_t>(i));
   }
   // "i must be painted before j" for every pair that overlaps on screen; a conflict both ways.
-  std::vector<std::vector<std::uint32_t>> after(n), before(n);
-  std::vector<std::uint32_t> before_count(n, 0);
-  const auto must_precede = [&](std::uint32_t i, std::uint32_t j) {
-    after[i].push_back(j);
-    before[j].push_back(i);
-    ++before_count[j];
-  };
+  std::vector<std::vector<std::uint32_t>> after(n);
+  const auto must_precede = [&](std::uint32_t i, std::uint32_t j) { after[i].push_back(j); };
   // A frame whose shapes pile up in one spot (thousands of lines through one point) would make
   // the pairs quadratic: beyond this budget the BSP tree orders everything.
   std::size_t budget = kPairsPerShape * n + 1000000;
@@ -203,7 +202,10 @@ std::vector<std::uint32_t> BspOrder::Peel(std::vector<std::uint32_t> ids, std::v
       std::sort(here.begin(), here.end(), [&](std::uint32_t i, std::uint32_t j) { return boxes[i].x0 < boxes[j].x0; });
       for (std::size_t u = 0; u < here.size(); ++u)
         for (std::size_t v = u + 1; v < here.size() && boxes[here[v]].x0 <= boxes[here[u]].x1; ++v) {
-          if (budget-- == 0) return ids;
+          if (budget-- == 0) {
+            Partitioned(std::move(ids));
+            return;
+          }
           const std::uint32_t i = std::min(here[u], here[v]), j = std::max(here[u], here[v]);
           const Box &a = boxes[i], &b = boxes[j];
           if (a.y0 > b.y1 || b.y0 > a.y1) continue;
@@ -219,54 +221,87 @@ std::vector<std::uint32_t> BspOrder::Peel(std::vector<std::uint32_t> ids, std::v
           }
         }
     }
-  // Kahn's topological order, farthest mean depth first among the shapes that are free.
-  const auto later = [&](std::uint32_t i, std::uint32_t j) {
-    const DepthShape &s = pieces_[ids[i]].shape, &t = pieces_[ids[j]].shape;
-    return s.depth != t.depth ? s.depth < t.depth : s.order > t.order;
+  // The strongly connected components (Tarjan's, without recursion): shapes in a cycle of
+  // constraints, or in a conflict, share one.
+  std::vector<std::uint32_t> component(n);
+  std::uint32_t components = 0;
+  {
+    std::vector<std::uint32_t> index(n, kNoPlane), low(n), open;
+    std::vector<bool> is_open(n, false);
+    std::vector<std::pair<std::uint32_t, std::size_t>> calls;  // a shape and its next successor
+    std::uint32_t counter = 0;
+    const auto visit = [&](std::uint32_t v) {
+      index[v] = low[v] = counter++;
+      open.push_back(v);
+      is_open[v] = true;
+      calls.push_back({v, 0});
+    };
+    for (std::uint32_t root = 0; root < n; ++root) {
+      if (index[root] != kNoPlane) continue;
+      visit(root);
+      while (!calls.empty()) {
+        const std::uint32_t v = calls.back().first;
+        if (calls.back().second < after[v].size()) {
+          const std::uint32_t w = after[v][calls.back().second++];
+          if (index[w] == kNoPlane) visit(w);
+          else if (is_open[w]) low[v] = std::min(low[v], index[w]);
+          continue;
+        }
+        if (low[v] == index[v]) {
+          std::uint32_t w;
+          do {
+            w = open.back();
+            open.pop_back();
+            is_open[w] = false;
+            component[w] = components;
+          } while (w != v);
+          ++components;
+        }
+        calls.pop_back();
+        if (!calls.empty()) low[calls.back().first] = std::min(low[calls.back().first], low[v]);
+      }
+    }
+  }
+  // The components in topological order (Kahn's), farthest mean depth first among the free ones;
+  // a single shape is painted as it is, a cycle by the BSP tree (whose pieces keep the whole
+  // shape's relations to the others).
+  std::vector<std::vector<std::uint32_t>> members(components);
+  for (std::uint32_t i = 0; i < n; ++i) members[component[i]].push_back(i);
+  std::vector<std::vector<std::uint32_t>> next(components);
+  std::vector<std::uint32_t> before_count(components, 0);
+  std::vector<Real> depth(components, 0);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    depth[component[i]] += pieces_[ids[i]].shape.depth / static_cast<Real>(members[component[i]].size());
+    for (const std::uint32_t j : after[i])
+      if (component[i] != component[j]) {
+        next[component[i]].push_back(component[j]);
+        ++before_count[component[j]];
+      }
+  }
+  const auto later = [&](std::uint32_t a, std::uint32_t b) {
+    return depth[a] != depth[b] ? depth[a] < depth[b] : members[a].front() > members[b].front();
   };
   std::vector<std::uint32_t> free;
-  for (std::uint32_t i = 0; i < n; ++i)
-    if (before_count[i] == 0) free.push_back(i);
+  for (std::uint32_t c = 0; c < components; ++c)
+    if (before_count[c] == 0) free.push_back(c);
   std::make_heap(free.begin(), free.end(), later);
-  std::vector<bool> done(n, false);
   while (!free.empty()) {
     std::pop_heap(free.begin(), free.end(), later);
-    const std::uint32_t i = free.back();
+    const std::uint32_t c = free.back();
     free.pop_back();
-    done[i] = true;
-    out_.push_back(pieces_[ids[i]].shape);
-    for (const std::uint32_t j : after[i])
-      if (--before_count[j] == 0) {
-        free.push_back(j);
+    if (members[c].size() == 1) {
+      out_.push_back(pieces_[ids[members[c].front()]].shape);
+    } else {
+      std::vector<std::uint32_t> cycle;
+      for (const std::uint32_t i : members[c]) cycle.push_back(ids[i]);
+      Partitioned(std::move(cycle));
+    }
+    for (const std::uint32_t d : next[c])
+      if (--before_count[d] == 0) {
+        free.push_back(d);
         std::push_heap(free.begin(), free.end(), later);
       }
   }
-  // The same from the front: what nothing left must follow is painted last, nearest at the end.
-  std::vector<std::uint32_t> after_count(n, 0);
-  for (std::uint32_t i = 0; i < n; ++i)
-    if (!done[i])
-      for (const std::uint32_t j : after[i]) after_count[i] += !done[j];
-  const auto sooner = [&](std::uint32_t i, std::uint32_t j) { return later(j, i); };
-  for (std::uint32_t i = 0; i < n; ++i)
-    if (!done[i] && after_count[i] == 0) free.push_back(i);
-  std::make_heap(free.begin(), free.end(), sooner);
-  while (!free.empty()) {
-    std::pop_heap(free.begin(), free.end(), sooner);
-    const std::uint32_t i = free.back();
-    free.pop_back();
-    done[i] = true;
-    last.push_back(ids[i]);
-    for (const std::uint32_t j : before[i])
-      if (!done[j] && --after_count[j] == 0) {
-        free.push_back(j);
-        std::push_heap(free.begin(), free.end(), sooner);
-      }
-  }
-  std::reverse(last.begin(), last.end());
-  std::vector<std::uint32_t> rest;
-  for (std::size_t i = 0; i < n; ++i)
-    if (!done[i]) rest.push_back(ids[i]);
-  return rest;
 }
 
 BspOrder::Box BspOrder::BoxOf(std::uint32_t id) const {

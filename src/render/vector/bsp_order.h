@@ -24,10 +24,11 @@ namespace og::vector {
 // overlap on screen (found through a grid of their boxes; overlap decided exactly, by separating
 // axes, for convex outlines) gets the constraint "the one behind first": apart in depth, or one
 // wholly in front of the other's plane, or in the same plane (drawing order); pairs that pierce
-// each other conflict. A topological order of these constraints (Kahn's, farthest mean depth
-// first among the free shapes) paints everything that has no cycle behind it, cut-free, and the
-// same order from the front everything that has no cycle in front of it. Whatever is left (cycles,
-// intersections and what lies between them) goes to the BSP tree, which is exact for any set.
+// each other conflict (a constraint both ways). The strongly connected components of these
+// constraints (Tarjan's) are painted in topological order (Kahn's, farthest mean depth first among
+// the free ones): a single shape as it is, the shapes of a cycle or a conflict in the order of a
+// BSP tree over them alone, which is exact for any set. A piece of a cut shape lies where the
+// shape lies, so the constraints between the components hold for the pieces too.
 //
 // The BSP tree: planar filled shapes (triangles, polygons, discs) are the splitters: each node
 // takes the plane of one of them, cuts the shapes that straddle it, and is painted far side,
@@ -84,11 +85,12 @@ class BspOrder {
   std::uint32_t MakePlane(const DepthShape& shape);
   bool IsArea(const DepthShape& s) const { return paints_[s.paint].op != PathPaint::Stroke; }
 
-  // The first stage: emits every shape that nothing overlapping it on screen must precede, and
-  // then those that only emitted ones had to precede, and so on; the same from the front into
-  // `last` (in painting order, to follow everything else); returns the rest (the shapes of
-  // cycles and intersections, and what lies between them) for the partition.
-  std::vector<std::uint32_t> Peel(std::vector<std::uint32_t> ids, std::vector<std::uint32_t>& last);
+  // Paints the shapes: those that overlap on screen get "the one behind first", the strongly
+  // connected components of these constraints are painted in topological order, each cycle
+  // ordered by the BSP tree.
+  void Sort(std::vector<std::uint32_t> ids);
+  // Paints the shapes in the order of a BSP tree over them.
+  void Partitioned(std::vector<std::uint32_t> ids);
   struct Box {
     Real x0, y0, x1, y1;  // on screen, strokes widened by half their width and a pixel
     Real z0, z1;          // depth range
