@@ -59,7 +59,8 @@ BspOrder::BspOrder(std::vector<PointRange>& loops, std::vector<PixelPoint>& poin
     : loops_(loops), points_(points), paints_(paints), image_size_(std::max<Real>(image_size, 1)) {}
 
 std::vector<DepthShape> BspOrder::Order(const std::vector<DepthShape>& shapes) {
-  FindDepthScale(shapes);
+  // All at one depth (2D frames): everything is coplanar, and drawing order is the order.
+  if (!FindDepthScale(shapes)) return shapes;
   epsilon_ = kEpsilon * image_size_;
   graze_ = kGraze * image_size_;
   MoveSegmentsForward(shapes);
@@ -105,7 +106,7 @@ void BspOrder::MergeSides(std::size_t begin, std::size_t middle) {
 
 // Depths after the perspective divide crowd near 1; scaling them to the image size makes the
 // space roughly isotropic, so that one tolerance fits x, y and z.
-void BspOrder::FindDepthScale(const std::vector<DepthShape>& shapes) {
+bool BspOrder::FindDepthScale(const std::vector<DepthShape>& shapes) {
   Real low = INFINITY, high = -INFINITY;
   for (const DepthShape& s : shapes)
     for (std::uint32_t l = 0; l < s.loop_count; ++l) {
@@ -115,6 +116,7 @@ void BspOrder::FindDepthScale(const std::vector<DepthShape>& shapes) {
     }
   // (Depth differences below 1e-12 are rounding noise: no scale blows them up.)
   depth_scale_ = high - low > 1e-12 ? image_size_ / (high - low) : 1;
+  return high > low;
 }
 
 // Only the order reads the depths, so they may be changed.
@@ -172,8 +174,8 @@ void BspOrder::Sort(std::vector<std::uint32_t> ids) {
     x0 = std::min(x0, boxes[i].x0), y0 = std::min(y0, boxes[i].y0);
     x1 = std::max(x1, boxes[i].x1), y1 = std::max(y1, boxes[i].y1);
   }
-  // A grid over the shapes' boxes (points far outside the image in the border cells) with about
-  // one cell a shape finds the pairs whose boxes meet.
+  // A grid over the shapes' boxes (points far outside the image in the border cells), about one
+  // cell for four shapes, finds the pairs whose boxes meet.
   x0 = std::max(x0, -image_size_), y0 = std::max(y0, -image_size_);
   x1 = std::min(x1, 2 * image_size_), y1 = std::min(y1, 2 * image_size_);
   const Real cell = std::max<Real>(4, std::sqrt(std::max<Real>((x1 - x0) * (y1 - y0), 1) / static_cast<Real>(n))) * 2;

@@ -80,7 +80,8 @@ class BspOrder {
     std::uint32_t id = kNoPlane;
   };
 
-  void FindDepthScale(const std::vector<DepthShape>& shapes);
+  // False when all shapes lie at one depth.
+  bool FindDepthScale(const std::vector<DepthShape>& shapes);
   void MoveSegmentsForward(const std::vector<DepthShape>& shapes);
   std::uint32_t MakePlane(const DepthShape& shape);
   bool IsArea(const DepthShape& s) const { return paints_[s.paint].op != PathPaint::Stroke; }
