@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include "og/render/headless_gl.h"
@@ -85,6 +86,8 @@ void ExpectInFront(const Frame& frame, const std::vector<Probe>& probes, const s
   images.emplace_back("vector path (Cairo PNG)", vector_tools::Rasterise(png, VectorFormat::CairoPng));
   if (vector_tools::HasTool("rsvg-convert")) images.emplace_back("SVG", vector_tools::Rasterise(svg, VectorFormat::Svg));
   if (with_gl) images.emplace_back("OpenGL", gl.Render(frame));
+  if (const char* dir = std::getenv("OG_RENDER_PNG_DIR"))  // to look at what the tests draw
+    for (std::size_t k = 0; k < images.size(); ++k) WritePng(images[k].second, std::string(dir) + "/" + name + "_" + std::to_string(k) + ".png");
   for (const auto& [what, image] : images)
     for (const Probe& probe : probes) {
       const P3d p = frame.view.ToPixel(probe.world, kWidth, kHeight);
