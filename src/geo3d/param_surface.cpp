@@ -19,6 +19,11 @@ void ParamSurface::Def(const Color& col, int n1, int n2, Real a1, Real a2, Real 
   u2 = a2;
   v1 = b1;
   v2 = b2;
+  // A new definition starts unmoved, so a scene that defines and then moves its surfaces in Init
+  // looks the same when it is run again (restart, or the gallery coming back to it).
+  placement_ = RotMatrix();
+  shift_ = V3d(0, 0, 0);
+  placed_ = false;
 }
 
 ParamSurface& ParamSurface::Translate(const V3d& v) {

@@ -2,9 +2,13 @@
 // coordinate is NaN, and the picture is not blank (templates excepted).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
+#include "og/app/frame_json.h"
 #include "og/app/scene_registry.h"
+#include "og/core/rand_num.h"
 #include "og/app/scene_runner.h"
 #include "og/render/cpu_renderer.h"
 #include "og/render/headless_gl.h"
@@ -64,6 +68,40 @@ TEST_P(GalleryScene, DrawsFirstAndLaterFramesWithoutNaN) {
       drawn += c[0] + c[1] + c[2] < 3 * 200;
     }
   EXPECT_GT(drawn, 50) << "the picture is blank";
+}
+
+// The frame as JSON (which gives meshes as counts) and the bounding box of every mesh.
+std::string Fingerprint(const Frame& frame) {
+  std::string out = FrameToJson(frame, -1);
+  for (const auto& item : frame.items)
+    if (const auto* m = std::get_if<Mesh>(&item)) {
+      P3d low(1e300, 1e300, 1e300), high(-1e300, -1e300, -1e300);
+      for (const P3d& p : m->vertices) {
+        low = P3d(std::min(low.x, p.x), std::min(low.y, p.y), std::min(low.z, p.z));
+        high = P3d(std::max(high.x, p.x), std::max(high.y, p.y), std::max(high.z, p.z));
+      }
+      char box[160];
+      std::snprintf(box, sizeof box, "\n%.9g %.9g %.9g %.9g %.9g %.9g", low.x, low.y, low.z, high.x, high.y, high.z);
+      out += box;
+    }
+  return out;
+}
+
+// A scene runs again as it ran first (the window's restart, the gallery coming back to it): its
+// Init defines its objects anew, so what Init moved is not moved twice. manipulate_camera1 and 2
+// show another model after each restart, as the handbook's do.
+TEST_P(GalleryScene, RunsTheSameTheSecondTime) {
+  const SceneInfo* info = SceneRegistry::Instance().Find(GetParam());
+  ASSERT_NE(info, nullptr);
+  if (info->name == "manipulate_camera1" || info->name == "manipulate_camera2") GTEST_SKIP() << "changes on purpose";
+  std::string frames[2];
+  for (std::string& json : frames) {
+    ResetRandomStreams();
+    SceneRunner runner(*info);
+    runner.Start();
+    json = Fingerprint(runner.DrawFrame(2));
+  }
+  EXPECT_TRUE(frames[0] == frames[1]) << "the second run draws another frame 2";
 }
 
 // The CPU rasteriser makes the same picture as OpenGL: both take the same batches, and it follows
