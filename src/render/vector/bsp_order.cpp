@@ -38,15 +38,7 @@ constexpr std::size_t kPairsPerShape = 256;
 // so that no frame can make the order take unbounded time or memory (smooth surfaces need 2).
 constexpr std::size_t kMaxPiecesPerShape = 4;
 
-Real SignedArea(const std::vector<PixelPoint>& loop) {
-  Real area = 0;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const PixelPoint& a = loop[i];
-    const PixelPoint& b = loop[(i + 1) % loop.size()];
-    area += a.x * b.y - b.x * a.y;
-  }
-  return 0.5 * area;
-}
+Real SignedArea(const std::vector<PixelPoint>& loop) { return 0.5 * TwiceSignedArea(loop); }
 
 PixelPoint Between(const PixelPoint& p, const PixelPoint& q, Real t) {
   return {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), p.z + t * (q.z - p.z)};

@@ -20,16 +20,6 @@ constexpr Real kSeamPx = 0.5;
 
 bool Visible(const Color& c) { return !c.none && c.a > 0; }
 
-// Twice the signed area in pixel space (positive for one winding, negative for the other).
-Real SignedArea(const std::vector<PixelPoint>& loop) {
-  Real area = 0;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const PixelPoint& a = loop[i];
-    const PixelPoint& b = loop[(i + 1) % loop.size()];
-    area += a.x * b.y - b.x * a.y;
-  }
-  return area;
-}
 
 }  // namespace
 
@@ -179,7 +169,7 @@ void DepthList::AddLoop(std::vector<Vec4> clip_loop, bool orient) {
     if (p.IsFinite()) loop.push_back(p);
   }
   if (loop.size() < 3) return;
-  const Real area = SignedArea(loop);
+  const Real area = TwiceSignedArea(loop);
   if (orient && area == 0) return;  // seen edge-on
   // Batched fills use the non-zero rule, so all their loops must wind the same way.
   if (orient && area < 0) std::reverse(loop.begin(), loop.end());

@@ -1,6 +1,7 @@
 // PixelMapper: maps world points to the pixel space of one output image (the sinks' coordinates).
 #pragma once
 #include <cmath>
+#include <vector>
 
 #include "og/core/mat4.h"
 #include "og/draw/style.h"
@@ -13,6 +14,17 @@ struct PixelPoint {
   Real x = 0, y = 0, z = 0;
   bool IsFinite() const { return std::isfinite(x) && std::isfinite(y); }
 };
+
+// Twice the signed area of a loop in pixel space (positive for one winding, negative for the other).
+inline Real TwiceSignedArea(const std::vector<PixelPoint>& loop) {
+  Real area = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const PixelPoint& a = loop[i];
+    const PixelPoint& b = loop[(i + 1) % loop.size()];
+    area += a.x * b.y - b.x * a.y;
+  }
+  return area;
+}
 
 class PixelMapper {
  public:
