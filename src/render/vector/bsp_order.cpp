@@ -44,6 +44,51 @@ PixelPoint Between(const PixelPoint& p, const PixelPoint& q, Real t) {
   return {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), p.z + t * (q.z - p.z)};
 }
 
+// The strongly connected components of the constraint graph (Tarjan's, without recursion):
+// shapes in a cycle of constraints, or in a conflict, share one. Returns their number.
+std::uint32_t StrongComponents(const std::vector<std::vector<std::uint32_t>>& after, std::vector<std::uint32_t>& component) {
+  const auto n = static_cast<std::uint32_t>(after.size());
+  component.assign(n, 0);
+  std::uint32_t components = 0;
+  constexpr std::uint32_t kUnvisited = 0xffffffff;
+  std::vector<std::uint32_t> index(n, kUnvisited), low(n), open;
+  std::vector<bool> is_open(n, false);
+  std::vector<std::pair<std::uint32_t, std::size_t>> calls;  // a shape and its next successor
+  std::uint32_t counter = 0;
+  const auto visit = [&](std::uint32_t v) {
+    index[v] = low[v] = counter++;
+    open.push_back(v);
+    is_open[v] = true;
+    calls.push_back({v, 0});
+  };
+  for (std::uint32_t root = 0; root < n; ++root) {
+    if (index[root] != kUnvisited) continue;
+    visit(root);
+    while (!calls.empty()) {
+      const std::uint32_t v = calls.back().first;
+      if (calls.back().second < after[v].size()) {
+        const std::uint32_t w = after[v][calls.back().second++];
+        if (index[w] == kUnvisited) visit(w);
+        else if (is_open[w]) low[v] = std::min(low[v], index[w]);
+        continue;
+      }
+      if (low[v] == index[v]) {
+        std::uint32_t w;
+        do {
+          w = open.back();
+          open.pop_back();
+          is_open[w] = false;
+          component[w] = components;
+        } while (w != v);
+        ++components;
+      }
+      calls.pop_back();
+      if (!calls.empty()) low[calls.back().first] = std::min(low[calls.back().first], low[v]);
+    }
+  }
+  return components;
+}
+
 }  // namespace
 
 BspOrder::BspOrder(std::vector<PointRange>& loops, std::vector<PixelPoint>& points, std::span<const PathPaint> paints,
@@ -154,11 +199,19 @@ std::uint32_t BspOrder::MakePlane(const DepthShape& shape) {
 }
 
 void BspOrder::Sort(std::vector<std::uint32_t> ids) {
-  const std::size_t n = ids.size();
-  if (n < 2) {
+  // "i must be painted before j" for every pair that overlaps on screen; a conflict both ways.
+  std::vector<std::vector<std::uint32_t>> after;
+  if (ids.size() < 2 || !OverlapConstraints(ids, after)) {
     Partitioned(std::move(ids));
     return;
   }
+  std::vector<std::uint32_t> component;
+  const std::uint32_t components = StrongComponents(after, component);
+  PaintComponents(ids, after, component, components);
+}
+
+bool BspOrder::OverlapConstraints(const std::vector<std::uint32_t>& ids, std::vector<std::vector<std::uint32_t>>& after) {
+  const std::size_t n = ids.size();
   std::vector<Box> boxes(n);
   Real x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
   for (std::size_t i = 0; i < n; ++i) {
@@ -183,8 +236,7 @@ void BspOrder::Sort(std::vector<std::uint32_t> ids) {
       for (int c = first_cell[i].first; c <= column(boxes[i].x1); ++c)
         grid[static_cast<std::size_t>(r) * columns + c].push_back(static_cast<std::uint32_t>(i));
   }
-  // "i must be painted before j" for every pair that overlaps on screen; a conflict both ways.
-  std::vector<std::vector<std::uint32_t>> after(n);
+  after.assign(n, {});
   const auto must_precede = [&](std::uint32_t i, std::uint32_t j) { after[i].push_back(j); };
   // A frame whose shapes pile up in one spot (thousands of lines through one point) would make
   // the pairs quadratic: beyond this budget the BSP tree orders everything.
@@ -196,10 +248,7 @@ void BspOrder::Sort(std::vector<std::uint32_t> ids) {
       std::sort(here.begin(), here.end(), [&](std::uint32_t i, std::uint32_t j) { return boxes[i].x0 < boxes[j].x0; });
       for (std::size_t u = 0; u < here.size(); ++u)
         for (std::size_t v = u + 1; v < here.size() && boxes[here[v]].x0 <= boxes[here[u]].x1; ++v) {
-          if (budget-- == 0) {
-            Partitioned(std::move(ids));
-            return;
-          }
+          if (budget-- == 0) return false;
           const std::uint32_t i = std::min(here[u], here[v]), j = std::max(here[u], here[v]);
           const Box &a = boxes[i], &b = boxes[j];
           if (a.y0 > b.y1 || b.y0 > a.y1) continue;
@@ -215,47 +264,12 @@ void BspOrder::Sort(std::vector<std::uint32_t> ids) {
           }
         }
     }
-  // The strongly connected components (Tarjan's, without recursion): shapes in a cycle of
-  // constraints, or in a conflict, share one.
-  std::vector<std::uint32_t> component(n);
-  std::uint32_t components = 0;
-  {
-    std::vector<std::uint32_t> index(n, kNoPlane), low(n), open;
-    std::vector<bool> is_open(n, false);
-    std::vector<std::pair<std::uint32_t, std::size_t>> calls;  // a shape and its next successor
-    std::uint32_t counter = 0;
-    const auto visit = [&](std::uint32_t v) {
-      index[v] = low[v] = counter++;
-      open.push_back(v);
-      is_open[v] = true;
-      calls.push_back({v, 0});
-    };
-    for (std::uint32_t root = 0; root < n; ++root) {
-      if (index[root] != kNoPlane) continue;
-      visit(root);
-      while (!calls.empty()) {
-        const std::uint32_t v = calls.back().first;
-        if (calls.back().second < after[v].size()) {
-          const std::uint32_t w = after[v][calls.back().second++];
-          if (index[w] == kNoPlane) visit(w);
-          else if (is_open[w]) low[v] = std::min(low[v], index[w]);
-          continue;
-        }
-        if (low[v] == index[v]) {
-          std::uint32_t w;
-          do {
-            w = open.back();
-            open.pop_back();
-            is_open[w] = false;
-            component[w] = components;
-          } while (w != v);
-          ++components;
-        }
-        calls.pop_back();
-        if (!calls.empty()) low[calls.back().first] = std::min(low[calls.back().first], low[v]);
-      }
-    }
-  }
+  return true;
+}
+
+void BspOrder::PaintComponents(const std::vector<std::uint32_t>& ids, const std::vector<std::vector<std::uint32_t>>& after,
+                               const std::vector<std::uint32_t>& component, std::uint32_t components) {
+  const auto n = static_cast<std::uint32_t>(ids.size());
   // The components in topological order (Kahn's), farthest mean depth first among the free ones;
   // a single shape is painted as it is, a cycle by the BSP tree (whose pieces keep the whole
   // shape's relations to the others).

@@ -90,6 +90,12 @@ class BspOrder {
   // connected components of these constraints are painted in topological order, each cycle
   // ordered by the BSP tree.
   void Sort(std::vector<std::uint32_t> ids);
+  // after[i]: the shapes (indices into ids) to paint after shape i. False when the shapes pile up
+  // so that the pairs would be too many (the BSP tree then orders them all).
+  bool OverlapConstraints(const std::vector<std::uint32_t>& ids, std::vector<std::vector<std::uint32_t>>& after);
+  // Paints the strongly connected components in topological order, farthest first among the free.
+  void PaintComponents(const std::vector<std::uint32_t>& ids, const std::vector<std::vector<std::uint32_t>>& after,
+                       const std::vector<std::uint32_t>& component, std::uint32_t components);
   // Paints the shapes in the order of a BSP tree over them.
   void Partitioned(std::vector<std::uint32_t> ids);
   struct Box {
