@@ -167,12 +167,9 @@ TEST(NUBS2d, InterpolatingSplinesPassThroughThePointsAtChordLengthParameters) {
 
 TEST(NURBS2d, NineWeightedPointsGiveAnExactCircle) {
   // The quadratic NURBS circle: corners of the square with weight √2/2, knots in quarters.
-  const Real s = std::sqrt(0.5), r = 2;
-  const P2d p[9] = {{r, 0}, {r, r}, {0, r}, {-r, r}, {-r, 0}, {-r, -r}, {0, -r}, {r, -r}, {r, 0}};
-  const Real w[9] = {1, s, 1, s, 1, s, 1, s, 1};
-  const Real t[12] = {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1};
+  const Real r = 2;
   NURBS2d c;
-  c.Def(Black, 50, 12, t, 9, p, w);
+  test::DefNurbsCircle(c, r, 50);
   for (Real u = 0; u <= 1; u += 1.0 / 128) EXPECT_NEAR(c.CurvePoint(u).Distance(P2d(0, 0)), r, 1e-14);
   for (const P2d& q : c.CurvePoints(0, 1, 1001)) EXPECT_NEAR(q.Distance(P2d(0, 0)), r, 1e-13);
   for (Real u = 0.01; u < 1; u += 0.1) EXPECT_NEAR(c.Curvature(u), 1 / r, 1e-11);

@@ -21,12 +21,9 @@ TEST(SplineDraw, TheNurbsCircleIsDrawnWithinATenthOfAPixel) {
   Frame frame;
   frame.view.window = {-3, 3, -3, 3};
   ScopedFrame scope(frame);
-  const Real s = std::sqrt(0.5), r = 2;
-  const P2d p[9] = {{r, 0}, {r, r}, {0, r}, {-r, r}, {-r, 0}, {-r, -r}, {0, -r}, {r, -r}, {r, 0}};
-  const Real w[9] = {1, s, 1, s, 1, s, 1, s, 1};
-  const Real t[12] = {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1};
+  const Real r = 2;
   NURBS2d c;
-  c.Def(Black, 20, 12, t, 9, p, w);
+  test::DefNurbsCircle(c, r, 20);
   c.Draw(THIN);
   ASSERT_EQ(frame.Size(), 1u);
   const auto points = AllPoints(frame);
@@ -105,12 +102,9 @@ namespace {
 // The splines are ParamCurve2d / ParamCurve3d successors: the associated curves work on them,
 // here with their exact derivatives.
 TEST(SplineAssociatedCurves, TheEvoluteOfTheNurbsCircleIsItsCentreAndItsOffsetsAreCircles) {
-  const Real s = std::sqrt(0.5), r = 2;
-  const P2d p[9] = {{r, 0}, {r, r}, {0, r}, {-r, r}, {-r, 0}, {-r, -r}, {0, -r}, {r, -r}, {r, 0}};
-  const Real w[9] = {1, s, 1, s, 1, s, 1, s, 1};
-  const Real t[12] = {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1};
+  const Real r = 2;
   NURBS2d c;
-  c.Def(Black, 20, 12, t, 9, p, w);
+  test::DefNurbsCircle(c, r, 20);
   L2d evolute, offset;
   evolute.Def(Black, 50);
   offset.Def(Black, 50);

@@ -6,6 +6,7 @@
 
 #include "og/core/p2d.h"
 #include "og/core/p3d.h"
+#include "og/curves/b_spline_curve.h"
 
 namespace og::test {
 
@@ -21,6 +22,16 @@ inline std::vector<P3d> RandomPoints3d(std::mt19937_64& rng, int n, Real spread 
   std::vector<P3d> p;
   for (int i = 0; i < n; ++i) p.emplace_back(x(rng), x(rng), x(rng));
   return p;
+}
+
+// The quadratic NURBS circle of radius r about the origin: the corners of the square with weight
+// √2/2, knots in quarters; n points when drawn.
+inline void DefNurbsCircle(NURBS2d& c, Real r, int n) {
+  const Real s = std::sqrt(0.5);
+  const P2d p[9] = {{r, 0}, {r, r}, {0, r}, {-r, r}, {-r, 0}, {-r, -r}, {0, -r}, {r, -r}, {r, 0}};
+  const Real w[9] = {1, s, 1, s, 1, s, 1, s, 1};
+  const Real t[12] = {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1};
+  c.Def(Black, n, 12, t, 9, p, w);
 }
 
 inline Real Binomial(int n, int k) {

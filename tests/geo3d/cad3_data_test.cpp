@@ -13,20 +13,14 @@
 #include "og/core/error.h"
 #include "og/draw/frame.h"
 #include "og/geo3d/cad3_data.h"
+#include "polyhedron_volume.h"
 
 namespace og {
 namespace {
 
 std::string Data(const std::string& name) { return std::string(OG_SOURCE_DIR) + "/tests/data/" + name; }
 
-// The volume enclosed by outward faces (divergence theorem).
-Real Volume(const O3d& o) {
-  Real v = 0;
-  for (const auto& f : o.Faces())
-    for (std::size_t k = 1; k + 1 < f.size(); ++k)
-      v += o.Vertices()[f[0]].ToVector() * (o.Vertices()[f[k]].ToVector() ^ o.Vertices()[f[k + 1]].ToVector()) / 6;
-  return v;
-}
+using test::Volume;
 
 class EveryFormat : public ::testing::TestWithParam<const char*> {};
 

@@ -10,18 +10,12 @@
 #include "og/geo3d/drawing3d.h"
 #include "og/geo3d/reg_dodecahedron.h"
 #include "og/geo3d/reg_frustum.h"
+#include "polyhedron_volume.h"
 
 namespace og {
 namespace {
 
-// The volume of a closed polyhedron with outward faces (divergence theorem over fan triangles).
-Real Volume(const O3d& o) {
-  Real v = 0;
-  for (const auto& f : o.Faces())
-    for (std::size_t k = 1; k + 1 < f.size(); ++k)
-      v += o.Vertices()[f[0]].ToVector() * (o.Vertices()[f[k]].ToVector() ^ o.Vertices()[f[k + 1]].ToVector()) / 6;
-  return v;
-}
+using test::Volume;
 
 TEST(RegFrustum, PrismHasTheVolumeOfItsBaseTimesHeight) {
   RegPrism p;
