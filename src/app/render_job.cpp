@@ -7,6 +7,7 @@
 #include "og/app/scene_runner.h"
 #include "og/app/video_writer.h"
 #include "og/core/error.h"
+#include "og/render/image.h"
 
 namespace og {
 
@@ -17,8 +18,8 @@ ImageSize ParseImageSize(const std::string& text) {
   if (!std::regex_match(text, m, std::regex(R"((\d{1,6})x(\d{1,6}))")))
     throw Error("invalid size '" + text + "': write it as WIDTHxHEIGHT, e.g. 1280x720");
   const int w = std::stoi(m[1]), h = std::stoi(m[2]);
-  if (w < 1 || h < 1 || w > 16384 || h > 16384)
-    throw Error("invalid size '" + text + "': width and height must be between 1 and 16384");
+  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
+    throw Error("invalid size '" + text + "': width and height must be between 1 and " + std::to_string(kMaxImageSide));
   return {w, h};
 }
 

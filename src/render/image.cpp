@@ -44,6 +44,11 @@ bool IsOpaque(const Image& image) {
 
 }  // namespace
 
+void RequireImageSize(const std::string& prefix, int width, int height) {
+  if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide)
+    throw Error(prefix + "image size " + std::to_string(width) + "x" + std::to_string(height) + " is invalid");
+}
+
 void WritePng(const Image& image, const std::string& path) {
   if (!IsConsistent(image)) throw Error("cannot write " + path + ": image " + SizeText(image) + " is empty or inconsistent");
   AtomicFile file(path);

@@ -19,6 +19,11 @@ struct Image {
   }
 };
 
+// The largest side of a picture any of the renderers makes (Mesa's framebuffer limit).
+inline constexpr int kMaxImageSide = 16384;
+// Throws og::Error "<prefix>image size WxH is invalid" unless both sides are in 1..kMaxImageSide.
+void RequireImageSize(const std::string& prefix, int width, int height);
+
 // Throws og::Error naming the file on failure; never leaves a partial file.
 void WritePng(const Image& image, const std::string& path);
 Image ReadPng(const std::string& path);

@@ -18,13 +18,7 @@ namespace og {
 
 namespace {
 
-constexpr int kMaxSize = 16384;
 constexpr int kMaxThreads = 8;
-
-void RequireValidSize(int width, int height) {
-  if (width <= 0 || height <= 0 || width > kMaxSize || height > kMaxSize)
-    throw Error("CpuRenderer: image size " + std::to_string(width) + "x" + std::to_string(height) + " is invalid");
-}
 
 int ThreadsFor(int bands) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -54,7 +48,7 @@ CpuRenderer::CpuRenderer(int samples) : impl_(std::make_unique<Impl>(samples)) {
 CpuRenderer::~CpuRenderer() = default;
 
 Image CpuRenderer::Render(const Frame& frame, int width, int height) {
-  RequireValidSize(width, height);
+  RequireImageSize("CpuRenderer: ", width, height);
   return impl_->Render(frame, width, height);
 }
 

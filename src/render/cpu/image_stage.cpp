@@ -14,12 +14,9 @@ using Texture = ImageStage::Texture;
 ImageStage::Texture MakeTexture(const PixelImage& image) {
   Texture t;
   t.source = image.rgba;
-  const std::vector<std::uint8_t>& pixels = *image.rgba;
-  bool translucent = false;
-  for (std::size_t i = 3; i < pixels.size(); i += 4) translucent |= pixels[i] != 255;
   t.levels.emplace_back();  // empty: level 0 is the source
-  if (translucent) {  // straight alpha → premultiplied, as the GL pipeline uploads it
-    std::vector<std::uint8_t> base = pixels;
+  if (!image.IsOpaque()) {  // straight alpha → premultiplied, as the GL pipeline uploads it
+    std::vector<std::uint8_t> base = *image.rgba;
     for (std::size_t i = 0; i + 3 < base.size(); i += 4)
       for (std::size_t k = 0; k < 3; ++k) base[i + k] = static_cast<std::uint8_t>((base[i + k] * base[i + 3] + 127u) / 255u);
     t.levels[0] = std::move(base);
@@ -105,7 +102,7 @@ ClipVertex Corner(Real x, Real y, float s, float t, const gl::ImageQuad& q, cons
   ClipVertex v;
   v.c[0] = c.x;
   v.c[1] = c.y;
-  v.c[2] = q.layer > 1.5f ? 0.5 * (c.z + c.w) : q.layer * c.w;
+  v.c[2] = LayerClipZ(c.z, c.w, q.layer);
   v.c[3] = c.w;
   v.clip_distance = u.clip_near ? c.z + c.w : 1.0;
   v.attr[0] = s;

@@ -24,7 +24,7 @@ ClipVertex Transform(const gl::TriangleVertex& t, const Uniforms& u) {
   ClipVertex v;
   v.c[0] = c.x;
   v.c[1] = c.y;
-  v.c[2] = t.layer > 1.5f ? 0.5 * (c.z + c.w) : t.layer * c.w;  // LayerDepth(z / w) · w
+  v.c[2] = LayerClipZ(c.z, c.w, t.layer);
   v.c[3] = c.w;
   v.clip_distance = u.clip_near ? c.z + c.w : 1.0;
   const double attributes[10] = {world.x, world.y, world.z, t.normal[0], t.normal[1], t.normal[2],

@@ -13,12 +13,7 @@ namespace og {
 
 namespace {
 
-constexpr int kMaxSize = 16384;
-
-void RequireValidSize(int width, int height) {
-  if (width <= 0 || height <= 0 || width > kMaxSize || height > kMaxSize)
-    throw Error("HeadlessGl: image size " + std::to_string(width) + "x" + std::to_string(height) + " is invalid");
-}
+void RequireValidSize(int width, int height) { RequireImageSize("HeadlessGl: ", width, height); }
 
 }  // namespace
 

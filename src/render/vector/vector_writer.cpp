@@ -6,6 +6,7 @@
 #include "frame_painter.h"
 #include "og/core/atomic_file.h"
 #include "og/core/error.h"
+#include "og/render/image.h"
 #include "pdf_sink.h"
 #include "svg_sink.h"
 #include "vector_backend.h"
@@ -14,12 +15,7 @@ namespace og {
 
 namespace {
 
-constexpr int kMaxSize = 16384;
-
-void CheckSize(int width, int height) {
-  if (width <= 0 || height <= 0 || width > kMaxSize || height > kMaxSize)
-    throw Error("image size " + std::to_string(width) + "x" + std::to_string(height) + " is invalid");
-}
+void CheckSize(int width, int height) { RequireImageSize("", width, height); }
 
 // Paints the frame with the writer of the format into `file`; throws og::Error with the reason.
 void WriteDirect(const Frame& frame, int width, int height, VectorFormat format, const std::string& file) {
