@@ -2,14 +2,12 @@
 
 #include <algorithm>
 #include <atomic>
-#include <string>
 #include <thread>
 #include <vector>
 
 #include "../gl/frame_batcher.h"
 #include "glyph_stage.h"
 #include "image_stage.h"
-#include "og/core/error.h"
 #include "sample_buffer.h"
 #include "segment_stage.h"
 #include "triangle_stage.h"

@@ -1,13 +1,11 @@
 #include "og/render/headless_gl.h"
 
 #include <memory>
-#include <string>
 
 #include <epoxy/gl.h>
 
 #include "egl_context.h"
 #include "offscreen_target.h"
-#include "og/core/error.h"
 
 namespace og {
 
