@@ -52,13 +52,13 @@ ParamSurface& ParamSurface::MatrixMult(const RotMatrix& m) {
   return *this;
 }
 
-P3d ParamSurface::Point(Real u, Real v) {
-  const P3d p = SurfacePoint(u, v);
-  return placed_ ? placement_ * p + shift_ : p;
-}
+P3d ParamSurface::Point(Real u, Real v) { return Place(SurfacePoint(u, v)); }
 
-V3d ParamSurface::Normal(Real u, Real v) {
-  const V3d n = NormalVector(u, v);
+V3d ParamSurface::Normal(Real u, Real v) { return PlaceNormal(NormalVector(u, v)); }
+
+P3d ParamSurface::Place(const P3d& p) const { return placed_ ? placement_ * p + shift_ : p; }
+
+V3d ParamSurface::PlaceNormal(const V3d& n) const {
   if (!placed_) return n;
   // Normals go with the cofactor matrix det·M^-T: columns c_i give Σ n_i (c_{i+1} × c_{i+2}).
   const RotMatrix& m = placement_;
@@ -69,11 +69,35 @@ V3d ParamSurface::Normal(Real u, Real v) {
 }
 
 V3d ParamSurface::NormalVector(Real u, Real v) {
-  const Real hu = 1e-5 * (u2 - u1), hv = 1e-5 * (v2 - v1);
-  const V3d du = (SurfacePoint(u + hu, v) - SurfacePoint(u - hu, v)) / (2 * hu);
-  const V3d dv = (SurfacePoint(u, v + hv) - SurfacePoint(u, v - hv)) / (2 * hv);
-  const V3d n = du ^ dv;
+  V3d su, sv;
+  FirstDerivatives(u, v, su, sv);
+  const V3d n = su ^ sv;
   return n.Length() > 0 ? n.Normalized() : V3d(0, 0, 0);
+}
+
+void ParamSurface::FirstDerivatives(Real u, Real v, V3d& su, V3d& sv) {
+  const Real hu = 1e-5 * (u2 - u1), hv = 1e-5 * (v2 - v1);
+  su = (SurfacePoint(u + hu, v) - SurfacePoint(u - hu, v)) / (2 * hu);
+  sv = (SurfacePoint(u, v + hv) - SurfacePoint(u, v - hv)) / (2 * hv);
+}
+
+void ParamSurface::SecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv) {
+  const Real hu = 1e-4 * (u2 - u1), hv = 1e-4 * (v2 - v1);
+  const P3d p = SurfacePoint(u, v);
+  suu = ((SurfacePoint(u + hu, v) - p) + (SurfacePoint(u - hu, v) - p)) / (hu * hu);
+  svv = ((SurfacePoint(u, v + hv) - p) + (SurfacePoint(u, v - hv) - p)) / (hv * hv);
+  suv = ((SurfacePoint(u + hu, v + hv) - SurfacePoint(u + hu, v - hv)) -
+         (SurfacePoint(u - hu, v + hv) - SurfacePoint(u - hu, v - hv))) / (4 * hu * hv);
+}
+
+void ParamSurface::GridPoints(std::span<const Real> us, std::span<const Real> vs, P3d* points, V3d* normals) {
+  std::size_t k = 0;
+  for (const Real u : us)
+    for (const Real v : vs) {
+      points[k] = SurfacePoint(u, v);
+      if (normals) normals[k] = NormalVector(u, v);
+      ++k;
+    }
 }
 
 void ParamSurface::Shade(ShadeMode mode, Reflection reflection) {
@@ -84,14 +108,15 @@ void ParamSurface::Shade(ShadeMode mode, Reflection reflection) {
   auto u_at = [&](int i) { return u1 + (u2 - u1) * i / (n1_ - 1); };
   auto v_at = [&](int j) { return v1 + (v2 - v1) * j / (n2_ - 1); };
   const auto count = static_cast<std::size_t>(n1_) * static_cast<std::size_t>(n2_);
-  mesh.vertices.reserve(count);
-  if (mode == SMOOTH) mesh.normals.reserve(count);
+  std::vector<Real> us(static_cast<std::size_t>(n1_)), vs(static_cast<std::size_t>(n2_));
+  for (int i = 0; i < n1_; ++i) us[static_cast<std::size_t>(i)] = u_at(i);
+  for (int j = 0; j < n2_; ++j) vs[static_cast<std::size_t>(j)] = v_at(j);
+  mesh.vertices.resize(count);
+  if (mode == SMOOTH) mesh.normals.resize(count);
+  GridPoints(us, vs, mesh.vertices.data(), mode == SMOOTH ? mesh.normals.data() : nullptr);
+  for (P3d& p : mesh.vertices) p = Place(p);
+  for (V3d& n : mesh.normals) n = PlaceNormal(n);
   mesh.indices.reserve(6 * count);
-  for (int i = 0; i < n1_; ++i)
-    for (int j = 0; j < n2_; ++j) {
-      mesh.vertices.push_back(Point(u_at(i), v_at(j)));
-      if (mode == SMOOTH) mesh.normals.push_back(Normal(u_at(i), v_at(j)));
-    }
   for (int i = 0; i + 1 < n1_; ++i)
     for (int j = 0; j + 1 < n2_; ++j) {
       const auto a = static_cast<std::uint32_t>(i * n2_ + j), b = a + static_cast<std::uint32_t>(n2_);

@@ -1,6 +1,7 @@
 // ParamSurface: a parametrised surface. Derive and write SurfacePoint( u, v ); it is then shaded
 // (flat or smooth, optionally reflecting), drawn as a wire frame or with its parameter lines.
 #pragma once
+#include <span>
 #include <vector>
 
 #include "og/core/color.h"
@@ -21,8 +22,17 @@ class ParamSurface {
   Real u1 = 0, u2 = 1, v1 = 0, v2 = 1;
   virtual ~ParamSurface() = default;
   virtual P3d SurfacePoint(Real u, Real v) = 0;
-  // Unit normal: the cross product of the partial derivatives (central differences).
+  // Unit normal of SurfacePoint: the normalised cross product su × sv of FirstDerivatives.
   virtual V3d NormalVector(Real u, Real v);
+  // Partial derivatives of SurfacePoint at (u, v), in the surface's own (unplaced) coordinates.
+  // The defaults differentiate SurfacePoint numerically; a subclass that knows its derivatives
+  // exactly overrides them.
+  virtual void FirstDerivatives(Real u, Real v, V3d& su, V3d& sv);
+  virtual void SecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv);
+  // SurfacePoint (and, where `normals` is not null, NormalVector) at every (us[i], vs[j]), stored
+  // at [i · vs.size() + j], in the surface's own coordinates. Shade evaluates its grid through
+  // this one call, so a subclass with a batch evaluator (the spline surfaces) overrides it.
+  virtual void GridPoints(std::span<const Real> us, std::span<const Real> vs, P3d* points, V3d* normals);
 
   // n1 × n2 grid over [u1, u2] × [v1, v2]; throws og::Error for n < 2 or empty intervals.
   void Def(const Color& col, int n1, int n2, Real u1, Real u2, Real v1, Real v2);
@@ -35,6 +45,8 @@ class ParamSurface {
   ParamSurface& MatrixMult(const RotMatrix& m);
   P3d Point(Real u, Real v);    // the placed surface point
   V3d Normal(Real u, Real v);   // the placed unit normal
+  P3d Place(const P3d& p) const;        // a point of the surface's own coordinates, placed
+  V3d PlaceNormal(const V3d& n) const;  // a unit normal of the surface's own coordinates, placed
 
   void Shade(ShadeMode mode = SMOOTH, Reflection reflection = NOT_REFLECTING);
   // The silhouette for the current camera: the curves where the normal is perpendicular to the
