@@ -7,19 +7,18 @@
 //
 // The handbook marks pixel after pixel (z.MarkPixel( col )); here og_fractals iterates all pixels
 // at once (vectorised, on every core) and the picture goes into the frame as one PixelImage. It
-// covers what the frame's view shows at Width × Height, the default output size: there a pixel of
-// the fractal is a pixel of the picture (other sizes scale it). It is computed again only when the
-// view changes.
+// covers what the frame's view shows, at the resolution of the picture the frame is drawn for
+// (the output's --size, the window's drawing area), so a pixel of the fractal is a pixel of the
+// picture. It is computed again only when the view or that size changes.
 #include "opengeom.h"
 
 Complex A, B, C, D;  // P(z) = A z³ + B z² + C z + D
 const int MaxCount = 60;                // Newton steps at most
 const Real Eps = 1e-6;                  // "sufficiently close": |z − root| < Eps
 const Real X0 = -2.4, X1 = 2.4, Y0 = -1.8, Y1 = 1.8;  // the window [X0, X1] × [Y0, Y1]
-const int Width = 1280, Height = 720;   // the resolution of the picture
 const Color RootColor[3] = { Yellow, Red, Green };
 
-PixelCanvas Canvas( Width, Height );
+PixelCanvas Canvas;  // fitted to the view and the picture's size in Draw
 NewtonImage Basins;
 
 // The colour of a start value that reached root k in n steps: the darker the more steps.
@@ -55,8 +54,8 @@ void ComputeFractal( )
   p.x_max = Canvas.X2( );
   p.y_min = Canvas.Y1( );
   p.y_max = Canvas.Y2( );
-  p.width = Width;
-  p.height = Height;
+  p.width = Canvas.Width( );
+  p.height = Canvas.Height( );
   p.max_iterations = MaxCount;
   p.tolerance = Eps;
   Basins = NewtonFractal( p );
@@ -64,11 +63,12 @@ void ComputeFractal( )
   for ( int k = 0; k < 3; k++ )
     for ( int n = 0; n <= MaxCount; n++ )
       shades[k][n] = Shade( k, n );
-  for ( int j = 0; j < Height; j++ )
-    for ( int i = 0; i < Width; i++ )
+  const int width = Canvas.Width( ), height = Canvas.Height( );
+  for ( int j = 0; j < height; j++ )
+    for ( int i = 0; i < width; i++ )
     {
-      const int k = Basins.root_index[j * Width + i];
-      Canvas.Set( i, j, k < 0 ? White : shades[k][Basins.iterations[j * Width + i]] );
+      const int k = Basins.root_index[j * width + i];
+      Canvas.Set( i, j, k < 0 ? White : shades[k][Basins.iterations[j * width + i]] );
     }
 }
 
@@ -84,7 +84,7 @@ void Scene::Init( )
 
 void Scene::Draw( )
 {
-  if ( Canvas.Fit( Width, Height ) )  // a new view: compute the picture for it
+  if ( Canvas.Fit( ) )  // a new view or picture size: compute the picture for it
     ComputeFractal( );
   Canvas.Draw( );
   for ( const auto &root : Basins.roots )
@@ -93,7 +93,7 @@ void Scene::Draw( )
   LabelBox( Label( 8, 8 ), Label( 360, 64 ) );
   const P2d t1 = Label( 16, 30 ), t2 = Label( 16, 54 );
   PrintString( Black, t1.x, t1.y, "Newton's iteration for z³ − 1 = 0" );
-  PrintString( Black, t2.x, t2.y, "%d × %d start values, at most %d steps", Width, Height, MaxCount );
+  PrintString( Black, t2.x, t2.y, "%d × %d start values, at most %d steps", Canvas.Width( ), Canvas.Height( ), MaxCount );
 }
 
 void Scene::Animate( )

@@ -11,9 +11,10 @@
 // Around such a point M looks the same at every scale, so the zoom can go on for as long as
 // doubles resolve it: frame 48 enlarges 1.5⁴⁷ ≈ 2·10⁸ times.
 //
-// The picture always fills the same rectangle of the plane (the visible window at Width ×
-// Height) and shows the complex plane enlarged about c₀; og_fractals computes it anew each
-// frame (vectorised, on every core), with more iterations the deeper the zoom.
+// The picture always fills the same rectangle of the plane (the visible window) and shows the
+// complex plane enlarged about c₀; og_fractals computes it anew each frame (vectorised, on every
+// core), with more iterations the deeper the zoom, at the resolution of the picture the frame is
+// drawn for (the output's --size, the window's drawing area).
 #include "opengeom.h"
 
 const int C = 5;
@@ -21,10 +22,9 @@ const Color Col[C] = { White, Yellow, Green, Blue, Red };
 const int Levels = 48;                 // frames of the zoom; then it starts again
 const Real Factor = 1.5;               // enlargement from one frame to the next
 const Real X0 = -2.25, X1 = 0.75, Y0 = -1.35, Y1 = 1.65;  // the window [X0, X1] × [Y0, Y1]
-const int Width = 1280, Height = 720;  // the resolution of the picture
 
 Complex Center;  // c₀, the point the zoom enlarges about
-PixelCanvas Canvas( Width, Height );
+PixelCanvas Canvas;  // fitted to the view and the picture's size in Draw
 int ComputedLevel = 0;
 
 // The point px, py reference pixels (1/720 of the picture's height) right of and below the top
@@ -82,14 +82,14 @@ void ComputeLevel( int level )
   p.x_max = Center.re + ( Canvas.X2( ) - Center.re ) / zoom;
   p.y_min = Center.im + ( Canvas.Y1( ) - Center.im ) / zoom;
   p.y_max = Center.im + ( Canvas.Y2( ) - Center.im ) / zoom;
-  p.width = Width;
-  p.height = Height;
+  p.width = Canvas.Width( );
+  p.height = Canvas.Height( );
   p.max_iterations = MaxCount( level );
   const EscapeImage image = Mandelbrot( p );
-  for ( int j = 0; j < Height; j++ )
-    for ( int i = 0; i < Width; i++ )
+  for ( int j = 0; j < p.height; j++ )
+    for ( int i = 0; i < p.width; i++ )
     {
-      const int n = image.counts[j * Width + i];
+      const int n = image.counts[j * p.width + i];
       Canvas.Set( i, j, n == p.max_iterations ? Black : Col[n % C] );
     }
   ComputedLevel = level;
@@ -104,7 +104,7 @@ void Scene::Init( )
 void Scene::Draw( )
 {
   const int level = ( FrameNum( ) - 1 ) % Levels + 1;
-  if ( Canvas.Fit( Width, Height ) || level != ComputedLevel )
+  if ( Canvas.Fit( ) || level != ComputedLevel )  // a new view, picture size or level
     ComputeLevel( level );
   Canvas.Draw( );
   const Real zoom = pow( Factor, level - 1 );

@@ -81,11 +81,13 @@ int List(bool details) {
   return 0;
 }
 
-int PrintFrame(const std::string& scene_name, int k, const std::string& keys) {
+int PrintFrame(const std::string& scene_name, int k, const std::string& keys, const std::string& size) {
   std::vector<int> script;
   if (!keys.empty()) script = ParseKeys(keys);
+  const ImageSize image = ParseImageSize(size);
   SceneRunner runner(LoadScene(scene_name));
   runner.SetKeys(script);
+  runner.SetImageSize(image.width, image.height);
   runner.Start();
   std::printf("%s\n", FrameToJson(runner.DrawFrame(k)).c_str());
   return 0;
@@ -138,6 +140,8 @@ int RunCommandLine(int argc, char** argv) {
   frame->add_flag("--json", json, "as JSON (the only format)");
   std::string frame_keys;
   frame->add_option("--keys", frame_keys, "keys pressed, one a frame from frame 1 ('.': none)");
+  std::string frame_size = "1280x720";
+  frame->add_option("--size", frame_size, "the picture's size WIDTHxHEIGHT the frame is drawn for (default 1280x720)");
 
   std::string name, folder = ".";
   bool two_d = false, three_d = false, koch = false, lsystem = false;
@@ -174,7 +178,7 @@ int RunCommandLine(int argc, char** argv) {
   try {
     if (*list) return List(details);
     if (*render) return Render(scene, render_options);
-    if (*frame) return PrintFrame(scene, frame_k, frame_keys);
+    if (*frame) return PrintFrame(scene, frame_k, frame_keys, frame_size);
     if (*create) {
       const SceneKind kind = three_d ? SceneKind::k3d
                              : koch  ? SceneKind::kKoch

@@ -69,9 +69,13 @@ json ViewJson(const View& v) {
 
 std::string FrameToJson(const Frame& frame, int indent) {
   json items = json::array();
-  for (const auto& item : frame.items) items.push_back(std::visit(ItemToJson{}, item));
+  for (std::size_t i = 0; i < frame.items.size(); ++i) {
+    json item = std::visit(ItemToJson{}, frame.items[i]);
+    if (frame.IsEssential(i)) item["essential"] = true;
+    items.push_back(std::move(item));
+  }
   json j = {{"frame", frame.number}, {"view", ViewJson(frame.view)}, {"background", frame.background.Hex()},
-            {"items", items}};
+            {"size", json::array({frame.width, frame.height})}, {"items", items}};
   return j.dump(indent);
 }
 

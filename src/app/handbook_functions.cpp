@@ -7,6 +7,7 @@
 
 #include "og/app/scene_state.h"
 #include "og/core/error.h"
+#include "og/draw/frame.h"
 
 namespace og {
 
@@ -125,6 +126,7 @@ void HiQuality() { CurrentSceneState().hi_quality = true; }
 void AllowRestart() { CurrentSceneState().allow_restart = true; }
 void Silent() { CurrentSceneState().silent = true; }
 int TheKeyPressed() { return CurrentSceneState().key_pressed; }
+void Essential(bool on_off) { CurrentFrame().SetEssential(on_off); }
 
 void Write(const char* format, ...) {
   if (CurrentSceneState().silent) return;

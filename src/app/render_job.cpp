@@ -50,6 +50,7 @@ std::vector<std::string> RenderJob::Run() const {
   std::vector<std::string> written;
   SceneRunner runner(scene);
   runner.SetKeys(keys);
+  runner.SetImageSize(size.width, size.height);
   runner.Start();
   if (IsVideo(format)) return RunVideo(runner);
   std::error_code ec;

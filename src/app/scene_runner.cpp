@@ -7,6 +7,7 @@
 #include "og/app/scene_state.h"
 #include "og/core/error.h"
 #include "og/core/rand_num.h"
+#include "og/render/image.h"
 
 namespace og {
 
@@ -40,6 +41,7 @@ void SceneRunner::Start() {
   state = SceneState();
   frame_ = Frame();
   projected_frame_ = 0;
+  drawn_frame_ = 0;
   SetRandomSeed(RandomSeed());  // a restarted scene draws the same random numbers again,
   ResetRandomStreams();         // also from the generators it makes in Init
   started_ = true;
@@ -57,6 +59,8 @@ void SceneRunner::Project() {
 const Frame& SceneRunner::Draw() {
   SceneState& state = CurrentSceneState();
   frame_.Clear();
+  frame_.width = width_;
+  frame_.height = height_;
   ScopedFrame scope(frame_);
   Project();
   frame_.light = state.light;
@@ -65,6 +69,7 @@ const Frame& SceneRunner::Draw() {
   Call("Draw", [&] { if (info_.draw) info_.draw(); });
   frame_.EndRecording();
   frame_.number = state.frame_num;
+  drawn_frame_ = state.frame_num;
   return frame_;
 }
 
@@ -104,12 +109,32 @@ std::vector<int> ParseKeys(const std::string& text) {
   return keys;
 }
 
+void SceneRunner::SetImageSize(int width, int height) {
+  RequireImageSize(info_.name + ": ", width, height);
+  width_ = width;
+  height_ = height;
+}
+
 int SceneRunner::FrameNum() const { return CurrentSceneState().frame_num; }
 
 const Frame& SceneRunner::DrawFrame(int k) {
   if (k < 1) throw Error(info_.name + ": frame " + std::to_string(k) + " does not exist (frames count from 1)");
   if (!started_ || k < FrameNum()) Start();
-  while (FrameNum() < k) Advance();
+  if (drawn_frame_ == k && k == FrameNum()) {
+    if (!frame_.uses_size || (frame_.width == width_ && frame_.height == height_)) {
+      frame_.width = width_;
+      frame_.height = height_;
+      return frame_;
+    }
+    Start();  // drawn for another size, and drawing it again might change the scene's state
+  }
+  // Every frame on the way is drawn as the window draws it: scenes change their state in Draw
+  // too (the handbook's listings advance PulsingReals there), so frame k is what the window
+  // shows after k − 1 steps only when Draw ran k times.
+  while (FrameNum() < k) {
+    if (drawn_frame_ != FrameNum()) Draw();
+    Advance();
+  }
   return Draw();
 }
 

@@ -79,6 +79,8 @@ struct Viewer::Impl {
   void Execute(ViewerCommand command);
   void ApplyMouse(const ViewerRequests& requests);
   void UpdateScene();
+  void FollowCanvasSize();
+  bool CanvasPixels(int& width, int& height) const;
   void ShowCanvas();
   void PublishStatus();
 
@@ -109,6 +111,7 @@ struct Viewer::Impl {
   bool redraw_ = false;      // the scene must draw its frame again (view or key changed)
   int settle_frames_ = 3;    // frames ImGui still needs after an event before waiting again
   long shown_revision_ = -1;  // of the frame in the canvas
+  int image_width_ = kWidth, image_height_ = kHeight;  // the canvas's pixels, for the scene's frames
   ViewerArea area_;
   ViewerFpsCounter fps_;
   ViewerStatus status_ = ViewerStatus::FromEnvironment();
@@ -133,6 +136,7 @@ void Viewer::Impl::Loop() {
   ReadViewerInput(window_.TakeKeyPresses(), requests);
   DrawUi(requests);
   Apply(requests);
+  FollowCanvasSize();
   UpdateScene();
   ShowCanvas();
   fps_.Update(window_.Time());
@@ -247,12 +251,29 @@ void Viewer::Impl::UpdateScene() {
   redraw_ = false;
 }
 
+// The drawing area in framebuffer pixels; false while it has none.
+bool Viewer::Impl::CanvasPixels(int& width, int& height) const {
+  const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+  width = static_cast<int>(std::lround(area_.width * scale.x));
+  height = static_cast<int>(std::lround(area_.height * scale.y));
+  return width >= 1 && height >= 1;
+}
+
+// The scene draws for the canvas's size; a frame that was computed for another size (a pixel
+// fractal) is drawn again, at most once a loop.
+void Viewer::Impl::FollowCanvasSize() {
+  int w, h;
+  if (!CanvasPixels(w, h)) return;
+  image_width_ = w;
+  image_height_ = h;
+  if (scene_->SetImageSize(w, h)) redraw_ = true;
+}
+
 // The canvas is drawn again only for a new frame or a new size; ImGui shows it every loop.
 void Viewer::Impl::ShowCanvas() {
   const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
-  const int w = static_cast<int>(std::lround(area_.width * scale.x));
-  const int h = static_cast<int>(std::lround(area_.height * scale.y));
-  if (w < 1 || h < 1) return;
+  int w, h;
+  if (!CanvasPixels(w, h)) return;
   if (scene_->Revision() != shown_revision_ || w != canvas_.Width() || h != canvas_.Height()) {
     canvas_.Render(scene_->LastFrame(), w, h);
     shown_revision_ = scene_->Revision();
@@ -275,6 +296,7 @@ void Viewer::Impl::PublishStatus() {
 void Viewer::Impl::Open(const SceneInfo& scene) {
   scene_.reset();  // the old scene's CleanUp runs before the new one's Init
   scene_ = std::make_unique<ViewerScene>(scene);
+  scene_->SetImageSize(image_width_, image_height_);
   index_ = IndexOf(gallery_, scene.name);
   animating_ = rotating_ = false;
   dialogs_.DismissError();

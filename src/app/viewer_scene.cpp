@@ -64,6 +64,11 @@ void ViewerScene::SetView(const View& view) {
   has_view_ = true;
 }
 
+bool ViewerScene::SetImageSize(int width, int height) {
+  runner_.SetImageSize(width, height);
+  return frame_.uses_size && (frame_.width != width || frame_.height != height);
+}
+
 void ViewerScene::SetLight(const V3d& light) {
   light_ = light;
   frame_.light = light;

@@ -1,6 +1,8 @@
 #include "og/draw/frame.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 
 #include "og/core/error.h"
@@ -26,6 +28,34 @@ void Frame::Clear() {
     if (auto* polyline = std::get_if<Polyline>(&item)) buffers.Keep(std::move(polyline->points));
   items.clear();
   zbuffer_off_from_ = kZbufferOn;
+  essential_from_ = kEssentialOff;
+  essential_.clear();
+  uses_size = false;
+}
+
+void Frame::SetEssential(bool on) {
+  if (on) {
+    if (essential_from_ == kEssentialOff) essential_from_ = items.size();
+    return;
+  }
+  if (essential_from_ == kEssentialOff) return;
+  const std::size_t first = std::min(essential_from_, items.size());
+  if (first < items.size()) {
+    if (!essential_.empty() && essential_.back().second == first)
+      essential_.back().second = items.size();
+    else
+      essential_.emplace_back(first, items.size());
+  }
+  essential_from_ = kEssentialOff;
+}
+
+bool Frame::HasEssential() const { return !essential_.empty() || essential_from_ < items.size(); }
+
+bool Frame::IsEssential(std::size_t i) const {
+  if (essential_from_ != kEssentialOff && i >= essential_from_ && i < items.size()) return true;  // still open
+  const auto after = std::upper_bound(essential_.begin(), essential_.end(), i,
+                                      [](std::size_t j, const auto& range) { return j < range.first; });
+  return after != essential_.begin() && i < std::prev(after)->second;
 }
 
 void Frame::AddSegment(const P3d& a, const P3d& b, const Style& style) {

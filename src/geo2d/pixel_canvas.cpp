@@ -81,6 +81,12 @@ bool PixelCanvas::Fit(int width, int height) {
   return true;
 }
 
+bool PixelCanvas::Fit() {
+  Frame& frame = CurrentFrame();
+  frame.uses_size = true;
+  return Fit(frame.width, frame.height);
+}
+
 const PixelCanvas& PixelCanvas::Fitted() const {
   if (!fit_pending_) return *this;
   const Window2d w = CurrentFrame().view.VisibleWindow(width_, height_);
@@ -196,9 +202,9 @@ bool PixelCanvas::IsAttached() const {
 }
 
 PixelCanvas& FramePixelCanvas() {
-  static PixelCanvas canvas(kMarkPixelWidth, kMarkPixelHeight);
+  static PixelCanvas canvas;
   if (!canvas.IsAttached()) {
-    canvas.Fit(kMarkPixelWidth, kMarkPixelHeight);
+    canvas.Fit();
     canvas.Clear();  // a new frame starts with transparent pixels
     canvas.Attach();
   }

@@ -33,6 +33,52 @@ TEST(OgFrame, ShowsBothPrintedAngles) {
   EXPECT_NE(r.out.find("\"kind\": \"2D\""), std::string::npos);
 }
 
+// Scenes that advance a PulsingReal in Draw, as the handbook's listings do, and the two that show
+// another model after a restart: `og render --frame K` is frame K of `og render --frames K`, which
+// draws every frame in turn, and frames 1, 2 and 50 differ.
+TEST(OgRender, FrameKIsTheKthFrameOfARunThroughAllFrames) {
+  const fs::path folder = TempFolder("frame_k");
+  for (const std::string scene : {"pencil_of_circles", "confocal_conics", "cassini", "manipulate_camera1",
+                                  "manipulate_camera2"}) {
+    const int k = 50;
+    const Result all = Og("render " + scene + " --frames " + std::to_string(k) + " --format svg --size 320x240 --out '" +
+                          (folder / scene).string() + "'");
+    ASSERT_EQ(all.status, 0) << all.err;
+    std::string frames[3];
+    int i = 0;
+    for (const int j : {1, 2, k}) {
+      const fs::path one = folder / (scene + "_" + std::to_string(j) + ".svg");
+      const Result r = Og("render " + scene + " --frame " + std::to_string(j) + " --format svg --size 320x240 --out '" +
+                          one.string() + "'");
+      ASSERT_EQ(r.status, 0) << r.err;
+      frames[i++] = Slurp(one);
+    }
+    char name[64];
+    std::snprintf(name, sizeof name, "%s_%04d.svg", scene.c_str(), k);
+    EXPECT_EQ(frames[2], Slurp(folder / scene / name)) << scene << ": --frame " << k;
+    EXPECT_NE(frames[0], frames[1]) << scene << ": frames 1 and 2";
+    EXPECT_NE(frames[1], frames[2]) << scene << ": frames 2 and " << k;
+  }
+  for (const std::string scene : {"pencil_of_circles", "cassini"}) {
+    const Result a = Og("frame " + scene + " --frame 2 --json"), b = Og("frame " + scene + " --frame 100 --json");
+    ASSERT_EQ(a.status, 0) << a.err;
+    EXPECT_NE(a.out, b.out) << scene;
+  }
+}
+
+// A pixel fractal is computed at the size its frame is drawn for, and says so.
+TEST(OgFrame, PixelFractalIsComputedAtTheSizeAskedFor) {
+  for (const char* size : {"800x600", "1600x1200"}) {
+    const Result r = Og(std::string("frame cubic_newton_fractal --json --size ") + size);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string w = std::string(size).substr(0, std::string(size).find('x'));
+    const std::string h = std::string(size).substr(w.size() + 1);
+    EXPECT_NE(r.out.find("\"width\": " + w + "\n"), std::string::npos) << size;  // the image's pixels
+    EXPECT_NE(r.out.find("\"height\": " + h + ",\n"), std::string::npos) << size;
+    EXPECT_NE(r.out.find(w + " × " + h + " start values"), std::string::npos) << size;
+  }
+}
+
 TEST(OgRender, WritesNumberedFramesIntoAFolder) {
   const fs::path folder = TempFolder("frames");
   const Result r = Og("render circumference --frames 3 --size 320x200 --out '" + folder.string() + "'");

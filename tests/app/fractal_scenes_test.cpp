@@ -1,14 +1,16 @@
 // The pixel fractals of handbook 2.4 (Examples 2.27 and 2.28) and the pixel canvas they draw on:
 // the Mandelbrot scenes' pixels are in or out of M as the plain scalar iteration says, every
 // coloured pixel of a Newton scene converges to the root of its colour, the pictures are made
-// for the frame's view at 1280 × 720 and OpenGL shows them pixel for pixel, and MarkPixel puts
-// its pixels into the frame where it was first called.
+// for the frame's view at the size of the picture the frame is drawn for (1280 × 720 unless the
+// output asks for another) and OpenGL shows them pixel for pixel, and MarkPixel puts its pixels
+// into the frame where it was first called.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <complex>
 #include <cstdio>
 #include <set>
+#include <utility>
 
 #include "og/app/frame_json.h"
 #include "og/app/scene_registry.h"
@@ -99,7 +101,7 @@ TEST(MandelbrotSet1, BlackPixelsAreThoseTheScalarIterationKeeps) {
   SceneRunner runner(*SceneRegistry::Instance().Find("mandelbrot_set1"));
   runner.Start();
   const PixelImage& m = TheImage(runner.DrawFrame(1));
-  constexpr int kMax = 256;  // the scene's MaxCount
+  constexpr int kMax = 100;  // the scene's MaxCount, the handbook's
   const EscapeImage reference = MandelbrotScalar(ParamsOf(m, kMax));
   long long wrong = 0, inside = 0;
   for (int j = 0; j < m.height; ++j)
@@ -110,6 +112,47 @@ TEST(MandelbrotSet1, BlackPixelsAreThoseTheScalarIterationKeeps) {
     }
   EXPECT_EQ(wrong, 0);
   EXPECT_GT(inside, 20000);  // M's area (about 1.506) is about 5 % of the picture
+}
+
+// Figure 2.41 left: the set in black, everything else white (mandelbrot_set2 has the colours).
+TEST(MandelbrotSet1, IsThePlainBlackSetOnWhite) {
+  SceneRunner runner(*SceneRegistry::Instance().Find("mandelbrot_set1"));
+  runner.Start();
+  const PixelImage& m = TheImage(runner.DrawFrame(1));
+  long long black = 0, white = 0;
+  for (int j = 0; j < m.height; ++j)
+    for (int i = 0; i < m.width; ++i) {
+      const std::uint8_t* p = m.Pixel(i, j);
+      black += IsBlack(p);
+      white += p[0] == 255 && p[1] == 255 && p[2] == 255 && p[3] == 255;
+    }
+  EXPECT_EQ(black + white, static_cast<long long>(m.width) * m.height);
+  EXPECT_GT(white, 10 * black);
+}
+
+// Each pixel fractal is computed at the size of the picture its frame is drawn for, and its
+// label says how many points that is.
+TEST(PixelFractalScenes, AreComputedAtTheImageSizeAndSaySo) {
+  for (const char* scene : {"cubic_newton_fractal", "quartic_newton_fractal", "mandelbrot_set1", "mandelbrot_set2"}) {
+    for (const auto& [w, h] : {std::pair{800, 600}, std::pair{1600, 1200}, std::pair{400, 225}}) {
+      SceneRunner runner(*SceneRegistry::Instance().Find(scene));
+      runner.SetImageSize(w, h);
+      runner.Start();
+      const Frame& frame = runner.DrawFrame(1);
+      EXPECT_TRUE(frame.uses_size) << scene;
+      const PixelImage& m = TheImage(frame);
+      EXPECT_EQ(m.width, w) << scene;
+      EXPECT_EQ(m.height, h) << scene;
+      const Window2d v = frame.view.VisibleWindow(w, h);
+      EXPECT_DOUBLE_EQ(m.x1, v.x1) << scene;
+      EXPECT_DOUBLE_EQ(m.y2, v.y2) << scene;
+      const std::string count = std::to_string(w) + " × " + std::to_string(h);
+      bool told = std::string(scene) == "mandelbrot_set2";  // it gives the picture's width in the plane instead
+      for (const auto& item : frame.items)
+        if (const auto* t = std::get_if<Text>(&item)) told = told || t->text.find(count) != std::string::npos;
+      EXPECT_TRUE(told) << scene << " does not say " << count;
+    }
+  }
 }
 
 TEST(MandelbrotSet1, OpenGlShowsThePicturePixelForPixelAt1280x720) {
@@ -357,16 +400,20 @@ TEST(PixelCanvas, AttachedCanvasShowsLaterMarksInItsPlace) {
 
 TEST(MarkPixel, MarksThePixelOfTheFramesCanvasWhichEntersTheFrameAtTheFirstCall) {
   Frame frame = CanvasFrame();
+  frame.width = 640;  // the picture the frame is drawn for: the canvas has its pixels
+  frame.height = 360;
   ScopedFrame scope(frame);
   frame.AddSegment(P3d(0, 0, 0), P3d(1, 1, 0), Style());
+  EXPECT_FALSE(frame.uses_size);
   MarkPixel(Complex(0.5, 0.25), PureRed);
+  EXPECT_TRUE(frame.uses_size);
   frame.AddSegment(P3d(0, 0, 0), P3d(1, 0, 0), Style());
   MarkPixel(P2d(-0.5, -0.25), PureBlue);
   ASSERT_EQ(frame.Size(), 3u);
   const auto& image = std::get<PixelImage>(frame.items[1]);
-  EXPECT_EQ(image.width, kMarkPixelWidth);
-  EXPECT_EQ(image.height, kMarkPixelHeight);
-  const Window2d w = frame.view.VisibleWindow(kMarkPixelWidth, kMarkPixelHeight);
+  EXPECT_EQ(image.width, 640);
+  EXPECT_EQ(image.height, 360);
+  const Window2d w = frame.view.VisibleWindow(640, 360);
   EXPECT_DOUBLE_EQ(image.x1, w.x1);
   EXPECT_DOUBLE_EQ(image.y1, w.y1);
   int i, j;

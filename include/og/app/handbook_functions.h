@@ -59,6 +59,11 @@ void HiQuality();      // accepted: output is always of high quality
 void AllowRestart();   // the scene may be restarted (menu, <Ctrl+Shift+R>)
 void Silent();         // Write( ) and Print( ) stay quiet
 int TheKeyPressed();   // the key handed to the scene in this frame, 0 for none
+// Not in the handbook: Essential( true ) … Essential( false ) brackets what the picture is about
+// (the curve, the mechanism, the solid the caption names). The gallery's checks require these
+// items to lie whole inside the picture at 4:3 and 16:9 on every sampled frame; the drawing is
+// unchanged. Lines running off to infinity, axes and backgrounds stay outside the brackets.
+void Essential(bool on_off);
 // printf-style message to the console (the handbook's message window); quiet after Silent( ).
 void Write(const char* format, ...) __attribute__((format(printf, 1, 2)));
 // Stops the scene with a message: the runtime reports it as an error and exits cleanly.

@@ -26,6 +26,9 @@ class ViewerScene {
   // The view the next Redraw uses; known after the first frame.
   const View& GetView() const { return view_; }
   void SetView(const View& view);
+  // The size of the picture the frames are drawn for (the canvas's pixels). True when the last
+  // frame depends on the size (Frame::uses_size) and was drawn for another: Redraw it.
+  bool SetImageSize(int width, int height);
   // The light direction the user turned, put on every frame until the next Restart.
   void SetLight(const V3d& light);
   void ResetLight();

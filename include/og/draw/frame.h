@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -90,6 +91,11 @@ class Frame {
   View view;
   Color background = PureWhite;
   int number = 1;  // the handbook's FrameNum( )
+  // The size of the picture the frame is drawn for (the output's, or the window's): what pixel
+  // pictures are computed at. A renderer may still show the frame at any size.
+  int width = 1280, height = 720;
+  // Set when Draw read that size (PixelCanvas::Fit), so that a new size needs a new Draw.
+  bool uses_size = false;
   V3d light{1, 1, 1};  // direction toward the parallel light
   PointBuffers buffers;
 
@@ -118,12 +124,26 @@ class Frame {
   // before, in drawing order, without the depth test. Each mesh among them is reordered back to
   // front for the frame's camera, so a convex solid drawn alone still hides its own back faces.
   void SetZbuffer(bool on);
-  // Closes a Zbuffer( false ) that Draw left open.
-  void EndRecording() { SetZbuffer(true); }
+  // Essential( on_off ): items recorded while it is on are what the picture is about — the
+  // figure the handbook's caption names. The gallery's checks require them to lie whole inside
+  // the picture at 4:3 and 16:9; the renderers draw them as any other item.
+  void SetEssential(bool on);
+  // Whether item i was recorded while Essential( true ) was on.
+  bool IsEssential(std::size_t i) const;
+  // Whether the scene marked any item of this frame as essential.
+  bool HasEssential() const;
+  // Closes a Zbuffer( false ) or an Essential( true ) that Draw left open.
+  void EndRecording() {
+    SetZbuffer(true);
+    SetEssential(false);
+  }
 
  private:
   static constexpr std::size_t kZbufferOn = static_cast<std::size_t>(-1);
   std::size_t zbuffer_off_from_ = kZbufferOn;
+  static constexpr std::size_t kEssentialOff = static_cast<std::size_t>(-1);
+  std::size_t essential_from_ = kEssentialOff;
+  std::vector<std::pair<std::size_t, std::size_t>> essential_;  // [first, last) item ranges, ascending
 };
 
 // The frame that Draw/Mark/Shade calls append to. A default frame exists so that drawing outside

@@ -34,6 +34,10 @@ class PixelCanvas {
   // rectangle or size changed, and then every pixel is cleared. (Call it in Draw, where the
   // frame knows the view; a fractal need be computed again only when the answer is true.)
   bool Fit(int width, int height);
+  // Fits the canvas to the current frame's view at the size of the picture the frame is drawn
+  // for (Frame::width × height: the output's or the window's), so that one canvas pixel is one
+  // pixel of the picture at any --size; the frame notes that it depends on that size.
+  bool Fit();
   // A new rectangle and size; clears every pixel. Throws og::Error for a size outside
   // 1 … 16384 or a rectangle that is not finite or has no area.
   void Def(Real x1, Real x2, Real y1, Real y2, int width, int height);
@@ -92,10 +96,9 @@ class PixelCanvas {
 };
 
 // The handbook's z.MarkPixel( col ) (Complex lives in the core and cannot draw): colours the
-// pixel containing z on the current frame's own pixel canvas, fitted to the view at
-// kMarkPixelWidth × kMarkPixelHeight. The canvas enters the frame at the first MarkPixel of a
-// frame, so what is drawn after that first call shows over the pixels.
-inline constexpr int kMarkPixelWidth = 1280, kMarkPixelHeight = 720;
+// pixel containing z on the current frame's own pixel canvas, fitted to the view at the size of
+// the picture the frame is drawn for (PixelCanvas::Fit( )). The canvas enters the frame at the
+// first MarkPixel of a frame, so what is drawn after that first call shows over the pixels.
 void MarkPixel(const Complex& z, const Color& col);
 void MarkPixel(const P2d& p, const Color& col);
 // The canvas MarkPixel writes into, attached to the current frame (created at the first call of
