@@ -1,38 +1,42 @@
 #include "og/app/output_format.h"
 
+#include <map>
 #include <type_traits>
 #include <variant>
 
 #include "og/core/error.h"
-#include "og/render/cpu_renderer.h"
-#include "og/render/headless_gl.h"
-#include "og/render/vector_writer.h"
+#include "og/render/backend.h"
 
 namespace og {
 
+namespace {
+
+constexpr const char* kVideoFormats[] = {"mp4", "gif"};
+
+}  // namespace
+
+bool IsVideo(const OutputFormat& format) {
+  for (const char* video : kVideoFormats)
+    if (format.name == video) return true;
+  return false;
+}
+
+std::string OutputFormatList() {
+  std::string list;
+  for (const std::string_view format : BackendFormats()) list += std::string(format) + ", ";
+  return list + kVideoFormats[0] + " or " + kVideoFormats[1];
+}
+
 OutputFormat ParseOutputFormat(const std::string& name) {
-  if (name == "png") return OutputFormat::Png;
-  if (name == "svg") return OutputFormat::Svg;
-  if (name == "pdf") return OutputFormat::Pdf;
-  if (name == "eps") return OutputFormat::Eps;
-  if (name == "mp4") return OutputFormat::Mp4;
-  if (name == "gif") return OutputFormat::Gif;
-  throw Error("unknown format '" + name + "' (use png, svg, pdf, eps, mp4 or gif)");
+  OutputFormat format{name};
+  if (IsVideo(format) || FindBackendForFormat(name)) return format;
+  throw Error("unknown format '" + name + "' (use " + OutputFormatList() + ")");
 }
 
-const char* Extension(OutputFormat format) {
-  switch (format) {
-    case OutputFormat::Png: return "png";
-    case OutputFormat::Svg: return "svg";
-    case OutputFormat::Pdf: return "pdf";
-    case OutputFormat::Eps: return "eps";
-    case OutputFormat::Mp4: return "mp4";
-    case OutputFormat::Gif: return "gif";
-  }
-  return "";
+std::string Extension(const OutputFormat& format) {
+  if (const BackendInfo* backend = FindBackendForFormat(format.name)) return std::string(backend->extension);
+  return format.name;
 }
-
-bool IsVideo(OutputFormat format) { return format == OutputFormat::Mp4 || format == OutputFormat::Gif; }
 
 PixelRenderer ParsePixelRenderer(const std::string& name) {
   if (name == "auto") return PixelRenderer::Auto;
@@ -65,23 +69,20 @@ std::size_t PrimitiveEstimate(const Frame& frame) {
   return n;
 }
 
-// One CPU renderer for the whole run: its glyph atlas and image mipmaps are kept between frames.
-CpuRenderer& SharedCpu() {
-  static CpuRenderer cpu;
-  return cpu;
+// One backend of each name for the whole run: the CPU renderer keeps its glyph atlas and image
+// mipmaps between frames, and the offscreen OpenGL context costs far more to make than a frame.
+// They are never destroyed, so no EGL teardown races the driver's own exit handlers.
+Backend& SharedBackend(const BackendInfo& info) {
+  static std::map<std::string_view, Backend*> backends;
+  Backend*& backend = backends[info.name];
+  if (!backend) backend = info.make().release();
+  return *backend;
 }
 
-// One offscreen context for the whole run: creating it costs far more than a frame. It is never
-// destroyed, so no EGL teardown races the driver's own exit handlers.
-HeadlessGl& SharedGl(int width, int height) {
-  static HeadlessGl* gl = nullptr;
-  if (!gl) {
-    gl = new HeadlessGl(width, height);
-  } else if (gl->Width() != width || gl->Height() != height) {
-    gl->Resize(width, height);
-  }
-  return *gl;
+const BackendInfo& PixelBackend(const Frame& frame, PixelRenderer renderer) {
+  return *FindBackend(ChooseRenderer(frame, renderer) == PixelRenderer::Cpu ? "cpu" : "gl");
 }
+
 }  // namespace
 
 PixelRenderer ChooseRenderer(const Frame& frame, PixelRenderer wanted) {
@@ -90,20 +91,21 @@ PixelRenderer ChooseRenderer(const Frame& frame, PixelRenderer wanted) {
 }
 
 Image RenderImage(const Frame& frame, int width, int height, PixelRenderer renderer) {
-  if (ChooseRenderer(frame, renderer) == PixelRenderer::Cpu) return SharedCpu().Render(frame, width, height);
-  return SharedGl(width, height).Render(frame);
+  Backend& backend = SharedBackend(PixelBackend(frame, renderer));
+  backend.Open(width, height);
+  backend.Render(frame);
+  return backend.ReadBack();
 }
 
-void WriteFrame(const Frame& frame, OutputFormat format, int width, int height, const std::string& path,
+void WriteFrame(const Frame& frame, const OutputFormat& format, int width, int height, const std::string& path,
                 PixelRenderer renderer) {
-  switch (format) {
-    case OutputFormat::Png: WritePng(RenderImage(frame, width, height, renderer), path); return;
-    case OutputFormat::Svg: WriteVector(frame, width, height, VectorFormat::Svg, path); return;
-    case OutputFormat::Pdf: WriteVector(frame, width, height, VectorFormat::Pdf, path); return;
-    case OutputFormat::Eps: WriteVector(frame, width, height, VectorFormat::Eps, path); return;
-    case OutputFormat::Mp4:
-    case OutputFormat::Gif: throw Error(std::string("cannot write one frame as ") + Extension(format) + ": " + path);
-  }
+  if (IsVideo(format)) throw Error("cannot write one frame as " + format.name + ": " + path);
+  const BackendInfo* info = FindBackendForFormat(format.name);
+  if (!info) throw Error("unknown format '" + format.name + "' (use " + OutputFormatList() + ")");
+  Backend& backend = SharedBackend(info->pixels ? PixelBackend(frame, renderer) : *info);
+  backend.Open(width, height);
+  backend.Render(frame);
+  backend.Finish(path);
 }
 
 }  // namespace og

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "../../src/render/gl/image_pipeline.h"
-#include "../../src/render/vector/png_memory.h"
+#include "../../src/render/frontend/png_memory.h"
 #include "../../src/render/vector/vector_backend.h"
 #include "og/core/error.h"
 #include "og/render/headless_gl.h"
@@ -245,7 +245,7 @@ TEST(PixelImageGl, KeepsTexturesOfKnownPixels) {
   AddTestImage(frame);
   AddTestImage(frame);
   frame.Add(frame.items[0]);  // the first image again: the same pixels
-  gl::FrameBatches batches;
+  frontend::FrameBatches batches;
   for (const Primitive& item : frame.items) batches.opaque_images.push_back({&std::get<PixelImage>(item), 0, 0, 1});
   pipeline.Upload(batches);
   EXPECT_EQ(pipeline.LastUploads(), 2);
@@ -257,7 +257,7 @@ TEST(PixelImageGl, KeepsTexturesOfKnownPixels) {
   EXPECT_EQ(pipeline.LastUploads(), 0);
   batches.opaque_images.pop_back();
   pipeline.Upload(batches);  // nothing left: the textures go
-  pipeline.Upload(gl::FrameBatches());
+  pipeline.Upload(frontend::FrameBatches());
   batches.opaque_images.push_back({&std::get<PixelImage>(frame.items[1]), 0, 0, 1});
   pipeline.Upload(batches);
   EXPECT_EQ(pipeline.LastUploads(), 1);
@@ -363,17 +363,17 @@ TEST(PixelImageFiles, MagnifiedImagesArePixelatedInSvg) {
 
 TEST(PngMemory, EncodesWhatReadPngReadsAndBase64) {
   const std::vector<std::uint8_t> rgba = TestPixels();
-  const std::string png = vector::EncodePng(rgba.data(), 4, 3, vector::PngChannels::Rgba, 6);
+  const std::string png = frontend::EncodePng(rgba.data(), 4, 3, frontend::PngChannels::Rgba, 6);
   const fs::path file = Folder() / "memory.png";
   std::ofstream(file, std::ios::binary) << png;
   const Image read = ReadPng(file.string());
   EXPECT_EQ(read.width, 4);
   EXPECT_EQ(read.rgba, rgba);
-  EXPECT_FALSE(vector::PngImageData(png).empty());
-  EXPECT_EQ(vector::Base64("Man"), "TWFu");
-  EXPECT_EQ(vector::Base64("Ma"), "TWE=");
-  EXPECT_EQ(vector::Base64("M"), "TQ==");
-  EXPECT_EQ(vector::Base64(""), "");
+  EXPECT_FALSE(frontend::PngImageData(png).empty());
+  EXPECT_EQ(frontend::Base64("Man"), "TWFu");
+  EXPECT_EQ(frontend::Base64("Ma"), "TWE=");
+  EXPECT_EQ(frontend::Base64("M"), "TQ==");
+  EXPECT_EQ(frontend::Base64(""), "");
 }
 
 }  // namespace

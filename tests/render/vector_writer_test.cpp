@@ -527,9 +527,9 @@ TEST(VectorWriter, InvalidUtf8IsReplacedNotFatal) {
   frame.view = TestView();
   frame.Add(Label({0, 0, 0}, "bad \xFF\xC3 byte"));
   EXPECT_NO_THROW(Write(frame, VectorFormat::Pdf, "utf8.pdf"));
-  // Each byte that is not valid UTF-8 becomes '?' (ValidUtf8), the rest of the text stays.
+  // Each byte that is not valid UTF-8 becomes U+FFFD, as in the pictures; the rest of the text stays.
   const std::string svg = Slurp(Write(frame, VectorFormat::Svg, "utf8.svg"));
-  EXPECT_NE(svg.find(">bad ?? byte<"), std::string::npos);
+  EXPECT_NE(svg.find(">bad \uFFFD\uFFFD byte<"), std::string::npos);
   EXPECT_EQ(svg.find('\xFF'), std::string::npos);
 }
 

@@ -5,7 +5,7 @@
 #include <thread>
 #include <vector>
 
-#include "../gl/frame_batcher.h"
+#include "../frontend/frame_batcher.h"
 #include "glyph_stage.h"
 #include "image_stage.h"
 #include "sample_buffer.h"
@@ -30,13 +30,13 @@ struct CpuRenderer::Impl {
 
   Image Render(const Frame& frame, int width, int height);
   // Everything GlRenderer draws, as draw calls in its order and with its GL state.
-  void PrepareCommands(const gl::FrameBatches& batches, const cpu::Uniforms& u, const cpu::BandLayout& layout);
-  void PrepareTranslucentRun(const gl::FrameBatches& batches, const gl::BatchRun& run, const cpu::Uniforms& u,
+  void PrepareCommands(const frontend::FrameBatches& batches, const frontend::Uniforms& u, const cpu::BandLayout& layout);
+  void PrepareTranslucentRun(const frontend::FrameBatches& batches, const frontend::BatchRun& run, const frontend::Uniforms& u,
                              const cpu::BandLayout& layout);
 
   int samples;
-  gl::GlyphAtlas atlas;
-  gl::FrameBatcher batcher;
+  frontend::GlyphAtlas atlas;
+  frontend::FrameBatcher batcher;
   cpu::ImageStage images;
   std::vector<std::unique_ptr<cpu::DrawCommand>> commands;
 };
@@ -51,8 +51,8 @@ Image CpuRenderer::Render(const Frame& frame, int width, int height) {
 }
 
 Image CpuRenderer::Impl::Render(const Frame& frame, int width, int height) {
-  const gl::FrameBatches& batches = batcher.Build(frame, width, height, atlas);
-  const cpu::Uniforms u = cpu::Uniforms::For(frame, width, height, samples);
+  const frontend::FrameBatches& batches = batcher.Build(frame, width, height, atlas);
+  const frontend::Uniforms u = frontend::Uniforms::For(frame, width, height, samples);
   const cpu::BandLayout layout = cpu::BandLayout::For(width, height, samples);
   images.Prepare(batches);
   PrepareCommands(batches, u, layout);
@@ -80,7 +80,7 @@ Image CpuRenderer::Impl::Render(const Frame& frame, int width, int height) {
   return image;
 }
 
-void CpuRenderer::Impl::PrepareCommands(const gl::FrameBatches& b, const cpu::Uniforms& u,
+void CpuRenderer::Impl::PrepareCommands(const frontend::FrameBatches& b, const frontend::Uniforms& u,
                                         const cpu::BandLayout& layout) {
   using cpu::Blend;
   using cpu::DepthFunc;
@@ -100,31 +100,31 @@ void CpuRenderer::Impl::PrepareCommands(const gl::FrameBatches& b, const cpu::Un
   }
   // Truly depth-tested translucent parts first: items on top must blend over them.
   for (const bool layered : {false, true})
-    for (const gl::BatchRun& run : b.translucent_runs)
+    for (const frontend::BatchRun& run : b.translucent_runs)
       if (run.layered == layered) PrepareTranslucentRun(b, run, u, layout);
 }
 
-void CpuRenderer::Impl::PrepareTranslucentRun(const gl::FrameBatches& b, const gl::BatchRun& run,
-                                              const cpu::Uniforms& u, const cpu::BandLayout& layout) {
+void CpuRenderer::Impl::PrepareTranslucentRun(const frontend::FrameBatches& b, const frontend::BatchRun& run,
+                                              const frontend::Uniforms& u, const cpu::BandLayout& layout) {
   // A layered item writes its depth and tests with "less", so it blends only once where its own
   // parts overlap; segments can do so only when their coverage is a sample mask.
-  const bool segments_may = run.kind == gl::BatchKind::Segments && u.samples > 1;
+  const bool segments_may = run.kind == frontend::BatchKind::Segments && u.samples > 1;
   const bool writes =
-      run.layered && (run.kind == gl::BatchKind::Triangles || run.kind == gl::BatchKind::Images || segments_may);
+      run.layered && (run.kind == frontend::BatchKind::Triangles || run.kind == frontend::BatchKind::Images || segments_may);
   cpu::MergeState state{writes ? cpu::DepthFunc::Less : cpu::DepthFunc::LessEqual, writes, cpu::Blend::Alpha};
   switch (run.kind) {
-    case gl::BatchKind::Segments: {
+    case frontend::BatchKind::Segments: {
       const auto prepared = cpu::SegmentStage::Prepare(b.translucent_segments, run.first, run.count, u, layout);
       commands.push_back(cpu::SegmentStage::Command(prepared, cpu::SegmentStage::Mode::Translucent, samples, state));
       break;
     }
-    case gl::BatchKind::Triangles:
+    case frontend::BatchKind::Triangles:
       commands.push_back(cpu::TriangleStage::Prepare(b.translucent_triangles, run.first, run.count, u, layout, state));
       break;
-    case gl::BatchKind::Glyphs:
+    case frontend::BatchKind::Glyphs:
       commands.push_back(cpu::GlyphStage::Prepare(b.glyphs, run.first, run.count, atlas, u, layout, state));
       break;
-    case gl::BatchKind::Images:
+    case frontend::BatchKind::Images:
       state.blend = cpu::Blend::Premultiplied;
       commands.push_back(images.Prepare(b.translucent_images, run.first, run.count, u, layout, state));
       break;

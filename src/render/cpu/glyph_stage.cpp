@@ -8,7 +8,7 @@ namespace og::cpu {
 namespace {
 
 // GL_LINEAR with GL_CLAMP_TO_EDGE on the 8-bit atlas, at a position in texels.
-float Bilinear(const gl::GlyphAtlas& atlas, double tx, double ty) {
+float Bilinear(const frontend::GlyphAtlas& atlas, double tx, double ty) {
   const double u = tx - 0.5, v = ty - 0.5;
   const double fu = std::floor(u), fv = std::floor(v);
   const auto au = static_cast<float>(u - fu), av = static_cast<float>(v - fv);
@@ -24,7 +24,7 @@ float Bilinear(const gl::GlyphAtlas& atlas, double tx, double ty) {
   return top * (1 - av) + bottom * av;
 }
 
-ClipVertex Transform(const gl::GlyphVertex& g, const Uniforms& u) {
+ClipVertex Transform(const frontend::GlyphVertex& g, const frontend::Uniforms& u) {
   ClipVertex v;
   v.c[0] = g.pixel[0] / u.viewport[0] * 2 - 1;
   v.c[1] = 1 - g.pixel[1] / u.viewport[1] * 2;
@@ -37,7 +37,7 @@ ClipVertex Transform(const gl::GlyphVertex& g, const Uniforms& u) {
 }
 
 struct Shade {
-  const gl::GlyphAtlas& atlas;
+  const frontend::GlyphAtlas& atlas;
 
   bool operator()(int, int, const TriangleWeights& w, const float (&b)[3], float (&rgba)[4], unsigned&,
                   std::uint32_t) const {
@@ -51,8 +51,8 @@ struct Shade {
 
 }  // namespace
 
-std::unique_ptr<DrawCommand> GlyphStage::Prepare(const std::vector<gl::GlyphVertex>& vertices, std::size_t first,
-                                                 std::size_t count, const gl::GlyphAtlas& atlas, const Uniforms& u,
+std::unique_ptr<DrawCommand> GlyphStage::Prepare(const std::vector<frontend::GlyphVertex>& vertices, std::size_t first,
+                                                 std::size_t count, const frontend::GlyphAtlas& atlas, const frontend::Uniforms& u,
                                                  const BandLayout& layout, const MergeState& state) {
   auto geometry = std::make_shared<Geometry>(layout, 6);
   geometry->Reserve(count / 3);

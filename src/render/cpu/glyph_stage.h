@@ -4,18 +4,19 @@
 #include <cstddef>
 #include <vector>
 
-#include "../gl/frame_batches.h"
-#include "../gl/glyph_atlas.h"
+#include "../frontend/frame_batches.h"
+#include "../frontend/glyph_atlas.h"
+#include "../frontend/uniforms.h"
 #include "rasteriser.h"
-#include "uniforms.h"
+#include "shader_math.h"
 
 namespace og::cpu {
 
 class GlyphStage {
  public:
   // The draw call of glyph vertices [first, first + count), six a glyph.
-  static std::unique_ptr<DrawCommand> Prepare(const std::vector<gl::GlyphVertex>& vertices, std::size_t first,
-                                              std::size_t count, const gl::GlyphAtlas& atlas, const Uniforms& u,
+  static std::unique_ptr<DrawCommand> Prepare(const std::vector<frontend::GlyphVertex>& vertices, std::size_t first,
+                                              std::size_t count, const frontend::GlyphAtlas& atlas, const frontend::Uniforms& u,
                                               const BandLayout& layout, const MergeState& state);
 };
 

@@ -95,7 +95,7 @@ void Sample(const Texture& t, double s, double tt, double lod, float (&out)[4]) 
   for (int k = 0; k < 4; ++k) out[k] = a[k] * (1 - f) + b[k] * f;
 }
 
-ClipVertex Corner(Real x, Real y, float s, float t, const gl::ImageQuad& q, const Uniforms& u) {
+ClipVertex Corner(Real x, Real y, float s, float t, const frontend::ImageQuad& q, const frontend::Uniforms& u) {
   const V3d p(x, y, 0);
   const V3d world = p + static_cast<Real>(q.offset) * u.TowardEye(p);
   const Vec4 c = u.world_to_clip.Apply(P3d(world.x, world.y, world.z));
@@ -121,7 +121,7 @@ struct QuadLook {
 // log2 of texels a pixel of an image quad mapped affinely: corners c0 (texel 0, 1), c1 (1, 1) and
 // c2 (0, 0) in pixels; NaN under perspective, where it changes from pixel to pixel.
 double AffineLod(const ClipVertex& c0, const ClipVertex& c1, const ClipVertex& c2, const ClipVertex& c3,
-                 const Texture& t, const Uniforms& u) {
+                 const Texture& t, const frontend::Uniforms& u) {
   if (!(c0.c[3] == c1.c[3] && c1.c[3] == c2.c[3] && c2.c[3] == c3.c[3]) || !(c0.c[3] > 0))
     return std::numeric_limits<double>::quiet_NaN();
   const double sx = u.viewport[0] / 2 / c0.c[3], sy = u.viewport[1] / 2 / c0.c[3];
@@ -165,10 +165,10 @@ struct Shade {
 
 }  // namespace
 
-void ImageStage::Prepare(const gl::FrameBatches& batches) {
+void ImageStage::Prepare(const frontend::FrameBatches& batches) {
   ++frame_;
   for (const auto* list : {&batches.opaque_images, &batches.translucent_images})
-    for (const gl::ImageQuad& q : *list) {
+    for (const frontend::ImageQuad& q : *list) {
       auto found = textures_.find(q.image->rgba.get());
       if (found == textures_.end()) found = textures_.emplace(q.image->rgba.get(), MakeTexture(*q.image)).first;
       found->second.frame = frame_;
@@ -176,13 +176,13 @@ void ImageStage::Prepare(const gl::FrameBatches& batches) {
   std::erase_if(textures_, [&](const auto& entry) { return entry.second.frame != frame_; });
 }
 
-std::unique_ptr<DrawCommand> ImageStage::Prepare(const std::vector<gl::ImageQuad>& quads, std::size_t first,
-                                                 std::size_t count, const Uniforms& u, const BandLayout& layout,
+std::unique_ptr<DrawCommand> ImageStage::Prepare(const std::vector<frontend::ImageQuad>& quads, std::size_t first,
+                                                 std::size_t count, const frontend::Uniforms& u, const BandLayout& layout,
                                                  const MergeState& state) {
   auto geometry = std::make_shared<Geometry>(layout, 2);
   auto looks = std::make_shared<std::vector<QuadLook>>();
   for (std::size_t i = first; i < first + count && i < quads.size(); ++i) {
-    const gl::ImageQuad& q = quads[i];
+    const frontend::ImageQuad& q = quads[i];
     const auto found = textures_.find(q.image->rgba.get());
     if (found == textures_.end()) continue;
     Texture& texture = found->second;

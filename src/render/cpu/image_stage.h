@@ -8,20 +8,21 @@
 #include <unordered_map>
 #include <vector>
 
-#include "../gl/frame_batches.h"
+#include "../frontend/frame_batches.h"
+#include "../frontend/uniforms.h"
 #include "rasteriser.h"
-#include "uniforms.h"
+#include "shader_math.h"
 
 namespace og::cpu {
 
 class ImageStage {
  public:
   // Prepares the textures of this frame's images (kept from the last frame when unchanged).
-  void Prepare(const gl::FrameBatches& batches);
+  void Prepare(const frontend::FrameBatches& batches);
   // The draw call of quads [first, first + count); the textures must stay until it is drawn.
   // Makes the mipmaps of a reduced image the first time they are needed.
-  std::unique_ptr<DrawCommand> Prepare(const std::vector<gl::ImageQuad>& quads, std::size_t first, std::size_t count,
-                                       const Uniforms& u, const BandLayout& layout, const MergeState& state);
+  std::unique_ptr<DrawCommand> Prepare(const std::vector<frontend::ImageQuad>& quads, std::size_t first, std::size_t count,
+                                       const frontend::Uniforms& u, const BandLayout& layout, const MergeState& state);
 
   // One image with its mipmap levels, RGBA bytes (premultiplied where the image has transparency).
   struct Texture {

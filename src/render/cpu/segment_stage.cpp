@@ -10,7 +10,7 @@ namespace {
 using Capsule = SegmentStage::Capsule;
 using Mode = SegmentStage::Mode;
 
-Vec4 ToClip(const float (&p)[3], float offset, const Uniforms& u) {
+Vec4 ToClip(const float (&p)[3], float offset, const frontend::Uniforms& u) {
   const V3d world = ToV3d(p) + static_cast<Real>(offset) * u.TowardEye(ToV3d(p));
   return u.world_to_clip.Apply(P3d(world.x, world.y, world.z));
 }
@@ -55,7 +55,7 @@ struct Shade {
 };
 
 // The vertex shader for one segment: its capsule, and its quad (as clip-space corners) added.
-void AddSegment(const gl::SegmentInstance& s, const Uniforms& u, Geometry& geometry, std::vector<Capsule>& capsules) {
+void AddSegment(const frontend::SegmentInstance& s, const frontend::Uniforms& u, Geometry& geometry, std::vector<Capsule>& capsules) {
   const Vec4 c0 = ToClip(s.p0, s.offset, u), c1 = ToClip(s.p1, s.offset, u);
   if (u.clip_near && c0.z + c0.w < 0 && c1.z + c1.w < 0) return;  // wholly behind the near plane
   const Vec4 n0 = ClipToNear(c0, c1, u.clip_near), n1 = ClipToNear(c1, c0, u.clip_near);
@@ -99,8 +99,8 @@ void AddSegment(const gl::SegmentInstance& s, const Uniforms& u, Geometry& geome
 
 }  // namespace
 
-SegmentStage::Prepared SegmentStage::Prepare(const std::vector<gl::SegmentInstance>& segments, std::size_t first,
-                                             std::size_t count, const Uniforms& u, const BandLayout& layout) {
+SegmentStage::Prepared SegmentStage::Prepare(const std::vector<frontend::SegmentInstance>& segments, std::size_t first,
+                                             std::size_t count, const frontend::Uniforms& u, const BandLayout& layout) {
   auto geometry = std::make_shared<Geometry>(layout, 0);
   auto capsules = std::make_shared<std::vector<Capsule>>();
   capsules->reserve(count);

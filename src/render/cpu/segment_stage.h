@@ -5,9 +5,10 @@
 #include <memory>
 #include <vector>
 
-#include "../gl/frame_batches.h"
+#include "../frontend/frame_batches.h"
+#include "../frontend/uniforms.h"
 #include "rasteriser.h"
-#include "uniforms.h"
+#include "shader_math.h"
 
 namespace og::cpu {
 
@@ -30,8 +31,8 @@ class SegmentStage {
     std::shared_ptr<const Geometry> geometry;
     std::shared_ptr<const std::vector<Capsule>> capsules;
   };
-  static Prepared Prepare(const std::vector<gl::SegmentInstance>& segments, std::size_t first, std::size_t count,
-                          const Uniforms& u, const BandLayout& layout);
+  static Prepared Prepare(const std::vector<frontend::SegmentInstance>& segments, std::size_t first, std::size_t count,
+                          const frontend::Uniforms& u, const BandLayout& layout);
   static std::unique_ptr<DrawCommand> Command(const Prepared& prepared, Mode mode, int samples, const MergeState& state);
 };
 

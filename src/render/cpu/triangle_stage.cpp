@@ -17,7 +17,7 @@ double Pow40(double x) {
 
 // The vertex shader: attributes 0–2 the world position (moved toward the eye), 3–5 the normal,
 // 6–9 the colour.
-ClipVertex Transform(const gl::TriangleVertex& t, const Uniforms& u) {
+ClipVertex Transform(const frontend::TriangleVertex& t, const frontend::Uniforms& u) {
   const V3d position = ToV3d(t.position);
   const V3d world = position + static_cast<Real>(t.offset) * u.TowardEye(position);
   const Vec4 c = u.world_to_clip.Apply(P3d(world.x, world.y, world.z));
@@ -40,7 +40,7 @@ struct Shade {
   float eye[3], toward_eye[3], light[3];
   bool ortho;
 
-  explicit Shade(const Uniforms& u)
+  explicit Shade(const frontend::Uniforms& u)
       : eye{float(u.eye.x), float(u.eye.y), float(u.eye.z)},
         toward_eye{float(u.toward_eye.x), float(u.toward_eye.y), float(u.toward_eye.z)},
         light{float(u.light.x), float(u.light.y), float(u.light.z)},
@@ -85,8 +85,8 @@ struct Shade {
 
 }  // namespace
 
-std::unique_ptr<DrawCommand> TriangleStage::Prepare(const std::vector<gl::TriangleVertex>& vertices, std::size_t first,
-                                                    std::size_t count, const Uniforms& u, const BandLayout& layout,
+std::unique_ptr<DrawCommand> TriangleStage::Prepare(const std::vector<frontend::TriangleVertex>& vertices, std::size_t first,
+                                                    std::size_t count, const frontend::Uniforms& u, const BandLayout& layout,
                                                     const MergeState& state) {
   auto geometry = std::make_shared<Geometry>(layout, 10);
   geometry->Reserve(count / 3);

@@ -4,17 +4,18 @@
 #include <cstddef>
 #include <vector>
 
-#include "../gl/frame_batches.h"
+#include "../frontend/frame_batches.h"
+#include "../frontend/uniforms.h"
 #include "rasteriser.h"
-#include "uniforms.h"
+#include "shader_math.h"
 
 namespace og::cpu {
 
 class TriangleStage {
  public:
   // The draw call of vertices [first, first + count) of `vertices`, three a triangle.
-  static std::unique_ptr<DrawCommand> Prepare(const std::vector<gl::TriangleVertex>& vertices, std::size_t first,
-                                              std::size_t count, const Uniforms& u, const BandLayout& layout,
+  static std::unique_ptr<DrawCommand> Prepare(const std::vector<frontend::TriangleVertex>& vertices, std::size_t first,
+                                              std::size_t count, const frontend::Uniforms& u, const BandLayout& layout,
                                               const MergeState& state);
 };
 

@@ -1,6 +1,6 @@
 #include "frame_uniforms.h"
 
-#include "../cpu/uniforms.h"
+#include "../frontend/uniforms.h"
 
 namespace og::gl {
 
@@ -16,7 +16,7 @@ void Store(const V3d& v, float (&out)[3]) {
 
 // The values are those of the CPU pipelines (one definition), as floats in GL's layout.
 FrameUniforms FrameUniforms::For(const Frame& frame, int width, int height, int samples) {
-  const cpu::Uniforms v = cpu::Uniforms::For(frame, width, height, samples > 0 ? samples : 1);
+  const frontend::Uniforms v = frontend::Uniforms::For(frame, width, height, samples > 0 ? samples : 1);
   FrameUniforms u;
   for (int row = 0; row < 4; ++row)
     for (int column = 0; column < 4; ++column)

@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "frame_batcher.h"
+#include "../frontend/frame_batcher.h"
+#include "../frontend/glyph_atlas.h"
 #include "frame_uniforms.h"
-#include "glyph_atlas.h"
 #include "glyph_pipeline.h"
 #include "image_pipeline.h"
 #include "og/core/error.h"
@@ -41,11 +41,11 @@ struct GlRenderer::Impl {
   void Draw(const Frame& frame, int width, int height);
   void Clear(const Color& background) const;
   void DrawOpaque(const gl::FrameUniforms& u);
-  void DrawTranslucent(const gl::FrameBatches& batches, const gl::FrameUniforms& u);
-  void DrawRun(const gl::BatchRun& run, const gl::FrameUniforms& u);
+  void DrawTranslucent(const frontend::FrameBatches& batches, const gl::FrameUniforms& u);
+  void DrawRun(const frontend::BatchRun& run, const gl::FrameUniforms& u);
 
-  gl::GlyphAtlas atlas;
-  gl::FrameBatcher batcher;
+  frontend::GlyphAtlas atlas;
+  frontend::FrameBatcher batcher;
   gl::SegmentPipeline segments;
   gl::TrianglePipeline triangles;
   gl::GlyphPipeline glyphs;
@@ -70,7 +70,7 @@ void GlRenderer::Draw(const Frame& frame, int width, int height) {
 
 void GlRenderer::Impl::Draw(const Frame& frame, int width, int height) {
   stats = {};
-  const gl::FrameBatches& batches = batcher.Build(frame, width, height, atlas);
+  const frontend::FrameBatches& batches = batcher.Build(frame, width, height, atlas);
   const gl::FrameUniforms u = gl::FrameUniforms::For(frame, width, height, CurrentSamples());
   segments.Upload(batches);
   triangles.Upload(batches);
@@ -127,28 +127,28 @@ void GlRenderer::Impl::DrawOpaque(const gl::FrameUniforms& u) {
   glDepthMask(GL_TRUE);
 }
 
-void GlRenderer::Impl::DrawTranslucent(const gl::FrameBatches& batches, const gl::FrameUniforms& u) {
+void GlRenderer::Impl::DrawTranslucent(const frontend::FrameBatches& batches, const gl::FrameUniforms& u) {
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   // Truly depth-tested parts first: items on top (layered) must blend over them, not hide them.
   for (const bool layered : {false, true})
-    for (const gl::BatchRun& run : batches.translucent_runs)
+    for (const frontend::BatchRun& run : batches.translucent_runs)
       if (run.layered == layered) DrawRun(run, u);
 }
 
-void GlRenderer::Impl::DrawRun(const gl::BatchRun& run, const gl::FrameUniforms& u) {
+void GlRenderer::Impl::DrawRun(const frontend::BatchRun& run, const gl::FrameUniforms& u) {
   // A layered item that writes its depth and tests with GL_LESS blends only once where its own
   // parts overlap (line joins), while later items (smaller depth) still pass.
-  const bool segments_may = run.kind == gl::BatchKind::Segments && segments.TranslucentWritesDepth(u.samples);
+  const bool segments_may = run.kind == frontend::BatchKind::Segments && segments.TranslucentWritesDepth(u.samples);
   const bool writes_depth =
-      run.layered && (run.kind == gl::BatchKind::Triangles || run.kind == gl::BatchKind::Images || segments_may);
+      run.layered && (run.kind == frontend::BatchKind::Triangles || run.kind == frontend::BatchKind::Images || segments_may);
   glDepthMask(writes_depth ? GL_TRUE : GL_FALSE);
   glDepthFunc(writes_depth ? GL_LESS : GL_LEQUAL);
   switch (run.kind) {
-    case gl::BatchKind::Segments: segments.DrawTranslucent(u, run.first, run.count, stats); break;
-    case gl::BatchKind::Triangles: triangles.DrawTranslucent(u, run.first, run.count, stats); break;
-    case gl::BatchKind::Glyphs: glyphs.Draw(u, run.first, run.count, stats); break;
-    case gl::BatchKind::Images: images.DrawTranslucent(u, run.first, run.count, stats); break;
+    case frontend::BatchKind::Segments: segments.DrawTranslucent(u, run.first, run.count, stats); break;
+    case frontend::BatchKind::Triangles: triangles.DrawTranslucent(u, run.first, run.count, stats); break;
+    case frontend::BatchKind::Glyphs: glyphs.Draw(u, run.first, run.count, stats); break;
+    case frontend::BatchKind::Images: images.DrawTranslucent(u, run.first, run.count, stats); break;
   }
 }
 

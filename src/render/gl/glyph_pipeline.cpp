@@ -18,7 +18,7 @@ GlyphPipeline::GlyphPipeline()
   glGenVertexArrays(1, &vao_);
   glBindVertexArray(vao_);
   buffer_.Bind();
-  using V = GlyphVertex;
+  using V = frontend::GlyphVertex;
   SetAttributes({{0, 2, GL_FLOAT, offsetof(V, pixel)},
                  {1, 1, GL_FLOAT, offsetof(V, depth)},
                  {2, 2, GL_FLOAT, offsetof(V, texel)},
@@ -38,7 +38,7 @@ GlyphPipeline::~GlyphPipeline() {
   glDeleteVertexArrays(1, &vao_);
 }
 
-void GlyphPipeline::Upload(const FrameBatches& batches, const GlyphAtlas& atlas) {
+void GlyphPipeline::Upload(const frontend::FrameBatches& batches, const frontend::GlyphAtlas& atlas) {
   buffer_.Upload(batches.glyphs);
   if (atlas.Revision() == revision_) return;
   revision_ = atlas.Revision();

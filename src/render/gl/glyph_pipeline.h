@@ -2,9 +2,9 @@
 #pragma once
 #include <cstdint>
 
-#include "frame_batches.h"
+#include "../frontend/frame_batches.h"
+#include "../frontend/glyph_atlas.h"
 #include "frame_uniforms.h"
-#include "glyph_atlas.h"
 #include "og/render/gl_renderer.h"
 #include "shader_program.h"
 #include "stream_buffer.h"
@@ -19,7 +19,7 @@ class GlyphPipeline {
   GlyphPipeline& operator=(const GlyphPipeline&) = delete;
 
   // Uploads the glyph quads, and the atlas image when it changed since the last upload.
-  void Upload(const FrameBatches& batches, const GlyphAtlas& atlas);
+  void Upload(const frontend::FrameBatches& batches, const frontend::GlyphAtlas& atlas);
   void Draw(const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats);
 
  private:

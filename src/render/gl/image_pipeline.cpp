@@ -27,7 +27,7 @@ bool HasTranslucentPixels(const std::vector<std::uint8_t>& rgba) {
   return all != 255;
 }
 
-void AddQuad(const ImageQuad& q, std::vector<ImageVertex>& out) {
+void AddQuad(const frontend::ImageQuad& q, std::vector<ImageVertex>& out) {
   const PixelImage& m = *q.image;
   const auto corner = [&](Real x, Real y, float u, float v) {
     out.push_back({{static_cast<float>(x), static_cast<float>(y), 0.0f}, {u, v}, q.layer, q.offset, q.opacity});
@@ -89,17 +89,17 @@ GLuint ImagePipeline::TextureOf(const PixelImage& image) {
   return t.id;
 }
 
-void ImagePipeline::Upload(const FrameBatches& batches) {
+void ImagePipeline::Upload(const frontend::FrameBatches& batches) {
   ++frame_;
   uploads_ = 0;
   vertices_.clear();
   opaque_textures_.clear();
   translucent_textures_.clear();
-  for (const ImageQuad& q : batches.opaque_images) {
+  for (const frontend::ImageQuad& q : batches.opaque_images) {
     AddQuad(q, vertices_);
     opaque_textures_.push_back(TextureOf(*q.image));
   }
-  for (const ImageQuad& q : batches.translucent_images) {
+  for (const frontend::ImageQuad& q : batches.translucent_images) {
     AddQuad(q, vertices_);
     translucent_textures_.push_back(TextureOf(*q.image));
   }

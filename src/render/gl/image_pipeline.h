@@ -6,7 +6,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "frame_batches.h"
+#include "../frontend/frame_batches.h"
 #include "frame_uniforms.h"
 #include "og/render/gl_renderer.h"
 #include "shader_program.h"
@@ -31,7 +31,7 @@ class ImagePipeline {
 
   // Uploads the quads, and the textures of images not seen in the previous frame; textures of
   // images that are gone are deleted.
-  void Upload(const FrameBatches& batches);
+  void Upload(const frontend::FrameBatches& batches);
   void DrawOpaque(const FrameUniforms& u, GlStats& stats);
   // Images [first, first + count) of the translucent ones, blended (premultiplied alpha).
   void DrawTranslucent(const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats);

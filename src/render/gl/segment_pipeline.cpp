@@ -30,7 +30,7 @@ SegmentPipeline::SegmentPipeline(bool sample_mask)
 
 SegmentPipeline::~SegmentPipeline() { glDeleteVertexArrays(1, &vao_); }
 
-void SegmentPipeline::Upload(const FrameBatches& batches) {
+void SegmentPipeline::Upload(const frontend::FrameBatches& batches) {
   opaque_count_ = batches.opaque_segments.size();
   buffer_.Upload(batches.opaque_segments, batches.translucent_segments);
 }
@@ -51,7 +51,7 @@ void SegmentPipeline::Draw(ShaderProgram& program, const FrameUniforms& u, std::
   glBindVertexArray(vao_);
   buffer_.Bind();
   // GL 3.3 has no base instance, so a range of instances is selected by where the attributes point.
-  using S = SegmentInstance;
+  using S = frontend::SegmentInstance;
   SetAttributes({{0, 3, GL_FLOAT, offsetof(S, p0)},
                  {1, 3, GL_FLOAT, offsetof(S, p1)},
                  {2, 4, GL_UNSIGNED_BYTE, offsetof(S, color)},

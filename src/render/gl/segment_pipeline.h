@@ -1,6 +1,6 @@
 // SegmentPipeline: draws line segments as instanced, antialiased screen-space capsules.
 #pragma once
-#include "frame_batches.h"
+#include "../frontend/frame_batches.h"
 #include "frame_uniforms.h"
 #include "og/render/gl_renderer.h"
 #include "shader_program.h"
@@ -17,7 +17,7 @@ class SegmentPipeline {
   SegmentPipeline(const SegmentPipeline&) = delete;
   SegmentPipeline& operator=(const SegmentPipeline&) = delete;
 
-  void Upload(const FrameBatches& batches);
+  void Upload(const frontend::FrameBatches& batches);
   // pass: 0 all of each line; in 3D 1 the cores, then 2 the rims (see the fragment shader).
   void DrawOpaque(const FrameUniforms& u, GlStats& stats, int pass = 0);
   void DrawTranslucent(const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats);

@@ -18,7 +18,7 @@ TrianglePipeline::TrianglePipeline()
   glGenVertexArrays(1, &vao_);
   glBindVertexArray(vao_);
   buffer_.Bind();
-  using V = TriangleVertex;
+  using V = frontend::TriangleVertex;
   SetAttributes({{0, 3, GL_FLOAT, offsetof(V, position)},
                  {1, 3, GL_FLOAT, offsetof(V, normal)},
                  {2, 4, GL_UNSIGNED_BYTE, offsetof(V, color)},
@@ -31,7 +31,7 @@ TrianglePipeline::TrianglePipeline()
 
 TrianglePipeline::~TrianglePipeline() { glDeleteVertexArrays(1, &vao_); }
 
-void TrianglePipeline::Upload(const FrameBatches& batches) {
+void TrianglePipeline::Upload(const frontend::FrameBatches& batches) {
   opaque_count_ = batches.opaque_triangles.size();
   buffer_.Upload(batches.opaque_triangles, batches.translucent_triangles);
 }

@@ -1,6 +1,6 @@
 // TrianglePipeline: draws filled areas (flat colour) and meshes (Lambert and specular shading).
 #pragma once
-#include "frame_batches.h"
+#include "../frontend/frame_batches.h"
 #include "frame_uniforms.h"
 #include "og/render/gl_renderer.h"
 #include "shader_program.h"
@@ -15,7 +15,7 @@ class TrianglePipeline {
   TrianglePipeline(const TrianglePipeline&) = delete;
   TrianglePipeline& operator=(const TrianglePipeline&) = delete;
 
-  void Upload(const FrameBatches& batches);
+  void Upload(const frontend::FrameBatches& batches);
   void DrawOpaque(const FrameUniforms& u, GlStats& stats);
   void DrawTranslucent(const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats);
 

@@ -4,12 +4,12 @@
 #include <cstdint>
 #include <string_view>
 
-#include "byte_sink.h"
+#include "../frontend/byte_sink.h"
 #include "output_buffer.h"
 
 namespace og::vector {
 
-class Ascii85Encoder final : public ByteSink {
+class Ascii85Encoder final : public frontend::ByteSink {
  public:
   explicit Ascii85Encoder(OutputBuffer& out) : out_(out) {}
   void Write(std::string_view bytes) override;

@@ -23,7 +23,7 @@ struct Deflater::State {
   bool open = false;
 };
 
-Deflater::Deflater(ByteSink& out, int level) : out_(out), state_(std::make_unique<State>()), buffer_(kBufferBytes, '\0') {
+Deflater::Deflater(frontend::ByteSink& out, int level) : out_(out), state_(std::make_unique<State>()), buffer_(kBufferBytes, '\0') {
   if (deflateInit(&state_->z, level) != Z_OK) throw Error("zlib cannot be initialised");
   state_->open = true;
 }
@@ -64,7 +64,7 @@ bool CanDeflate() { return false; }
 
 struct Deflater::State {};
 
-Deflater::Deflater(ByteSink& out, int) : out_(out) { throw Error("this build has no zlib"); }
+Deflater::Deflater(frontend::ByteSink& out, int) : out_(out) { throw Error("this build has no zlib"); }
 Deflater::~Deflater() = default;
 void Deflater::Run(int) {}
 void Deflater::Write(std::string_view) {}

@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "byte_sink.h"
+#include "../frontend/byte_sink.h"
 
 namespace og::vector {
 
@@ -12,10 +12,10 @@ namespace og::vector {
 bool CanDeflate();
 
 // Compresses what it is given (zlib format, /FlateDecode) and writes the result to `out`.
-class Deflater final : public ByteSink {
+class Deflater final : public frontend::ByteSink {
  public:
   // Level 1 (fast) … 9 (small). Throws og::Error when the build has no zlib.
-  Deflater(ByteSink& out, int level);
+  Deflater(frontend::ByteSink& out, int level);
   ~Deflater() override;
   Deflater(const Deflater&) = delete;
   Deflater& operator=(const Deflater&) = delete;
@@ -28,7 +28,7 @@ class Deflater final : public ByteSink {
   struct State;  // zlib's z_stream, kept out of this header
   void Run(int flush);
 
-  ByteSink& out_;
+  frontend::ByteSink& out_;
   std::unique_ptr<State> state_;
   std::string buffer_;
 };

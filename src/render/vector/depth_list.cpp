@@ -5,7 +5,7 @@
 #include <type_traits>
 #include <variant>
 
-#include "arc_tessellation.h"
+#include "../frontend/arc_tessellation.h"
 #include "bsp_order.h"
 #include "flat_shading.h"
 #include "near_clip.h"
@@ -111,7 +111,9 @@ Real DepthList::RadiusInPixels(const CircleArc& arc) const {
 
 void DepthList::AddArc(const CircleArc& arc) {
   if (!std::isfinite(arc.radius) || !std::isfinite(arc.start) || !std::isfinite(arc.sweep) || arc.sweep == 0) return;
-  std::vector<P3d> points = ArcPoints(arc, ArcSegments(RadiusInPixels(arc), arc.IsFullCircle() ? 2 * PI : arc.sweep));
+  std::vector<P3d> points =
+      frontend::ArcPoints(arc, frontend::ArcSegmentCount(arc.IsFullCircle() ? 2 * PI : arc.sweep, RadiusInPixels(arc)));
+  if (arc.IsFullCircle()) points.pop_back();  // closed below
   if (!arc.filled) {
     AddChain(points, arc.IsFullCircle(), arc.style);
     return;

@@ -4,8 +4,8 @@
 #include <span>
 #include <vector>
 
-#include "path_paint.h"
 #include "og/draw/frame.h"
+#include "path_paint.h"
 #include "pixel_mapper.h"
 
 namespace og::vector {

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "../frontend/utf8.h"
 #include "ascii85_encoder.h"
 #include "deflate.h"
 #include "glyph_path.h"
 #include "outline_font.h"
 #include "text_layout.h"
-#include "utf8.h"
 
 namespace og::vector {
 
@@ -41,7 +41,7 @@ EpsSink::EpsSink(const std::string& file, const Frame& frame) : file_(file), out
   for (const Primitive& item : frame.items)
     if (const og::Text* text = std::get_if<og::Text>(&item)) {
       if (font == nullptr) font = &OutlineFont::DejaVuSans();
-      for (std::uint32_t code : DecodeUtf8(ValidUtf8(text->text))) glyphs_.push_back(font->GlyphIndex(code));
+      for (std::uint32_t code : frontend::DecodeUtf8(text->text)) glyphs_.push_back(font->GlyphIndex(code));
     }
   // Pixel images are compressed (FlateDecode, PostScript LanguageLevel 3); the rest is level 2.
   for (const Primitive& item : frame.items) deflate_images_ |= std::holds_alternative<PixelImage>(item) && CanDeflate();
@@ -161,7 +161,7 @@ void EpsSink::Image(const ImageRun& image) {
   Ascii85Encoder text(out_);
   std::unique_ptr<Deflater> deflater;
   if (deflate_images_) deflater = std::make_unique<Deflater>(text, 6);
-  ByteSink& data = deflater ? static_cast<ByteSink&>(*deflater) : text;
+  frontend::ByteSink& data = deflater ? static_cast<frontend::ByteSink&>(*deflater) : text;
   std::string row(static_cast<std::size_t>(image.width) * 3, '\0');
   for (int j = 0; j < image.height; ++j) {
     const std::uint8_t* p = image.rgba + static_cast<std::size_t>(j) * static_cast<std::size_t>(image.width) * 4;

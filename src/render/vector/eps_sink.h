@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "file_writer.h"
+#include "../frontend/file_writer.h"
 #include "output_buffer.h"
 #include "vector_sink.h"
 
@@ -42,7 +42,7 @@ class EpsSink final : public VectorSink {
   void Prolog(int width, int height);
 
   bool deflate_images_ = false;
-  FileWriter file_;
+  frontend::FileWriter file_;
   OutputBuffer out_;
   Color paper_ = {1, 1, 1};  // what translucent colours are blended with
   Color colour_ = Color::NoneColor();  // the current PostScript colour (none: not set yet)

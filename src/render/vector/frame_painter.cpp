@@ -5,9 +5,9 @@
 #include <type_traits>
 #include <variant>
 
-#include "arc_tessellation.h"
+#include "../frontend/arc_tessellation.h"
+#include "../frontend/utf8.h"
 #include "clipped_path.h"
-#include "utf8.h"
 
 namespace og::vector {
 
@@ -154,8 +154,9 @@ void FramePainter::PaintArc(const CircleArc& arc) {
 }
 
 void FramePainter::PaintArcAsPolyline(const CircleArc& arc) {
-  std::vector<P3d> points = ArcPoints(arc, ArcSegments(std::abs(arc.radius) * mapper_.PixelsPerUnit(),
-                                                       arc.IsFullCircle() ? 2 * PI : arc.sweep));
+  std::vector<P3d> points = frontend::ArcPoints(
+      arc, frontend::ArcSegmentCount(arc.IsFullCircle() ? 2 * PI : arc.sweep, std::abs(arc.radius) * mapper_.PixelsPerUnit()));
+  if (arc.IsFullCircle()) points.pop_back();  // closed below
   if (arc.filled) {
     if (!arc.IsFullCircle()) points.push_back(P3d(arc.center));
     PaintPolygon({{std::move(points)}, arc.style});
@@ -171,7 +172,7 @@ void FramePainter::PaintText(const Text& text) {
   const PixelPoint anchor = mapper_.ToPixel(text.position);
   if (!anchor.IsFinite() || !guard_.Contains(anchor)) return;
   batch_.Flush();  // text is painted at once; what came before must be painted first
-  const std::string utf8 = ValidUtf8(text.text);
+  const std::string utf8 = frontend::ValidUtf8(text.text);
   sink_.Text({anchor.x, anchor.y, size, utf8, text.align, c});
 }
 

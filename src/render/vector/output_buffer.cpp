@@ -14,12 +14,12 @@ constexpr std::size_t kChunk = 128 * 1024;  // fits the L2 cache with room to sp
 
 }  // namespace
 
-OutputBuffer::OutputBuffer(ByteSink* target) {
+OutputBuffer::OutputBuffer(frontend::ByteSink* target) {
   SetTarget(target);
   data_.reserve(target != nullptr ? kChunk + 4096 : 4096);
 }
 
-void OutputBuffer::SetTarget(ByteSink* target) {
+void OutputBuffer::SetTarget(frontend::ByteSink* target) {
   Flush();
   target_ = target;
   limit_ = target != nullptr ? kChunk : std::string::npos;

@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "byte_sink.h"
+#include "../frontend/byte_sink.h"
 #include "og/core/real.h"
 
 namespace og::vector {
@@ -20,7 +20,7 @@ namespace og::vector {
 // "inf" or an exponent.
 class OutputBuffer {
  public:
-  explicit OutputBuffer(ByteSink* target = nullptr);
+  explicit OutputBuffer(frontend::ByteSink* target = nullptr);
 
   OutputBuffer& operator<<(std::string_view s) {
     data_.append(s);
@@ -44,7 +44,7 @@ class OutputBuffer {
 
   // Sends everything buffered to the target (if any); later bytes go there too.
   void Flush();
-  void SetTarget(ByteSink* target);
+  void SetTarget(frontend::ByteSink* target);
   // Bytes buffered and not yet handed on.
   std::size_t Size() const { return data_.size(); }
   std::string_view View() const { return data_; }
@@ -55,7 +55,7 @@ class OutputBuffer {
   }
 
   std::string data_;
-  ByteSink* target_ = nullptr;
+  frontend::ByteSink* target_ = nullptr;
   std::size_t limit_;
 };
 

@@ -30,7 +30,7 @@ void PdfFile::Stream(int number, std::string_view dictionary, std::string_view d
   EndObject();
 }
 
-ByteSink& PdfFile::BeginStream(int number, int length, std::string_view dictionary) {
+frontend::ByteSink& PdfFile::BeginStream(int number, int length, std::string_view dictionary) {
   BeginObject(number) << "<< " << dictionary << (dictionary.empty() ? "" : " ") << "/Length ";
   out_.Integer(length) << " 0 R >>\nstream\n";
   out_.Flush();

@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "file_writer.h"
+#include "../frontend/file_writer.h"
 #include "output_buffer.h"
 
 namespace og::vector {
@@ -28,7 +28,7 @@ class PdfFile {
   void Stream(int number, std::string_view dictionary, std::string_view data);
   // Starts a stream whose data the caller writes to the returned sink (and flushes) before
   // EndStream, which also writes the object `length` with the data's length.
-  ByteSink& BeginStream(int number, int length, std::string_view dictionary);
+  frontend::ByteSink& BeginStream(int number, int length, std::string_view dictionary);
   void EndStream();
   // Writes the xref table and trailer and closes the file. Throws og::Error(reason).
   void Finish(int catalog);
@@ -36,7 +36,7 @@ class PdfFile {
  private:
   std::size_t Offset() const { return file_.Written() + out_.Size(); }
 
-  FileWriter file_;
+  frontend::FileWriter file_;
   OutputBuffer out_;
   std::vector<std::size_t> offsets_;  // of objects 1, 2, …
   int stream_length_ = 0;             // object that receives the open stream's length

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <vector>
 
+#include "../frontend/png_memory.h"
 #include "deflate.h"
 #include "pdf_file.h"
-#include "png_memory.h"
 #include "text_layout.h"
 
 namespace og::vector {
@@ -59,9 +59,9 @@ void PdfSink::WritePage(int width, int height) {
 
 void PdfSink::Begin(int width, int height, const Color& background) {
   WritePage(width, height);
-  ByteSink& stream = file_.BeginStream(contents_, length_, CanDeflate() ? "/Filter /FlateDecode" : "");
+  frontend::ByteSink& stream = file_.BeginStream(contents_, length_, CanDeflate() ? "/Filter /FlateDecode" : "");
   if (CanDeflate()) deflater_ = std::make_unique<Deflater>(stream, kDeflateLevel);
-  content_.SetTarget(deflater_ ? static_cast<ByteSink*>(deflater_.get()) : &stream);
+  content_.SetTarget(deflater_ ? static_cast<frontend::ByteSink*>(deflater_.get()) : &stream);
   content_ << "1 0 0 -1 0 ";
   content_.Integer(height) << " cm\n1 J 1 j\n";
   if (background.none || !(background.a > 0)) return;
@@ -229,9 +229,9 @@ void PdfSink::Image(const ImageRun& original) {
   pending.width = image.width;
   pending.height = image.height;
   pending.interpolate = image.Reduced();
-  pending.data = PngImageData(EncodePng(image.rgba, image.width, image.height, PngChannels::Rgb, kPngLevel));
+  pending.data = frontend::PngImageData(frontend::EncodePng(image.rgba, image.width, image.height, frontend::PngChannels::Rgb, kPngLevel));
   if (!image.opaque)
-    pending.mask_data = PngImageData(EncodePng(image.rgba, image.width, image.height, PngChannels::Alpha, kPngLevel));
+    pending.mask_data = frontend::PngImageData(frontend::EncodePng(image.rgba, image.width, image.height, frontend::PngChannels::Alpha, kPngLevel));
   // The image fills the unit square of its space, first row at the top (y = 1): with the page
   // flipped to y down, the pixel map (a b c d e f) becomes (a·w, b·w, −c·h, −d·h, e + c·h, f + d·h).
   const Real w = image.width, h = image.height;

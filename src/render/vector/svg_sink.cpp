@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "png_memory.h"
+#include "../frontend/png_memory.h"
 
 namespace og::vector {
 
@@ -172,10 +172,10 @@ void SvgSink::Image(const ImageRun& image) {
   }
   // optimizeSpeed for SVG 1.1 viewers (librsvg: nearest), pixelated for those that know CSS 3.
   if (image.Magnified()) out_ << " style=\"image-rendering:optimizeSpeed;image-rendering:pixelated\"";
-  const std::string png = EncodePng(image.rgba, image.width, image.height,
-                                    image.opaque ? PngChannels::Rgb : PngChannels::Rgba, kPngLevel);
+  const std::string png = frontend::EncodePng(image.rgba, image.width, image.height,
+                                    image.opaque ? frontend::PngChannels::Rgb : frontend::PngChannels::Rgba, kPngLevel);
   out_ << " xmlns:xlink=\"http://www.w3.org/1999/xlink\" xlink:href=\"data:image/png;base64,";
-  out_ << Base64(png) << "\"/>\n";
+  out_ << frontend::Base64(png) << "\"/>\n";
 }
 
 void SvgSink::End() {

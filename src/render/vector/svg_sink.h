@@ -2,7 +2,7 @@
 #pragma once
 #include <string>
 
-#include "file_writer.h"
+#include "../frontend/file_writer.h"
 #include "output_buffer.h"
 #include "vector_sink.h"
 
@@ -35,7 +35,7 @@ class SvgSink final : public VectorSink {
   void Colour(const char* attribute, const Color& c);  // ` fill="#rrggbb"` (+ opacity)
   void Escaped(std::string_view utf8);
 
-  FileWriter file_;
+  frontend::FileWriter file_;
   OutputBuffer out_;
   bool path_open_ = false;  // `<path d="` is written and awaits its paint
 };

@@ -1,13 +1,13 @@
 #include "text_layout.h"
 
-#include "utf8.h"
+#include "../frontend/utf8.h"
 
 namespace og::vector {
 
 TextLayout::TextLayout(OutlineFont& font, std::string_view utf8) {
-  const std::vector<std::uint32_t> codes = DecodeUtf8(utf8);
+  const std::vector<char32_t> codes = frontend::DecodeUtf8(utf8);
   glyphs.reserve(codes.size());
-  for (std::uint32_t code : codes) {
+  for (const char32_t code : codes) {
     const std::uint32_t glyph = font.GlyphIndex(code);
     glyphs.push_back({glyph, code, advance});
     advance += font.Glyph(glyph).advance;

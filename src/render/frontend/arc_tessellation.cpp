@@ -3,14 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
-namespace og::gl {
+namespace og::frontend {
 
 namespace {
 constexpr int kMinSegments = 8;
-constexpr int kMaxSegments = 8192;
+constexpr int kMaxSegments = 65536;
 }  // namespace
 
 int ArcSegmentCount(Real sweep, Real radius_pixels, Real tolerance_pixels) {
+  if (!std::isfinite(sweep)) return kMinSegments;
   const Real angle = std::min(std::abs(sweep), 2 * PI);
   if (!(radius_pixels > tolerance_pixels) || !std::isfinite(radius_pixels)) return kMinSegments;
   // A chord spanning angle θ deviates r (1 - cos(θ/2)) from the arc.
@@ -29,4 +30,11 @@ void ArcPoints(const CircleArc& arc, int segments, std::vector<P3d>& points) {
   }
 }
 
-}  // namespace og::gl
+std::vector<P3d> ArcPoints(const CircleArc& arc, int segments) {
+  std::vector<P3d> points;
+  points.reserve(static_cast<std::size_t>(segments) + 1);
+  ArcPoints(arc, segments, points);
+  return points;
+}
+
+}  // namespace og::frontend

@@ -8,7 +8,7 @@
 
 struct GLUtesselator;  // GLU stays out of this header, so it never meets epoxy's GL headers
 
-namespace og::gl {
+namespace og::frontend {
 
 class PolygonTessellator {
  public:
@@ -31,4 +31,4 @@ class PolygonTessellator {
   bool failed_ = false;
 };
 
-}  // namespace og::gl
+}  // namespace og::frontend

@@ -1,10 +1,10 @@
-// PNG files in memory (libpng), for the images inside vector files.
+// PNG files in memory (libpng): PNG files themselves, and the images inside vector files.
 #pragma once
 #include <cstdint>
 #include <string>
 #include <string_view>
 
-namespace og::vector {
+namespace og::frontend {
 
 // What EncodePng keeps of RGBA8 pixels.
 enum class PngChannels { Rgb, Rgba, Alpha };
@@ -21,4 +21,4 @@ std::string PngImageData(std::string_view png);
 // Base 64 (RFC 4648, with padding), as data: URIs want it.
 std::string Base64(std::string_view bytes);
 
-}  // namespace og::vector
+}  // namespace og::frontend

@@ -7,7 +7,7 @@
 
 #include "og/draw/frame.h"
 
-namespace og::gl {
+namespace og::frontend {
 
 // The `layer` of an item that is hidden by true 3D depth instead of by its place in the frame.
 inline constexpr float kTrueDepth = 2.0f;
@@ -79,4 +79,4 @@ struct FrameBatches {
   }
 };
 
-}  // namespace og::gl
+}  // namespace og::frontend

@@ -1,4 +1,4 @@
-// FileWriter: the output file of a direct writer, written in large pieces.
+// FileWriter: an output file written in large pieces (PNG files, the vector writers' files).
 #pragma once
 #include <cstddef>
 #include <cstdio>
@@ -6,7 +6,7 @@
 
 #include "byte_sink.h"
 
-namespace og::vector {
+namespace og::frontend {
 
 class FileWriter final : public ByteSink {
  public:
@@ -27,4 +27,4 @@ class FileWriter final : public ByteSink {
   std::size_t written_ = 0;
 };
 
-}  // namespace og::vector
+}  // namespace og::frontend

@@ -12,7 +12,7 @@
 #include "og/draw/frame.h"
 #include "polygon_tessellator.h"
 
-namespace og::gl {
+namespace og::frontend {
 
 class FrameBatcher {
  public:
@@ -70,4 +70,4 @@ class FrameBatcher {
   std::uint64_t frame_count_ = 0;
 };
 
-}  // namespace og::gl
+}  // namespace og::frontend

@@ -1,26 +1,28 @@
-// Unit tests of the OpenGL renderer's CPU-side helpers (private headers of src/render/gl).
+// Unit tests of the GL-free front end every backend shares (private headers of src/render/frontend).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "../../src/render/gl/arc_tessellation.h"
-#include "../../src/render/gl/polygon_tessellator.h"
-#include "../../src/render/gl/utf8.h"
+#include "../../src/render/frontend/arc_tessellation.h"
+#include "../../src/render/frontend/polygon_tessellator.h"
+#include "../../src/render/frontend/utf8.h"
 
-namespace og::gl {
+namespace og::frontend {
 namespace {
 
 Real MaxChordDeviation(Real sweep, Real radius, int segments) { return radius * (1 - std::cos(sweep / segments / 2)); }
 
-TEST(ArcTessellationTest, ChordsStayWithinAQuarterPixel) {
-  for (const Real r : {3.0, 50.0, 400.0, 5000.0}) {
-    const int n = ArcSegmentCount(2 * PI, r, 0.25);
-    EXPECT_LE(MaxChordDeviation(2 * PI, r, n), 0.25) << "radius " << r;
-    EXPECT_GT(MaxChordDeviation(2 * PI, r, n - 1), 0.25 * 0.9) << "radius " << r << ": not minimal";
-  }
-  EXPECT_EQ(ArcSegmentCount(2 * PI, 0.1, 0.25), 8);  // tiny circles still get 8 chords
-  EXPECT_EQ(ArcSegmentCount(PI / 2, 1e12, 0.25), 8192);  // huge ones are bounded
-  EXPECT_LT(ArcSegmentCount(PI / 2, 400, 0.25), ArcSegmentCount(2 * PI, 400, 0.25));
+TEST(ArcTessellationTest, ChordsStayWithinTheTolerance) {
+  for (const Real tolerance : {kArcTolerancePixels, 0.5})
+    for (const Real r : {3.0, 50.0, 400.0, 5000.0}) {
+      const int n = ArcSegmentCount(2 * PI, r, tolerance);
+      EXPECT_LE(MaxChordDeviation(2 * PI, r, n), tolerance) << "radius " << r;
+      if (n > 8) EXPECT_GT(MaxChordDeviation(2 * PI, r, n - 1), tolerance * 0.9) << "radius " << r << ": not minimal";
+    }
+  EXPECT_EQ(ArcSegmentCount(2 * PI, 0.1), 8);  // tiny circles still get 8 chords
+  EXPECT_EQ(ArcSegmentCount(PI / 2, 1e12), 65536);  // huge ones are bounded
+  EXPECT_EQ(ArcSegmentCount(NAN, 400), 8);
+  EXPECT_LT(ArcSegmentCount(PI / 2, 400), ArcSegmentCount(2 * PI, 400));
 }
 
 TEST(ArcTessellationTest, PointsRunFromStartToEnd) {
@@ -74,7 +76,15 @@ TEST(Utf8Test, DecodesGreekAndDegreeAndReplacesGarbage) {
   EXPECT_EQ(cp, (std::vector<char32_t>{U'γ', U'°', U'a'}));
   DecodeUtf8("\xff" "b\xce", cp);  // a stray byte and a truncated sequence
   EXPECT_EQ(cp, (std::vector<char32_t>{U'\uFFFD', U'b', U'\uFFFD'}));
+  // An overlong '/' and a surrogate are not valid UTF-8 either: one U+FFFD a byte.
+  EXPECT_EQ(DecodeUtf8("\xC0\xAF" "\xED\xA0\x80"), std::vector<char32_t>(5, U'\uFFFD'));
+}
+
+TEST(Utf8Test, ValidUtf8KeepsValidTextAndReplacesEachBadByte) {
+  EXPECT_EQ(ValidUtf8("γ=65°"), "γ=65°");
+  EXPECT_EQ(ValidUtf8("a\xFF\xC3" "b"), "a\uFFFD\uFFFD" "b");
+  EXPECT_EQ(DecodeUtf8(ValidUtf8("x\xF0\x9F")), DecodeUtf8("x\xF0\x9F"));  // one decoder for both
 }
 
 }  // namespace
-}  // namespace og::gl
+}  // namespace og::frontend

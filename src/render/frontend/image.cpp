@@ -10,8 +10,8 @@
 
 #include "og/core/atomic_file.h"
 #include "og/core/error.h"
-#include "vector/file_writer.h"
-#include "vector/png_memory.h"
+#include "file_writer.h"
+#include "png_memory.h"
 
 namespace og {
 
@@ -53,10 +53,10 @@ void WritePng(const Image& image, const std::string& path) {
   if (!IsConsistent(image)) throw Error("cannot write " + path + ": image " + SizeText(image) + " is empty or inconsistent");
   AtomicFile file(path);
   // Opaque pictures (all that the renderers make) need no alpha channel: a quarter less to compress.
-  const vector::PngChannels channels = IsOpaque(image) ? vector::PngChannels::Rgb : vector::PngChannels::Rgba;
-  const std::string png = vector::EncodePng(image.rgba.data(), image.width, image.height, channels, 6);
+  const frontend::PngChannels channels = IsOpaque(image) ? frontend::PngChannels::Rgb : frontend::PngChannels::Rgba;
+  const std::string png = frontend::EncodePng(image.rgba.data(), image.width, image.height, channels, 6);
   try {
-    vector::FileWriter out(file.TempPath());
+    frontend::FileWriter out(file.TempPath());
     out.Write(png);
     out.Close();
   } catch (const Error& e) {

@@ -1,6 +1,8 @@
 #include "uniforms.h"
 
-namespace og::cpu {
+#include <cmath>
+
+namespace og::frontend {
 
 namespace {
 
@@ -28,4 +30,4 @@ Uniforms Uniforms::For(const Frame& frame, int width, int height, int samples) {
   return u;
 }
 
-}  // namespace og::cpu
+}  // namespace og::frontend

@@ -5,7 +5,7 @@
 
 #include "og/core/error.h"
 
-namespace og::vector {
+namespace og::frontend {
 
 FileWriter::FileWriter(const std::string& path) : file_(std::fopen(path.c_str(), "wb")) {
   if (file_ == nullptr) throw Error(std::strerror(errno));
@@ -30,4 +30,4 @@ void FileWriter::Close() {
   if (file != nullptr && std::fclose(file) != 0) throw Error(std::strerror(errno));
 }
 
-}  // namespace og::vector
+}  // namespace og::frontend

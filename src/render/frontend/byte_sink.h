@@ -1,8 +1,8 @@
-// ByteSink: where an OutputBuffer hands its bytes (a file, or a compressor in front of one).
+// ByteSink: where bytes go in large pieces (a file, or a compressor in front of one).
 #pragma once
 #include <string_view>
 
-namespace og::vector {
+namespace og::frontend {
 
 class ByteSink {
  public:
@@ -11,4 +11,4 @@ class ByteSink {
   virtual void Write(std::string_view bytes) = 0;
 };
 
-}  // namespace og::vector
+}  // namespace og::frontend

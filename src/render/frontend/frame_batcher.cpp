@@ -6,11 +6,10 @@
 #include "arc_tessellation.h"
 #include "utf8.h"
 
-namespace og::gl {
+namespace og::frontend {
 
 namespace {
 
-constexpr Real kArcTolerancePixels = 0.25;
 constexpr Real kChainTolerancePixels = 0.33;
 constexpr int kMaxTextPixels = 512;
 
@@ -167,7 +166,7 @@ void FrameBatcher::Add(const CircleArc& arc, const ItemStyle& s, const Style& st
       !std::isfinite(arc.sweep) || !std::isfinite(arc.center.x) || !std::isfinite(arc.center.y))
     return;
   const Real pixels = PixelRadius(arc);
-  ArcPoints(arc, ArcSegmentCount(arc.IsFullCircle() ? 2 * PI : arc.sweep, pixels, kArcTolerancePixels), points_);
+  ArcPoints(arc, ArcSegmentCount(arc.IsFullCircle() ? 2 * PI : arc.sweep, pixels), points_);
   if (!arc.filled) {
     const float half_width = HalfWidthPixels(style, height_);
     if (half_width > 0) AddChain(points_, false, s, half_width);
@@ -301,4 +300,4 @@ void FrameBatcher::Add(const PixelImage& image, const ItemStyle& s, const Style&
   NoteTranslucent(BatchKind::Images, s.layered, before);
 }
 
-}  // namespace og::gl
+}  // namespace og::frontend

@@ -7,7 +7,7 @@
 
 #include "og/core/error.h"
 
-namespace og::vector {
+namespace og::frontend {
 
 namespace {
 
@@ -112,4 +112,4 @@ std::string Base64(std::string_view bytes) {
   return out;
 }
 
-}  // namespace og::vector
+}  // namespace og::frontend

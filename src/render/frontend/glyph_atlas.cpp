@@ -8,7 +8,7 @@
 
 #include "og/core/error.h"
 
-namespace og::gl {
+namespace og::frontend {
 
 namespace {
 constexpr int kMaxHeight = 4096;
@@ -117,4 +117,4 @@ const Glyph& GlyphAtlas::Get(char32_t code_point, int pixel_size) {
   return glyphs_.emplace(key, glyph).first->second;
 }
 
-}  // namespace og::gl
+}  // namespace og::frontend

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <new>
 
-namespace og::gl {
+namespace og::frontend {
 
 namespace {
 
@@ -71,4 +71,4 @@ void PolygonTessellator::Triangulate(const std::vector<std::vector<P3d>>& loops,
   out_ = nullptr;
 }
 
-}  // namespace og::gl
+}  // namespace og::frontend

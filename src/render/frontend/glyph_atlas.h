@@ -7,7 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
-namespace og::gl {
+namespace og::frontend {
 
 struct Glyph {
   int left = 0, top = 0;           // bitmap offset from the pen position (top is upward)
@@ -53,4 +53,4 @@ class GlyphAtlas {
   std::unordered_map<std::uint64_t, Glyph> glyphs_;
 };
 
-}  // namespace og::gl
+}  // namespace og::frontend
