@@ -17,7 +17,9 @@ TEST(ArcTessellationTest, ChordsStayWithinTheTolerance) {
     for (const Real r : {3.0, 50.0, 400.0, 5000.0}) {
       const int n = ArcSegmentCount(2 * PI, r, tolerance);
       EXPECT_LE(MaxChordDeviation(2 * PI, r, n), tolerance) << "radius " << r;
-      if (n > 8) EXPECT_GT(MaxChordDeviation(2 * PI, r, n - 1), tolerance * 0.9) << "radius " << r << ": not minimal";
+      if (n > 8) {
+        EXPECT_GT(MaxChordDeviation(2 * PI, r, n - 1), tolerance * 0.9) << "radius " << r << ": not minimal";
+      }
     }
   EXPECT_EQ(ArcSegmentCount(2 * PI, 0.1), 8);  // tiny circles still get 8 chords
   EXPECT_EQ(ArcSegmentCount(PI / 2, 1e12), 65536);  // huge ones are bounded
