@@ -2,15 +2,15 @@
 
 #include <variant>
 
-#include "gl/frame_batcher.h"
+#include "frame_batcher.h"
 #include "og/render/image.h"
 
 namespace og {
 
 struct TextLayout::Impl {
   Impl() : atlas(OG_FONT_FILE) {}
-  gl::GlyphAtlas atlas;
-  gl::FrameBatcher batcher;
+  frontend::GlyphAtlas atlas;
+  frontend::FrameBatcher batcher;
   Frame single;  // one text item at a time, in the frame's view
 };
 
@@ -27,7 +27,7 @@ std::vector<GlyphBox> TextLayout::Glyphs(const Frame& frame, int width, int heig
     if (text == nullptr) continue;
     single.items.assign(1, *text);
     // The batcher makes two triangles a glyph: corners 0 and 4 are its top left and bottom right.
-    const std::vector<gl::GlyphVertex>& v = impl_->batcher.Build(single, width, height, impl_->atlas).glyphs;
+    const std::vector<frontend::GlyphVertex>& v = impl_->batcher.Build(single, width, height, impl_->atlas).glyphs;
     for (std::size_t k = 0; k + 5 < v.size(); k += 6) {
       GlyphBox g{i, {}};
       g.box.Add(v[k].pixel[0], v[k].pixel[1]);
