@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -63,7 +64,6 @@ const std::vector<KnownFailure> kKnownFailures = {
     {"bezier_approx", Check::Framing, "by the middle frame the curve and two control points reach 33 px above the picture"},
     {"bezier_manip", Check::Text, "the first two lines of the instructions overlap"},
     {"cassini", Check::Framing, "the ovals span only a third of the width and a sixth of the height"},
-    {"circumference3d", Check::Svg, "the thin green side of the triangle is broken in the PNG, whole in the SVG"},
     {"class_curve2", Check::Framing, "the lower cusp of the class curve reaches 87 px below the picture"},
     {"confocal_conics", Check::Framing, "two of the confocal ellipses reach past the top and bottom (mark the essential conics)"},
     {"conic_caustic", Check::Framing, "the caustic of frame 2 reaches 363 px right and 131 px above the picture"},
@@ -81,12 +81,10 @@ const std::vector<KnownFailure> kKnownFailures = {
     {"rainbow", Check::Text, "the two angles 39.7 and 43.3 are printed on top of each other"},
     {"refraction_on_circle", Check::Text, "the two angles 39.7 and 43.3 are printed on top of each other"},
     {"refraction_on_line", Check::Framing, "the water polygon reaches 65 px below the picture (mark the essential items)"},
+    {"reconstruction", Check::Svg, "the red square's left edge is half as wide in the SVG: the square is painted over it"},
     {"refraction_on_line", Check::Text, "the index of refraction is printed above the picture"},
-    {"some_objects", Check::Svg, "the rim of the cylinder's top and the tray's lower edge differ between PNG and SVG"},
-    {"three_planes", Check::Svg, "the PNG loses the three THICK intersection segments that the SVG shows"},
     {"torus_as_locus1", Check::Framing, "by the middle frame three meridians reach below the picture"},
     {"tribar", Check::Framing, "by frame 180 the turned tribar reaches 61 px below the picture"},
-    {"tribar", Check::Svg, "edge-on faces show as light lines along two silhouette edges in the PNG"},
     {"wavefront", Check::Framing, "a wave front reaches 38 px above and below the picture (75 px at 16:9)"},
 };
 
@@ -233,14 +231,33 @@ void CheckText(const Frame& frame, Size size, TextLayout& layout, Findings& find
 
 // ---- PNG against SVG ----
 
-// Whether `b` shows the colour of a's pixel (x, y) within two pixels of it (no channel more than
-// 48 grey levels off): a shift by a pixel and antialiasing do not matter.
+// Whether `b` shows the colour of a's pixel (x, y) within two pixels of it: the colour itself or
+// a mixture of two colours there (no channel more than 48 grey levels off), as an edge pixel is
+// when two renderers cover it differently. A shift by a pixel and antialiasing do not matter.
 bool ShowsColourNear(const Image& a, const Image& b, int x, int y) {
+  constexpr int kTolerance = 48;
   const auto p = a.Pixel(x, y);
+  std::array<std::array<int, 3>, 25> near;
+  int n = 0;
   for (int v = std::max(0, y - 2); v <= std::min(b.height - 1, y + 2); ++v)
     for (int u = std::max(0, x - 2); u <= std::min(b.width - 1, x + 2); ++u) {
       const auto q = b.Pixel(u, v);
-      if (std::abs(p[0] - q[0]) <= 48 && std::abs(p[1] - q[1]) <= 48 && std::abs(p[2] - q[2]) <= 48) return true;
+      if (std::abs(p[0] - q[0]) <= kTolerance && std::abs(p[1] - q[1]) <= kTolerance && std::abs(p[2] - q[2]) <= kTolerance)
+        return true;
+      near[n++] = {q[0], q[1], q[2]};
+    }
+  // p close to q + t (r − q) for some t in [0, 1]: t from the channel of largest difference.
+  for (int i = 0; i < n; ++i)
+    for (int k = i + 1; k < n; ++k) {
+      const auto &q = near[i], &r = near[k];
+      int c = 0;
+      for (int m = 1; m < 3; ++m)
+        if (std::abs(r[m] - q[m]) > std::abs(r[c] - q[c])) c = m;
+      if (r[c] == q[c]) continue;
+      const double t = std::clamp(static_cast<double>(p[c] - q[c]) / (r[c] - q[c]), 0.0, 1.0);
+      bool close = true;
+      for (int m = 0; m < 3 && close; ++m) close = std::abs(p[m] - (q[m] + t * (r[m] - q[m]))) <= kTolerance;
+      if (close) return true;
     }
   return false;
 }

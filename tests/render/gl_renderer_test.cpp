@@ -340,6 +340,35 @@ TYPED_TEST(RendererTest, MeshFacingTheLightIsBrighter) {
   EXPECT_NEAR(unlit, 0.8 * 0.3 * 255, 10);  // ambient only
 }
 
+// A thick line lying in a plane that recedes steeply from the eye shows at its whole width: the
+// plane's depth changes by more across the line than the line's offset, so without the
+// slope-scaled offset of the triangles its lower half (where the plane comes nearer) was hidden.
+// A line a clear distance behind the plane stays hidden.
+TYPED_TEST(RendererTest, ThickLineInASteepPlaneShowsItsWholeWidth) {
+  Frame frame = Frame3d();
+  Mesh plane;  // y = 3 z: seen from (0, -30, 0), its depth grows 3 units a unit up the picture
+  plane.vertices = {{-8, -6, -2}, {8, -6, -2}, {8, 6, 2}, {-8, 6, 2}};
+  plane.indices = {0, 1, 2, 0, 2, 3};
+  plane.style = Colored(Color{0.9f, 0.9f, 0.9f});
+  frame.Add(plane);
+  Polyline on = Line({{-5, 0, 0}, {5, 0, 0}}, Black, 12);  // 4 pixels wide at 240 rows
+  on.style.offset = 0.001f;
+  frame.Add(on);
+  frame.Add(Line({{-5, 3.6, 0.2}, {5, 3.6, 0.2}}, PureRed, 12));  // 3 units behind the plane
+  const Image image = this->target_.Render(frame);
+  Dump(image, "line_in_steep_plane");
+  const P3d centre = PixelOf(frame, {2, 0, 0});
+  int dark = 0, red = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    const auto p = image.Pixel(static_cast<int>(centre.x), y);
+    dark += Luminance(p) < 40;  // the line; the plane, lit from aside, is brighter
+    red += p[0] > 120 && p[1] < 100;
+  }
+  EXPECT_GE(dark, 4);
+  EXPECT_LE(dark, 5);
+  EXPECT_EQ(red, 0);
+}
+
 TYPED_TEST(RendererTest, DepthHidesFartherSurfacesButNotItemsOnTop) {
   Frame frame = Frame3d();
   frame.Add(Triangle({-4, -5, -4}, {4, -5, -4}, {0, -5, 4}, PureRed));  // near

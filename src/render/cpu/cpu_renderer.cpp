@@ -87,7 +87,9 @@ void CpuRenderer::Impl::PrepareCommands(const frontend::FrameBatches& b, const f
   using Mode = cpu::SegmentStage::Mode;
   commands.clear();
   const cpu::MergeState opaque{DepthFunc::LessEqual, true, Blend::None};
-  commands.push_back(cpu::TriangleStage::Prepare(b.opaque_triangles, 0, b.opaque_triangles.size(), u, layout, opaque));
+  cpu::MergeState surfaces = opaque;
+  surfaces.polygon_offset = b.polygon_offset;
+  commands.push_back(cpu::TriangleStage::Prepare(b.opaque_triangles, 0, b.opaque_triangles.size(), u, layout, surfaces));
   commands.push_back(images.Prepare(b.opaque_images, 0, b.opaque_images.size(), u, layout, opaque));
   // Line rims are blended (alpha = coverage); in 3D cores first, then rims without depth writes
   // (see GlRenderer::Impl::DrawOpaque for why).
@@ -119,6 +121,7 @@ void CpuRenderer::Impl::PrepareTranslucentRun(const frontend::FrameBatches& b, c
       break;
     }
     case frontend::BatchKind::Triangles:
+      state.polygon_offset = b.polygon_offset;
       commands.push_back(cpu::TriangleStage::Prepare(b.translucent_triangles, run.first, run.count, u, layout, state));
       break;
     case frontend::BatchKind::Glyphs:

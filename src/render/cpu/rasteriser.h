@@ -99,7 +99,11 @@ void RasteriseTriangle(const ScreenTriangle& t, const float* attributes, int str
   }
   const double z_dx = l_dx[0] * v[0]->depth + l_dx[1] * v[1]->depth + l_dx[2] * v[2]->depth;
   const double z_dy = l_dy[0] * v[0]->depth + l_dy[1] * v[1]->depth + l_dy[2] * v[2]->depth;
-  const double z_0 = l_0[0] * v[0]->depth + l_0[1] * v[1]->depth + l_0[2] * v[2]->depth;
+  double z_0 = l_0[0] * v[0]->depth + l_0[1] * v[1]->depth + l_0[2] * v[2]->depth;
+  // glPolygonOffset( factor, 0 ): the largest depth change a pixel (steps are in 1/256 pixel)
+  // times the factor, and the result clamped to the depth range as GL does.
+  const bool offset = state.polygon_offset > 0;
+  if (offset) z_0 += state.polygon_offset * 256.0 * std::max(std::fabs(z_dx), std::fabs(z_dy));
   double z_offset[4];
   for (int k = 0; k < n; ++k) z_offset[k] = z_dx * pattern.x[k] + z_dy * pattern.y[k];
   // With equal w at the corners (2D, parallel views, screen quads) weights need no division.
@@ -130,7 +134,7 @@ void RasteriseTriangle(const ScreenTriangle& t, const float* attributes, int str
       for (int k = 0; k < n; ++k) {
         if (((e[0] + sample_offset[0][k]) | (e[1] + sample_offset[1][k]) | (e[2] + sample_offset[2][k])) < 0) continue;
         mask |= 1u << k;
-        depth[k] = static_cast<float>(z + z_offset[k]);
+        depth[k] = static_cast<float>(offset ? std::clamp(z + z_offset[k], 0.0, 1.0) : z + z_offset[k]);
       }
       for (int i = 0; i < 3; ++i) e[i] += A[i] << 8;
       if (mask != 0) mask = target.DepthPasses(px, py, mask, depth, state.depth_func);

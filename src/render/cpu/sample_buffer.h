@@ -20,6 +20,7 @@ struct MergeState {
   DepthFunc depth_func = DepthFunc::LessEqual;
   bool depth_write = true;
   Blend blend = Blend::None;
+  float polygon_offset = 0;  // glPolygonOffset( factor, 0 ) for triangles: factor × the depth slope
 };
 
 // Sample positions inside a pixel (x right, y up), in 1/256 pixel: the standard 4× pattern.

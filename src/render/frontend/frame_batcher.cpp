@@ -104,6 +104,8 @@ void FrameBatcher::AddSegment(const P3d& a, const P3d& b, const ItemStyle& s, fl
   if (!ToFloats(a, seg.p0) || !ToFloats(b, seg.p1)) return;
   std::copy(std::begin(s.color), std::end(s.color), seg.color);
   seg.half_width = half_width;
+  if (s.layer == kTrueDepth)  // how far the line's fragments reach: the shader's coverage > 0
+    batches_.polygon_offset = std::max(batches_.polygon_offset, std::max(half_width, 0.5f) + 1.0f);
   seg.layer = s.layer;
   seg.offset = s.offset;
   (s.translucent ? batches_.translucent_segments : batches_.opaque_segments).push_back(seg);

@@ -66,6 +66,12 @@ struct FrameBatches {
   // Opaque images (every pixel opaque, full opacity), and the others, which blend.
   std::vector<ImageQuad> opaque_images, translucent_images;
   std::vector<BatchRun> translucent_runs;
+  // The depth-tested triangles' slope-scaled depth offset (glPolygonOffset's factor, in pixels):
+  // as far as the widest depth-tested line reaches from its centre, plus half a pixel for the
+  // samples. A surface that slopes away from the eye then lies behind a line drawn on it (or
+  // along the intersection of two surfaces) over the line's whole width, not only at its centre.
+  // 0 without such lines, so that frames of surfaces alone are drawn as they are.
+  float polygon_offset = 0;
 
   void Clear() {
     opaque_segments.clear();
@@ -76,6 +82,7 @@ struct FrameBatches {
     opaque_images.clear();
     translucent_images.clear();
     translucent_runs.clear();
+    polygon_offset = 0;
   }
 };
 

@@ -33,6 +33,7 @@ TrianglePipeline::~TrianglePipeline() { glDeleteVertexArrays(1, &vao_); }
 
 void TrianglePipeline::Upload(const frontend::FrameBatches& batches) {
   opaque_count_ = batches.opaque_triangles.size();
+  polygon_offset_ = batches.polygon_offset;
   buffer_.Upload(batches.opaque_triangles, batches.translucent_triangles);
 }
 
@@ -47,7 +48,13 @@ void TrianglePipeline::Draw(const FrameUniforms& u, std::size_t first, std::size
   u.ApplyTo(program_);
   glBindVertexArray(vao_);
   glEnable(GL_CLIP_DISTANCE0);  // the near plane, since the shader rewrites clip-space depth
+  // Slope-scaled only: layered triangles have one depth each, so their places are kept.
+  if (polygon_offset_ > 0) {
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(polygon_offset_, 0.0f);
+  }
   glDrawArrays(GL_TRIANGLES, static_cast<GLint>(first), static_cast<GLsizei>(count));
+  glDisable(GL_POLYGON_OFFSET_FILL);
   glDisable(GL_CLIP_DISTANCE0);
   ++stats.draw_calls;
   stats.vertices += static_cast<long long>(count);

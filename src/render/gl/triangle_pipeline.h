@@ -26,6 +26,7 @@ class TrianglePipeline {
   StreamBuffer buffer_;
   GLuint vao_ = 0;
   std::size_t opaque_count_ = 0;
+  float polygon_offset_ = 0;  // FrameBatches::polygon_offset of the frame uploaded
 };
 
 }  // namespace og::gl
