@@ -21,7 +21,10 @@ target_link_libraries(og_geometry PUBLIC og_draw)
 target_link_libraries(og_geometry PRIVATE og_fractals)
 # Cad3Data reads model files through assimp; relative paths fall back to examples/data.
 target_link_libraries(og_geometry PRIVATE PkgConfig::ASSIMP)
-target_compile_definitions(og_geometry PRIVATE OG_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
+# Paths of the tree go only to the files that use them, so the other objects do not depend on
+# where the tree is (ccache shares them between checkouts).
+set_source_files_properties(geo3d/cad3_data.cpp PROPERTIES
+  COMPILE_DEFINITIONS OG_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
 
 og_layer(render render/*.cpp)
 target_link_libraries(og_render PUBLIC og_draw PRIVATE PkgConfig::EPOXY PkgConfig::EGL PkgConfig::CAIRO
@@ -39,7 +42,5 @@ target_link_libraries(og_app PRIVATE PkgConfig::GLFW PkgConfig::IMGUI PkgConfig:
 target_compile_definitions(og_app PRIVATE OG_FONT_FILE="${OG_FONT_FILE}")
 file(GLOB_RECURSE og_imgui_backends CONFIGURE_DEPENDS app/third_party/imgui_backends/*.cpp)
 set_source_files_properties(${og_imgui_backends} PROPERTIES COMPILE_OPTIONS -w)
-target_compile_definitions(og_app PRIVATE
-  OG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  OG_BINARY_DIR="${PROJECT_BINARY_DIR}"
-  OG_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+set_source_files_properties(app/scene_loader.cpp app/texture_map_file.cpp PROPERTIES COMPILE_DEFINITIONS
+  "OG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";OG_BINARY_DIR=\"${PROJECT_BINARY_DIR}\";OG_CXX_COMPILER=\"${CMAKE_CXX_COMPILER}\"")
