@@ -86,8 +86,9 @@ void Scene::Draw( )
     P2d( ScaleX * T[i], 0 ).Mark( Black, 0.12 );
     PrintString( Black, ScaleX * T[i] - 0.3, -1.0, "t%d", i );
   }
+  // the legend in one row above the graphs, where no graph passes
   for ( k = 1; k < K; k++ )
-    PrintString( Col[k], -13, ScaleY + 0.5 - 0.8 * k, "k = %d", k );
+    PrintString( Col[k], -12 + 3.4 * ( k - 1 ), ScaleY + 1.3, "k = %d", k );
 }
 
 void Scene::Animate( )

@@ -79,24 +79,21 @@ void Scene::Draw( )
     break;
   }
 
-  const Real x = 10.4, y = 0;
-  PrintString( Black, x, y + 8.5, "Start Animation (Ctrl + 'f')," );
-  PrintString( Black, x, y + 8, "then manipulate the control points:" );
-  PrintString( Green, x + 6, y + 6, "'u'...move up" );
-  PrintString( Green, x + 6, y + 5.3, "'d'...move down" );
-  PrintString( Green, x + 6, y + 4.6, "'l'...move left" );
-  PrintString( Green, x + 6, y + 3.9, "'r'...move right" );
-  PrintString( Green, x + 6, y + 2.2, "'+'...index++" );
-  PrintString( Green, x + 6, y + 1.5, "'-'...index--" );
-  PrintString( Green, x + 6, y + 0.8, "'I'...double increment" );
-  PrintString( Green, x + 6, y + 0.1, "'i'...half increment" );
-  PrintString( Green, x + 6, y - 0.6, "'e'...elevate degree" );
-  PrintString( Green, x + 6, y - 1.3, "'p'...print data" );
+  // one column, a line every 0.75 units: the lines stay apart when the picture is narrower
+  // than the window's 9 : 5 and letters take more room in world units
+  const Real x = 10.4, y = 8.5, dy = 0.75;
+  PrintString( Black, x, y, "Start Animation (Ctrl + 'f')," );
+  PrintString( Black, x, y - dy, "then manipulate the control points:" );
+  const char *keys[10] = { "'u'...move up", "'d'...move down", "'l'...move left", "'r'...move right",
+                           "'+'...index++", "'-'...index--", "'I'...double increment",
+                           "'i'...half increment", "'e'...elevate degree", "'p'...print data" };
+  for ( int i = 0; i < 10; i++ )
+    PrintString( Green, x + 0.5, y - ( 2.5 + i ) * dy, "%s", keys[i] );
   P = BezierCurve.GetControlPoint( Index );
-  PrintString( Red, x, y + 6, "index = %2.0f", (Real) Index );
-  PrintString( Red, x, y + 5.3, "increment = %2.2f", Increment );
-  PrintString( Red, x, y + 4.6, "P.x = %2.2f", P.x );
-  PrintString( Red, x, y + 3.9, "P.y = %2.2f", P.y );
+  PrintString( Red, x, y - 13 * dy, "index = %2.0f", (Real) Index );
+  PrintString( Red, x, y - 14 * dy, "increment = %2.2f", Increment );
+  PrintString( Red, x, y - 15 * dy, "P.x = %2.2f", P.x );
+  PrintString( Red, x, y - 16 * dy, "P.y = %2.2f", P.y );
 }
 
 void Scene::Animate( )

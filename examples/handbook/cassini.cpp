@@ -9,7 +9,9 @@ PulsingReal A;
 
 void Scene::Init( )
 {
-  A.Def( E - 0.059, 0.07, -2.5 * E, 2.5 * E, HARMONIC );
+  // first towards a = 0: the two ovals shrink to the foci, then grow into the lemniscate and on
+  // to one oval (the handbook's weird start value keeps the first frame near the lemniscate)
+  A.Def( E - 0.059, -0.07, -2.5 * E, 2.5 * E, HARMONIC );
   AllowRestart( );
 }
 

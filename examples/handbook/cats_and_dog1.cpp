@@ -18,11 +18,15 @@ void Scene::Init( )
   rnd.Def( -6, 6 );
   M1.Def( rnd( ), 0.6 * rnd( ) );
   M2.Def( rnd( ), 0.6 * rnd( ) );
-  RandNum rad( 1.5, 4.5 ), phi( 0, 360 ), vel( 0.8, 2.5 ), sign( -1, 1 );
+  RandNum rad( 1.5, 4.5 ), phi( 0, 360 ), vel( 0.8, 1.6 ), sign( -1, 1 );
   Cat1 = M1 + rad( ) * V2d( 1, 0 ).Rotate( phi( ) );
   Cat2 = M2 + rad( ) * V2d( 1, 0 ).Rotate( phi( ) );
+  // the characteristic VelCat1 : VelCat2 of the trochoid: random, but never near 1 : 1, where
+  // the midpoint of the cats would only turn on a circle
+  RandNum pick( 0, 6 );
+  const Real ratio[6] = { 2, 3, -2, -3, 1.5, -1.5 };
   VelCat1 = vel( ) * ( sign( ) < 0 ? -1 : 1 );
-  VelCat2 = vel( ) * ( sign( ) < 0 ? -1 : 1 );
+  VelCat2 = VelCat1 * ratio[ (int) pick( ) ];
   RandNum dog_pos( -10, 10 ), dog_vel( 0.06, 0.2 );
   Dog.Def( dog_pos( ), 0.8 * dog_pos( ) );
   VelDog = dog_vel( );

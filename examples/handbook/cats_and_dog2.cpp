@@ -20,11 +20,15 @@ void Scene::Init( )
   M1.Def( rnd( ), 0.6 * rnd( ) );
   M2.Def( rnd( ), 0.6 * rnd( ) );
   O = 0.5 * ( M1 + M2 );
-  RandNum rad( 1.5, 4.5 ), phi( 0, 360 ), vel( 0.8, 2.5 ), sign( -1, 1 );
+  RandNum rad( 1.5, 4.5 ), phi( 0, 360 ), vel( 0.8, 1.6 ), sign( -1, 1 );
   Cat1 = M1 + rad( ) * V2d( 1, 0 ).Rotate( phi( ) );
   Cat2 = M2 + rad( ) * V2d( 1, 0 ).Rotate( phi( ) );
+  // the characteristic VelCat1 : VelCat2 of the trochoid: random, but never near 1 : 1, where
+  // the midpoint of the cats would only turn on a circle
+  RandNum pick( 0, 6 );
+  const Real ratio[6] = { 2, 3, -2, -3, 1.5, -1.5 };
   VelCat1 = vel( ) * ( sign( ) < 0 ? -1 : 1 );
-  VelCat2 = vel( ) * ( sign( ) < 0 ? -1 : 1 );
+  VelCat2 = VelCat1 * ratio[ (int) pick( ) ];
   // a dog faster than M can ever be, so that it catches up with the attractor
   Real vel_m = 0.5 * ( Cat1.Distance( M1 ) * Arc( fabs( VelCat1 ) ) + Cat2.Distance( M2 ) * Arc( fabs( VelCat2 ) ) );
   VelDog = fmax( 1.2 * vel_m, vel_m + 0.08 );
@@ -52,9 +56,10 @@ void Scene::Draw( )
   const P2d M = 0.5 * ( Cat1 + Cat2 );
   const P2d C2s = O + ( Cat2 - M2 );   // the rod M2C2 translated to O
   const P2d C1s = C2s + ( Cat1 - M1 ); // the rod M1C1 translated to its end
-  MPath.Draw( THIN );
+  // the dog's path under the trochoid of M, the attractor it settles on
   if ( FrameNum( ) > Delay )
-    DogPath.Draw( MEDIUM );
+    DogPath.Draw( THICK );
+  MPath.Draw( MEDIUM );
   StraightLine2d( LightBlue, M1, Cat1, THIN );
   StraightLine2d( LightGreen, M2, Cat2, THIN );
   StraightLine2d( Gray, Cat1, Cat2, THIN );

@@ -30,7 +30,7 @@ void Scene::Init( )
 void Scene::Draw( )
 {
   Xaxis2d.Draw( Black, -15, 15, THIN );
-  Yaxis2d.Draw( Black, -15, 15, THIN );
+  Yaxis2d.Draw( Black, -18, 18, THIN );
   ClassCurve.Def( Blue, 100, -PI, PI );
   ClassCurve.Draw( THICK, 100 );
   Ell1.Draw( MEDIUM );
@@ -51,6 +51,7 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    xyCoordinates( -12.0, 12.0, -10.0, 10.0 );
+    // the Steiner cycloids of Y = ±(A − B) reach y = ∓17
+    xyCoordinates( -16.0, 16.0, -17.5, 17.5 );
   }
 }

@@ -38,9 +38,10 @@ void Scene::Draw( )
   for ( int i = 0; i < N; i++ )
     Orbit[i].Draw( THIN );
   CometPath.Draw( MEDIUM );
-  Sun.Mark( Orange, 0.6 );
+  // each body drawn with the radius within which the comet crashes into it: g / r² ≥ r
+  Sun.Mark( Orange, cbrt( GravSun ) );
   for ( int i = 0; i < N; i++ )
-    Planet[i].Mark( Blue, 2.5 * sqrt( Grav[i] ) + 0.05 );
+    Planet[i].Mark( Blue, cbrt( Grav[i] ) );
   // a crashed comet blinks
   if ( !Hit || FrameNum( ) % 20 < 10 )
     Comet.Mark( Hit ? Red : Black, Hit ? 0.4 : 0.15 );
@@ -54,9 +55,6 @@ void Scene::Animate( )
   if ( Hit )
     return;
   CometPath.AddPoint( Comet );
-  // Rotate the planets.
-  for ( i = 0; i < N; i++ )
-    Planet[i].Rotate( Sun, Omega[i] );
 
   // Compute the distances of the comet to the sun and the planets.
   Real Rad, R[N];
@@ -64,22 +62,7 @@ void Scene::Animate( )
   for ( i = 0; i < N; i++ )
     R[i] = Comet.Distance( Planet[i] );
 
-  // Too close to the sun or a planet (within the radius g/r² ≥ r, i.e. g ≥ r³, a step would throw
-  // it through the body): lost in its atmosphere.
-  if ( GravSun > Rad * Rad * Rad )
-  {
-    Comet = Sun;
-    Hit = true;
-  }
-  for ( i = 0; i < N && !Hit; i++ )
-    if ( Grav[i] > R[i] * R[i] * R[i] )
-    {
-      Comet = Planet[i];
-      Hit = true;
-    }
-  if ( Hit )
-    return;
-  // Otherwise it moves under the gravity of all of them, reciprocal to the squared distance.
+  // It moves under the gravity of all of them, reciprocal to the squared distance.
   V2d v = Sun - Comet;
   v.Normalize( );
   Comet += GravSun / Rad / Rad * v;
@@ -90,6 +73,27 @@ void Scene::Animate( )
     Comet += Grav[i] / R[i] / R[i] * v;
   }
   Comet += CVel;
+
+  // Rotate the planets.
+  for ( i = 0; i < N; i++ )
+    Planet[i].Rotate( Sun, Omega[i] );
+
+  // Too close to the sun or a planet (within the radius g/r² ≥ r, i.e. g ≥ r³, a step would throw
+  // it through the body): lost in its atmosphere. Tested where the next frame shows them, so a
+  // comet that is drawn free is outside every body.
+  if ( GravSun > pow( Comet.Distance( Sun ), 3 ) )
+  {
+    Comet = Sun;
+    Hit = true;
+  }
+  for ( i = 0; i < N && !Hit; i++ )
+    if ( Grav[i] > pow( Comet.Distance( Planet[i] ), 3 ) )
+    {
+      Comet = Planet[i];
+      Hit = true;
+    }
+  if ( Hit )
+    CometPath.AddPoint( Comet );
 }
 
 void Scene::CleanUp( )

@@ -55,6 +55,11 @@ void Scene::Draw( )
   Mechanism.Draw( Black, THICK, 0.18 );
   for ( int i = 0; i < NC; i++ )
     Mechanism.CouplerPoint( C0[i] ).Mark( PathCol[i], 0.15 );
+  Mechanism.GetL( ).AttachString( Black, -0.75, -0.65, "L" );
+  Mechanism.GetM( ).AttachString( Black, 0.35, -0.65, "M" );
+  // A and B labelled on the side away from the fixed line LM
+  Mechanism.GetA( ).AttachString( Black, -0.7, 0.3, "A" );
+  Mechanism.GetB( ).AttachString( Black, 0.35, 0.3, "B" );
   PrintString( Black, -8.5, 5.6, "four-bar linkage: crank LA, coupler AB, rocker MB" );
   PrintString( Black, -8.5, 5.0, "crank angle %.1f°", Mechanism.CrankAngle( ) );
 }

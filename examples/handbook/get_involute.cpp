@@ -48,6 +48,6 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    xyCoordinates( -12.0, 12.0, -10.0, 10.0 );
+    xyCoordinates( -16.0, 8.0, -16.5, 8.5 );  // the whole involute: u from 0 to 2π
   }
 }

@@ -25,11 +25,14 @@ void Scene::Draw( )
   int i;
   Real t;
 
-  // the half steps keep C off the line AB (loop 1) and off the centre and the circle C0 (loop 2)
+  // t runs over [−R, R) in steps of Delta = 2R / CircNum, as in the handbook: the circle through
+  // A, B and (0, t) also passes through (0, −R²/t), which lies outside that range, and the circle
+  // with diameter (t, 0), (R²/t, 0) likewise, so that no circle is drawn twice. The half step
+  // keeps C off the line AB (loop 1) and off the centre, whose circle would be a line (loop 2).
   t = -0.5 * Delta * CircNum + 0.5 * Delta;
   for ( i = 0; i < CircNum; i++, t += Delta )
   {
-    C.Def( 0, 3 * t );
+    C.Def( 0, t );
     circ.Def( LightRed, A, B, C );
     circ.Draw( THIN );
   }

@@ -56,6 +56,13 @@ void Scene::Draw( )
   P.Mark( Red, 0.2, 0.1 );
   Q.Mark( Green, 0.2, 0.1 );
   T.Mark( Blue, 0.2, 0.1 );
+  // the names of the text: points beside their marks, lines near their ends
+  P.AttachString( Red, 0.3, 0.25, "P" );
+  Q.AttachString( Green, 0.3, 0.25, "Q" );
+  T.AttachString( Blue, 0.3, 0.25, "T" );
+  p.InBetweenPoint( 9 ).AttachString( Red, 0.3, 0.2, "p" );
+  q.InBetweenPoint( 9 ).AttachString( Green, 0.3, 0.2, "q" );
+  t.InBetweenPoint( 9 ).AttachString( Blue, 0.3, 0.2, "t" );
 }
 
 void Scene::Animate( )

@@ -105,6 +105,13 @@ void Scene::Draw( )
   weight[4]( H.x - 0.6, H.y );
   weight.Draw( THIN );
   D.Mark( Red, 0.2 );
+  F.Mark( Black, 0.12 );
+  // the names of the text: the pulleys' inside their discs, clear of the rope
+  M1.AttachString( Black, 0.12, 0.1, "M1" );
+  M2.AttachString( Black, 0.12, 0.1, "M2" );
+  S.AttachString( Black, 0.12, 0.1, "S" );
+  F.AttachString( Black, -0.75, -0.6, "F" );
+  D.AttachString( Red, 0.35, -0.2, "D" );
   PrintString( Black, -6.5, 9, "pulling D down by v lifts the load by v/2" );
 }
 

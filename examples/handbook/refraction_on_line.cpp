@@ -86,7 +86,7 @@ void Scene::Draw( )
   }
   RefrLine.Draw( Black, -15, 15, MEDIUM );
   Eye.Mark( Red, 0.2, 0.1 );
-  PrintString( Black, -11, 9, "index of refraction %.3f", IOR( ) );
+  PrintString( Black, -11.5, 7, "index of refraction %.3f", IOR( ) );
 }
 
 void Scene::Animate( )

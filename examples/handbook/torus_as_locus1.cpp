@@ -1,9 +1,10 @@
 // torus_as_locus1: the points seeing a segment AB under a constant angle form a torus — its
-// meridian circles and one parallel circle (handbook 1.4, Figure 1.7).
+// meridian circles and one parallel circle (handbook 1.4, Figure 1.7). C runs on the torus: it
+// turns on its meridian circle and the meridian about AB, so the torus stays the same.
 #include "opengeom.h"
 
 P3d A, B, C, M;
-Circ3d CircumCircle;
+Circ3d CircumCircle, Meridian;  // the meridian circle through C
 
 void Scene::Init( )
 {
@@ -12,6 +13,7 @@ void Scene::Init( )
   C( 3, 0, 5 );
   CircumCircle.Def( Black, A, B, C, 100 );
   M = CircumCircle.GetCenter( );
+  Meridian.Def( Red, A, C, B, 50 );
   AllowRestart( );
 }
 
@@ -19,8 +21,7 @@ void Scene::Draw( )
 {
   StrL3d rot_axis;
   rot_axis.Def( A, B );
-  Circ3d meridian_circle;
-  meridian_circle.Def( Red, A, C, B, 50 );
+  Circ3d meridian_circle = Meridian;
   int i, n = 30;
   for ( i = 0; i < n; i++ )
   {
@@ -43,10 +44,15 @@ void Scene::Draw( )
 
 void Scene::Animate( )
 {
-  C.Rotate( CircumCircle.GetAxis( ), 2 );
   StrL3d axis;
   axis.Def( A, B );
-  C.Rotate( axis, 2 ); // C now runs on a torus
+  // on the meridian circle through C, then with that circle about AB: C runs on the torus (the
+  // handbook turns C about the first circle's axis, which leaves the torus once the circle has
+  // turned about AB)
+  C.Rotate( CircumCircle.GetAxis( ), 2 );
+  CircumCircle.Rotate( axis, 2 );
+  Meridian.Rotate( axis, 2 );
+  C.Rotate( axis, 2 );
 }
 
 void Scene::CleanUp( )

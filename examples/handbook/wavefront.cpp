@@ -58,21 +58,18 @@ void Scene::Draw( )
   int i = 0, j = 0;
   for ( i = 0; i < N; i++ )
   {
+    // (the handbook lets the fronts start one after the other; here all N are there from the
+    // first frame, which is the gallery's picture, and move on by one front's place in
+    // SpeedFactor frames)
     U[i].Def( Blue, M );
+    Real t0 = T1 + i * ( T2 - T1 ) / N;
     for ( j = 1; j <= M; j++ )
     {
-      // to delay the wave fronts at the beginning of the animation
-      if ( FrameNum( ) < i * SpeedFactor )
-        U[i][j] = E;
-      else
-      {
-        Real u0 = U1 + ( j - 1 ) * ( U2 - U1 ) / ( M - 1 );
-        Real t0 = T1 + i * ( T2 - T1 ) / N;
-        U[i][j] = WaveFront( t0 + Step * Delta / SpeedFactor, u0 );
-      }
+      Real u0 = U1 + ( j - 1 ) * ( U2 - U1 ) / ( M - 1 );
+      U[i][j] = WaveFront( t0 + Step * Delta / SpeedFactor, u0 );
     }
-    // only draw the relevant wave fronts
-    if ( FrameNum( ) > i * SpeedFactor )
+    // the first front is still a point at the start of each cycle
+    if ( t0 + Step * Delta / SpeedFactor > 0 )
       U[i].Draw( THIN );
   }
   refl_curve.Draw( THICK );

@@ -9,9 +9,13 @@ P2d A[12], B[12];
 void Scene::Init( )
 {
   Rnd.Def( -9, 9 );
+  // the end points A, whose code words are printed, spread round the window so that no two words
+  // meet (they turn together); the other ends anywhere
+  RandNum jitter( -8, 8 );
   for ( int i = 0; i < 12; i++ )
   {
-    A[i].Def( Rnd( ), Rnd( ) * 0.8 );
+    A[i].Def( i % 2 ? 8.0 : 5.5, 0 );
+    A[i].Rotate( Origin2d, 30 * i + jitter( ) );
     B[i].Def( Rnd( ), Rnd( ) * 0.8 );
   }
   AllowRestart( );

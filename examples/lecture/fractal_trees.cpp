@@ -1,20 +1,13 @@
 // fractal_trees: the bush F → FF-[-F+F+F]+[+F-F-F] at 22°, plain, with random angles and lengths,
-// and tapered (lecture "Fractal trees", "Adding randomness & tapering to trees").
+// and tapered (lecture "Fractal trees", "Adding randomness & tapering to trees"). The three bushes
+// share one window, the extent of all of them widened to the viewports' aspect (the lecture's
+// automatic window), so that no branch is clipped at a viewport's edge.
 #include "opengeom.h"
 
 Canvas Cv( 640, 480 );
 LSystem Bush( "F", 22 );
 RandNum Rnd;
-
-void DrawBush( Real x0, Real x1, const TurtleOptions &options, Color col, int generations )
-{
-  Cv.setWindow( -60, 60, -5, 115 * 420 / 213.0 );  // the viewport's aspect: no distortion
-  Cv.setViewport( x0, x1, 0, 420 );
-  Cv.moveTo( 18, 0 );  // the bush leans to the left
-  Cv.turnTo( 90 );
-  Cv.setColor( col );
-  Bush.Draw( Cv, generations, options, &Rnd );
-}
+const int Generations = 4;
 
 void Scene::Init( )
 {
@@ -24,22 +17,47 @@ void Scene::Init( )
 
 void Scene::Draw( )
 {
-  SetRandomSeed( RandomSeed( ) );  // the same random trees in every frame
-  const int generations = 4;
-  TurtleOptions plain;
-  plain.step = 3.0;
-  plain.width = THIN;
-  DrawBush( 0, 213, plain, DarkGreen, generations );
-  TurtleOptions random = plain;
-  random.angle_jitter = 10;
-  random.length_jitter = 0.3;
-  DrawBush( 213, 426, random, Green, generations );
-  TurtleOptions tapered = random;
-  tapered.width = 5;
-  tapered.taper = 0.62;
-  tapered.min_width = 0.6;
-  DrawBush( 426, 640, tapered, Brown, generations );
-  PrintString( Black, 10, 460, "bush, order %d: plain, random, random and tapered", generations );
+  TurtleOptions options[3];
+  options[0].step = 3.0;
+  options[0].width = THIN;
+  options[1] = options[0];
+  options[1].angle_jitter = 10;
+  options[1].length_jitter = 0.3;
+  options[2] = options[1];
+  options[2].width = 5;
+  options[2].taper = 0.62;
+  options[2].min_width = 0.6;
+  const Color col[3] = { DarkGreen, Green, Brown };
+  // the same random trees in every frame: each bush restarts its numbers from its own seed
+  const std::uint64_t seed = RandomSeed( );
+
+  // the window: the extent of the three bushes, with the very random numbers their drawing takes
+  RealRect w;
+  for ( int k = 0; k < 3; k++ )
+  {
+    Rnd.Seed( seed + k );
+    const RealRect e = Extent( Bush.Points( P2d( 0, 0 ), 90, Generations, options[k], &Rnd ) );
+    w = k == 0 ? e : RealRect{ fmin( w.l, e.l ), fmax( w.r, e.r ), fmin( w.b, e.b ), fmax( w.t, e.t ) };
+  }
+  const Real aspect = 213 / 420.0, margin = 0.03 * w.Height( );
+  w.l -= margin, w.r += margin, w.b -= margin, w.t += margin;
+  const Real grow = aspect * w.Height( ) - w.Width( );  // > 0: the window must get wider
+  if ( grow > 0 )
+    w.l -= 0.5 * grow, w.r += 0.5 * grow;
+  else
+    w.t -= grow / aspect;  // taller, the roots staying at the bottom
+
+  for ( int k = 0; k < 3; k++ )
+  {
+    Cv.setWindow( w.l, w.r, w.b, w.t );
+    Cv.setViewport( 213.0 * k, 213.0 * ( k + 1 ), 0, 420 );
+    Cv.moveTo( 0, 0 );
+    Cv.turnTo( 90 );
+    Cv.setColor( col[k] );
+    Rnd.Seed( seed + k );
+    Bush.Draw( Cv, Generations, options[k], &Rnd );
+  }
+  PrintString( Black, 10, 460, "bush, order %d: plain, random, random and tapered", Generations );
 }
 
 void Scene::Animate( )

@@ -32,7 +32,7 @@ void Scene::Draw( )
   Cv.setLineWidth( MEDIUM );
   Cv.rosette( 5, 0, -8.5, 3.2, 90 );
   Cv.setLineWidth( THIN );
-  PrintString( Black, 10, 16, "n-gons, stellations {7/2} {7/3}, 7-rosette, golden 5-rosette" );
+  PrintString( Black, 10, 458, "n-gons, stellations {7/2} {7/3}, 7-rosette, golden 5-rosette" );  // above the n-gons
 }
 
 void Scene::Animate( )

@@ -1,5 +1,6 @@
 #include "og/canvas/l_system.h"
 
+#include <cmath>
 #include <cstring>
 #include <stack>
 
@@ -73,7 +74,8 @@ std::string LSystem::Produce(int generations) const {
   return current;
 }
 
-void LSystem::Draw(Canvas& canvas, int generations, const TurtleOptions& o, RandNum* random) const {
+template <class Step>
+Real LSystem::Walk(P2d cp, Real cd, int generations, const TurtleOptions& o, RandNum* random, Step&& step) const {
   const std::string text = Produce(generations);
   struct State {
     P2d cp;
@@ -85,25 +87,56 @@ void LSystem::Draw(Canvas& canvas, int generations, const TurtleOptions& o, Rand
   for (char c : text) {
     switch (c) {
       case 'F':
-      case 'f':
-        canvas.setLineWidth(width);
-        canvas.forward(o.step * (1 + jitter(o.length_jitter)), c == 'F');
+      case 'f': {
+        const Real dist = o.step * (1 + jitter(o.length_jitter));
+        const P2d next(cp.x + dist * std::cos(Arc(cd)), cp.y + dist * std::sin(Arc(cd)));
+        step(cp, next, c == 'F', width);
+        cp = next;
         break;
-      case '+': canvas.turn(-(angle_ + jitter(o.angle_jitter))); break;  // right
-      case '-': canvas.turn(angle_ + jitter(o.angle_jitter)); break;     // left
+      }
+      case '+': cd -= angle_ + jitter(o.angle_jitter); break;  // right
+      case '-': cd += angle_ + jitter(o.angle_jitter); break;  // left
       case '[':
-        saved.push({canvas.getCP(), canvas.getCD(), width});
+        saved.push({cp, cd, width});
         width = std::max(o.min_width, width * o.taper);
         break;
       case ']':
-        canvas.moveTo(saved.top().cp);
-        canvas.turnTo(saved.top().cd);
+        cp = saved.top().cp;
+        cd = saved.top().cd;
         width = saved.top().width;
         saved.pop();
         break;
       default: break;  // variables only steer the production
     }
   }
+  step(cp, cp, false, width);  // where the turtle stops
+  return cd;
+}
+
+void LSystem::Draw(Canvas& canvas, int generations, const TurtleOptions& o, RandNum* random) const {
+  auto step = [&](const P2d& from, const P2d& to, bool visible, Real width) {
+    if (!(canvas.getCP() == from)) canvas.moveTo(from);
+    canvas.setLineWidth(width);
+    if (visible) {
+      canvas.lineTo(to);
+    } else {
+      canvas.moveTo(to);
+    }
+  };
+  const Real cd_end = Walk(canvas.getCP(), canvas.getCD(), generations, o, random, step);
+  canvas.turnTo(cd_end);
+}
+
+std::vector<P2d> LSystem::Points(const P2d& start, Real angle, int generations, const TurtleOptions& o,
+                                 RandNum* random) const {
+  std::vector<P2d> points;
+  Walk(start, angle, generations, o, random, [&](const P2d& from, const P2d& to, bool visible, Real) {
+    if (visible) {
+      points.push_back(from);
+      points.push_back(to);
+    }
+  });
+  return points;
 }
 
 }  // namespace og

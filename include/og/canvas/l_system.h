@@ -29,10 +29,20 @@ class LSystem {
   std::string Produce(int generations) const;
   // Draws the produced string with the canvas's turtle from its CP and CD.
   void Draw(Canvas& canvas, int generations, const TurtleOptions& options = {}, RandNum* random = nullptr) const;
+  // The end points of the lines Draw would draw from `start` in the direction `angle` (degrees),
+  // in world coordinates and unclipped: with Extent( ) the window that holds the whole plant (the
+  // lecture's automatic window). A random plant gives the same points as its Draw when `random`
+  // restarts from the same seed.
+  std::vector<P2d> Points(const P2d& start, Real angle, int generations, const TurtleOptions& options = {},
+                          RandNum* random = nullptr) const;
   Real Angle() const { return angle_; }
 
  private:
   void Check(const std::string& text, const char* what) const;
+  // Walks the turtle over the produced string: step(from, to, visible, width) for every F and f,
+  // and once more where it stops; returns its direction there.
+  template <class Step>
+  Real Walk(P2d cp, Real cd, int generations, const TurtleOptions& o, RandNum* random, Step&& step) const;
   std::string atom_;
   Real angle_;
   std::map<char, std::string> rules_;
