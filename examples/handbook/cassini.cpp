@@ -9,9 +9,10 @@ PulsingReal A;
 
 void Scene::Init( )
 {
-  // first towards a = 0: the two ovals shrink to the foci, then grow into the lemniscate and on
-  // to one oval (the handbook's weird start value keeps the first frame near the lemniscate)
-  A.Def( E - 0.059, -0.07, -2.5 * E, 2.5 * E, HARMONIC );
+  // From the handbook's start near the lemniscate (a = e) first down to two ovals, then up to one
+  // oval: between e/2 and 5e/2 a third of the time shows two ovals (below e/2 they shrink into
+  // the foci and all but vanish; the handbook swings between ±5e/2).
+  A.Def( E - 0.059, -0.07, 0.5 * E, 2.5 * E, HARMONIC );
   AllowRestart( );
 }
 

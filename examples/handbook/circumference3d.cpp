@@ -26,8 +26,9 @@ void Scene::Draw( )
   // show the angle gamma as an arc
   gamma = fabs( MarkAngle( Blue, A, C, B, 1, 20, THIN ) );
   // show the value of the angle on the screen
-  PrintString( Blue, -3, 8, "$gamma$=%.3f", gamma );
-  PrintString( Blue, -3, 7, "180 -$gamma$=%.3f", 180 - gamma );
+  // (in the upper left corner: the handbook's ( -3, 8 ) lies on the circle, now that it fills the picture)
+  PrintString( Blue, -12.5, 8.5, "$gamma$=%.3f", gamma );
+  PrintString( Blue, -12.5, 7.5, "180 -$gamma$=%.3f", 180 - gamma );
   // mark the points
   A.Mark( Red, 0.2, 0.1 );
   B.Mark( Red, 0.2, 0.1 );
@@ -49,5 +50,7 @@ void Projection::Def( )
   if ( VeryFirstTime( ) ) // Initialization of the drawing window
   {
     DefaultOrthoProj( 28, 18, 12 );
+    ChangeTarget( M.x, M.y, M.z );  // the circle in the middle of the picture, and larger
+    ZoomIn( 1.5 );
   }
 }

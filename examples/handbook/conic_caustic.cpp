@@ -1,12 +1,17 @@
 // conic_caustic: caustics of first, second, ... order of rays from a pole E reflected again and
-// again in an ellipse (handbook 2.5, Example 2.32, Figure 2.45); one order a frame.
+// again in a conic (handbook 2.5, Example 2.32, Figure 2.45): frames 1 to 4 the caustics of an
+// ellipse up to order 1, 2, 3, 4 (left of the figure), frames 5 to 7 those of a circle up to order
+// 1, 2, 3 with E at infinity, i.e. parallel rays (right of the figure; order 1 is the nephroid).
 #include "opengeom.h"
 
-const Real A = 6, B = 4;
+Real A = 6, B = 4;               // the conic's semi-axes (A = B: the circle)
 const TypeOfConic Type = ELLIPSE;
-const P2d E( -2, 1 );
-const int N = 4;
-const Boolean DrawAll = false;  // true: all orders up to the current one in one picture
+const P2d E( -2, 1 );            // the pole ...
+Boolean EAtInfinity = false;     // ... or, at infinity, the direction Dir of the rays
+const V2d Dir( 1, 0 );
+const int N = 4;                 // orders of the ellipse's caustics
+const int NCircle = 3;           // orders of the circle's caustics
+const Boolean DrawAll = true;    // all orders up to the current one in one picture
 Conic ReflConic;
 Color Col[9] = { Red, Blue, Green, Magenta, Orange, Cyan, Brown, Pink, Gray };
 
@@ -26,7 +31,11 @@ P2d ConicPoint( Real t )
 StrL2d ReflectLine( P2d E, int n, Real t )
 {
   P2d C = ConicPoint( t );
-  StrL2d s( C, E );
+  StrL2d s;
+  if ( EAtInfinity )
+    s.Def( C, Dir );
+  else
+    s.Def( C, E );
   StrL2d c = ReflConic.GetPolar( C );
   s.Reflect( c );
   int i;
@@ -60,34 +69,56 @@ public:
 };
 MyCaustic Caustic[N + 1];
 
-void Scene::Init( )
+// The reflecting conic: the ellipse A, B or the circle of radius A.
+void DefineConic( Real a, Real b )
 {
+  A = a, B = b;
   P2d P[5];
-  int i;
-  for ( i = 0; i < 5; i++ )
+  for ( int i = 0; i < 5; i++ )
     P[i] = ConicPoint( i );
   ReflConic.Def( Black, 100, P );
 }
 
+void Scene::Init( )
+{
+  DefineConic( 6, 4 );
+  EAtInfinity = false;
+}
+
 void Scene::Draw( )
 {
-  int k = ( FrameNum( ) - 1 ) % N + 1;
-  Caustic[k].Def( Col[k % 9], k * 200, -PI, PI, k );
-  if ( DrawAll )
+  const int frame = ( FrameNum( ) - 1 ) % ( N + NCircle );
+  const Boolean circle = frame >= N;
+  if ( circle != EAtInfinity )
   {
-    for ( int i = 1; i <= k; i++ )
-    {
-      Caustic[i].Def( Col[i % 9], i * 200, -PI, PI, i );
-      Caustic[i].Draw( THIN, 20 );
-    }
+    EAtInfinity = circle;
+    if ( circle )
+      DefineConic( 5, 5 );
+    else
+      DefineConic( 6, 4 );
   }
-  else
-    Caustic[k].Draw( THIN, 20 );
+  const int k = circle ? frame - N + 1 : frame + 1;
+  for ( int i = DrawAll ? 1 : k; i <= k; i++ )
+  {
+    Caustic[i].Def( Col[i % 9], i * 200, -PI, PI, i );
+    Caustic[i].Draw( THIN, 20 );
+  }
   Xaxis2d.Draw( Gray, -10, 10, THIN );
   Yaxis2d.Draw( Gray, -8, 8, THIN );
   ReflConic.Draw( THICK );
-  E.Mark( Red, 0.2, 0.1 );
-  PrintString( Black, -11, 9, "caustics up to order %d", k );
+  if ( EAtInfinity )
+  {
+    // the parallel rays coming in from E at infinity
+    for ( int j = -2; j <= 2; j++ )
+      DrawArrow2d( Black, P2d( -11, 1.6 * j ), P2d( -8, 1.6 * j ), 1, 0.35, FILLED, THIN );
+    PrintString( Black, -11, 9, "caustics up to order %d of a circle, E at infinity", k );
+  }
+  else
+  {
+    E.Mark( Red, 0.2, 0.1 );
+    E.AttachString( Red, 0.3, 0.3, "E" );
+    PrintString( Black, -11, 9, "caustics up to order %d of an ellipse", k );
+  }
 }
 
 void Scene::Animate( )

@@ -72,6 +72,8 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    DefaultCamera( 35, -25, 20 );
+    // further out than the handbook's ( 35, −25, 20 ), aimed at the middle of the two pairs
+    DefaultCamera( 56, -46, 32 );
+    ChangeTarget( 1, -6.5, 0 );
   }
 }

@@ -5,6 +5,7 @@
 // With the motion taking left image points to right ones (the handbook's TransformPoint), the
 // right images lie on the fixed polode and the left ones on the moving polode; the handbook's text
 // names them the other way round (tests/kinematics/kinematic_map_test.cpp checks which is which).
+// The curves are drawn whole from the first frame; K, its motion and the poles run along them.
 #include "opengeom.h"
 
 const Real D = 2;
@@ -35,6 +36,19 @@ void Scene::Init( )
   FixedPolode.Def( PureRed, 2000 );
   MovingPolode.Def( PureGreen, 2000 );
   KinPath.Def( Black, 2000 );
+  // the whole curves: k for u in [−2, 2], the trajectory of P0 and the two polodes
+  for ( int i = 0; i <= 200; i++ )
+  {
+    const Real u = -2 + 4.0 * i / 200;
+    const P3d K = KinClm( u );
+    P2d F, M;
+    Kappa.InvSetPoints( KinTangent( u ), M, F );
+    const P2d P = Kappa.TransformPoint( K, P0 );
+    KinPath.AddPoint( K );
+    Trajectory.AddPoint( P3d( P.x, P.y, 0 ) );
+    FixedPolode.AddPoint( P3d( F.x, F.y, 0 ) );
+    MovingPolode.AddPoint( P3d( M.x, M.y, 0 ) );
+  }
   AllowRestart( );
 }
 
@@ -64,14 +78,6 @@ void Scene::Draw( )
 
 void Scene::Animate( )
 {
-  const P3d K = KinClm( U );
-  P2d F, M;
-  Kappa.InvSetPoints( KinTangent( U ), M, F );
-  const P2d P = Kappa.TransformPoint( K, P0 );
-  KinPath.AddPoint( K );
-  Trajectory.AddPoint( P3d( P.x, P.y, 0 ) );
-  FixedPolode.AddPoint( P3d( F.x, F.y, 0 ) );
-  MovingPolode.AddPoint( P3d( M.x, M.y, 0 ) );
   U += DeltaU;
   if ( fabs( U ) > 2 )  // back along k: the motion runs backwards over the same paths
     DeltaU = -DeltaU;

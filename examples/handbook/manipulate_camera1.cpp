@@ -37,7 +37,7 @@ void Projection::Def( )
       DefaultOrthoProj( 18, 18, 12 );
     else
       DefaultCamera( 18, 18, 12 );
-    ZoomIn( 1.3 );
+    ZoomOut( 1.4 );  // the handbook zooms in by 1.3: its lens is wider than ours
     ParallelLight( 1, 2, 3 );
   }
   else

@@ -6,7 +6,8 @@
 
 P2d Rabbit, Dog1, Dog2;
 const P2d Cave( 9, 5.5 );
-const Real VelRabbit = 0.1, VelDog1 = 0.125, VelDog2 = 0.118;
+// steps a frame: the default hunt (seed 20260101) is over near frame 160 of the scene's 200
+const Real VelRabbit = 0.07, VelDog1 = 0.0875, VelDog2 = 0.0826;
 const Real DoubleLimit = 1.4, HitLimit = 0.35, SafetyLimit = 0.6;
 Boolean Hit, Safe;
 RandNum Jump;
@@ -62,13 +63,13 @@ void Scene::Draw( )
   Dog2Rect.ShadeWithTexture( DogMap );
   if ( Hit )
   {
-    Rabbit.AttachString( Red, 0.5, 0.5, "HIT" );
+    Rabbit.AttachString( Red, -0.4, W + 0.3, "HIT" );  // above the pictures, which stand on the animals
     if ( FrameNum( ) % 20 < 10 )
       Rabbit.Mark( Red, 0.4 );
   }
   else if ( Safe )
   {
-    Rabbit.AttachString( DarkGreen, 0.5, 0.5, "SAFE" );
+    Rabbit.AttachString( DarkGreen, -0.5, W + 0.3, "SAFE" );
     Rabbit.Mark( Green, 0.3 );
   }
   else

@@ -26,7 +26,8 @@ void Projection::Def( )
   if ( VeryFirstTime( ) )
   {
     DefaultOrthoProj( 7, 9, 5 );
-    ZoomIn( 1.6 );  // our horse is smaller than the handbook's
+    ChangeTarget( 0, 0, 1.5 );  // the middle of the horse, not its floor
+    ZoomIn( 1.9 );  // our horse is smaller than the handbook's
     SetDepthRange( -8, 8 );
     ParallelLight( 3, 5, 3 );
   }

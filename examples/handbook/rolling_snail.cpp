@@ -4,7 +4,7 @@
 // Example 2.17, Figures 2.18–2.20).
 #include "opengeom.h"
 
-const Real P = 0.2;          // the spiral's parameter
+const Real P = 0.3;          // the spiral's parameter: risers of about 0.29 of a tread
 const Real Length = 7;       // the length of a tread
 const int N = 3;             // treads
 P2d Vertex[2 * N];           // tread i runs from Vertex[2i] to Vertex[2i + 1]
@@ -108,6 +108,8 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    xyCoordinates( -11.5, 11.5, -4.0, 5.5 );
+    // the stair from the floor line to the last tread, and room for the snail above it
+    const Real top = Vertex[2 * N - 1].y + 2 * Spiral.Radius( ) * exp( 2 * PI * P );
+    xyCoordinates( Floor.x - 2.0, Vertex[2 * N - 1].x + 0.5, Floor.y - 1.0, top + 0.5 );
   }
 }

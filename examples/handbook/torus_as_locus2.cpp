@@ -1,5 +1,8 @@
 // torus_as_locus2: the torus of points seeing AB under a constant angle, shaded as a surface of
-// revolution of a meridian arc (handbook 1.4, Figure 1.8).
+// revolution of a meridian arc (handbook 1.4, Figure 1.8). The meridian is the arc A C B of the
+// circumcircle (the points that see AB under the angle at C), turned about AB through 245° so that
+// the open side faces the camera: the triangle ABC lies inside, in the meridian plane of C, and C
+// runs on the edge of the surface.
 #include "opengeom.h"
 
 P3d A, B, C, M;
@@ -16,8 +19,8 @@ void Scene::Init( )
   Circ3d meridian_circle;
   meridian_circle.Def( Red, A, C, B, 60 );
   CubicSpline3d m;
-  meridian_circle.Copy( m, 15, 52 );
-  Torus.Def( Yellow, false, 60, m, -140, 125, StrL3d( A, B ) );
+  meridian_circle.Copy( m, 2, 38 );  // from A (point 1) to just before B (at 223°, point 38.2)
+  Torus.Def( Yellow, false, 60, m, 5, 250, StrL3d( A, B ) );
   AllowRestart( );
 }
 

@@ -29,11 +29,18 @@ void Projection::Def( )
   {
     // E = ( H, B, 0 ) on bar 1 and T = ( B, H, B - H ) on bar 3: looking along TE (from E's
     // side), aimed at the middle of the seeming triangle (the mean of its three corner cubes).
+    // In normal projection the target may move along TE without changing the picture: it goes to
+    // the point of that line nearest to the centre of the three bars, about which the camera turns
+    // in the animation, so that the bars stay in the picture from every side.
     const P3d E( H, B, 0 ), T( B, H, B - H ), Middle( ( H + 0.5 * B ) / 3, ( H + 0.5 * B ) / 3, 0.5 * B );
-    const P3d eye = Middle + 1.5 * ( E - T );
+    const P3d Centre( 0.5 * H, 0.5 * H, 0.5 * ( B - H ) + 0.5 * B );
+    V3d u = E - T;
+    u.Normalize( );
+    const P3d target = Middle + ( ( Centre - Middle ) * u ) * u;
+    const P3d eye = target + 1.5 * ( E - T );
     DefaultCamera( eye.x, eye.y, eye.z );
-    ChangeTarget( Middle.x, Middle.y, Middle.z );
-    ChangeFocus( 30 );
+    ChangeTarget( target.x, target.y, target.z );
+    ChangeFocus( 24 );  // room for the bars as the camera turns
     SwitchToNormalProjection( );
     ParallelLight( 0.72, 0.35, 0.60 );
   }

@@ -171,6 +171,6 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    xyCoordinates( -11.5, 11.5, -3.5, 9.5 );
+    xyCoordinates( -11.5, 8.5, -3.5, 9.5 );  // the keys on the left, the opened pane reaches x = 8
   }
 }

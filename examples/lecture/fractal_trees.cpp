@@ -1,7 +1,7 @@
 // fractal_trees: the bush F → FF-[-F+F+F]+[+F-F-F] at 22°, plain, with random angles and lengths,
-// and tapered (lecture "Fractal trees", "Adding randomness & tapering to trees"). The three bushes
-// share one window, the extent of all of them widened to the viewports' aspect (the lecture's
-// automatic window), so that no branch is clipped at a viewport's edge.
+// and tapered (lecture "Fractal trees", "Adding randomness & tapering to trees"). Each bush's
+// window is found from its extent (the lecture's automatic window), all three of one size, so that
+// no branch is clipped at a viewport's edge.
 #include "opengeom.h"
 
 Canvas Cv( 640, 480 );
@@ -31,25 +31,24 @@ void Scene::Draw( )
   // the same random trees in every frame: each bush restarts its numbers from its own seed
   const std::uint64_t seed = RandomSeed( );
 
-  // the window: the extent of the three bushes, with the very random numbers their drawing takes
-  RealRect w;
+  // the windows: the extent of each bush, with the very random numbers its drawing takes; one
+  // size for all three (the largest bush with a margin, in the viewports' aspect), each centred
+  // on its bush
+  RealRect e[3];
+  const Real aspect = 213 / 420.0;
+  Real height = 0, bottom = 0;
   for ( int k = 0; k < 3; k++ )
   {
     Rnd.Seed( seed + k );
-    const RealRect e = Extent( Bush.Points( P2d( 0, 0 ), 90, Generations, options[k], &Rnd ) );
-    w = k == 0 ? e : RealRect{ fmin( w.l, e.l ), fmax( w.r, e.r ), fmin( w.b, e.b ), fmax( w.t, e.t ) };
+    e[k] = Extent( Bush.Points( P2d( 0, 0 ), 90, Generations, options[k], &Rnd ) );
+    height = fmax( height, fmax( e[k].Height( ), e[k].Width( ) / aspect ) );
+    bottom = fmin( bottom, e[k].b );
   }
-  const Real aspect = 213 / 420.0, margin = 0.03 * w.Height( );
-  w.l -= margin, w.r += margin, w.b -= margin, w.t += margin;
-  const Real grow = aspect * w.Height( ) - w.Width( );  // > 0: the window must get wider
-  if ( grow > 0 )
-    w.l -= 0.5 * grow, w.r += 0.5 * grow;
-  else
-    w.t -= grow / aspect;  // taller, the roots staying at the bottom
-
+  height *= 1.06;
   for ( int k = 0; k < 3; k++ )
   {
-    Cv.setWindow( w.l, w.r, w.b, w.t );
+    const Real x = 0.5 * ( e[k].l + e[k].r ), b = bottom - 0.02 * height;
+    Cv.setWindow( x - 0.5 * aspect * height, x + 0.5 * aspect * height, b, b + height );
     Cv.setViewport( 213.0 * k, 213.0 * ( k + 1 ), 0, 420 );
     Cv.moveTo( 0, 0 );
     Cv.turnTo( 90 );

@@ -39,5 +39,9 @@ void Scene::CleanUp( )
 void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
-    DefaultCamera( 40, 25, 20 );
+  {
+    // the helix rises from z = −9 to 21, its axis from −11 to 23: aimed at the middle
+    DefaultCamera( 72, 45, 42 );
+    ChangeTarget( 0, 0, 6 );
+  }
 }

@@ -229,7 +229,10 @@ TEST(Isoptic, PointsOfTheIsopticSeeTheEllipseUnderOmega) {
   ellipse.Def(Black, 100, Origin2d, P2d(6, 0), P2d(0, 4));
   for (int k : {1, 120}) {
     const Frame& frame = runner.DrawFrame(k);
-    const Real omega = std::atof(Texts(frame).at(0).c_str() + std::string("ω = ").size());
+    Real omega = -1;
+    for (const std::string& t : Texts(frame))
+      if (t.rfind("ω = ", 0) == 0) omega = std::atof(t.c_str() + std::string("ω = ").size());
+    ASSERT_GT(omega, 0) << "ω is printed";
     const auto blue = Lines(frame, Blue, static_cast<float>(MEDIUM));
     ASSERT_FALSE(blue.empty());
     int checked = 0;

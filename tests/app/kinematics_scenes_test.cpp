@@ -9,6 +9,7 @@
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
 #include "og/core/error.h"
+#include "og/core/null_space.h"
 #include "og/core/rand_num.h"
 #include "og/geo2d/param_curve2d.h"
 #include "scene_tools.h"
@@ -456,27 +457,33 @@ namespace {
 TEST(Perspectograph, NRunsOnAFigurePerspectiveToTheOneOfM) {
   SceneRunner runner = Runner("perspectograph");
   runner.Start();
-  // corresponding points M (red) and N (magenta) are joined by lines through one centre
-  std::vector<StrL2d> joins;
+  // corresponding points M (red) and N (magenta) of the linkage, over the whole animation
   std::vector<std::pair<P2d, P2d>> pairs;
-  for (int k = 1; k <= 320; k += 9) {
+  for (int k = 1; k <= 320; k += 7) {
     const Frame& frame = runner.DrawFrame(k);
     ExpectFinite(frame, "perspectograph");
-    const auto m = Marks(frame, Red, 0.18), n = Marks(frame, Magenta, 0.18);
+    const auto m = Marks(frame, Red, 0.18), n = Marks(frame, Magenta, 0.2);
     if (m.size() != 1 || n.size() != 1) continue;  // an invalid position draws nothing
     pairs.emplace_back(m[0], n[0]);
-    joins.emplace_back(m[0], n[0]);
   }
-  ASSERT_GT(joins.size(), 20u);
-  const P2d centre = joins[0] * joins[joins.size() / 2];
-  for (const StrL2d& l : joins) EXPECT_LT(l.Distance(centre), 1e-6);
-  // and the guiding line s (the y-axis) is the axis: a line through two points M meets the line
-  // through their N on it
-  for (std::size_t i = 0; i + 7 < pairs.size(); i += 3) {
-    const StrL2d lm(pairs[i].first, pairs[i + 7].first), ln(pairs[i].second, pairs[i + 7].second);
-    if (lm.IsParallel(ln, 1e-6)) continue;
-    EXPECT_NEAR((lm * ln).x, 0, 1e-6);
+  ASSERT_GT(pairs.size(), 30u);
+  // one collineation takes every M to its N: the homography fitted to all pairs (by the null
+  // vector of the direct linear transform) leaves no residue
+  std::vector<std::vector<Real>> rows;
+  for (const auto& [m, n] : pairs) {
+    rows.push_back({m.x, m.y, 1, 0, 0, 0, -n.x * m.x, -n.x * m.y, -n.x});
+    rows.push_back({0, 0, 0, m.x, m.y, 1, -n.y * m.x, -n.y * m.y, -n.y});
   }
+  const NullVectorResult h = NullVector(rows);
+  EXPECT_LT(h.smallest, 1e-12);
+  EXPECT_GT(h.next, 1e-6) << "the collineation is unique";
+  for (const auto& [m, n] : pairs) {
+    const Real w = h.x[6] * m.x + h.x[7] * m.y + h.x[8];
+    const P2d image((h.x[0] * m.x + h.x[1] * m.y + h.x[2]) / w, (h.x[3] * m.x + h.x[4] * m.y + h.x[5]) / w);
+    EXPECT_LT(image.Distance(n), 1e-8) << "M " << m.x << ", " << m.y;
+  }
+  // and it is no similarity: the figure F' is a perspective, not a scaled copy, of F
+  EXPECT_GT(std::fabs(h.x[6]) + std::fabs(h.x[7]), 1e-3 * std::fabs(h.x[8]));
 }
 
 }  // namespace
