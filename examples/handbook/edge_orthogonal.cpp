@@ -131,9 +131,10 @@ void Scene::Draw( )
     E.Mark( Yellow, 0.04 );
   }
   StraightLine2d( Black, P2d( 7, 6 ), P2d( 11, 6 ), THIN );
-  PrintString( Black, 7, 3.5, "Score = %2.6f", Score_old );
-  PrintString( Black, 7, 2.7, "max. dev. = %.2f deg", max_deviation );
-  PrintString( Black, 7, 1.9, "vector length = %.4f (keys d, f)", VectorLength );
+  // (from x = 1.5: at 4 : 3 the longest line reaches x = 10, the picture ends at 13.2)
+  PrintString( Black, 1.5, 3.5, "Score = %2.6f", Score_old );
+  PrintString( Black, 1.5, 2.7, "max. dev. = %.2f deg", max_deviation );
+  PrintString( Black, 1.5, 1.9, "vector length = %.4f (keys d, f)", VectorLength );
 }
 
 void Scene::Animate( )

@@ -56,8 +56,12 @@ void Scene::Init( )
 
 void Scene::Draw( )
 {
-  first_curve.Draw( THIN );
-  second_curve.Draw( THIN );
+  // the continuations near the joints only: beyond, the cubics run far out of the picture
+  BezierCurve2d near_first = first_curve, near_second = second_curve;
+  near_first.Split( 0.35 );
+  near_second.Split( 0.35 );
+  near_first.Draw( THIN );
+  near_second.Draw( THIN );
   FirstCurve.DrawControlPolygon( Green, THIN );
   SecondCurve.DrawControlPolygon( Blue, THIN );
   TransitionCurve.DrawControlPolygon( Red, THIN );

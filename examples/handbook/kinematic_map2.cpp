@@ -91,7 +91,10 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    DefaultCamera( 26, -30, 16 );
-    ChangeTarget( 0, 0, 1 );
+    // from higher up than the handbook's view, so that the curves in [x, y] open up, aimed at
+    // their middle
+    DefaultCamera( 24, -28, 26 );
+    ChangeTarget( 1.8, 1.3, 1.5 );
+    ZoomIn( 1.35 );
   }
 }

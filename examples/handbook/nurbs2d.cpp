@@ -1,5 +1,7 @@
-// nurbs2d: rational B-splines (NURBS2d). The weight of one control point swings between 0 and 8:
-// the curve is pulled toward it or pushed away (thin curves: weights 0, 1/2, 1, 2, 8). Below,
+// nurbs2d: rational B-splines (NURBS2d). The weight of one control point swings between 0.1 and 8:
+// the curve is pulled toward it or pushed away (thin curves: weights 0.1, 1/2, 1, 2, 8; a weight
+// 0 would make the point a direction, a point at infinity, and send the curve out of the
+// picture). Below,
 // the exact circle of nine weighted control points (weights 1 and √2/2, quadratic) —
 // handbook 2.6, "nurbs2d.cpp"; lecture, slide 35.
 #include "opengeom.h"
@@ -7,7 +9,7 @@
 const int PNum = 7;
 NURBS2d Curve, Family[5], Circle;
 PulsingReal Weight;
-const Real FamilyWeight[5] = { 0, 0.5, 1, 2, 8 };
+const Real FamilyWeight[5] = { 0.1, 0.5, 1, 2, 8 };
 P2d P[PNum];
 Real W[PNum];
 
@@ -29,7 +31,7 @@ void Scene::Init( )
   }
   W[3] = 1;
   Curve.Def( Red, 200, PNum, P, W, 2 );
-  Weight.Def( 1, 0.04, 0, 8, HARMONIC );
+  Weight.Def( 1, 0.04, 0.1, 8, HARMONIC );
 
   const Real s = sqrt( 0.5 ), r = 3.5;
   P2d C[9] = { P2d( r, 0 ), P2d( r, r ), P2d( 0, r ), P2d( -r, r ), P2d( -r, 0 ), P2d( -r, -r ), P2d( 0, -r ),

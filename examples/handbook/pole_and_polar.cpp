@@ -56,13 +56,22 @@ void Scene::Draw( )
   P.Mark( Red, 0.2, 0.1 );
   Q.Mark( Green, 0.2, 0.1 );
   T.Mark( Blue, 0.2, 0.1 );
-  // the names of the text: points beside their marks, lines near their ends
+  // the names of the text: points beside their marks, p and q 7 units from their points nearest
+  // to the centre of the picture (T only while it is in the picture: it runs off to infinity
+  // when t passes the centre of the conic)
   P.AttachString( Red, 0.3, 0.25, "P" );
   Q.AttachString( Green, 0.3, 0.25, "Q" );
-  T.AttachString( Blue, 0.3, 0.25, "T" );
-  p.InBetweenPoint( 9 ).AttachString( Red, 0.3, 0.2, "p" );
-  q.InBetweenPoint( 9 ).AttachString( Green, 0.3, 0.2, "q" );
-  t.InBetweenPoint( 9 ).AttachString( Blue, 0.3, 0.2, "t" );
+  if ( fabs( T.x ) < 11 && fabs( T.y ) < 9 )
+    T.AttachString( Blue, 0.3, 0.25, "T" );
+  P2d Xp = p.NormalProjectionOfPoint( Origin2d ) + 7 * p.GetDir( );
+  P2d Xq = q.NormalProjectionOfPoint( Origin2d ) + 7 * q.GetDir( );
+  Xp.AttachString( Red, 0.3, 0.2, "p" );
+  Xq.AttachString( Green, 0.3, 0.2, "q" );
+  // t turns about Q: its name on the side of Q away from the names of p and q
+  P2d Xt = Q + 5.5 * t.GetDir( ), Xt2 = Q - 5.5 * t.GetDir( );
+  if ( fmin( Xt2.Distance( Xp ), Xt2.Distance( Xq ) ) > fmin( Xt.Distance( Xp ), Xt.Distance( Xq ) ) )
+    Xt = Xt2;
+  Xt.AttachString( Blue, 0.3, 0.2, "t" );
 }
 
 void Scene::Animate( )

@@ -52,6 +52,9 @@ void Scene::Draw( )
   int j;
   Real ior = 0.75 - 1.2 * delta;
   Color col[7] = { DarkMagenta, LightBlue, LightCyan, LightGreen, Yellow, Orange, Red };
+  P2d End[2];
+  char Angle[2][16];
+  Boolean Printed[2] = { false, false };
   // seven colors of the rainbow
   for ( j = 0; j < 7; j++ )
   {
@@ -88,12 +91,11 @@ void Scene::Draw( )
         if ( RefractOnCircle( r, Circle, ior, s ) )
         {
           s.Draw( col[j], 0, 5, THIN );
-          if ( j == 0 || j == 6 ) // print angle of outgoing ray on the screen
+          if ( j == 0 || j == 6 ) // the angle of the outgoing ray, printed after the loop
           {
-            P2d H = s.InBetweenPoint( 5 );
-            char str[16];
-            sprintf( str, "%4.1f", -s.GetDir( ).PolarAngleInDeg( ) );
-            WriteNice( Black, str, H.x, H.y - 0.06 * ( j - 1 ), 0, 0.6, 1, XYplane );
+            End[j == 0 ? 0 : 1] = s.InBetweenPoint( 5 );
+            sprintf( Angle[j == 0 ? 0 : 1], "%4.1f", -s.GetDir( ).PolarAngleInDeg( ) );
+            Printed[j == 0 ? 0 : 1] = true;
           }
         }
       }
@@ -103,6 +105,14 @@ void Scene::Draw( )
     ior += delta;
   }
   Circle.Draw( MEDIUM );
+  // the two angles beside the ends of their rays, one line apart however close the rays are
+  if ( Printed[0] && Printed[1] )
+  {
+    const int hi = End[0].y > End[1].y ? 0 : 1, lo = 1 - hi;
+    const Real y_hi = End[hi].y + 0.05, y_lo = fmin( End[lo].y - 0.1, y_hi - 0.8 );
+    WriteNice( Black, Angle[hi], End[hi].x + 0.2, y_hi, 0, 0.6, 1, XYplane );
+    WriteNice( Black, Angle[lo], End[lo].x + 0.2, y_lo, 0, 0.6, 1, XYplane );
+  }
 }
 
 void Scene::Animate( )

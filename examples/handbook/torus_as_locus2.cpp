@@ -2,11 +2,13 @@
 // revolution of a meridian arc (handbook 1.4, Figure 1.8). The meridian is the arc A C B of the
 // circumcircle (the points that see AB under the angle at C), turned about AB through 245° so that
 // the open side faces the camera: the triangle ABC lies inside, in the meridian plane of C, and C
-// runs on the edge of the surface.
+// runs to and fro on the edge of the surface (on the other arc of the circle, inside the surface,
+// it would be hidden).
 #include "opengeom.h"
 
 P3d A, B, C, M;
 Circ3d CircumCircle;
+PulsingReal Phi;  // where C is on the circumcircle: degrees from A, B at 137°, C at first at 160°
 SurfOfRevol Torus;
 
 void Scene::Init( )
@@ -16,6 +18,7 @@ void Scene::Init( )
   C( 3, 0, 5 );
   CircumCircle.Def( Black, A, B, C, 100 );
   M = CircumCircle.GetCenter( );
+  Phi.Def( 160, 2, 142, 354, LINEAR );  // on the arc B C A, the one that sees AB under the angle at C
   Circ3d meridian_circle;
   meridian_circle.Def( Red, A, C, B, 60 );
   CubicSpline3d m;
@@ -38,7 +41,7 @@ void Scene::Draw( )
 
 void Scene::Animate( )
 {
-  C.Rotate( CircumCircle.GetAxis( ), 2 );
+  C = CircumCircle.PointOnCircle( Phi.Next( ) );
 }
 
 void Scene::CleanUp( )

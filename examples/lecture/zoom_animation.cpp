@@ -8,13 +8,13 @@ Real Zoom;
 void Scene::Init( )
 {
   Zoom = 1;
-  Cv.setViewport( 0, 640, 0, 480 );
+  Cv.setViewport( 0, 640, 0, 440 );  // the caption above the viewport, out of the clipped lines' way
   AllowRestart( );
 }
 
 void Scene::Draw( )
 {
-  const RealRect world = { -4, 4, -3, 3 };
+  const RealRect world = { -4, 4, -2.75, 2.75 };  // the viewport's aspect
   RealRect w = ZoomPan( world, Zoom, 0.5 * ( 1 - 1 / Zoom ), 0.3 * ( 1 - 1 / Zoom ) );
   Cv.setWindow( w.l, w.r, w.b, w.t );
   // a hexagon swirl: nested, turned hexagons
@@ -23,7 +23,7 @@ void Scene::Draw( )
     Cv.setColor( Mix( Blue, Red, i / 40.0f ) );
     Cv.ngon( 6, 0, 0, 3.0 * pow( 0.93, i ), 4.0 * i );
   }
-  PrintString( Black, 10, 460, "zoom %.2f", Zoom );
+  PrintString( Black, 10, 455, "zoom %.2f", Zoom );
 }
 
 void Scene::Animate( )

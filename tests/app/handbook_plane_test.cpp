@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "og/app/scene_registry.h"
@@ -247,6 +248,165 @@ TEST(Isoptic, PointsOfTheIsopticSeeTheEllipseUnderOmega) {
       }
     EXPECT_GT(checked, 5);
   }
+}
+
+
+// Figure 2.44: both theorems on the screen in every frame — Brianchon's point in the picture, on
+// the three drawn diagonals of the tangent hexagon; the six tangents drawn through the vertices
+// of that hexagon; every Pascal point on the two drawn sides it belongs to; the six points and
+// the three Pascal points spread out.
+TEST(PascalBrianchon, BothTheoremsShowInEveryFrame) {
+  SceneRunner runner = Runner("pascal_brianchon");
+  runner.Start();
+  const Real tol = 1e-9;
+  for (int k = 1; k <= 300; k += 23) {
+    const Frame& frame = runner.DrawFrame(k);
+    const auto s = Marks(frame, Red, 0.25), q = Marks(frame, Blue, 0.3), six = Marks(frame, Black, 0.18),
+               tu = Marks(frame, Blue, 0.15);
+    ASSERT_EQ(s.size(), 3u);
+    ASSERT_EQ(q.size(), 1u);
+    ASSERT_EQ(six.size(), 6u);
+    ASSERT_EQ(tu.size(), 6u);
+    std::vector<P2d> all = s;
+    all.insert(all.end(), q.begin(), q.end());
+    all.insert(all.end(), six.begin(), six.end());
+    all.insert(all.end(), tu.begin(), tu.end());
+    for (const P2d& p : all) EXPECT_TRUE(std::fabs(p.x) < 15 && std::fabs(p.y) < 10) << "frame " << k;
+    const auto diagonals = Segments(frame, Blue, static_cast<float>(MEDIUM));
+    ASSERT_EQ(diagonals.size(), 3u);
+    for (const auto& [a, b] : diagonals) EXPECT_LT(DistanceToSegment(q[0], a, b), tol) << "frame " << k;
+    const auto sides = Segments(frame, Green, static_cast<float>(THIN));
+    ASSERT_EQ(sides.size(), 6u);
+    for (const P2d& p : s) {
+      int on = 0;
+      for (const auto& [a, b] : sides) on += DistanceToSegment(p, a, b) < tol;
+      EXPECT_EQ(on, 2) << "frame " << k << ": a Pascal point on two drawn sides";
+    }
+    const auto tangents = Segments(frame, LightBlue, static_cast<float>(THIN));
+    ASSERT_EQ(tangents.size(), 6u);
+    for (const P2d& p : tu) {
+      int on = 0;
+      for (const auto& [a, b] : tangents) on += DistanceToSegment(p, a, b) < tol;
+      EXPECT_EQ(on, 2) << "frame " << k << ": a vertex of the tangent hexagon on two drawn tangents";
+    }
+    Real span = 0, closest = 1e9;
+    for (const P2d& a : s)
+      for (const P2d& b : s) span = std::max(span, a.Distance(b));
+    for (std::size_t i = 0; i < 6; ++i)
+      for (std::size_t j = 0; j < i; ++j) closest = std::min(closest, six[i].Distance(six[j]));
+    EXPECT_GT(span, 14) << "frame " << k << ": a long Pascal line";
+    EXPECT_GT(closest, 2.5) << "frame " << k << ": the six points apart";
+  }
+}
+
+// The handbook's step (Figure 2.13): no circle of either pencil is drawn twice.
+TEST(PencilOfCircles, NoCircleIsDrawnTwice) {
+  SceneRunner runner = Runner("pencil_of_circles");
+  runner.Start();
+  const auto circles = Circles(runner.DrawFrame(1), static_cast<float>(THIN));
+  int red = 0, green = 0;
+  for (std::size_t i = 0; i < circles.size(); ++i) {
+    red += circles[i].style.color == LightRed;
+    green += circles[i].style.color == LightGreen;
+    for (std::size_t j = 0; j < i; ++j) {
+      const CircleArc &a = circles[i], &b = circles[j];
+      const Real apart = a.center.Distance(b.center) + std::fabs(a.radius - b.radius);
+      EXPECT_GT(apart, 0.02 * (a.radius + b.radius)) << "circles " << i << " and " << j;
+    }
+  }
+  EXPECT_EQ(red, 20);
+  EXPECT_EQ(green, 20);
+}
+
+// Figure 2.15: the animation shows both shapes, two ovals (a < e) for a good part of its frames.
+TEST(Cassini, TwoOvalsAndOneOvalTakeTurns) {
+  SceneRunner runner = Runner("cassini");
+  runner.Start();
+  const int frames = runner.Info().frames;
+  int two = 0;
+  for (int k = 1; k <= frames; ++k) {
+    const auto points = Marks(runner.DrawFrame(k), Red, 0.05);  // every frame drawn: A moves in Draw
+    bool apart = !points.empty();
+    for (const P2d& p : points) apart = apart && std::fabs(p.x) > 0.1;  // no point on the y-axis
+    two += apart;
+  }
+  EXPECT_GT(two, frames / 5) << "two ovals in " << two << " of " << frames << " frames";
+  EXPECT_LT(two, frames * 3 / 5) << "two ovals in " << two << " of " << frames << " frames";
+}
+
+// Figure 2.45: the caustics up to order k of the ellipse (frames 1 to 4) and of the circle with E
+// at infinity (frames 5 to 7); the circle's first one is the nephroid.
+TEST(ConicCaustic, CausticsUpToOrderKAndTheNephroidOfTheCircle) {
+  SceneRunner runner = Runner("conic_caustic");
+  runner.Start();
+  const Color order[5] = {Black, Blue, Green, Magenta, Orange};
+  for (int k = 1; k <= 7; ++k) {
+    const Frame& frame = runner.DrawFrame(k);
+    const int n = k <= 4 ? k : k - 4;
+    for (int i = 1; i <= 4; ++i)
+      EXPECT_EQ(Lines(frame, order[i], static_cast<float>(THIN)).empty(), i > n) << "frame " << k << " order " << i;
+  }
+  // (x² + y² − R²/4)³ = 108 (R/4)⁴ y² for parallel light along x on the circle of radius R = 5
+  const Frame& frame = runner.DrawFrame(5);
+  const Real R = 5, a = R / 4;
+  int checked = 0;
+  for (const auto& l : Lines(frame, Blue, static_cast<float>(THIN)))
+    for (const P3d& p : l.points) {
+      if (!std::isfinite(p.x)) continue;
+      const Real r2 = p.x * p.x + p.y * p.y;
+      EXPECT_NEAR(std::pow(r2 - 4 * a * a, 3), 108 * std::pow(a, 4) * p.y * p.y, 1e-6 * std::pow(R, 6));
+      ++checked;
+    }
+  EXPECT_GE(checked, 200);
+}
+
+// Figure 2.63: the lines through F2 at the angle ω meet the circle over the major axis in four
+// points; the normals there are tangents of the ellipse, and the parallelogram they form has its
+// vertices on the isoptics (seen under ω or 180° − ω).
+TEST(Isoptic, TheConstructionOfFigure263) {
+  SceneRunner runner = Runner("isoptic");
+  runner.Start();
+  Conic ellipse;
+  ellipse.Def(Black, 100, Origin2d, P2d(6, 0), P2d(0, 4));
+  for (int k : {1, 90, 200}) {
+    const Frame& frame = runner.DrawFrame(k);
+    Real omega = -1;
+    for (const std::string& t : Texts(frame))
+      if (t.rfind("ω = ", 0) == 0) omega = std::atof(t.c_str() + std::string("ω = ").size());
+    for (const char* name : {"1", "1'", "2", "2'"}) EXPECT_TRUE(HasLabel(frame, name)) << name;
+    const auto tangents = Segments(frame, Green, static_cast<float>(THIN));
+    ASSERT_EQ(tangents.size(), 4u);
+    for (const auto& [a, b] : tangents) {
+      P2d s1, s2;  // a tangent meets the ellipse in one point
+      const StrL2d t(a, b);
+      const int n = ellipse.SectionWithStraightLine(t, s1, s2);
+      EXPECT_TRUE(n == 1 || (n == 2 && s1.Distance(s2) < 1e-4)) << "frame " << k;
+    }
+    std::vector<P2d> vertices = Marks(frame, Red, 0.2), blue = Marks(frame, Blue, 0.2);
+    ASSERT_EQ(vertices.size(), 2u);
+    ASSERT_EQ(blue.size(), 2u);
+    vertices.insert(vertices.end(), blue.begin(), blue.end());
+    for (std::size_t i = 0; i < 4; ++i) {
+      P2d t1, t2;
+      ASSERT_EQ(ellipse.SectionWithStraightLine(ellipse.GetPolar(vertices[i]), t1, t2), 2);
+      const Real seen = std::fabs(Angle(t1 - vertices[i], t2 - vertices[i]));
+      EXPECT_NEAR(seen, i < 2 ? 180 - omega : omega, 0.06) << "frame " << k << " vertex " << i;
+      int on = 0;  // each vertex on two of the drawn tangents
+      for (const auto& [a, b] : tangents) on += DistanceToSegment(vertices[i], a, b) < 1e-9;
+      EXPECT_EQ(on, 2);
+    }
+  }
+}
+
+// The names the text uses: P, p, Q, q, t (and T while it is in the picture).
+TEST(PoleAndPolar, ThePointsAndLinesAreNamed) {
+  SceneRunner runner = Runner("pole_and_polar");
+  runner.Start();
+  for (int k : {1, 80}) {
+    const Frame& frame = runner.DrawFrame(k);
+    for (const char* name : {"P", "p", "Q", "q", "t"}) EXPECT_TRUE(HasLabel(frame, name)) << name << " frame " << k;
+  }
+  EXPECT_TRUE(HasLabel(runner.DrawFrame(80), "T"));
 }
 
 }  // namespace

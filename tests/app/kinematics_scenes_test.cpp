@@ -488,3 +488,140 @@ TEST(Perspectograph, NRunsOnAFigurePerspectiveToTheOneOfM) {
 
 }  // namespace
 }  // namespace og
+
+namespace og {
+namespace {
+
+// The angle (degrees) turned by `now` against `before` about the centre c.
+Real TurnAbout(const P2d& c, const P2d& before, const P2d& now) { return Angle(before - c, now - c); }
+
+// Figures 2.21, 2.22: the cats' angular speeds have a characteristic ratio far from 1 : 1 (else M
+// only turns on a circle and the dog's path is a spiral, no trochoid), with any seed.
+TEST(CatsAndDog, TheCatsRunAtSpeedsOfADistinctRatio) {
+  for (const char* scene : {"cats_and_dog1", "cats_and_dog2"})
+    for (std::uint64_t seed : {20260101u, 1u, 2u, 3u, 4u, 5u}) {
+      SetRandomSeed(seed);
+      SceneRunner runner = Runner(scene);
+      runner.Start();
+      const Frame& first = runner.DrawFrame(1);
+      const P2d m1 = TheMark(first, Blue, 0.12), m2 = TheMark(first, Green, 0.12);
+      const P2d c1 = TheMark(first, Blue, 0.15), c2 = TheMark(first, Green, 0.15);
+      const Frame& second = runner.DrawFrame(2);
+      const Real ratio = TurnAbout(m2, c2, TheMark(second, Green, 0.15)) / TurnAbout(m1, c1, TheMark(second, Blue, 0.15));
+      bool characteristic = false;
+      for (Real r : {1.5, 2.0, 3.0}) characteristic = characteristic || std::fabs(std::fabs(ratio) - r) < 1e-9;
+      EXPECT_TRUE(characteristic) << scene << " seed " << seed << ": ratio " << ratio;
+    }
+  SetRandomSeed(20260101);
+}
+
+// With the default seed the dog of cats_and_dog1 ends up running on the trochoid of M.
+TEST(CatsAndDog, TheDogSettlesOnTheTrochoid) {
+  SceneRunner runner = Runner("cats_and_dog1");
+  runner.Start();
+  for (int k = 300; k <= 600; k += 10) {
+    const Frame& frame = runner.DrawFrame(k);
+    const P2d m = 0.5 * (TheMark(frame, Blue, 0.15) + TheMark(frame, Green, 0.15));
+    EXPECT_LT(TheMark(frame, Red, 0.15).Distance(m), 0.3) << "frame " << k;
+  }
+}
+
+// cats_and_dog2's subject, the trochoid of M, is drawn over the dog's path.
+TEST(CatsAndDog, TheTrochoidIsDrawnOverTheDogsPath) {
+  SceneRunner runner = Runner("cats_and_dog2");
+  runner.Start();
+  const Frame& frame = runner.DrawFrame(400);
+  long trochoid = -1, dog = -1;
+  for (std::size_t i = 0; i < frame.items.size(); ++i)
+    if (const auto* l = std::get_if<Polyline>(&frame.items[i])) {
+      if (l->style.color == Magenta && l->points.size() > 100) trochoid = static_cast<long>(i);
+      if (l->style.color == Red && l->points.size() > 100) dog = static_cast<long>(i);
+    }
+  ASSERT_GE(dog, 0);
+  EXPECT_GT(trochoid, dog);
+}
+
+// Figure 2.24: a body is drawn as large as the region in which the comet crashes into it, so the
+// comet never passes through a drawn planet or the sun before it crashes.
+TEST(CometsFate, TheCometCrashesWhereItReachesABody) {
+  for (std::uint64_t seed : {20260101u, 1u, 2u, 3u}) {
+    SetRandomSeed(seed);
+    SceneRunner runner = Runner("comets_fate");
+    runner.Start();
+    for (int k = 1; k <= 600; ++k) {
+      const Frame& frame = runner.DrawFrame(k);
+      if (HasText(frame, "crashed")) break;
+      const P2d comet = TheMark(frame, Black, 0.15);
+      for (const auto& item : frame.items)
+        if (const auto* a = std::get_if<CircleArc>(&item))
+          if (a->filled && (a->style.color == Blue || a->style.color == Orange)) {
+            ASSERT_GT(comet.Distance(a->center), a->radius) << "seed " << seed << " frame " << k;
+          }
+    }
+  }
+  SetRandomSeed(20260101);
+}
+
+// The default hunt ends within the scene's frames, so that the animation shows it to its end.
+TEST(RabbitAndDogs, TheDefaultHuntEndsWithinTheScenesFrames) {
+  SceneRunner runner = Runner("rabbit_and_dogs");
+  runner.Start();
+  const int frames = runner.Info().frames;
+  const Frame& frame = runner.DrawFrame(frames - 20);
+  EXPECT_TRUE(HasLabel(frame, "HIT") || HasLabel(frame, "SAFE"));
+}
+
+// The wave fronts are there from the first frame, the gallery's picture.
+TEST(Wavefront, TheFirstFrameShowsTheFronts) {
+  SceneRunner runner = Runner("wavefront");
+  runner.Start();
+  int fronts = 0;
+  for (const auto& item : runner.DrawFrame(1).items)
+    if (const auto* l = std::get_if<Polyline>(&item)) fronts += l->style.color == Blue && l->points.size() == 240;
+  EXPECT_GE(fronts, 17);
+}
+
+// The names the text gives the points.
+TEST(Mechanisms, ThePointsTheTextNamesAreLabelled) {
+  const std::vector<std::pair<const char*, std::vector<const char*>>> scenes = {
+      {"fourbar", {"L", "A", "B", "M"}},
+      {"pulley_block1", {"D", "M1", "M2", "S", "F"}},
+      {"perspectograph", {"M", "N", "O1", "O2", "P1", "P2", "R1", "R2", "s", "F", "F'"}}};
+  for (const auto& [scene, names] : scenes) {
+    SceneRunner runner = Runner(scene);
+    runner.Start();
+    const Frame& frame = runner.DrawFrame(1);
+    for (const char* name : names) EXPECT_TRUE(HasLabel(frame, name)) << scene << ": " << name;
+  }
+}
+
+// Figure 2.27: the linkage is the rhombus mechanism — R1R2 = P1P2, the rhombi's sides all of the
+// one length, and r2's sides at R2 normal to r1's.
+TEST(Perspectograph, TheRhombiAreJointedAsInFigure227) {
+  SceneRunner runner = Runner("perspectograph");
+  runner.Start();
+  for (int k : {1, 100, 200}) {
+    const Frame& frame = runner.DrawFrame(k);
+    const auto sides = Segments(frame, Black, static_cast<float>(THICK));
+    ASSERT_EQ(sides.size(), 8u);
+    for (const auto& [a, b] : sides) EXPECT_NEAR(a.Distance(b), 0.9 * 3.5, 1e-9) << "frame " << k;
+    const auto sliders = Segments(frame, DarkBlue, static_cast<float>(VERY_THICK));
+    ASSERT_EQ(sliders.size(), 2u);
+    EXPECT_NEAR(sliders[0].first.Distance(sliders[1].first), sliders[0].second.Distance(sliders[1].second), 1e-9);
+    // r1 = R1 V R2 W and r2 = R2 V2 N W2: the sides at R2 = sliders[1].second
+    const P2d r2 = sliders[1].second;
+    std::vector<V2d> at_r2;
+    for (const auto& [a, b] : sides) {
+      if (a.IsNear(r2, 1e-9)) at_r2.push_back(b - a);
+      if (b.IsNear(r2, 1e-9)) at_r2.push_back(a - b);
+    }
+    ASSERT_EQ(at_r2.size(), 4u);
+    int normal = 0;
+    for (std::size_t i = 0; i < 4; ++i)
+      for (std::size_t j = 0; j < i; ++j) normal += std::fabs(at_r2[i] * at_r2[j]) < 1e-9;
+    EXPECT_GE(normal, 2) << "frame " << k;
+  }
+}
+
+}  // namespace
+}  // namespace og

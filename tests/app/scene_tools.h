@@ -1,8 +1,10 @@
 // Test tools shared by the scene tests: a runner for a gallery scene, and what its frames show.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -24,6 +26,32 @@ inline std::vector<P2d> Marks(const Frame& frame, const Color& col, Real radius)
     if (const auto* a = std::get_if<CircleArc>(&item))
       if (a->filled && a->style.color == col && std::fabs(a->radius - radius) < 1e-12) points.push_back(a->center);
   return points;
+}
+
+// Whether the frame holds a text item that reads exactly `text` (a label).
+inline bool HasLabel(const Frame& frame, const std::string& text) {
+  for (const auto& item : frame.items)
+    if (const auto* t = std::get_if<Text>(&item))
+      if (t->text == text) return true;
+  return false;
+}
+
+// The distance of p from the segment ab.
+inline Real DistanceToSegment(const P2d& p, const P2d& a, const P2d& b) {
+  const V2d ab = b - a;
+  const Real l2 = ab.SquaredLength();
+  const Real t = l2 > 0 ? std::clamp((p - a) * ab / l2, Real(0), Real(1)) : 0;
+  return p.Distance(a + t * ab);
+}
+
+// The two-point polylines (segments) of a colour and line weight, in the plane.
+inline std::vector<std::pair<P2d, P2d>> Segments(const Frame& frame, const Color& col, float weight) {
+  std::vector<std::pair<P2d, P2d>> segments;
+  for (const auto& item : frame.items)
+    if (const auto* l = std::get_if<Polyline>(&item))
+      if (l->style.color == col && l->style.weight == weight && l->points.size() == 2)
+        segments.emplace_back(l->points[0].XY(), l->points[1].XY());
+  return segments;
 }
 
 }  // namespace og::scene_tools

@@ -6,6 +6,7 @@
 #include "og/canvas/clip_segment.h"
 #include "og/canvas/l_system.h"
 #include "og/core/error.h"
+#include "og/core/rand_num.h"
 #include "og/draw/frame.h"
 #include "og/geo2d/koch_fractal.h"
 
@@ -175,6 +176,41 @@ TEST(LSystem, KochRulesGiveTheKochFractalsPoints) {
     ASSERT_EQ(static_cast<int>(points.size()), fractal.Size()) << generations;
     for (int i = 0; i < fractal.Size(); ++i) ASSERT_TRUE(points[i].XY().IsNear(fractal.GetPoint(i), 1e-9)) << i;
   }
+}
+
+// Points gives the very lines Draw draws (here unclipped, window = viewport), also for a random
+// plant when the random numbers restart from the same seed: the lecture's automatic window.
+TEST(LSystem, PointsAreTheEndsOfTheLinesDrawDraws) {
+  LSystem bush("F", 22);
+  bush.AddRule('F', "FF-[-F+F+F]+[+F-F-F]");
+  TurtleOptions options;
+  options.step = 2;
+  options.angle_jitter = 10;
+  options.length_jitter = 0.3;
+  RandNum random(-1, 1);
+  random.Seed(11);
+  const std::vector<P2d> points = bush.Points(P2d(300, 5), 90, 3, options, &random);
+  Frame frame;
+  ScopedFrame scope(frame);
+  Canvas canvas(640, 480);
+  canvas.setWindow(-1000, 1000, -1000, 1000);
+  canvas.setViewport(-1000, 1000, -1000, 1000);
+  canvas.moveTo(300, 5);
+  canvas.turnTo(90);
+  random.Seed(11);
+  bush.Draw(canvas, 3, options, &random);
+  std::vector<P2d> drawn;
+  for (const auto& item : frame.items)
+    if (const auto* l = std::get_if<Polyline>(&item))
+      for (std::size_t i = 0; i + 1 < l->points.size(); ++i) {
+        drawn.push_back(l->points[i].XY());
+        drawn.push_back(l->points[i + 1].XY());
+      }
+  ASSERT_EQ(drawn.size(), points.size());
+  EXPECT_EQ(points.size(), 2 * 8u * 8u * 8u);  // F → 8 F, three times
+  for (std::size_t i = 0; i < points.size(); ++i) ASSERT_TRUE(drawn[i].IsNear(points[i], 1e-9)) << i;
+  const RealRect e = Extent(points);
+  EXPECT_NEAR(e.b, 5, 1e-12);  // the bush grows up from its root
 }
 
 TEST(LSystem, BadInputIsAnError) {

@@ -220,3 +220,34 @@ TEST(ClassCurve2d, TheClassCurveOfTwoHomotheticCirclesIsAConic) {
 
 }  // namespace
 }  // namespace og
+
+namespace og {
+namespace {
+
+// The tangents of a circle of radius 2, with a parameter that turns them through nearly a half
+// turn on a stretch of about 1/1000 at u = 1 — as rays reflected again and again in a conic do
+// (conic_caustic): difference quotients of the usual step span that stretch.
+class FastTurningTangents : public ClassCurve2d {
+ public:
+  static Real Theta(Real u) { return u + 1.5 * std::atan((u - 1) / 5e-4); }
+  StrL2d Tangent(Real u) override {
+    const Real t = Theta(u);
+    return StrL2d(P2d(2 * std::cos(t), 2 * std::sin(t)), V2d(-std::sin(t), std::cos(t)));
+  }
+};
+
+TEST(ClassCurve2d, TangentsThatTurnFastOnAShortStretchStillGiveTheirEnvelope) {
+  FastTurningTangents c;
+  c.Def(Blue, 100, 0, 2 * PI);
+  int checked = 0;
+  for (Real u = 0.99; u < 1.01; u += 1.3e-4) {
+    const P2d p = c.CurvePoint(u);
+    const P2d contact(2 * std::cos(FastTurningTangents::Theta(u)), 2 * std::sin(FastTurningTangents::Theta(u)));
+    EXPECT_LT(p.Distance(contact), 1e-6) << "u " << u;
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+}  // namespace
+}  // namespace og
