@@ -9,6 +9,8 @@ P2d Dog, Cat1, Cat2, M1, M2;
 Real VelCat1, VelCat2, VelDog;  // degrees a frame about M1, M2; the dog's step
 PathCurve2d DogPath, Cat1Path, Cat2Path;
 TextureMap DogMap, CatMap;
+Circ2d Run1, Run2;  // the circles the cats run on
+Real Xmin, Xmax, Ymin, Ymax;  // the window: the cats' circles and the dog's start, with room
 Rect2d DogRect, Cat1Rect, Cat2Rect;
 const Real DogW = 2.6, DogH = 1.95, CatW = 1.8, CatH = 1.8;
 
@@ -43,11 +45,22 @@ void Scene::Init( )
   Cat1Rect.Translate( Cat1.x - 0.5 * CatW, Cat1.y );
   Cat2Rect.Def( NoColor, CatW, CatH );
   Cat2Rect.Translate( Cat2.x - 0.5 * CatW, Cat2.y );
+  // the window holds this chase, not every possible one: the cats' circles, the dog's start
+  // (the dog only comes closer), room for the pictures above the points and for the caption
+  const Real r1 = Cat1.Distance( M1 ), r2 = Cat2.Distance( M2 );
+  Run1.Def( LightBlue, M1, r1 );
+  Run2.Def( LightGreen, M2, r2 );
+  Xmin = fmin( fmin( M1.x - r1, M2.x - r2 ), Dog.x ) - 1.5;
+  Xmax = fmax( fmax( M1.x + r1, M2.x + r2 ), Dog.x ) + 1.5;
+  Ymin = fmin( fmin( M1.y - r1, M2.y - r2 ), Dog.y ) - 0.8;
+  Ymax = fmax( fmax( M1.y + r1, M2.y + r2 ), Dog.y ) + 3.2;
   AllowRestart( );
 }
 
 void Scene::Draw( )
 {
+  Run1.Draw( THIN );
+  Run2.Draw( THIN );
   Cat1Path.Draw( THIN );
   Cat2Path.Draw( THIN );
   DogPath.Draw( MEDIUM );
@@ -59,7 +72,7 @@ void Scene::Draw( )
   Cat1Rect.ShadeWithTexture( CatMap );
   Cat2Rect.ShadeWithTexture( CatMap );
   DogRect.ShadeWithTexture( DogMap );
-  PrintString( Black, -12.5, 9.0, "the dog runs towards both cats (seed %llu)", (unsigned long long) RandomSeed( ) );
+  PrintString( Black, Xmin + 0.3, Ymax - 0.6, "the dog runs towards both cats (seed %llu)", (unsigned long long) RandomSeed( ) );
 }
 
 void Scene::Animate( )
@@ -96,6 +109,6 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    xyCoordinates( -13.0, 13.0, -9.0, 9.5 );
+    xyCoordinates( Xmin, Xmax, Ymin, Ymax );
   }
 }

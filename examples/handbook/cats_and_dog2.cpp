@@ -9,6 +9,8 @@ P2d Dog, Cat1, Cat2, M1, M2, O;
 Real VelCat1, VelCat2, VelDog;
 PathCurve2d DogPath, MPath;
 TextureMap DogMap, CatMap;
+Circ2d Run1, Run2;  // the circles the cats run on
+Real Xmin, Xmax, Ymin, Ymax;  // the window: the cats' circles and the dog's start, with room
 Rect2d DogRect, Cat1Rect, Cat2Rect;
 const Real DogW = 2.6, DogH = 1.95, CatW = 1.8, CatH = 1.8;
 const int Delay = 150;  // frames before the dog's path is drawn
@@ -42,6 +44,15 @@ void Scene::Init( )
   DogRect.Def( NoColor, DogW, DogH );
   Cat1Rect.Def( NoColor, CatW, CatH );
   Cat2Rect.Def( NoColor, CatW, CatH );
+  // the window holds this chase, not every possible one: the cats' circles, the dog's start
+  // (the dog only comes closer), room for the pictures above the points and for the caption
+  const Real r1 = Cat1.Distance( M1 ), r2 = Cat2.Distance( M2 );
+  Run1.Def( LightBlue, M1, r1 );
+  Run2.Def( LightGreen, M2, r2 );
+  Xmin = fmin( fmin( M1.x - r1, M2.x - r2 ), Dog.x ) - 1.5;
+  Xmax = fmax( fmax( M1.x + r1, M2.x + r2 ), Dog.x ) + 1.5;
+  Ymin = fmin( fmin( M1.y - r1, M2.y - r2 ), Dog.y ) - 0.8;
+  Ymax = fmax( fmax( M1.y + r1, M2.y + r2 ), Dog.y ) + 3.2;
   AllowRestart( );
 }
 
@@ -53,6 +64,8 @@ void PlaceOn( Rect2d &rect, const P2d &P, Real w )
 
 void Scene::Draw( )
 {
+  Run1.Draw( THIN );
+  Run2.Draw( THIN );
   const P2d M = 0.5 * ( Cat1 + Cat2 );
   const P2d C2s = O + ( Cat2 - M2 );   // the rod M2C2 translated to O
   const P2d C1s = C2s + ( Cat1 - M1 ); // the rod M1C1 translated to its end
@@ -79,7 +92,7 @@ void Scene::Draw( )
   Cat1Rect.ShadeWithTexture( CatMap );
   Cat2Rect.ShadeWithTexture( CatMap );
   DogRect.ShadeWithTexture( DogMap );
-  PrintString( Black, -12.5, 9.0, "M, the cats' midpoint, runs on a trochoid; the dog follows it" );
+  PrintString( Black, Xmin + 0.3, Ymax - 0.6, "M, the cats' midpoint, runs on a trochoid; the dog follows it" );
 }
 
 void Scene::Animate( )
@@ -108,6 +121,6 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    xyCoordinates( -13.0, 13.0, -9.0, 9.5 );
+    xyCoordinates( Xmin, Xmax, Ymin, Ymax );
   }
 }

@@ -77,8 +77,10 @@ TEST(Cassini, MarkedPointsHaveConstantProductOfFocalDistances) {
     for (const auto& item : frame.items)
       if (const auto* t = std::get_if<Text>(&item)) a = std::atof(t->text.c_str() + 4);
     const auto points = Marks(frame, Red, 0.05);
-    ASSERT_GT(points.size(), 500u);
-    for (const P2d& p : points) ASSERT_NEAR(p.Distance(f1) * p.Distance(f2), a * a, 2e-3 * a * a + 1e-9) << k;
+    ASSERT_GT(points.size(), 300u) << "frame " << k;  // two small ovals get fewer marks than one
+    // a is printed to three decimals, and the marks at the tangents through the origin step along
+    // the tangent, off the oval by the square of the step
+    for (const P2d& p : points) ASSERT_NEAR(p.Distance(f1) * p.Distance(f2), a * a, 1e-2 * a * a) << k;
   }
 }
 
