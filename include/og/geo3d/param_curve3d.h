@@ -12,6 +12,8 @@
 
 namespace og {
 
+class Circ3d;
+
 class ParamCurve3d {
  public:
   Real u1 = 0, u2 = 1;  // the parameter interval (handbook names)
@@ -43,6 +45,32 @@ class ParamCurve3d {
   Real Torsion(Real u);    // og::Error where the curvature vanishes
   P3d CurvatureCenter(Real u);
   Real ArcLength(Real a, Real b, int accuracy = 300);
+
+  // The differential geometry of space curves (handbook 5.3; defined in param_curve3d_frenet.cpp).
+  // The moving (Frenet) frame: unit tangent, principal normal and binormal; og::Error where the
+  // curve has no osculating plane.
+  void FrenetFrame(Real u, V3d& tangent, V3d& normal, V3d& binormal);
+  Real RadiusOfCurvature(Real u);    // ρ = 1 / κ; og::Error where the curvature vanishes
+  // dρ/ds, the change of the radius of curvature per arc length (from the third derivative).
+  Real RadiusOfCurvatureChange(Real u);
+  // The Darboux vector τ T + κ B: the angular velocity of the moving frame per arc length, the
+  // direction of the rectifying developable's generators.
+  V3d DarbouxVector(Real u);
+  Plane NormalPlane(Real u);      // through the curve point, normal to the tangent
+  Plane RectifyingPlane(Real u);  // spanned by tangent and binormal
+  // The polar axis: through the centre of curvature in the direction of the binormal (the
+  // generator of the polar developable, the envelope of the normal planes).
+  StrL3d PolarAxis(Real u);
+  // The osculating circle, in the osculating plane about the centre of curvature (n points).
+  Circ3d OsculatingCircle(const Color& col, Real u, int n = 100);
+  // The osculating sphere (four-point contact): centre P + ρ N + (ρ' / τ) B and radius
+  // sqrt( ρ² + ( ρ' / τ )² ), ρ' = dρ/ds; og::Error where the torsion vanishes (the sphere
+  // degenerates to a plane).
+  P3d OsculatingSphereCenter(Real u);
+  Real OsculatingSphereRadius(Real u);
+  // The moving frame drawn at CurvePoint( u ): tangent red, principal normal green, binormal
+  // blue, each `length` long with an arrow head.
+  void DrawFrenetFrame(Real u, Real length, ThinOrThick weight);
 
  protected:
   Real Step() const { return 1e-3 * (u2 - u1 > 0 ? u2 - u1 : 1); }
