@@ -29,9 +29,9 @@ Axonometry& Axonometry::Def(const P2d& O, const P2d& X, const P2d& Y, const P2d&
   // normal to the rays is μ² (I + c cᵀ), μ = σ2 and |c| = cot of the rays' angle with the plane.
   const Real a = row1 * row1, b = row1 * row2, c = row2 * row2;
   const Real mean = 0.5 * (a + c), root = std::sqrt(std::max(0.0, 0.25 * (a - c) * (a - c) + b * b));
-  const Real s1 = std::sqrt(mean + root), s2 = std::sqrt(std::max(0.0, mean - root));
+  const Real s2 = std::sqrt(std::max(0.0, mean - root));
   scale_ = s2;
-  angle_ = Deg(std::atan2(s2, std::sqrt(std::max(0.0, s1 * s1 - s2 * s2))));
+  angle_ = Deg(std::atan2(s2, std::sqrt(2 * root)));  // σ1² − σ2² = 2 root, without cancellation
   o_ = O;
   for (int i = 0; i < 3; ++i) e_[i] = e[i];
   return *this;

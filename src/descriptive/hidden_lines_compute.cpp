@@ -21,6 +21,7 @@ struct Triangle {
   Real inv_area = 0;            // 1 / (twice the signed area), for barycentric coordinates
   int object = 0;
   std::uint32_t face = 0;       // polyhedra: the face; surfaces: the grid cell (i, j) as i·65536 + j
+  P3d centroid;                 // in space (surfaces)
 };
 
 // A contour: where the invisibility of what lies behind can change.
@@ -42,6 +43,8 @@ struct SurfaceGrid {
   Real u1 = 0, u2 = 1, v1 = 0, v2 = 1;
   int n1 = 2, n2 = 2;
   bool closed_u = false, closed_v = false;
+  std::vector<Real> diameter;  // of each cell in space: (n1 − 1) × (n2 − 1)
+  Real Diameter(int i, int j) const { return diameter[static_cast<std::size_t>(i * (n2 - 1) + j)]; }
   int CellU(Real u) const { return std::clamp(static_cast<int>(std::floor((u - u1) / (u2 - u1) * (n1 - 1))), 0, n1 - 2); }
   int CellV(Real v) const { return std::clamp(static_cast<int>(std::floor((v - v1) / (v2 - v1) * (n2 - 1))), 0, n2 - 2); }
   bool Near(int i, int j, int ci, int cj) const {
@@ -63,32 +66,53 @@ class Scene {
   std::vector<SurfaceGrid> grids;  // by object (unused entries for other kinds)
   std::vector<bool> is_surface;
 
-  void AddTriangle(const ImagePoint& a, const ImagePoint& b, const ImagePoint& c, int object, std::uint32_t face) {
+  void AddTriangle(const ImagePoint& a, const ImagePoint& b, const ImagePoint& c, int object, std::uint32_t face,
+                   const P3d& centroid = P3d()) {
     const Real area = Cross2(b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y);
     const Real size = std::max({std::fabs(b.x - a.x), std::fabs(b.y - a.y), std::fabs(c.x - a.x), std::fabs(c.y - a.y)});
     if (!(std::fabs(area) > 1e-12 * size * size)) return;  // seen edge-on: it covers nothing
     Triangle t;
-    t.a = a, t.b = b, t.c = c;
+    t.a = a, t.b = area > 0 ? b : c, t.c = area > 0 ? c : b;  // counter-clockwise
     // The plane through the three image points: solve q = qa x + qb y + qc.
     t.qa = Cross2(b.q - a.q, b.y - a.y, c.q - a.q, c.y - a.y) / area;
     t.qb = Cross2(b.x - a.x, b.q - a.q, c.x - a.x, c.q - a.q) / area;
     t.qc = a.q - t.qa * a.x - t.qb * a.y;
-    t.inv_area = 1 / area;
+    t.inv_area = 1 / std::fabs(area);
     t.x1 = std::min({a.x, b.x, c.x}), t.x2 = std::max({a.x, b.x, c.x});
     t.y1 = std::min({a.y, b.y, c.y}), t.y2 = std::max({a.y, b.y, c.y});
     t.qmax = std::max({a.q, b.q, c.q});
     t.object = object;
     t.face = face;
+    t.centroid = centroid;
     triangles.push_back(t);
   }
 };
 
-// Whether (x, y) lies inside the triangle by more than a relative margin.
-bool Inside(const Triangle& t, Real x, Real y, Real margin) {
+// Whether (x, y) lies in the triangle (counter-clockwise). Each edge's function is computed with
+// its ends in a fixed order, so the two triangles of a shared edge get exactly opposite values,
+// and points on an edge belong to the triangle for which it is a left or top edge: a point on an
+// inner edge of a face is covered once, never twice or not at all.
+bool OnInside(const ImagePoint& p, const ImagePoint& q, Real x, Real y) {
+  const bool swap = p.x > q.x || (p.x == q.x && p.y > q.y);
+  const ImagePoint& a = swap ? q : p;
+  const ImagePoint& b = swap ? p : q;
+  Real e = Cross2(b.x - a.x, b.y - a.y, x - a.x, y - a.y);
+  if (swap) e = -e;
+  if (e != 0) return e > 0;
+  const Real dx = q.x - p.x, dy = q.y - p.y;
+  return dy < 0 || (dy == 0 && dx < 0);  // a left or a top edge (y up, counter-clockwise)
+}
+
+bool Inside(const Triangle& t, Real x, Real y) {
+  return OnInside(t.a, t.b, x, y) && OnInside(t.b, t.c, x, y) && OnInside(t.c, t.a, x, y);
+}
+
+// Inside or on the border, with a relative margin (for piercing points).
+bool Touches(const Triangle& t, Real x, Real y, Real margin) {
   const Real w0 = Cross2(t.b.x - x, t.b.y - y, t.c.x - x, t.c.y - y) * t.inv_area;
   const Real w1 = Cross2(t.c.x - x, t.c.y - y, t.a.x - x, t.a.y - y) * t.inv_area;
   const Real w2 = 1 - w0 - w1;
-  return w0 > margin && w1 > margin && w2 > margin;
+  return w0 >= -margin && w1 >= -margin && w2 >= -margin;
 }
 
 // A uniform grid over the image; cells hold the triangles and contours whose boxes meet them.
@@ -211,28 +235,111 @@ const std::vector<HiddenLines::Piece>& HiddenLines::Run(const Projector& project
       g.closed_v = seam(false);
       scene.is_surface.resize(objects_.size(), false);
       scene.is_surface[oi] = true;
+      // Closed: every border is a seam or collapses to a point (a pole). Then, as for solids, only
+      // the triangles turned toward the eye hide — those turned like the nearest one.
+      auto collapsed = [&](bool fixed_u, int k) {
+        const int m = fixed_u ? o.n2 : o.n1;
+        const P3d& first = space[static_cast<std::size_t>(fixed_u ? k * o.n2 : k)];
+        for (int t = 1; t < m; ++t)
+          if (space[static_cast<std::size_t>(fixed_u ? k * o.n2 + t : t * o.n2 + k)].Distance(first) > 1e-9 * (1 + scale)) return false;
+        return true;
+      };
+      const bool closed = (g.closed_u || (collapsed(true, 0) && collapsed(true, o.n1 - 1))) &&
+                          (g.closed_v || (collapsed(false, 0) && collapsed(false, o.n2 - 1)));
+      const auto at = [&](int a, int b) { return image[static_cast<std::size_t>(a * o.n2 + b)]; };
+      const auto sp = [&](int a, int b) { return space[static_cast<std::size_t>(a * o.n2 + b)]; };
+      auto orientation = [&](const ImagePoint& a, const ImagePoint& b, const ImagePoint& c) {
+        return Cross2(b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y);
+      };
+      int front = 0;  // 0: both sides hide
+      if (closed) {
+        Real nearest = -1e300;
+        for (int i = 0; i + 1 < o.n1; ++i)
+          for (int j = 0; j + 1 < o.n2; ++j) {
+            const Real area = orientation(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+            const Real q = (at(i, j).q + at(i + 1, j).q + at(i + 1, j + 1).q) / 3;
+            if (area != 0 && q > nearest) nearest = q, front = area > 0 ? 1 : -1;
+          }
+      }
+      g.diameter.assign(static_cast<std::size_t>((o.n1 - 1) * (o.n2 - 1)), 0);
       for (int i = 0; i + 1 < o.n1; ++i)
         for (int j = 0; j + 1 < o.n2; ++j) {
-          const auto at = [&](int a, int b) { return image[static_cast<std::size_t>(a * o.n2 + b)]; };
           const auto cell = static_cast<std::uint32_t>(i * 65536 + j);
-          scene.AddTriangle(at(i, j), at(i + 1, j), at(i + 1, j + 1), object, cell);
-          scene.AddTriangle(at(i, j), at(i + 1, j + 1), at(i, j + 1), object, cell);
+          g.diameter[static_cast<std::size_t>(i * (o.n2 - 1) + j)] =
+              std::max(sp(i, j).Distance(sp(i + 1, j + 1)), sp(i + 1, j).Distance(sp(i, j + 1)));
+          const int corners[2][3][2] = {{{i, j}, {i + 1, j}, {i + 1, j + 1}}, {{i, j}, {i + 1, j + 1}, {i, j + 1}}};
+          for (const auto& c : corners) {
+            const ImagePoint a = at(c[0][0], c[0][1]), b = at(c[1][0], c[1][1]), d = at(c[2][0], c[2][1]);
+            if (front != 0 && orientation(a, b, d) * front <= 0) continue;  // turned away
+            const P3d centroid((sp(c[0][0], c[0][1]).ToVector() + sp(c[1][0], c[1][1]).ToVector() + sp(c[2][0], c[2][1]).ToVector()) / 3);
+            scene.AddTriangle(a, b, d, object, cell, centroid);
+          }
         }
-      // The silhouette for the view, and the border curves that are not seams.
-      const int line = new_line(o);
-      for (const auto& chain : s.ContourParameters(camera)) {
+      // The silhouette for the view. On the surface it is a set of closed curves (its cusps are
+      // cusps of the image only), but the grid search ends chains at seams and poles: ends that
+      // are close in space are joined, the joining segment taking the parameters of one end.
+      Real cell = 0;
+      for (Real dm : g.diameter) cell = std::max(cell, dm);
+      struct SilhouetteChain {
         std::vector<P3d> points;
-        points.reserve(chain.size());
-        for (const P2d& uv : chain) points.push_back(s.Point(uv.x, uv.y));
-        const bool closed = chain.size() > 2 && points.front().Distance(points.back()) < 1e-9 * (1 + scale);
-        if (closed) {
-          points.pop_back();
-          auto uv = chain;
-          uv.pop_back();
-          add_chain(points, true, line, object, true, &uv);
-        } else {
-          add_chain(points, false, line, object, true, &chain);
+        std::vector<P2d> uv;
+        bool closed = false;
+      };
+      std::vector<SilhouetteChain> chains;
+      for (const auto& c : s.ContourParameters(camera)) {
+        SilhouetteChain chain;
+        for (const P2d& uv : c) {
+          const P3d p = s.Point(uv.x, uv.y);
+          if (!chain.points.empty() && chain.points.back().Distance(p) <= 1e-12 * (1 + scale)) continue;
+          chain.points.push_back(p);
+          chain.uv.push_back(uv);
         }
+        if (chain.points.size() >= 2) chains.push_back(std::move(chain));
+      }
+      for (bool joined = true; joined;) {
+        joined = false;
+        Real best = 3 * cell;
+        std::size_t bi = 0, bj = 0;
+        bool bi_front = false, bj_front = false;
+        for (std::size_t i = 0; i < chains.size(); ++i) {
+          if (chains[i].closed) continue;
+          for (std::size_t j = i; j < chains.size(); ++j) {
+            if (chains[j].closed) continue;
+            for (bool fi : {false, true})
+              for (bool fj : {false, true}) {
+                if (i == j && fi == fj) continue;
+                const P3d& a = fi ? chains[i].points.front() : chains[i].points.back();
+                const P3d& b = fj ? chains[j].points.front() : chains[j].points.back();
+                if (a.Distance(b) < best) best = a.Distance(b), bi = i, bj = j, bi_front = fi, bj_front = fj;
+              }
+          }
+        }
+        if (best >= 3 * cell) break;
+        joined = true;
+        if (bi == bj) {
+          chains[bi].closed = true;  // its ends meet
+          continue;
+        }
+        SilhouetteChain& a = chains[bi];
+        SilhouetteChain b = std::move(chains[bj]);
+        chains.erase(chains.begin() + static_cast<std::ptrdiff_t>(bj));
+        if (bi_front) std::reverse(a.points.begin(), a.points.end()), std::reverse(a.uv.begin(), a.uv.end());
+        if (!bj_front) std::reverse(b.points.begin(), b.points.end()), std::reverse(b.uv.begin(), b.uv.end());
+        // a now ends where b starts; the joining segment carries a's last parameters (b's first
+        // point comes twice, the empty segment between the copies is skipped).
+        a.points.push_back(b.points.front());
+        a.uv.push_back(a.uv.back());
+        a.points.insert(a.points.end(), b.points.begin(), b.points.end());
+        a.uv.insert(a.uv.end(), b.uv.begin(), b.uv.end());
+      }
+      const int line = new_line(o);
+      for (auto& chain : chains) {
+        if (chain.closed && chain.points.size() > 2) {
+          // The closing segment takes the parameters of its start (it may cross a seam).
+          chain.points.push_back(chain.points.front());
+          chain.uv.push_back(chain.uv.back());
+        }
+        add_chain(chain.points, false, line, object, true, &chain.uv);
       }
       if (o.border) {
         const int m = 4 * std::max(o.n1, o.n2);
@@ -367,7 +474,7 @@ const std::vector<HiddenLines::Piece>& HiddenLines::Run(const Projector& project
       const Real f0 = e.a.q - (t.qa * e.a.x + t.qb * e.a.y + t.qc), f1 = e.b.q - (t.qa * e.b.x + t.qb * e.b.y + t.qc);
       if (!(f0 * f1 < 0)) continue;
       const Real s = f0 / (f0 - f1);
-      if (s > eps_s && s < 1 - eps_s && Inside(t, e.a.x + s * dx, e.a.y + s * dy, -margin)) cuts.push_back(s);
+      if (s > eps_s && s < 1 - eps_s && Touches(t, e.a.x + s * dx, e.a.y + s * dy, margin)) cuts.push_back(s);
     }
     std::sort(cuts.begin(), cuts.end());
     // Cuts closer than the tolerance are one.
@@ -392,9 +499,13 @@ const std::vector<HiddenLines::Piece>& HiddenLines::Run(const Projector& project
       const Real s = 0.5 * (cuts[k] + cuts[k + 1]);
       const Real x = e.a.x + s * dx, y = e.a.y + s * dy, q = e.a.q + s * dq;
       int ci = 0, cj = 0;
+      P3d m;
+      Real reach = 0;  // same-surface triangles this close in space cannot hide the point
       if (g) {
         ci = g->CellU(e.u0 + s * (e.u1 - e.u0));
         cj = g->CellV(e.v0 + s * (e.v1 - e.v0));
+        m = point_at(s);
+        reach = 2 * g->Diameter(ci, cj);
       }
       int invisibility = 0;
       for (std::uint32_t i : grid.tris_[grid.Cell(x, y)]) {
@@ -403,10 +514,12 @@ const std::vector<HiddenLines::Piece>& HiddenLines::Run(const Projector& project
         if (x < t.x1 || x > t.x2 || y < t.y1 || y > t.y2) continue;
         if (t.object == e.object) {
           if (static_cast<int>(t.face) == e.face1 || static_cast<int>(t.face) == e.face2) continue;
-          if (g && g->Near(static_cast<int>(t.face >> 16), static_cast<int>(t.face & 0xffff), ci, cj)) continue;
+          if (g && (g->Near(static_cast<int>(t.face >> 16), static_cast<int>(t.face & 0xffff), ci, cj) ||
+                    t.centroid.Distance(m) < reach))
+            continue;
         }
         if (!(t.qa * x + t.qb * y + t.qc > q + eps_q)) continue;
-        if (Inside(t, x, y, margin)) ++invisibility;
+        if (Inside(t, x, y)) ++invisibility;
       }
       if (invisibility != run_invisibility) {
         if (run_invisibility >= 0) pieces_.push_back({e.line, point_at(run_start), point_at(cuts[k]), run_invisibility});

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "og/core/error.h"
+#include "og/geo3d/box.h"
 
 namespace og {
 
@@ -110,6 +111,14 @@ Polyhedron& Polyhedron::Def(const Color& col, std::vector<P3d> vertices, std::ve
 }
 
 Polyhedron& Polyhedron::Def(const Color& col, const O3d& solid) { return Def(col, solid.Vertices(), solid.Faces()); }
+
+Polyhedron& Polyhedron::Def(const Color& col, const Box& box) {
+  // Corner i has x, y, z from bits 0, 1, 2 of i; the faces run counter-clockwise from outside.
+  static constexpr std::uint32_t kFaces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  std::vector<Face> faces;
+  for (const auto& f : kFaces) faces.push_back({f[0], f[1], f[2], f[3]});
+  return Def(col, std::vector<P3d>(box.Corners().begin(), box.Corners().end()), std::move(faces));
+}
 
 Polyhedron& Polyhedron::DefPrism(const Color& col, const std::vector<P2d>& base, Real height) {
   if (base.size() < 3) throw Error("Polyhedron::DefPrism: the base needs at least three vertices");
@@ -226,7 +235,7 @@ std::vector<std::pair<Real, Real>> Intervals(const std::vector<P3d>& v, const Fa
   return out;
 }
 
-void Box(const std::vector<P3d>& v, const Face& f, P3d& lo, P3d& hi) {
+void FaceBox(const std::vector<P3d>& v, const Face& f, P3d& lo, P3d& hi) {
   lo = hi = v[f[0]];
   for (std::uint32_t i : f) {
     const P3d& p = v[i];
@@ -244,11 +253,11 @@ std::vector<std::vector<P3d>> Penetration(const O3d& a, const O3d& b) {
   std::vector<std::pair<P3d, P3d>> segments;
   for (const Face& fa : a.Faces()) {
     P3d alo, ahi;
-    Box(va, fa, alo, ahi);
+    FaceBox(va, fa, alo, ahi);
     const Plane pa(va[fa[0]], FaceNormalOf(va, fa));
     for (const Face& fb : b.Faces()) {
       P3d blo, bhi;
-      Box(vb, fb, blo, bhi);
+      FaceBox(vb, fb, blo, bhi);
       if (alo.x > bhi.x + tolerance || blo.x > ahi.x + tolerance || alo.y > bhi.y + tolerance || blo.y > ahi.y + tolerance ||
           alo.z > bhi.z + tolerance || blo.z > ahi.z + tolerance)
         continue;

@@ -159,12 +159,13 @@ TEST(SpaceCurve, SphericalIndicatricesRunAtTheSpeedOfCurvatureAndTorsion) {
 }
 
 TEST(SpaceCurve, EvolutesMeetTheCurveAtRightAnglesAndLieOnThePolarDevelopable) {
-  SphericalCurve s;
-  s.Def(Black, 200, 0, 2);
+  // (Not a spherical curve: there one evolute shrinks to the sphere's centre.)
+  TwistedCubic s;
+  s.Def(Black, 200, -1, 1);
   for (Real c : {0.0, 30.0, -50.0}) {
     AssociatedCurve3d e;
     e.DefEvolute(Green, s, c);
-    for (Real t = 0.1; t < 1.9; t += 0.2) {
+    for (Real t = -0.9; t < 0.95; t += 0.2) {
       const P3d E = e.CurvePoint(t), P = s.CurvePoint(t);
       if (!std::isfinite(E.x)) continue;
       const V3d toCurve = (P - E).Normalized();

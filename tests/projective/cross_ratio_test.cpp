@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "og/core/error.h"
 #include "random_projective.h"
@@ -11,7 +12,11 @@
 namespace og {
 namespace {
 
-std::string Show(const P2d& p) { return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")"; }
+std::string Show(const P2d& p) {
+  std::ostringstream out;
+  out << "(" << p.x << ", " << p.y << ")";
+  return out.str();
+}
 
 TEST(CrossRatio, DefinitionOnALine) {
   // (A, B; C, D) = (AC · BD) / (BC · AD) with A = 0, B = 1, C = 2, D = 4: (2 · 3) / (1 · 4).

@@ -9,6 +9,8 @@
 
 namespace og {
 
+class Box;
+
 class Polyhedron : public O3d {
  public:
   // Faces of vertex indices (from 0), counter-clockwise from outside; og::Error (naming the
@@ -16,6 +18,7 @@ class Polyhedron : public O3d {
   // coordinate.
   Polyhedron& Def(const Color& col, std::vector<P3d> vertices, std::vector<Face> faces);
   Polyhedron& Def(const Color& col, const O3d& solid);  // a copy of any polyhedral object
+  Polyhedron& Def(const Color& col, const Box& box);    // the box as six faces
   // The prism over a polygon of the plane z = 0 (counter-clockwise, convex or not) up to height h.
   Polyhedron& DefPrism(const Color& col, const std::vector<P2d>& base, Real height);
 
