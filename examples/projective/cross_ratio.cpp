@@ -45,7 +45,7 @@ void Scene::Init( )
   Z1( -13, 5 );
   Z2( -3, 9 );
   Phi = 0;
-  HA( 3, -8 ); HB( 17, -8 ); HC( 7, -8 );
+  HA( 7, -8 ); HB( 18, -8 ); HC( 9, -8 );
   Psi = 0;
   AllowRestart( );
 }
@@ -54,7 +54,7 @@ void Scene::Draw( )
 {
   // --- left: the cross ratio survives two perspectivities
   StrL2d g1( P2d( -12, -2 ), V2d( cos( Arc( 20 + Phi ) ), sin( Arc( 20 + Phi ) ) ) );
-  StrL2d g2( P2d( -4, 3 ), V2d( cos( Arc( 100 + 0.5 * Phi ) ), sin( Arc( 100 + 0.5 * Phi ) ) ) );
+  StrL2d g2( P2d( -8.5, 2 ), V2d( cos( Arc( 170 + 12 * sin( Arc( Phi ) ) ) ), sin( Arc( 170 + 12 * sin( Arc( Phi ) ) ) ) ) );
   P2d A1 = Project( Z1, A, g1 ), B1 = Project( Z1, B, g1 ), C1 = Project( Z1, C, g1 ), D1 = Project( Z1, D, g1 );
   P2d A2 = Project( Z2, A1, g2 ), B2 = Project( Z2, B1, g2 ), C2 = Project( Z2, C1, g2 ), D2 = Project( Z2, D1, g2 );
 
@@ -78,14 +78,15 @@ void Scene::Draw( )
   C.AttachString( Black, -0.4, -1.2, "C" );
   D.AttachString( Black, -0.4, -1.2, "D" );
   StrL2d a( Z1, A ), b( Z1, B ), c( Z1, C ), d( Z1, D );
-  PrintString( Red, -19, 10.5, "(a, b; c, d) of the rays from Z1: %.4f", CrossRatio( a, b, c, d ) );
-  PrintString( Black, -19, 9, "(A, B; C, D) = (AC BD) / (BC AD)" );
+  PrintString( Black, -19, 10.5, "(A, B; C, D) = (AC BD) / (BC AD) under perspectivities" );
+  PrintString( Red, -19, -11.3, "(a, b; c, d) of the rays from Z1: %.4f", CrossRatio( a, b, c, d ) );
 
   // --- right: the fourth harmonic point by a complete quadrangle K L M N whose diagonal points
   // are A (KL ∩ MN), B (KM ∩ LN) and a third one on KN; the side LM passes through C.
   StrL2d h( HA, HB );
-  P2d K( 9 + 3 * sin( Arc( Psi ) ), 7 );
-  StrL2d throughC( HC, V2d( cos( Arc( 75 + 25 * sin( Arc( 1.7 * Psi ) ) ) ), sin( Arc( 75 + 25 * sin( Arc( 1.7 * Psi ) ) ) ) ) );
+  P2d K( 9 + 1.5 * sin( Arc( Psi ) ), 2 + 0.8 * cos( Arc( Psi ) ) );
+  const Real slant = 110 + 6 * sin( Arc( 1.7 * Psi ) );
+  StrL2d throughC( HC, V2d( cos( Arc( slant ) ), sin( Arc( slant ) ) ) );
   P2d L = throughC * StrL2d( K, HA );
   P2d M = throughC * StrL2d( K, HB );
   P2d N = StrL2d( HA, M ) * StrL2d( HB, L );
@@ -105,9 +106,9 @@ void Scene::Draw( )
   M.Mark( Blue, 0.2, 0.1 );
   N.Mark( Blue, 0.2, 0.1 );
   K.AttachString( Blue, 0.4, 0.3, "K" );
-  L.AttachString( Blue, -1.2, 0.2, "L" );
+  L.AttachString( Blue, 0.4, -0.9, "L" );
   M.AttachString( Blue, 0.4, 0.2, "M" );
-  N.AttachString( Blue, 0.4, 0.2, "N" );
+  N.AttachString( Blue, -1.2, 0.3, "N" );
   HA.Mark( Black, 0.22, 0.1 );
   HB.Mark( Black, 0.22, 0.1 );
   HC.Mark( Black, 0.22, 0.1 );
@@ -117,10 +118,10 @@ void Scene::Draw( )
   HB.AttachString( Black, -0.4, -1.2, "B" );
   HC.AttachString( Black, -0.4, -1.2, "C" );
   D0.AttachString( Red, -0.4, -1.2, "D" );
-  PrintString( Black, 2, 10.5, "the fourth harmonic point D of C" );
-  PrintString( Red, 2, 9, "(A, B; C, D) = %.6f", CrossRatio( HA, HB, HC, D0 ) );
+  PrintString( Black, 4, 10.5, "the fourth harmonic point D of C" );
+  PrintString( Red, 4, -10, "(A, B; C, D) = %.6f", CrossRatio( HA, HB, HC, D0 ) );
   P2d H = HarmonicConjugate( HA, HB, HC );
-  PrintString( Gray, 2, 7.5, "HarmonicConjugate( A, B, C ): |D - D'| = %.1e", H.Distance( D0 ) );
+  PrintString( Gray, 4, -11.3, "HarmonicConjugate( A, B, C ): |D - D'| = %.1e", H.Distance( D0 ) );
 }
 
 void Scene::Animate( )

@@ -8,16 +8,16 @@ Real Phi;
 
 void Scene::Init( )
 {
-  T[ 0 ]( -9, -5 ); T[ 1 ]( -1, -7 ); T[ 2 ]( -4, 1 );
+  T[ 0 ]( 2.8, 1.3 ); T[ 1 ]( -5.3, 3.5 ); T[ 2 ]( -4.2, -3.5 );
   Phi = 0;
   AllowRestart( );
 }
 
 void Scene::Draw( )
 {
-  const P2d Z( -6 + 7 * cos( Arc( Phi ) ), 7 + 2 * sin( Arc( Phi ) ) );
+  const P2d Z( -15.8 + 4 * cos( Arc( Phi ) ), 4.4 + sin( Arc( Phi ) ) );
   DesarguesConfiguration D;
-  D.Def( Z, T, 0.45, 0.6 + 0.15 * sin( Arc( 2 * Phi ) ), 0.35 );
+  D.Def( Z, T, 0.58, 0.36 + 0.1 * sin( Arc( 2 * Phi ) ), 0.7 );
   D.Draw( Blue, Red, DarkGreen, THICK );
   const std::array<std::optional<P2d>, 3> S = D.AxisPoints( );
   const char *name[3] = { "AB, A1B1", "BC, B1C1", "CA, C1A1" };
@@ -41,9 +41,9 @@ void Scene::Draw( )
   if ( S[ 0 ] && S[ 1 ] && S[ 2 ] )
   {
     StrL2d axis( *S[ 0 ], *S[ 1 ] );
-    PrintString( DarkGreen, -19, -10, "distance of the third point from the axis: %.1e", axis.Distance( *S[ 2 ] ) );
+    PrintString( DarkGreen, -19, 9.2, "distance of the third point from the line of the other two: %.1e", axis.Distance( *S[ 2 ] ) );
   }
-  PrintString( Black, -19, 10.5, "Desargues: perspective from a point = perspective from a line" );
+  PrintString( Black, -19, 10.5, "Desargues: in perspective from a point, in perspective from a line" );
 }
 
 void Scene::Animate( )

@@ -15,11 +15,11 @@ Conic Circle;
 void Scene::Init( )
 {
   Z( 0, 9 );
-  P( -2, 1 );
-  Axis.Def( P2d( -10, -4 ), V2d( 1, 0.05 ) );
-  House[ 0 ]( -6, -3 ); House[ 1 ]( -2, -3 ); House[ 2 ]( -2, 0 ); House[ 3 ]( -4, 2 );
-  House[ 4 ]( -6, 0 ); House[ 5 ]( -6, -3 ); House[ 6 ]( -2, 0 );
-  const Real d[6] = { 1, 0, 1, -8, 2, 16 + 1 - 4 };  // (x − 4)² + (y + 1)² = 4
+  P( -2, 2 );
+  Axis.Def( P2d( -10, -6 ), V2d( 1, 0.05 ) );
+  House[ 0 ]( -9, -4 ); House[ 1 ]( -5, -4 ); House[ 2 ]( -5, -1 ); House[ 3 ]( -7, 1 );
+  House[ 4 ]( -9, -1 ); House[ 5 ]( -9, -4 ); House[ 6 ]( -5, -1 );
+  const Real d[6] = { 1, 0, 1, -12, -8, 36 + 16 - 12.25 };  // (x − 6)² + (y − 4)² = 3.5²
   Circle.Def( Blue, 200, d );
   Phi = 0;
   AllowRestart( );
@@ -27,19 +27,20 @@ void Scene::Init( )
 
 void Scene::Draw( )
 {
-  // P1 slides along the ray ZP
-  const Real t = 0.55 + 0.5 * sin( Arc( Phi ) );
-  P2d P1 = Z + ( 1 + t ) * ( P - Z );
+  // P1 slides along the ray ZP beyond the axis: the vanishing line (parallel to the axis) moves
+  // over the circle
+  const Real lambda = 2.8 + 0.6 * sin( Arc( Phi ) );
+  P2d P1 = Z + lambda * ( P - Z );
   Collineation2d H;
   H.DefPerspective( Z, Axis, P, P1 );
 
-  Axis.Draw( Black, -1, 22, THICK );
-  PrintString( Black, 10.5, -4.4, "axis a" );
+  Axis.Draw( Black, -9, 29, THICK );
+  PrintString( Black, 19.5, -4.7, "axis a" );
   std::optional<StrL2d> v = H.VanishingLine( );
   if ( v )
   {
     v->Draw( LightGray, -40, 40, MEDIUM );
-    P2d label = v->NormalProjectionOfPoint( P2d( 14, 0 ) );
+    P2d label = v->NormalProjectionOfPoint( P2d( 13, 0 ) );
     PrintString( Gray, label.x, label.y + 0.3, "vanishing line" );
   }
 
@@ -55,11 +56,11 @@ void Scene::Draw( )
     if ( Q ) StraightLine2d( LightGray, Z, Z.Distance( *Q ) > Z.Distance( House[ i ] ) ? *Q : House[ i ], THIN );
   }
   // a side and its image meet on the axis
-  StrL2d side( House[ 0 ], House[ 1 ] ), side1 = H.Map( side );
+  StrL2d side( House[ 3 ], House[ 2 ] ), side1 = H.Map( side );
   if ( std::optional<P2d> S = side.Intersection( side1 ) )
   {
-    StraightLine2d( Blue, House[ 1 ], *S, THIN );
-    std::optional<P2d> Q = H.TryMap( House[ 1 ] );
+    StraightLine2d( Blue, House[ 2 ], *S, THIN );
+    std::optional<P2d> Q = H.TryMap( House[ 2 ] );
     if ( Q ) StraightLine2d( Red, *Q, *S, THIN );
     S->Mark( Black, 0.2, 0.1 );
   }

@@ -1,7 +1,8 @@
 // steiner_conic: Steiner's generation of a conic — two projective pencils of lines with centres U
 // and V (three pairs of corresponding lines fix the projectivity) meet in the points of a conic
 // through U and V. Dually, the lines joining corresponding points of two projective point rows
-// envelop a conic that touches both carriers (handbook 5.2, projective geometry).
+// envelop a conic that touches both carriers — here a parabola, as the points at infinity
+// correspond (handbook 5.2, projective geometry).
 #include "opengeom.h"
 
 ProjScale2d PencilU, PencilV, Row1, Row2;
@@ -21,8 +22,12 @@ void Scene::Init( )
   Pencils.Def( PencilU, PencilV );
   PointConic = Pencils.SteinerConic( Blue );
 
-  Row1.Def( P2d( 2, -8 ), P2d( 6, -8 ), P2d( 12, -8 ) );
-  Row2.Def( P2d( 3, 8 ), P2d( 10, 6 ), P2d( 15, 4.5 ) );
+  // two carriers through S = (3, −8); the reference points run in opposite senses, evenly
+  // (the points at infinity correspond: the envelope is a parabola)
+  const P2d S( 3, -8 );
+  const V2d d1( 1, 0 ), d2 = V2d( 0.35, 1 ).Normalized( );
+  Row1.Def( S + 2 * d1, S + 7 * d1, S + 12 * d1 );
+  Row2.Def( S + ( 16 - 16.0 / 7 ) * d2, S + 8 * d2, S + 16.0 / 7 * d2 );
   Rows.Def( Row1, Row2 );
   LineConic = Rows.SteinerConic( DarkGreen );
   Phi = 0;
@@ -67,9 +72,9 @@ void Scene::Draw( )
   PrintString( Blue, -19, 10.5, "two projective pencils U, V" );
 
   // --- right: line generation by two point rows
-  Row1.GetLine( ).Draw( Black, -3, 14, MEDIUM );
-  Row2.GetLine( ).Draw( Black, -3, 16, MEDIUM );
-  Rows.DrawLinesOfIncidence( LightGreen, -8, 22, 36, THIN );
+  Row1.GetLine( ).Draw( Black, -4, 14, MEDIUM );
+  Row2.GetLine( ).Draw( Black, -5, 15, MEDIUM );
+  Rows.DrawLinesOfIncidence( LightGreen, -3, 14, 34, THIN );
   for ( int i = 1; i <= 3; i++ )
   {
     StraightLine2d( pair[ i - 1 ], Row1.GetPoint( i ), Rows.MapPoint( Row1.GetPoint( i ) ), MEDIUM );
@@ -77,7 +82,7 @@ void Scene::Draw( )
     Rows.MapPoint( Row1.GetPoint( i ) ).Mark( pair[ i - 1 ], 0.25, 0.12 );
   }
   LineConic.Draw( THICK );
-  const Real t = 7 + 12 * sin( Arc( Phi ) );
+  const Real t = 5 + 7 * sin( Arc( 2 * Phi ) );
   P2d X = Row1.PointAt( t );
   P2d Y = Rows.MapPoint( X );
   StraightLine2d( Black, X, Y, MEDIUM );

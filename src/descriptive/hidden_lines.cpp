@@ -319,17 +319,22 @@ void HiddenLines::Draw(HiddenMode mode, ThinOrThick hidden_weight, Real dash, Re
     return std::hypot(q.x - p.x, q.y - p.y);
   };
   auto at = [&](const P3d& a, const P3d& b, Real s) { return a + image.SpaceParameter(s, image.W(a), image.W(b)) * (b - a); };
-  for (const Chain& c : Chains(pieces_)) {
-    const Line& line = lines_[static_cast<std::size_t>(c.line)];
-    Style style{line.col, line.weight};
-    style.zbuffer = false;
-    if (c.visible) {
-      frame.AddPolyline(c.points, false, style);
-    } else if (mode == HIDDEN_DASHED) {
-      style.weight = static_cast<float>(hidden_weight);
-      for (auto& d : Dashes(c.points, dash, gap, length, at)) frame.AddPolyline(std::move(d), false, style);
+  // Hidden parts first, so that a visible line lying over a hidden one (they coincide in the
+  // image) is drawn on top.
+  const std::vector<Chain> chains = Chains(pieces_);
+  for (const bool visible : {false, true})
+    for (const Chain& c : chains) {
+      if (c.visible != visible) continue;
+      const Line& line = lines_[static_cast<std::size_t>(c.line)];
+      Style style{line.col, line.weight};
+      style.zbuffer = false;
+      if (c.visible) {
+        frame.AddPolyline(c.points, false, style);
+      } else if (mode == HIDDEN_DASHED) {
+        style.weight = static_cast<float>(hidden_weight);
+        for (auto& d : Dashes(c.points, dash, gap, length, at)) frame.AddPolyline(std::move(d), false, style);
+      }
     }
-  }
 }
 
 void HiddenLines::Draw(const std::function<P2d(const P3d&)>& map, HiddenMode mode, ThinOrThick hidden_weight, Real dash,
@@ -341,22 +346,25 @@ void HiddenLines::Draw(const std::function<P2d(const P3d&)>& map, HiddenMode mod
   auto flat = [&](const P3d& p) { return P3d(map(p)); };
   auto length = [&](const P3d& a, const P3d& b) { return flat(a).Distance(flat(b)) / world_per_pixel; };
   auto at = [&](const P3d& a, const P3d& b, Real s) { return a + s * (b - a); };  // parallel maps keep ratios
-  for (const Chain& c : Chains(pieces_)) {
-    const Line& line = lines_[static_cast<std::size_t>(c.line)];
-    Style style{line.col, line.weight};
-    if (c.visible) {
-      std::vector<P3d> points;
-      points.reserve(c.points.size());
-      for (const P3d& p : c.points) points.push_back(flat(p));
-      frame.AddPolyline(std::move(points), false, style);
-    } else if (mode == HIDDEN_DASHED) {
-      style.weight = static_cast<float>(hidden_weight);
-      for (auto& d : Dashes(c.points, dash, gap, length, at)) {
-        for (P3d& p : d) p = flat(p);
-        frame.AddPolyline(std::move(d), false, style);
+  const std::vector<Chain> chains = Chains(pieces_);
+  for (const bool visible : {false, true})
+    for (const Chain& c : chains) {
+      if (c.visible != visible) continue;
+      const Line& line = lines_[static_cast<std::size_t>(c.line)];
+      Style style{line.col, line.weight};
+      if (c.visible) {
+        std::vector<P3d> points;
+        points.reserve(c.points.size());
+        for (const P3d& p : c.points) points.push_back(flat(p));
+        frame.AddPolyline(std::move(points), false, style);
+      } else if (mode == HIDDEN_DASHED) {
+        style.weight = static_cast<float>(hidden_weight);
+        for (auto& d : Dashes(c.points, dash, gap, length, at)) {
+          for (P3d& p : d) p = flat(p);
+          frame.AddPolyline(std::move(d), false, style);
+        }
       }
     }
-  }
 }
 
 }  // namespace og

@@ -164,6 +164,29 @@ class Grid {
   Real x1_ = 0, y1_ = 0, cell_ = 1;
 };
 
+// Whether p lies inside the closed polyhedron: the parity of the crossings of a ray in a direction
+// no face of a usual model is parallel to.
+bool InsideSolid(const HiddenLines::Object& o, const P3d& p) {
+  const V3d dir(0.5773502691896257, 0.5773502691896258 * 1.0001, 0.5773502691896257 * 0.9998);
+  int crossings = 0;
+  for (const auto& t : o.triangles) {
+    const P3d& a = o.vertices[t[0]];
+    const P3d& b = o.vertices[t[1]];
+    const P3d& c = o.vertices[t[2]];
+    const V3d e1 = b - a, e2 = c - a, h = dir ^ e2;
+    const Real det = e1 * h;
+    if (std::fabs(det) < 1e-300) continue;
+    const V3d w = p - a;
+    const Real u = (w * h) / det;
+    if (u < 0 || u > 1) continue;
+    const V3d qv = w ^ e1;
+    const Real v = (dir * qv) / det;
+    if (v < 0 || u + v > 1) continue;
+    if ((e2 * qv) / det > 0) ++crossings;
+  }
+  return crossings % 2 == 1;
+}
+
 }  // namespace
 
 const std::vector<HiddenLines::Piece>& HiddenLines::Run(const Projector& projector, const Camera& camera) {
@@ -492,9 +515,19 @@ const std::vector<HiddenLines::Piece>& HiddenLines::Run(const Projector& project
       if (s >= 1) return e.B;
       return e.A + projector.SpaceParameter(s, wa, wb) * (e.B - e.A);
     };
-    // The invisibility at the middle of every interval; runs of equal invisibility become one piece.
+    // The invisibility at the middle of every interval; runs of equal invisibility become one
+    // piece. For the union, intervals inside another closed polyhedron are left out.
+    const bool test_union = union_ && e.object >= 0 && objects_[static_cast<std::size_t>(e.object)].kind == Object::POLYHEDRON;
+    auto inside_other = [&](const P3d& p) {
+      for (std::size_t k = 0; k < objects_.size(); ++k) {
+        const Object& other = objects_[k];
+        if (static_cast<int>(k) != e.object && other.kind == Object::POLYHEDRON && other.closed && InsideSolid(other, p)) return true;
+      }
+      return false;
+    };
     Real run_start = 0;
     int run_invisibility = -1;
+    bool run_inside = false;
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
       const Real s = 0.5 * (cuts[k] + cuts[k + 1]);
       const Real x = e.a.x + s * dx, y = e.a.y + s * dy, q = e.a.q + s * dq;
@@ -521,13 +554,15 @@ const std::vector<HiddenLines::Piece>& HiddenLines::Run(const Projector& project
         if (!(t.qa * x + t.qb * y + t.qc > q + eps_q)) continue;
         if (Inside(t, x, y)) ++invisibility;
       }
-      if (invisibility != run_invisibility) {
-        if (run_invisibility >= 0) pieces_.push_back({e.line, point_at(run_start), point_at(cuts[k]), run_invisibility});
+      const bool inside = test_union && inside_other(point_at(s));
+      if (invisibility != run_invisibility || inside != run_inside) {
+        if (run_invisibility >= 0 && !run_inside) pieces_.push_back({e.line, point_at(run_start), point_at(cuts[k]), run_invisibility});
         run_start = cuts[k];
         run_invisibility = invisibility;
+        run_inside = inside;
       }
     }
-    pieces_.push_back({e.line, point_at(run_start), e.B, run_invisibility});
+    if (!run_inside) pieces_.push_back({e.line, point_at(run_start), e.B, run_invisibility});
   }
   computed_ = true;
   return pieces_;

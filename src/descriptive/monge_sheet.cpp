@@ -1,5 +1,6 @@
 #include "og/descriptive/monge_sheet.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -26,6 +27,9 @@ void MongeSheet::DrawGroundLines(const Color& col, Real x0, Real x1, Real y0, Re
   if (y1 > y0) {
     StraightLine2d(col, P2d(x3_, y0), P2d(x3_, y1), weight);
     PrintString(col, x3_ + 0.3, y1 - 0.8, "x23");
+    // The mitre line that carries distances from x12 in the top view to x23 in the side view.
+    const Real reach = std::min(-y0, x1 - x3_);
+    if (reach > 0) StraightLine2d(Gray, P2d(x3_, 0), P2d(x3_ + reach, -reach), THIN);
   }
 }
 

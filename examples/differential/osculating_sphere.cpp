@@ -1,0 +1,72 @@
+// osculating_sphere: the sphere through four neighbouring points of a space curve — its centre
+// lies on the polar axis (through the centre of curvature along the binormal) at the distance
+// ρ' / τ from the osculating circle's centre, so its radius is sqrt( ρ² + (ρ' / τ)² ). The
+// centres trace the edge of regression of the polar developable (drawn, ruled by the polar
+// axes), the envelope of the curve's normal planes. Curve: a conical helix (handbook 5.3).
+#include "opengeom.h"
+
+class ConicalHelix: public ParamCurve3d
+{
+public:
+  P3d CurvePoint( Real u )
+  {
+    const Real r = 1.2 + 0.35 * u;
+    return P3d( r * cos( 2 * u ), r * sin( 2 * u ), 1.2 * u - 4 );
+  }
+};
+
+ConicalHelix Curve;
+AssociatedCurve3d Centers;
+PolarDevelopable Polar;
+Real U;
+
+void Scene::Init( )
+{
+  Curve.Def( Black, 300, 0, 7 );
+  Centers.DefOsculatingSphereCenters( Magenta, Curve, 300 );
+  Polar.Def( Color( 0.6f, 0.8f, 1.0f, 0.45f ), Curve, 120, 12, -3, 3 );
+  U = 0.5;
+  AllowRestart( );
+}
+
+void Scene::Draw( )
+{
+  Curve.Draw( VERY_THICK );
+  Centers.Draw( THICK );
+  Polar.Shade( SMOOTH );
+  const P3d P = Curve.CurvePoint( U );
+  const P3d M = Curve.OsculatingSphereCenter( U );
+  const Real R = Curve.OsculatingSphereRadius( U );
+  Sphere S;
+  S.Def( Color( 1, 0.65f, 0.3f, 0.4f ), M, R, 40 );
+  S.Shade( SMOOTH, REFLECTING );
+  Circ3d osc = Curve.OsculatingCircle( Red, U, 120 );
+  osc.Draw( THICK );
+  Curve.PolarAxis( U ).Draw( Blue, -4, 4, MEDIUM );
+  StraightLine3d( Gray, P, M, MEDIUM );
+  P.Mark( Black, 0.18, 0.09 );
+  M.Mark( Magenta, 0.18, 0.09 );
+  Curve.CurvatureCenter( U ).Mark( Red, 0.15 );
+  const Real rho = Curve.RadiusOfCurvature( U ), q = Curve.RadiusOfCurvatureChange( U ) / Curve.Torsion( U );
+  PrintString( Black, -13, 9.0, "osculating sphere: R = %.4f,  sqrt( $rho$² + ($rho$' / $tau$)² ) = %.4f", R, sqrt( rho * rho + q * q ) );
+  PrintString( Red, -13, 8.0, "osculating circle, $rho$ = %.4f", rho );
+  PrintString( Magenta, -13, 7.0, "centres of the osculating spheres" );
+}
+
+void Scene::Animate( )
+{
+  U += 0.02;
+  if ( U > 6.5 ) U = 0.5;
+}
+
+void Scene::CleanUp( )
+{
+}
+
+void Projection::Def( )
+{
+  if ( VeryFirstTime( ) )
+  {
+    DefaultCamera( 30, 22, 14 );
+  }
+}
