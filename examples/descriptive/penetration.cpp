@@ -48,7 +48,7 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    DefaultCamera( 30, -22, 18 );
+    DefaultCamera( 16, -30, 15 );
     ChangeTarget( 0, 0, 4 );
   }
 }

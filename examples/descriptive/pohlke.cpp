@@ -17,9 +17,9 @@ void Scene::Init( )
 
 void Scene::Draw( )
 {
-  const P2d O( -4, -4 );
-  const P2d X = O + V2d( -2.2, -1.6 ), Y = O + V2d( 3.0, -0.9 );
-  const P2d Z = O + V2d( 0.6 * sin( Arc( Phi ) ), 2.8 + 0.4 * cos( Arc( 2 * Phi ) ) );
+  const P2d O( 1, -3 );
+  const P2d X = O + V2d( -1.3, -0.95 ), Y = O + V2d( 1.8, -0.55 );
+  const P2d Z = O + V2d( 0.4 * sin( Arc( Phi ) ), 1.7 + 0.25 * cos( Arc( 2 * Phi ) ) );
   Axo.Def( O, X, Y, Z );
 
   // the house of the other scenes, 2 units to the axes' unit
@@ -40,9 +40,9 @@ void Scene::Draw( )
   hidden.Draw( [&]( const P3d &p ) { return Axo.Image( p ); }, HIDDEN_DASHED, MEDIUM );
 
   // the axes and their unit points
-  DrawArrow2d( Red, O, O + 4.5 * ( X - O ), 1, 0.35, FILLED, MEDIUM );
-  DrawArrow2d( DarkGreen, O, O + 4.5 * ( Y - O ), 1, 0.35, FILLED, MEDIUM );
-  DrawArrow2d( Blue, O, O + 4.5 * ( Z - O ), 1, 0.35, FILLED, MEDIUM );
+  DrawArrow2d( Red, O, O + 5 * ( X - O ), 1, 0.35, FILLED, MEDIUM );
+  DrawArrow2d( DarkGreen, O, O + 5 * ( Y - O ), 1, 0.35, FILLED, MEDIUM );
+  DrawArrow2d( Blue, O, O + 5 * ( Z - O ), 1, 0.35, FILLED, MEDIUM );
   X.Mark( Red, 0.2, 0.1 );
   Y.Mark( DarkGreen, 0.2, 0.1 );
   Z.Mark( Blue, 0.2, 0.1 );
@@ -54,7 +54,7 @@ void Scene::Draw( )
 
   PrintString( Black, -14, 9.5, "Pohlke: the picture is a parallel projection" );
   PrintString( Black, -14, 8.2, "rays at %.2f deg to the image plane, scale %.3f", Axo.RayAngle( ), Axo.Scale( ) );
-  PrintString( Axo.IsOrthogonal( 1e-3 ) ? DarkGreen : Gray, -14, 6.9, "Gauss: |OX^2 + OY^2 + OZ^2| / sum |O_|^2 = %.4f%s",
+  PrintString( Axo.IsOrthogonal( 1e-3 ) ? DarkGreen : Gray, -14, 6.9, "Gauss: |OX² + OY² + OZ²| / (|OX|² + |OY|² + |OZ|²) = %.4f%s",
                Axo.GaussDefect( ), Axo.IsOrthogonal( 1e-3 ) ? "  (orthogonal)" : "" );
   const V3d s = Axo.ProjectionDirection( );
   PrintString( Gray, -14, 5.6, "ray direction (%.3f, %.3f, %.3f)", s.x, s.y, s.z );

@@ -17,15 +17,15 @@ void Scene::Init( )
 
 void Scene::Draw( )
 {
-  // the prism: circumradius 2.6, height 7, axis through (−7, −4.5)
+  // the prism: circumradius 2.6, height 6.5, axis through (−8, −3.2)
   std::vector<P2d> base;
   for ( int i = 0; i < 6; i++ )
-    base.push_back( P2d( -7 + 2.6 * cos( Arc( 60 * i + 15 ) ), -4.5 + 2.6 * sin( Arc( 60 * i + 15 ) ) ) );
+    base.push_back( P2d( -8 + 2.6 * cos( Arc( 60 * i + 15 ) ), -3.2 + 2.6 * sin( Arc( 60 * i + 15 ) ) ) );
   Polyhedron prism;
-  prism.DefPrism( LightGray, base, 7 );
-  // ε: through (−7, *, 4.5), normal (−sin α, 0, cos α) — a front-projecting plane
+  prism.DefPrism( LightGray, base, 6.5 );
+  // ε: through (−8, *, 3.8), normal (−sin α, 0, cos α) — a front-projecting plane
   const Real alpha = 25 + 12 * sin( Arc( Phi ) );
-  const Plane eps( P3d( -7, -4.5, 4.5 ), V3d( -sin( Arc( alpha ) ), 0, cos( Arc( alpha ) ) ) );
+  const Plane eps( P3d( -8, -3.2, 3.8 ), V3d( -sin( Arc( alpha ) ), 0, cos( Arc( alpha ) ) ) );
   const std::vector<std::vector<P3d>> section = SectionWithPlane( prism, eps );
   prism.CutByPlane( eps );
 
@@ -46,10 +46,10 @@ void Scene::Draw( )
 
   // e'' in the front view and the auxiliary view on a plane parallel to ε
   const V2d along( cos( Arc( alpha ) ), sin( Arc( alpha ) ) );
-  const P2d e0 = Sheet.Front( ).Image( P3d( -7, 0, 4.5 ) );
+  const P2d e0 = Sheet.Front( ).Image( P3d( -8, 0, 3.8 ) );
   StraightLine2d( Red, e0 - 6.5 * along, e0 + 6.5 * along, MEDIUM );
   PrintString( Red, ( e0 + 6.8 * along ).x, ( e0 + 6.8 * along ).y, "e''" );
-  const StrL2d x24( e0 + 4.0 * along.Normal( ), along );
+  const StrL2d x24( e0 + 1.5 * along.Normal( ), along );
   x24.Draw( Black, -6, 8, MEDIUM );
   PrintString( Black, x24.InBetweenPoint( 8.3 ).x, x24.InBetweenPoint( 8.3 ).y, "x24" );
   const MongeView view4 = Sheet.Front( ).Auxiliary( x24 );  // the new view beyond x24
@@ -65,8 +65,8 @@ void Scene::Draw( )
       StraightLine2d( LightGray, Sheet.Front( ).Image( p ), view4.Image( p ), THIN );
     PrintString( Black, image[ 0 ].x + 0.5, image[ 0 ].y + 0.5, "true shape" );
   }
-  Sheet.DrawGroundLines( Black, -14, 10, -9, 8 );
-  PrintString( Black, -14, 11, "section of a hexagonal prism by a front-projecting plane, angle %.1f deg", alpha );
+  Sheet.DrawGroundLines( Black, -15, 11, -10, 9 );
+  PrintString( Black, -15, -11, "section of a hexagonal prism by a front-projecting plane, angle %.1f deg", alpha );
 }
 
 void Scene::Animate( )
@@ -82,6 +82,6 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    xyCoordinates( -15.0, 13.0, -10.0, 12.0 );
+    xyCoordinates( -16.0, 13.0, -11.5, 14.0 );
   }
 }

@@ -32,12 +32,15 @@ void Scene::Draw( )
   Circ3d osc = Knot.OsculatingCircle( Orange, U, 120 );
   osc.Draw( MEDIUM );
   Knot.CurvatureCenter( U ).Mark( Orange, 0.15 );
-  // the osculating plane as a small translucent square
+  // the osculating plane as a translucent square about the osculating circle
   V3d t, n, b;
   Knot.FrenetFrame( U, t, n, b );
   const P3d P = Knot.CurvePoint( U );
+  const Real rho = Knot.RadiusOfCurvature( U );
+  const P3d M = P + rho * n;
+  const Real h = rho + 0.8;
   Poly3d plane;
-  plane.Def( Color( 1, 0.8f, 0.3f, 0.35f ), { P + 3 * t + 3 * n, P - 3 * t + 3 * n, P - 3 * t - 1.5 * n, P + 3 * t - 1.5 * n } );
+  plane.Def( Color( 1, 0.8f, 0.3f, 0.25f ), { M + h * t + h * n, M - h * t + h * n, M - h * t - h * n, M + h * t - h * n } );
   plane.Shade( );
   P.Mark( Black, 0.2, 0.1 );
   PrintString( Black, -13, 9.0, "u = %.3f:  curvature %.4f,  torsion %.4f,  radius of curvature %.3f", U,
@@ -60,6 +63,6 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    DefaultCamera( 25, 18, 22 );
+    DefaultCamera( 14, 18, 32 );
   }
 }

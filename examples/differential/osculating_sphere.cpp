@@ -51,6 +51,9 @@ void Scene::Draw( )
   PrintString( Black, -13, 9.0, "osculating sphere: R = %.4f,  sqrt( $rho$² + ($rho$' / $tau$)² ) = %.4f", R, sqrt( rho * rho + q * q ) );
   PrintString( Red, -13, 8.0, "osculating circle, $rho$ = %.4f", rho );
   PrintString( Magenta, -13, 7.0, "centres of the osculating spheres" );
+  // four-point contact: neighbouring points leave the sphere only to the fourth order
+  const Real d1 = fabs( Curve.CurvePoint( U + 0.1 ).Distance( M ) - R ), d2 = fabs( Curve.CurvePoint( U + 0.2 ).Distance( M ) - R );
+  PrintString( Gray, -13, 6.0, "distance from the sphere at u + 0.1: %.1e, at u + 0.2: %.1e", d1, d2 );
 }
 
 void Scene::Animate( )
@@ -67,6 +70,6 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    DefaultCamera( 30, 22, 14 );
+    DefaultCamera( 19, 14, 9 );
   }
 }

@@ -2,7 +2,8 @@
 // (red), principal normal (green) and binormal (blue) indicatrix, the unit vectors laid off from
 // the centre of the unit sphere. The tangent image runs at the speed κ, the binormal image at
 // the speed |τ| (per arc length of the curve); a cusp of the binormal image marks a zero of the
-// torsion. Curve: a spherical Lissajous-like curve (handbook 5.3, differential geometry).
+// torsion. Curve: a circle bent up and down twice, like the seam of a tennis ball (handbook 5.3,
+// differential geometry).
 #include "opengeom.h"
 
 class Wave: public ParamCurve3d
@@ -10,7 +11,7 @@ class Wave: public ParamCurve3d
 public:
   P3d CurvePoint( Real u )
   {
-    return P3d( 6 * cos( u ) - 9, 6 * sin( u ), 1.5 * sin( 3 * u ) + 0.5 * cos( u ) );
+    return P3d( 5 * cos( u ) - 9, 5 * sin( u ), 2 * sin( 2 * u ) );
   }
 };
 
@@ -27,7 +28,7 @@ void Scene::Init( )
   Tangents.DefSphericalIndicatrix( Red, Curve, TANGENT_VECTOR, Center, R, 300 );
   Normals.DefSphericalIndicatrix( Green, Curve, PRINCIPAL_NORMAL, Center, R, 300 );
   Binormals.DefSphericalIndicatrix( Blue, Curve, BINORMAL_VECTOR, Center, R, 300 );
-  Unit.Def( Color( 0.95f, 0.95f, 0.85f, 0.5f ), Center, R, 40 );
+  Unit.Def( Color( 0.97f, 0.95f, 0.88f ), Center, R, 60 );
   U = 0;
   AllowRestart( );
 }
@@ -35,7 +36,7 @@ void Scene::Init( )
 void Scene::Draw( )
 {
   Curve.Draw( VERY_THICK );
-  Unit.Shade( SMOOTH );
+  Unit.Shade( SMOOTH, REFLECTING );
   Tangents.Draw( THICK );
   Normals.Draw( THICK );
   Binormals.Draw( THICK );
@@ -67,7 +68,8 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    DefaultCamera( 10, -40, 22 );
-    ChangeTarget( -1, 0, 0 );
+    DefaultCamera( 8, -36, 24 );
+    ChangeTarget( -2, 0, 0 );
+    ParallelLight( 1, -2, 3 );
   }
 }
