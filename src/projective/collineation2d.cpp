@@ -229,8 +229,15 @@ void Collineation2d::ShadeWithTexture(const TextureMap& map, Real x1, Real x2, R
     const P2d p = projective::Euclidean(q);
     bx1 = std::min(bx1, p.x), bx2 = std::max(bx2, p.x), by1 = std::min(by1, p.y), by2 = std::max(by2, p.y);
   }
-  // Fine enough for a picture 1.5 times the reference height, at most 2048 pixels a side.
-  const Real pixel = std::max({WorldPerReferencePixel() / 1.5, (bx2 - bx1) / 2048, (by2 - by1) / 2048});
+  // Fine enough for a picture 1.5 times the reference height, but no finer than half a texel of
+  // the picture on average (more would only interpolate), and at most 2048 pixels a side.
+  Real area = 0;  // of the image quadrangle
+  for (int k = 0; k < 4; ++k) {
+    const P2d a = Map(corners[k]), b = Map(corners[(k + 1) % 4]);
+    area += 0.5 * Cross(a - Origin2d, b - Origin2d);
+  }
+  const Real texel = std::sqrt(std::fabs(area) / (static_cast<Real>(map.Width()) * map.Height()));
+  const Real pixel = std::max({WorldPerReferencePixel() / 1.5, texel / 2, (bx2 - bx1) / 2048, (by2 - by1) / 2048});
   const int w = std::max(1, static_cast<int>(std::ceil((bx2 - bx1) / pixel)));
   const int h = std::max(1, static_cast<int>(std::ceil((by2 - by1) / pixel)));
   bx2 = bx1 + w * pixel;
