@@ -31,6 +31,11 @@ if(NOT Eigen3_FOUND)
   message(FATAL_ERROR "opengeom needs Eigen 3.4: apt-get install libeigen3-dev")
 endif()
 
+find_path(OG_BOOST_ODEINT_DIR boost/numeric/odeint.hpp)
+if(NOT OG_BOOST_ODEINT_DIR)
+  message(FATAL_ERROR "opengeom needs Boost.Odeint: apt-get install libboost-dev")
+endif()
+
 set(OG_FONT_FILE /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
 if(NOT EXISTS ${OG_FONT_FILE})
   message(FATAL_ERROR "opengeom needs ${OG_FONT_FILE}: apt-get install fonts-dejavu-core")

@@ -67,6 +67,16 @@
 #include "og/geo3d/rot_matrix.h"
 #include "og/geo3d/str_l3d.h"
 #include "og/geo3d/surf_of_revol.h"
+#include "og/geo3d/surface_curve.h"
+// surfaces: ruled surfaces, graphs, helical surfaces, quadrics, the classics
+#include "og/surfaces/classic_ruled.h"
+#include "og/surfaces/function_graph.h"
+#include "og/surfaces/helical_surface.h"
+#include "og/surfaces/helicoid_catenoid.h"
+#include "og/surfaces/oloid.h"
+#include "og/surfaces/quadric.h"
+#include "og/surfaces/ruled_surface.h"
+#include "og/surfaces/showpieces.h"
 // splines: Bézier, rational Bézier, NUBS and NURBS in the plane and in space
 #include "og/curves/b_spline_curve.h"
 #include "og/curves/bezier_curve.h"

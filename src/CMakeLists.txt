@@ -15,12 +15,14 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fractals.cmake)
 og_layer(draw draw/*.cpp)
 target_link_libraries(og_draw PUBLIC og_core)
 
-og_layer(geometry geo2d/*.cpp geo3d/*.cpp canvas/*.cpp curves/*.cpp kinematics/*.cpp)
+og_layer(geometry geo2d/*.cpp geo3d/*.cpp canvas/*.cpp curves/*.cpp kinematics/*.cpp surfaces/*.cpp)
 target_link_libraries(og_geometry PUBLIC og_draw)
 # The spline batch kernels choose their instruction set with og_fractals' processor check.
 target_link_libraries(og_geometry PRIVATE og_fractals)
 # Cad3Data reads model files through assimp; relative paths fall back to examples/data.
 target_link_libraries(og_geometry PRIVATE PkgConfig::ASSIMP)
+# The curves on surfaces integrate with Boost.Odeint (header only, in param_surface_paths.cpp).
+target_include_directories(og_geometry SYSTEM PRIVATE ${OG_BOOST_ODEINT_DIR})
 target_compile_definitions(og_geometry PRIVATE OG_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
 
 og_layer(render render/*.cpp)

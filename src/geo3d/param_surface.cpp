@@ -68,28 +68,6 @@ V3d ParamSurface::PlaceNormal(const V3d& n) const {
   return w.Length() > 0 ? (det < 0 ? -1.0 : 1.0) * w.Normalized() : V3d(0, 0, 0);
 }
 
-V3d ParamSurface::NormalVector(Real u, Real v) {
-  V3d su, sv;
-  FirstDerivatives(u, v, su, sv);
-  const V3d n = su ^ sv;
-  return n.Length() > 0 ? n.Normalized() : V3d(0, 0, 0);
-}
-
-void ParamSurface::FirstDerivatives(Real u, Real v, V3d& su, V3d& sv) {
-  const Real hu = 1e-5 * (u2 - u1), hv = 1e-5 * (v2 - v1);
-  su = (SurfacePoint(u + hu, v) - SurfacePoint(u - hu, v)) / (2 * hu);
-  sv = (SurfacePoint(u, v + hv) - SurfacePoint(u, v - hv)) / (2 * hv);
-}
-
-void ParamSurface::SecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv) {
-  const Real hu = 1e-4 * (u2 - u1), hv = 1e-4 * (v2 - v1);
-  const P3d p = SurfacePoint(u, v);
-  suu = ((SurfacePoint(u + hu, v) - p) + (SurfacePoint(u - hu, v) - p)) / (hu * hu);
-  svv = ((SurfacePoint(u, v + hv) - p) + (SurfacePoint(u, v - hv) - p)) / (hv * hv);
-  suv = ((SurfacePoint(u + hu, v + hv) - SurfacePoint(u + hu, v - hv)) -
-         (SurfacePoint(u - hu, v + hv) - SurfacePoint(u - hu, v - hv))) / (4 * hu * hv);
-}
-
 void ParamSurface::GridPoints(std::span<const Real> us, std::span<const Real> vs, P3d* points, V3d* normals) {
   std::size_t k = 0;
   for (const Real u : us)

@@ -26,6 +26,19 @@ P3d Sphere::SurfacePoint(Real u, Real v) {
 
 V3d Sphere::NormalVector(Real u, Real v) { return V3d(std::cos(u) * std::cos(v), std::cos(u) * std::sin(v), std::sin(u)); }
 
+void Sphere::FirstDerivatives(Real u, Real v, V3d& su, V3d& sv) {
+  const Real cu = std::cos(u), su_ = std::sin(u), cv = std::cos(v), sv_ = std::sin(v);
+  su = radius_ * V3d(-su_ * cv, -su_ * sv_, cu);
+  sv = radius_ * V3d(-cu * sv_, cu * cv, 0);
+}
+
+void Sphere::SecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv) {
+  const Real cu = std::cos(u), su_ = std::sin(u), cv = std::cos(v), sv_ = std::sin(v);
+  suu = -radius_ * V3d(cu * cv, cu * sv_, su_);
+  suv = radius_ * V3d(su_ * sv_, -su_ * cv, 0);
+  svv = -radius_ * V3d(cu * cv, cu * sv_, 0);
+}
+
 void Torus::Def(const Color& col, const P3d& center, Real R, Real r, int n1, int n2) {
   if (!(R > 0) || !(r > 0)) throw Error("Torus::Def: both radii must be positive");
   center_ = center;
@@ -37,6 +50,19 @@ void Torus::Def(const Color& col, const P3d& center, Real R, Real r, int n1, int
 P3d Torus::SurfacePoint(Real u, Real v) {
   const Real d = R_ + r_ * std::cos(v);
   return center_ + V3d(d * std::cos(u), d * std::sin(u), r_ * std::sin(v));
+}
+
+void Torus::FirstDerivatives(Real u, Real v, V3d& su, V3d& sv) {
+  const Real d = R_ + r_ * std::cos(v), cu = std::cos(u), s = std::sin(u);
+  su = V3d(-d * s, d * cu, 0);
+  sv = r_ * V3d(-std::sin(v) * cu, -std::sin(v) * s, std::cos(v));
+}
+
+void Torus::SecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv) {
+  const Real d = R_ + r_ * std::cos(v), cu = std::cos(u), s = std::sin(u);
+  suu = V3d(-d * cu, -d * s, 0);
+  suv = r_ * std::sin(v) * V3d(s, -cu, 0);
+  svv = -r_ * V3d(std::cos(v) * cu, std::cos(v) * s, std::sin(v));
 }
 
 }  // namespace og

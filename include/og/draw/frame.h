@@ -52,9 +52,12 @@ struct Text {
 };
 
 // A triangle mesh in space; one normal a vertex (smooth) or empty (flat, computed by the renderer).
+// Colours: one a vertex (their red, green and blue; the style's alpha is the opacity), or empty
+// for the style's colour everywhere.
 struct Mesh {
   std::vector<P3d> vertices;
   std::vector<V3d> normals;
+  std::vector<Color> colors;
   std::vector<std::uint32_t> indices;  // three a triangle
   bool reflecting = false;             // specular highlight
   Style style;

@@ -1,7 +1,12 @@
 // ParamSurface: a parametrised surface. Derive and write SurfacePoint( u, v ); it is then shaded
-// (flat or smooth, optionally reflecting), drawn as a wire frame or with its parameter lines.
+// (flat or smooth, optionally reflecting, or coloured by its curvature or a picture), drawn as a
+// wire frame or with its parameter lines, and it has its differential geometry: tangent plane,
+// fundamental forms, Gaussian, mean and principal curvatures, area, volume, plane and line
+// sections, geodesics, curvature and asymptotic lines.
 #pragma once
+#include <functional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "og/core/color.h"
@@ -9,13 +14,56 @@
 #include "og/core/p3d.h"
 #include "og/draw/view.h"
 #include "og/geo2d/fill.h"
+#include "og/geo3d/l3d.h"
+#include "og/geo3d/plane.h"
 #include "og/geo3d/rot_matrix.h"
 #include "og/geo3d/str_l3d.h"
+#include "og/geo3d/surface_path.h"
 
 namespace og {
 
+class TextureMap;
+
 enum ShadeMode { FLAT, SMOOTH };
 enum Reflection { NOT_REFLECTING = 0, REFLECTING = 1 };
+
+// The point and its partial derivatives up to the second order, of the placed surface.
+struct SurfaceDerivatives {
+  P3d point;
+  V3d su, sv, suu, suv, svv;
+};
+
+// The first fundamental form E du² + 2F du dv + G dv² and the second L du² + 2M du dv + N dv²
+// (with respect to the unit normal su × sv / |su × sv|).
+struct FundamentalForms {
+  Real E = 0, F = 0, G = 0;
+  Real L = 0, M = 0, N = 0;
+  Real AreaElement() const;  // sqrt( EG − F² )
+};
+
+// Principal curvatures k1 ≥ k2 with their unit directions in space (d1, d2, with d1 × d2 the
+// normal) and in parameters (du, dv per unit of arc length: p1, p2). At an umbilic k1 = k2 and the
+// directions are those of su and its normal in the tangent plane.
+struct PrincipalCurvature {
+  Real k1 = 0, k2 = 0;
+  V3d d1, d2;
+  V2d p1, p2;
+  Real Gaussian() const { return k1 * k2; }
+  Real Mean() const { return 0.5 * (k1 + k2); }
+};
+
+// A point where a straight line meets the surface: parameters, the line's parameter (signed
+// distance from its point along its direction) and the placed point.
+struct LineHit {
+  Real u = 0, v = 0, t = 0;
+  P3d point;
+};
+
+// What ShadeByCurvature colours by.
+enum class CurvatureKind { Gaussian, Mean };
+// The colour maps: a diverging blue–white–red map (zero white) and a perceptually even
+// "viridis"-like map.
+enum class ColorMap { BlueWhiteRed, Viridis };
 
 class ParamSurface {
  public:
@@ -33,6 +81,13 @@ class ParamSurface {
   // at [i · vs.size() + j], in the surface's own coordinates. Shade evaluates its grid through
   // this one call, so a subclass with a batch evaluator (the spline surfaces) overrides it.
   virtual void GridPoints(std::span<const Real> us, std::span<const Real> vs, P3d* points, V3d* normals);
+  // The derivatives of a surface that writes only SurfacePoint: central differences at steps h,
+  // 2h and 3h combined by Richardson's extrapolation (errors of order h⁶, about 1e-13 of the
+  // surface's size for first and 1e-11 for second derivatives), with Ridders' adaptive
+  // extrapolation where the three disagree (a surface badly scaled to its parameter interval).
+  // Subclasses that override the hooks may still call these, e.g. near singular points.
+  void NumericFirstDerivatives(Real u, Real v, V3d& su, V3d& sv);
+  void NumericSecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv);
 
   // n1 × n2 grid over [u1, u2] × [v1, v2]; throws og::Error for n < 2 or empty intervals.
   void Def(const Color& col, int n1, int n2, Real u1, Real u2, Real v1, Real v2);
@@ -63,6 +118,76 @@ class ParamSurface {
   void ULine(const Color& col, Real u, ThinOrThick weight);  // v varies
   void VLine(const Color& col, Real v, ThinOrThick weight);  // u varies
   const Color& GetColor() const { return color_; }
+  void SetColor(const Color& col) { color_ = col; }
+  int GetN1() const { return n1_; }
+  int GetN2() const { return n2_; }
+
+  // ---- differential geometry, all of the placed surface (what is drawn) ----
+  // Everything below throws og::Error naming the surface and the method where the surface is
+  // singular (su × sv = 0) or the point is not finite.
+  SurfaceDerivatives Derivatives(Real u, Real v, bool second_order = true);
+  Plane TangentPlane(Real u, Real v);
+  StrL3d NormalLine(Real u, Real v);  // through the point, along the unit normal
+  FundamentalForms Forms(Real u, Real v);
+  Real GaussianCurvature(Real u, Real v);
+  Real MeanCurvature(Real u, Real v);  // with respect to the normal su × sv
+  PrincipalCurvature Principal(Real u, Real v);
+  void PrincipalCurvatures(Real u, Real v, Real& k1, Real& k2, V3d& d1, V3d& d2);
+  // The area of the parameter domain's image: adaptive Gauss–Legendre cubature to the relative
+  // tolerance (cells split where a 7 × 7 rule and its four children disagree).
+  Real Area(Real tolerance = 1e-10);
+  // ∫∫ f( u, v ) dA over the domain, the same way (Gauss–Bonnet: f = GaussianCurvature).
+  Real IntegrateOverArea(const std::function<Real(Real, Real)>& f, Real tolerance = 1e-10, Real absolute = 1e-12);
+  // Whether the border of the parameter domain cancels on the surface: each border edge is glued
+  // to another one traversed the other way, or shrinks to a point (sphere poles, torus seams).
+  bool IsClosed();
+  // The enclosed volume by the divergence theorem, (1/3) ∫∫ x · (su × sv) du dv, positive
+  // whatever the orientation; og::Error naming the surface when it is not closed.
+  Real Volume(Real tolerance = 1e-10);
+  // The curves where the surface meets the plane, as chains of points on the surface (each
+  // point exact on the surface and on the plane to 1e-12; chains refined until their chords
+  // stay within `tolerance` of the curve, by default 1e-4 of the surface's size), joined across
+  // the parameter seams of closed surfaces.
+  std::vector<L3d> SectionWithPlane(const Plane& plane, Real tolerance = -1);
+  std::vector<std::vector<P2d>> SectionParameters(const Plane& plane, Real tolerance = -1);
+  // The points where the line meets the surface (Newton's method from the hits of the shading
+  // grid's triangles), ordered along the line.
+  std::vector<P3d> SectionWithStraightLine(const StrL3d& line);
+  std::vector<LineHit> LineHits(const StrL3d& line);
+
+  // ---- curves on the surface (integrated in parameters by an adaptive Dormand–Prince method;
+  // they stop at the border of the domain unless the surface is closed across it) ----
+  // The geodesic from (u, v) in the parameter direction (du, dv), of the given arc length
+  // (negative: backwards); og::Error for a zero direction.
+  SurfacePath Geodesic(const P2d& start, const V2d& direction, Real length, Real tolerance = 1e-11);
+  // The line of curvature of family 1 (direction of k1) or 2 through (u, v); it also stops at
+  // umbilics.
+  SurfacePath CurvatureLine(const P2d& start, int family, Real length, Real tolerance = 1e-10);
+  // The asymptotic line of family 1 or 2 (where the normal curvature vanishes) through (u, v);
+  // it stops where the surface is elliptic (K > 0).
+  SurfacePath AsymptoticLine(const P2d& start, int family, Real length, Real tolerance = 1e-10);
+  // Whether S( u1, v ) = S( u2, v ) for all v (and likewise in v): closed across the seam.
+  bool IsClosedInU();
+  bool IsClosedInV();
+
+  // ---- colouring ----
+  // Shades the surface coloured by its Gaussian or mean curvature (the colour map spans
+  // [−limit, limit], or the range met on the grid when limit ≤ 0), and records a legend: a
+  // colour bar with its numbers at the right border of the image.
+  void ShadeByCurvature(CurvatureKind kind, ColorMap map = ColorMap::BlueWhiteRed, Real limit = 0,
+                        ShadeMode mode = SMOOTH, bool legend = true);
+  // The curvature values on the shading grid (n1 × n2, [i · n2 + j]).
+  std::vector<Real> CurvatureGrid(CurvatureKind kind);
+  // Shades the surface with a picture laid on it by its parameters: texture column 0 at u1,
+  // row 0 (the top) at v2. The picture is sampled at the vertices of a grid as fine as the
+  // picture (at most 512 × 512), so it shows in every renderer; vector files show it as one
+  // colour a triangle.
+  void ShadeWithTexture(const TextureMap& texture, ShadeMode mode = SMOOTH, Reflection reflection = NOT_REFLECTING,
+                        Real repeat_u = 1, Real repeat_v = 1);
+
+  // The name errors use: the class name (from RTTI), or what SetName gave.
+  std::string Name() const;
+  void SetName(std::string name) { name_ = std::move(name); }
 
  protected:
   Color color_ = Yellow;
@@ -70,6 +195,11 @@ class ParamSurface {
 
  private:
   P3d OutlinePoint(const Camera& camera, Real u, Real v, Real half_width_reference);
+  // Shades the grid with one colour a vertex.
+  void ShadeColored(const std::vector<Color>& colors, int m1, int m2, ShadeMode mode, Reflection reflection);
+  // A size of the surface: the diagonal of its grid's bounding box.
+  Real Size();
+  std::string name_;
   RotMatrix placement_;  // drawn point = placement_ · SurfacePoint + shift_
   V3d shift_;
   bool placed_ = false;

@@ -25,6 +25,10 @@ class Sphere : public ParamSurface {
   void Def(const Color& col, const P3d& center, Real radius, int n = 30);
   P3d SurfacePoint(Real u, Real v) override;  // u latitude, v longitude (radians)
   V3d NormalVector(Real u, Real v) override;
+  void FirstDerivatives(Real u, Real v, V3d& su, V3d& sv) override;
+  void SecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv) override;
+  const P3d& GetCenter() const { return center_; }
+  Real GetRadius() const { return radius_; }
 
  private:
   P3d center_;
@@ -39,6 +43,10 @@ class Torus : public ParamSurface {
   // origin, n_meridians meridian circles of radius r, the midcircle of radius R.
   void Def(const Color& col, int n_parallels, int n_meridians, Real R, Real r) { Def(col, Origin, R, r, n_meridians, n_parallels); }
   P3d SurfacePoint(Real u, Real v) override;  // u around the axis, v around the tube (radians)
+  void FirstDerivatives(Real u, Real v, V3d& su, V3d& sv) override;
+  void SecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv) override;
+  Real GetR() const { return R_; }  // distance of the tube's centre line from the axis
+  Real Getr() const { return r_; }  // radius of the tube
 
  private:
   P3d center_;

@@ -136,13 +136,19 @@ void FrameBatcher::Add(const Polyline& line, const ItemStyle& s, const Style& st
 
 // ---- triangles ----
 
-void FrameBatcher::AddTriangle(const P3d (&corners)[3], const V3d (&normals)[3], const ItemStyle& s, float shading) {
+void FrameBatcher::AddTriangle(const P3d (&corners)[3], const V3d (&normals)[3], const ItemStyle& s, float shading,
+                               const Color* colors) {
   TriangleVertex v[3];
   for (int k = 0; k < 3; ++k) {
     float n[3];
     if (!ToFloats(corners[k], v[k].position) || !ToFloats(P3d(normals[k]), n)) return;
     std::copy(n, n + 3, v[k].normal);
     std::copy(std::begin(s.color), std::end(s.color), v[k].color);
+    if (colors) {
+      v[k].color[0] = ToByte(colors[k].r);
+      v[k].color[1] = ToByte(colors[k].g);
+      v[k].color[2] = ToByte(colors[k].b);
+    }
     v[k].layer = s.layer;
     v[k].offset = s.offset;
     v[k].shading = shading;
@@ -194,20 +200,24 @@ void FrameBatcher::Add(const FilledPolygon& polygon, const ItemStyle& s, const S
 void FrameBatcher::Add(const Mesh& mesh, const ItemStyle& s, const Style&) {
   const std::size_t before = batches_.translucent_triangles.size();
   const bool smooth = mesh.normals.size() == mesh.vertices.size();
+  const bool colored = mesh.colors.size() == mesh.vertices.size();
   const float shading = mesh.reflecting ? 2.0f : 1.0f;
   for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
     const std::uint32_t a = mesh.indices[i], b = mesh.indices[i + 1], c = mesh.indices[i + 2];
     if (std::max({a, b, c}) >= mesh.vertices.size()) continue;
     const P3d corners[3] = {mesh.vertices[a], mesh.vertices[b], mesh.vertices[c]};
+    Color corner_colors[3];
+    if (colored) corner_colors[0] = mesh.colors[a], corner_colors[1] = mesh.colors[b], corner_colors[2] = mesh.colors[c];
+    const Color* colors = colored ? corner_colors : nullptr;
     if (smooth) {
-      AddTriangle(corners, {mesh.normals[a], mesh.normals[b], mesh.normals[c]}, s, shading);
+      AddTriangle(corners, {mesh.normals[a], mesh.normals[b], mesh.normals[c]}, s, shading, colors);
       continue;
     }
     const V3d n = (corners[1] - corners[0]) ^ (corners[2] - corners[0]);
     const Real length = n.Length();
     if (!(length > 0) || !std::isfinite(length)) continue;  // degenerate: nothing to see
     const V3d unit = n / length;
-    AddTriangle(corners, {unit, unit, unit}, s, shading);
+    AddTriangle(corners, {unit, unit, unit}, s, shading, colors);
   }
   NoteTranslucent(BatchKind::Triangles, s.layered, before);
 }

@@ -42,7 +42,9 @@ class FrameBatcher {
 
   void AddChain(const std::vector<P3d>& points, bool closed, const ItemStyle& s, float half_width);
   void AddSegment(const P3d& a, const P3d& b, const ItemStyle& s, float half_width);
-  void AddTriangle(const P3d (&corners)[3], const V3d (&normals)[3], const ItemStyle& s, float shading);
+  // `colors`, when given, replaces the style's red, green and blue at the three corners.
+  void AddTriangle(const P3d (&corners)[3], const V3d (&normals)[3], const ItemStyle& s, float shading,
+                   const Color* colors = nullptr);
   void AddGlyph(const Glyph& glyph, float pen_x, float baseline, float depth, const ItemStyle& s);
   // Records that the translucent array of `kind` grew from `before`, merging with the last run.
   void NoteTranslucent(BatchKind kind, bool layered, std::size_t before);

@@ -148,7 +148,15 @@ void DepthList::AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1
   normal /= normal.Length();
   const P3d centroid = (1.0 / 3) * (a + b + c);
   const V3d eye = mapper_.TowardEye(centroid);
-  const Color color = FlatShade(mesh.style.color, normal, eye, has_light_ ? light_ : eye, mesh.reflecting);
+  Color base = mesh.style.color;
+  if (mesh.colors.size() == mesh.vertices.size()) {
+    // Vertex colours: the triangle takes their mean (a vector file has no colour gradients here).
+    const Color &ca = mesh.colors[i0], &cb = mesh.colors[i1], &cc = mesh.colors[i2];
+    base.r = (ca.r + cb.r + cc.r) / 3;
+    base.g = (ca.g + cb.g + cc.g) / 3;
+    base.b = (ca.b + cb.b + cc.b) / 3;
+  }
+  const Color color = FlatShade(base, normal, eye, has_light_ ? light_ : eye, mesh.reflecting);
   StartShape({PathPaint::FillNonZero, color, 0, color.a >= 1 ? kSeamPx : 0});
   AddLoop({ToClip(a, offset_), ToClip(b, offset_), ToClip(c, offset_)}, true);
   FinishShape();

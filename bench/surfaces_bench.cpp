@@ -1,0 +1,101 @@
+// Surfaces: building the frame of stormy_ocean's animated 256 × 256 sea with normals, and
+// curvature evaluation — numerically for a surface that only writes SurfacePoint, and with exact
+// derivatives — each beside the bare cost of SurfacePoint on the same grid. Results:
+// bench/README.md.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "og/draw/frame.h"
+#include "og/geo3d/surf_of_revol.h"
+#include "og/surfaces/trochoidal_sea.h"
+
+namespace og {
+namespace {
+
+std::vector<TrochoidalWave> Waves() {
+  return {{0.55, 11, 0, 0}, {0.35, 7, 25, 1}, {0.25, 5, -40, 2}, {0.15, 3.3, 70, 0.5},
+          {0.1, 2.1, -15, 1.5}, {0.06, 1.4, 110, 2.5}, {0.04, 0.9, 40, 3}, {0.03, 0.7, -80, 0.2}};
+}
+
+// One animation step of the sea: its time advanced and its shaded mesh with normals recorded.
+void BM_SeaFrame256(benchmark::State& state) {
+  TrochoidalSea sea;
+  sea.Def(Blue, Waves(), 256, -30, 30, -30, 30);
+  Frame frame;
+  ScopedFrame scope(frame);
+  Real t = 0;
+  for (auto _ : state) {
+    frame.Clear();
+    sea.SetTime(t += 0.04);
+    sea.Shade(SMOOTH, REFLECTING);
+    benchmark::DoNotOptimize(frame.items.data());
+  }
+  state.counters["points/s"] = benchmark::Counter(256.0 * 256 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SeaFrame256)->Unit(benchmark::kMillisecond);
+
+// The peer: SurfacePoint alone at the same 256 × 256 points, one call a point.
+void BM_SeaSurfacePoints256(benchmark::State& state) {
+  TrochoidalSea sea;
+  sea.Def(Blue, Waves(), 256, -30, 30, -30, 30);
+  for (auto _ : state) {
+    Real sum = 0;
+    for (int i = 0; i < 256; ++i)
+      for (int j = 0; j < 256; ++j) sum += sea.SurfacePoint(-30 + 60.0 * i / 255, -30 + 60.0 * j / 255).z;
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["points/s"] = benchmark::Counter(256.0 * 256 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SeaSurfacePoints256)->Unit(benchmark::kMillisecond);
+
+class UserTorus : public ParamSurface {  // what a user writes: SurfacePoint only
+ public:
+  P3d SurfacePoint(Real u, Real v) override {
+    const Real d = 3 + std::cos(v);
+    return P3d(d * std::cos(u), d * std::sin(u), std::sin(v));
+  }
+};
+
+template <class Surface>
+void Curvature(benchmark::State& state, Surface& s) {
+  for (auto _ : state) {
+    Real sum = 0;
+    for (int i = 0; i < 64; ++i)
+      for (int j = 0; j < 64; ++j) sum += s.GaussianCurvature(2 * PI * (i + 0.5) / 64, 2 * PI * (j + 0.5) / 64);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["points/s"] = benchmark::Counter(64.0 * 64 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_GaussianCurvatureNumeric(benchmark::State& state) {
+  UserTorus torus;
+  torus.Def(Yellow, 40, 20, 0, 2 * PI, 0, 2 * PI);
+  Curvature(state, torus);
+}
+BENCHMARK(BM_GaussianCurvatureNumeric)->Unit(benchmark::kMillisecond);
+
+void BM_GaussianCurvatureExact(benchmark::State& state) {
+  Torus torus;
+  torus.Def(Yellow, Origin, 3, 1, 40, 20);
+  Curvature(state, torus);
+}
+BENCHMARK(BM_GaussianCurvatureExact)->Unit(benchmark::kMillisecond);
+
+// The peer: the user's SurfacePoint at the same 64 × 64 points.
+void BM_TorusSurfacePoints(benchmark::State& state) {
+  UserTorus torus;
+  torus.Def(Yellow, 40, 20, 0, 2 * PI, 0, 2 * PI);
+  for (auto _ : state) {
+    Real sum = 0;
+    for (int i = 0; i < 64; ++i)
+      for (int j = 0; j < 64; ++j) sum += torus.SurfacePoint(2 * PI * (i + 0.5) / 64, 2 * PI * (j + 0.5) / 64).z;
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["points/s"] = benchmark::Counter(64.0 * 64 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_TorusSurfacePoints)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace og

@@ -1,0 +1,40 @@
+// monkey_saddle: the graph of z = x³ − 3xy², a saddle with room for a monkey's tail, coloured by
+// its Gaussian curvature (blue negative, white zero, with the legend): negative everywhere but at
+// the flat point in the middle, where the curvature is zero.
+#include "opengeom.h"
+
+FunctionGraph Saddle;
+
+Real Monkey( Real x, Real y )
+{
+  return 0.02 * ( x * x * x - 3 * x * y * y );
+}
+
+void Scene::Init( )
+{
+  Saddle.Def( Yellow, Monkey, 90, 90, -7, 7, -7, 7 );
+}
+
+void Scene::Draw( )
+{
+  Saddle.ShadeByCurvature( CurvatureKind::Gaussian );
+  Saddle.Contour( Black, MEDIUM );
+  Saddle.WireFrame( DarkGray, THIN, 10 );
+}
+
+void Scene::Animate( )
+{
+}
+
+void Scene::CleanUp( )
+{
+}
+
+void Projection::Def( )
+{
+  if ( VeryFirstTime( ) )
+  {
+    DefaultCamera( 26, 20, 22 );
+    ParallelLight( 1, 2, 3 );
+  }
+}

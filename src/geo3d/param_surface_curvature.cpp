@@ -1,0 +1,83 @@
+// ParamSurface: the fundamental forms and the curvatures of the placed surface.
+#include <cmath>
+#include <string>
+
+#include "og/core/error.h"
+#include "og/geo3d/param_surface.h"
+
+namespace og {
+
+namespace {
+
+std::string At(Real u, Real v) { return "(u, v) = (" + std::to_string(u) + ", " + std::to_string(v) + ")"; }
+
+}  // namespace
+
+Real FundamentalForms::AreaElement() const { return std::sqrt(std::max(E * G - F * F, Real(0))); }
+
+FundamentalForms ParamSurface::Forms(Real u, Real v) {
+  const SurfaceDerivatives d = Derivatives(u, v);
+  FundamentalForms f;
+  f.E = d.su * d.su;
+  f.F = d.su * d.sv;
+  f.G = d.sv * d.sv;
+  const V3d cross = d.su ^ d.sv;
+  const Real length = cross.Length();
+  if (!(length > 1e-14 * std::sqrt(f.E * f.G)) || !std::isfinite(length))
+    throw Error(Name() + "::Forms: the surface is singular (su × sv = 0) or not finite at " + At(u, v));
+  const V3d n = cross / length;
+  f.L = d.suu * n;
+  f.M = d.suv * n;
+  f.N = d.svv * n;
+  return f;
+}
+
+Real ParamSurface::GaussianCurvature(Real u, Real v) {
+  const FundamentalForms f = Forms(u, v);
+  return (f.L * f.N - f.M * f.M) / (f.E * f.G - f.F * f.F);
+}
+
+Real ParamSurface::MeanCurvature(Real u, Real v) {
+  const FundamentalForms f = Forms(u, v);
+  return (f.E * f.N - 2 * f.F * f.M + f.G * f.L) / (2 * (f.E * f.G - f.F * f.F));
+}
+
+PrincipalCurvature ParamSurface::Principal(Real u, Real v) {
+  const SurfaceDerivatives d = Derivatives(u, v);
+  const Real E = d.su * d.su, F = d.su * d.sv, G = d.sv * d.sv;
+  const Real det = E * G - F * F;
+  const V3d cross = d.su ^ d.sv;
+  const Real length = cross.Length();
+  if (!(length > 1e-14 * std::sqrt(E * G)) || !std::isfinite(length) || !(det > 0))
+    throw Error(Name() + "::Principal: the surface is singular (su × sv = 0) or not finite at " + At(u, v));
+  const V3d n = cross / length;
+  const Real L = d.suu * n, M = d.suv * n, N = d.svv * n;
+  // The shape operator in the orthonormal tangent frame e1 = su/|su|, e2 = n × e1, a symmetric
+  // 2 × 2 matrix whose eigenvectors are found stably by one angle.
+  const V3d e1 = d.su / std::sqrt(E), e2 = n ^ e1;
+  const V2d q1(1 / std::sqrt(E), 0);                         // e1 in parameters
+  const V2d q2 = ((d.sv * e2) / det) * V2d(-F, E);           // e2 in parameters: I⁻¹ (su·e2, sv·e2)
+  auto second = [&](const V2d& x, const V2d& y) { return L * x.x * y.x + M * (x.x * y.y + x.y * y.x) + N * x.y * y.y; };
+  const Real a = second(q1, q1), b = second(q1, q2), c = second(q2, q2);
+  const Real mean = 0.5 * (a + c), radius = std::hypot(0.5 * (a - c), b);
+  const Real theta = 0.5 * std::atan2(2 * b, a - c);
+  const Real cs = std::cos(theta), sn = std::sin(theta);
+  PrincipalCurvature k;
+  k.k1 = mean + radius;
+  k.k2 = mean - radius;
+  k.d1 = cs * e1 + sn * e2;
+  k.d2 = -sn * e1 + cs * e2;
+  k.p1 = cs * q1 + sn * q2;
+  k.p2 = -sn * q1 + cs * q2;
+  return k;
+}
+
+void ParamSurface::PrincipalCurvatures(Real u, Real v, Real& k1, Real& k2, V3d& d1, V3d& d2) {
+  const PrincipalCurvature k = Principal(u, v);
+  k1 = k.k1;
+  k2 = k.k2;
+  d1 = k.d1;
+  d2 = k.d2;
+}
+
+}  // namespace og
