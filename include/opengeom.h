@@ -77,6 +77,7 @@
 #include "og/surfaces/quadric.h"
 #include "og/surfaces/ruled_surface.h"
 #include "og/surfaces/showpieces.h"
+#include "og/surfaces/trochoidal_sea.h"
 // splines: Bézier, rational Bézier, NUBS and NURBS in the plane and in space
 #include "og/curves/b_spline_curve.h"
 #include "og/curves/bezier_curve.h"

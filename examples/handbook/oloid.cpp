@@ -89,7 +89,7 @@ void Scene::Draw( )
     Wobbler.Shade( SMOOTH, REFLECTING );
     Wobbler.Contour( Black, MEDIUM );
     for ( int i = 0; i < 32; i++ )
-      Wobbler.ULine( DarkGray, 4.0 * i / 32, THIN );
+      Wobbler.ULine( DarkGray, 2 * PI * i / 32, THIN );
     K1.Draw( THIN );
     K2.Draw( THIN );
     Wobbler.ULine( Red, U, THICK );
@@ -101,7 +101,7 @@ void Scene::Draw( )
     Rolling.Shade( SMOOTH, REFLECTING );
     Rolling.Contour( Black, MEDIUM );
     for ( int i = 0; i < 32; i++ )
-      Rolling.ULine( DarkGray, 4.0 * i / 32, THIN );
+      Rolling.ULine( DarkGray, 2 * PI * i / 32, THIN );
     StraightLine3d( Red, Rolling.Point( Contact, 0 ), Rolling.Point( Contact, 1 ), VERY_THICK, 0.02 );
     Track1.Draw( MEDIUM );
     Track2.Draw( MEDIUM );
@@ -114,13 +114,13 @@ void Scene::Animate( )
 {
   if ( FrameNum( ) < StageFrames )
   {
-    U = fmod( U + 4.0 / StageFrames, 4.0 );
+    U = fmod( U + 2 * PI / StageFrames, 2 * PI );
     return;
   }
   // rolling: the contact generator moves on, in small steps
   for ( int k = 0; k < 8; k++ )
   {
-    Contact = fmod( Contact + 4.0 / StageFrames / 8, 4.0 );
+    Contact = fmod( Contact + 2 * PI / StageFrames / 8, 2 * PI );
     RollTo( Contact );
   }
   Track1.AddPoint( Rolling.Place( Wobbler.Center1( ) ) );

@@ -10,8 +10,10 @@
 namespace og {
 
 void ParamSurface::Def(const Color& col, int n1, int n2, Real a1, Real a2, Real b1, Real b2) {
-  if (n1 < 2 || n2 < 2) throw Error("ParamSurface::Def: at least 2 × 2 grid points are needed");
-  if (!(a1 < a2) || !(b1 < b2)) throw Error("ParamSurface::Def: the parameter intervals need u1 < u2 and v1 < v2");
+  if (n1 < 2 || n2 < 2) throw Error(Name() + "::Def: at least 2 × 2 grid points are needed");
+  if (!(a1 < a2) || !(b1 < b2))
+    throw Error(Name() + "::Def: the parameter intervals must not be empty or reversed (u1 < u2 and v1 < v2), got [" +
+                std::to_string(a1) + ", " + std::to_string(a2) + "] × [" + std::to_string(b1) + ", " + std::to_string(b2) + "]");
   color_ = col;
   n1_ = n1;
   n2_ = n2;

@@ -39,7 +39,8 @@ Real ParamSurface::IntegrateOverArea(const std::function<Real(Real, Real)>& f, R
           sv = placement_ * sv;
         }
         const Real element = (su ^ sv).Length();
-        return element > 0 ? f(u, v) * element : 0;  // singular points carry no area
+        if (!std::isfinite(element)) return element;  // a surface not finite here: no integral
+        return element > 0 ? f(u, v) * element : 0;   // singular points carry no area
       },
       u1, u2, v1, v2, tolerance, absolute);
   if (!std::isfinite(r.value))

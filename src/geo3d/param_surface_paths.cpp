@@ -135,7 +135,7 @@ void Trace(ParamSurface& surface, const Domain& domain, Rhs rhs, std::array<Real
 // su, sv, the metric and the Christoffel symbols Γ^k_ij at a point: x_ij · x_l = Γ^k_ij g_kl.
 struct Connection {
   V3d su, sv;
-  Real E, F, G;
+  Real E = 0, F = 0, G = 0;
   V2d uu, uv, vv;  // (Γ^u_ij, Γ^v_ij)
 };
 
@@ -175,7 +175,12 @@ SurfacePath ParamSurface::Geodesic(const P2d& start, const V2d& direction, Real 
   CheckStart(*this, "Geodesic", start, length);
   if (!(direction.Length() > 0) || !std::isfinite(direction.Length()))
     throw Error(Name() + "::Geodesic: the start direction (du, dv) must not be zero");
-  const Connection c0 = ConnectionAt(*this, start.x, start.y);
+  Connection c0;
+  try {
+    c0 = ConnectionAt(*this, start.x, start.y);
+  } catch (const Stop&) {
+    throw Error(Name() + "::Geodesic: the surface is singular (su × sv = 0) or not finite at the start");
+  }
   const Real speed = (direction.x * c0.su + direction.y * c0.sv).Length();
   if (!(speed > 0)) throw Error(Name() + "::Geodesic: the start direction is singular on the surface");
   const Real sign = length < 0 ? -1 : 1;
@@ -203,7 +208,17 @@ template <class Field>
 SurfacePath FollowField(ParamSurface& s, const P2d& start, Real length, Real tolerance, Field field) {
   const Domain domain = DomainOf(s);
   SurfacePath path;
-  V2d heading = field(start.x, start.y);
+  V2d heading;
+  try {
+    heading = field(start.x, start.y);
+  } catch (const Stop& stop) {  // no direction at the start itself
+    path.parameters.push_back(start);
+    path.points.push_back(s.Point(start.x, start.y));
+    path.tangents.push_back(V3d(0, 0, 0));
+    path.arc.push_back(0);
+    path.end = stop.why;
+    return path;
+  }
   if (length < 0) heading = -1.0 * heading;
   auto rhs = [&](const std::array<Real, 2>& y, std::array<Real, 2>& dy) {
     const P2d q = domain.Wrapped(y[0], y[1]);

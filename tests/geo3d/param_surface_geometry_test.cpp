@@ -210,13 +210,16 @@ TEST(SurfaceSection, PlaneCutsASphereInOneCircleJoinedAcrossTheSeam) {
 TEST(SurfaceSection, PlaneThroughTheAxisCutsATorusInTwoCircles) {
   Torus torus;
   torus.Def(Yellow, Origin, 3, 1, 40, 20);
-  const auto curves = torus.SectionWithPlane(Plane(Origin, V3d(0, 1, 0)));
+  const V3d normal(-std::sin(Arc(17)), std::cos(Arc(17)), 0);
+  const auto curves = torus.SectionWithPlane(Plane(Origin, normal));
   ASSERT_EQ(curves.size(), 2u);
-  for (const L3d& c : curves)
+  for (const L3d& c : curves) {
+    EXPECT_GT(c.Size(), 30);
     for (const P3d& p : c.Points()) {
-      EXPECT_NEAR(p.y, 0, 1e-11);
-      EXPECT_NEAR(std::hypot(std::fabs(p.x) - 3, p.z), 1, 1e-11);
+      EXPECT_NEAR(p.ToVector() * normal, 0, 1e-11);
+      EXPECT_NEAR(std::hypot(std::hypot(p.x, p.y) - 3, p.z), 1, 1e-11);
     }
+  }
 }
 
 TEST(SurfaceSection, LineThroughATorus) {

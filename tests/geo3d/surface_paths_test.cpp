@@ -58,7 +58,9 @@ TEST(Geodesic, OnASphereItIsAGreatCircle) {
     const P3d c(1, 2, 3), a = path.points.front();
     const V3d normal = ((a - c) ^ path.tangents.front()).Normalized();
     for (const P3d& p : path.points) ASSERT_NEAR(normal * (p - c), 0, 1e-8) << "trial " << trial;
-    if (path.end == PathEnd::Length) EXPECT_NEAR(path.Length(), 9, 1e-12);
+    if (path.end == PathEnd::Length) {
+      EXPECT_NEAR(path.Length(), 9, 1e-12);
+    }
   }
 }
 
@@ -72,10 +74,12 @@ TEST(Geodesic, ClairautOnSurfacesOfRevolution) {
     P2d start;
     V2d dir;
   };
-  for (const Case& c : {Case{&vase, P2d(1, 0.5), V2d(0.3, 1)}, Case{&vase, P2d(4, -1), V2d(-0.2, 0.7)},
+  for (const Case& c : {Case{&vase, P2d(1, 0.5), V2d(0.4, 0.3)}, Case{&vase, P2d(4, 1.5), V2d(-0.5, 0.2)},
                         Case{&torus, P2d(0.5, 0.3), V2d(0.2, 1)}, Case{&torus, P2d(2, 2.5), V2d(1, 0.4)}}) {
+    // (the vase's geodesics stay between the parallels where ρ equals Clairaut's constant)
     const SurfacePath path = c.s->Geodesic(c.start, c.dir, 40);
     ASSERT_GT(path.Size(), 200);
+    EXPECT_EQ(path.end, PathEnd::Length);
     const Real constant = Clairaut(path.points.front(), path.tangents.front());
     Real worst = 0;
     for (int k = 0; k < path.Size(); ++k)
@@ -93,8 +97,9 @@ TEST(Geodesic, OnAPlaneItIsStraightAndEndsAtTheBorder) {
   patch.Def(Yellow, 10, 10, 0, 1, 0, 1);
   const SurfacePath path = patch.Geodesic(P2d(0.5, 0.25), V2d(3, 4), 5);
   EXPECT_EQ(path.end, PathEnd::Border);
-  EXPECT_NEAR(path.points.back().y, 1, 1e-9);
-  EXPECT_NEAR(path.Length(), 0.75 * 5 / 4, 1e-9);
+  // the border x = 1 comes first (after 0.5 · 5/3), before y = 1 (after 0.75 · 5/4)
+  EXPECT_NEAR(path.points.back().x, 1, 1e-9);
+  EXPECT_NEAR(path.Length(), 0.5 * 5 / 3, 1e-9);
   for (const P3d& p : path.points) EXPECT_NEAR(4 * (p.x - 0.5) - 3 * (p.y - 0.25), 0, 1e-12);
   // backwards for a negative length
   const SurfacePath back = patch.Geodesic(P2d(0.5, 0.25), V2d(3, 4), -5);

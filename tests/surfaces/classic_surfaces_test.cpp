@@ -30,11 +30,9 @@ TEST(Oloid, DevelopableInsideWithGeneratorsJoiningTheCircles) {
   Oloid o;
   o.Def(Yellow, 2);
   std::mt19937_64 random(21);
-  std::uniform_real_distribution<Real> any_u(0, 4), any_v(0.05, 0.95);
+  std::uniform_real_distribution<Real> any_u(0, 2 * PI), any_v(0.05, 0.95);
   for (int trial = 0; trial < 200; ++trial) {
-    Real u = any_u(random);
-    if (std::fabs(u - std::round(u)) < 0.02) u += 0.05;  // away from the quarters' seams
-    const Real v = any_v(random);
+    const Real u = any_u(random), v = any_v(random);
     ASSERT_NEAR(o.GaussianCurvature(u, v), 0, 1e-7) << "u = " << u << ", v = " << v;
     P3d p, q;
     o.GeneratorEnds(u, p, q);

@@ -10,9 +10,10 @@ namespace og {
 
 class Oloid : public ParamSurface {
  public:
-  // u in [0, 4]: the four congruent quarters (upper y > 0, upper y < 0, lower y < 0, lower y > 0),
-  // each swept as φ runs through [π/6, 5π/6] with s = φ − arcsin( 1 − sin φ ), t = 2φ − s — a
-  // parametrisation smooth up to the ends of the arcs; v in [0, 1] from k1 to k2.
+  // With t = π + 2x and s = 2y the condition is cos x cos y = 1/2, an oval round the origin of
+  // the (x, y)-plane; u in [0, 2π] is the polar angle on it (the radius found by Newton's method),
+  // which makes the parametrisation smooth and periodic: y > 0 (u < π) is the upper half (z > 0).
+  // v in [0, 1] runs from k1 to k2.
   void Def(const Color& col, Real r, int n1 = 160, int n2 = 8);
   P3d SurfacePoint(Real u, Real v) override;
   // The generator's ends and circle parameters at u.

@@ -1,0 +1,82 @@
+// ShadeByCurvature and ShadeWithTexture: one colour a vertex from the curvature or the picture,
+// and the legend drawn on top.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "og/core/error.h"
+#include "og/draw/frame.h"
+#include "og/geo2d/texture_map.h"
+#include "og/geo3d/surf_of_revol.h"
+
+namespace og {
+namespace {
+
+class Saddle : public ParamSurface {
+ public:
+  P3d SurfacePoint(Real u, Real v) override { return P3d(u, v, u * u - v * v); }
+};
+
+class Patch : public ParamSurface {
+ public:
+  P3d SurfacePoint(Real u, Real v) override { return P3d(u, v, 0); }
+};
+
+Frame ThreeDFrame() {
+  Frame frame;
+  frame.view.kind = View::ThreeD;
+  frame.view.camera.eye = P3d(20, 10, 10);
+  return frame;
+}
+
+TEST(ShadeByCurvature, ColoursFollowTheCurvatureAndTheLegendIsOnTop) {
+  Frame frame = ThreeDFrame();
+  ScopedFrame scope(frame);
+  Saddle s;
+  s.Def(Yellow, 9, 9, -1, 1, -1, 1);
+  s.ShadeByCurvature(CurvatureKind::Gaussian);
+  ASSERT_FALSE(frame.items.empty());
+  const auto& mesh = std::get<Mesh>(frame.items[0]);
+  ASSERT_EQ(mesh.colors.size(), mesh.vertices.size());
+  const std::vector<Real> k = s.CurvatureGrid(CurvatureKind::Gaussian);
+  // K = −4 / (1 + 4u² + 4v²)²: most negative (full blue) at the centre, paler outwards
+  const std::size_t centre = 4 * 9 + 4, corner = 0;
+  EXPECT_NEAR(k[centre], -4, 1e-8);
+  EXPECT_LT(mesh.colors[centre].r, mesh.colors[corner].r);
+  EXPECT_NEAR(mesh.colors[centre].b, 0.75, 1e-6);  // the map's end colour
+  std::size_t on_top = 0, texts = 0;
+  for (std::size_t i = 1; i < frame.items.size(); ++i) {
+    std::visit([&](const auto& item) { on_top += item.style.zbuffer ? 0 : 1; }, frame.items[i]);
+    texts += std::holds_alternative<Text>(frame.items[i]) ? 1 : 0;
+  }
+  EXPECT_EQ(on_top, frame.items.size() - 1);
+  EXPECT_EQ(texts, 6u);  // five numbers and the title
+}
+
+TEST(ShadeWithTexture, VertexColoursSampleThePicture) {
+  Frame frame = ThreeDFrame();
+  ScopedFrame scope(frame);
+  Patch p;
+  p.Def(Yellow, 5, 5, 0, 1, 0, 1);
+  // 2 × 1 pixels: red on the left, blue on the right
+  TextureMap t;
+  t.Def(2, 1, {255, 0, 0, 255, 0, 0, 255, 255});
+  p.ShadeWithTexture(t);
+  const auto& mesh = std::get<Mesh>(frame.items[0]);
+  ASSERT_EQ(mesh.colors.size(), mesh.vertices.size());
+  for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
+    const Real x = mesh.vertices[k].x;
+    // the left quarter is red, the right quarter blue, bilinear between the texel centres
+    if (x <= 0.25) {
+      EXPECT_NEAR(mesh.colors[k].r, 1, 1e-6) << x;
+    }
+    if (x >= 0.75) {
+      EXPECT_NEAR(mesh.colors[k].b, 1, 1e-6) << x;
+    }
+  }
+  TextureMap empty;
+  EXPECT_THROW(p.ShadeWithTexture(empty), Error);
+}
+
+}  // namespace
+}  // namespace og

@@ -1,0 +1,61 @@
+// Meshes with a colour a vertex (the surfaces' curvature and texture shading): the CPU rasteriser
+// interpolates the corners' colours, the SVG writer paints each triangle in their mean.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "og/render/cpu_renderer.h"
+#include "og/render/vector_writer.h"
+
+namespace og {
+namespace {
+
+// A square facing an orthographic camera, red on the left edge, blue on the right, lit head-on.
+Frame TwoColouredSquare() {
+  Frame frame;
+  frame.view.kind = View::ThreeD;
+  frame.view.camera.eye = P3d(0, 0, 10);
+  frame.view.camera.up = V3d(0, 1, 0);
+  frame.view.camera.ortho = true;
+  frame.view.camera.ortho_height = 4;
+  frame.light = V3d(0, 0, 1);
+  Mesh mesh;
+  mesh.vertices = {P3d(-1, -1, 0), P3d(1, -1, 0), P3d(1, 1, 0), P3d(-1, 1, 0)};
+  mesh.normals.assign(4, V3d(0, 0, 1));
+  mesh.colors = {PureRed, PureBlue, PureBlue, PureRed};
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  mesh.style.color = White;
+  frame.items.push_back(mesh);
+  return frame;
+}
+
+TEST(MeshColors, CpuRendererInterpolatesTheCornerColours) {
+  CpuRenderer cpu;
+  const Image image = cpu.Render(TwoColouredSquare(), 200, 200);
+  // the square spans x from 50 to 150 pixels: reddest at the left, bluest at the right
+  const auto left = image.Pixel(55, 100), middle = image.Pixel(100, 100), right = image.Pixel(145, 100);
+  EXPECT_GT(left[0], 3 * left[2]) << int(left[0]) << " " << int(left[2]);
+  EXPECT_GT(right[2], 3 * right[0]) << int(right[0]) << " " << int(right[2]);
+  EXPECT_NEAR(middle[0], middle[2], 12);
+  EXPECT_GT(middle[0], 40);
+}
+
+TEST(MeshColors, SvgPaintsEachTriangleInTheMeanOfItsCorners) {
+  const std::string path = std::string(OG_BINARY_DIR) + "/mesh_colors_test.svg";
+  WriteVector(TwoColouredSquare(), 200, 200, VectorFormat::Svg, path);
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::remove(path.c_str());
+  const std::string svg = text.str();
+  // both triangles have two corners of one colour and one of the other: neither pure red nor
+  // pure blue, a mixture of both
+  EXPECT_EQ(svg.find("#ff0000"), std::string::npos);
+  EXPECT_EQ(svg.find("#0000ff"), std::string::npos);
+  EXPECT_NE(svg.find("<path"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace og
