@@ -15,8 +15,7 @@ namespace og {
 namespace {
 
 std::vector<TrochoidalWave> Waves() {
-  return {{0.55, 11, 0, 0}, {0.35, 7, 25, 1}, {0.25, 5, -40, 2}, {0.15, 3.3, 70, 0.5},
-          {0.1, 2.1, -15, 1.5}, {0.06, 1.4, 110, 2.5}, {0.04, 0.9, 40, 3}, {0.03, 0.7, -80, 0.2}};
+  return {{0.56, 22, 0, 0}, {0.31, 13, 25, 1}, {0.18, 8, -40, 2}, {0.10, 5, 70, 0.5}, {0.057, 3, -15, 1.5}, {0.029, 1.8, 110, 2.5}};
 }
 
 // One animation step of the sea: its time advanced and its shaded mesh with normals recorded.

@@ -25,9 +25,9 @@ void DefMembers( )
   E = Family.EllipsoidMember( Yellow, l[ 0 ] );
   E.v1 = 0.3 * PI;  // cut open
   E.v2 = 1.9 * PI;
-  H1 = Family.OneSheetMember( Green, l[ 1 ], 1.3 );
-  H2a = Family.TwoSheetsMember( LightBlue, l[ 2 ], 1.6, 1 );
-  H2b = Family.TwoSheetsMember( LightBlue, l[ 2 ], 1.6, -1 );
+  H1 = Family.OneSheetMember( Green, l[ 1 ], 1.0 );
+  H2a = Family.TwoSheetsMember( LightBlue, l[ 2 ], 0.9, 1 );
+  H2b = Family.TwoSheetsMember( LightBlue, l[ 2 ], 0.9, -1 );
 }
 
 void Scene::Init( )
@@ -37,7 +37,7 @@ void Scene::Init( )
   std::vector<P3d> ellipse, hyperbola1, hyperbola2;
   for ( int i = 0; i <= 200; i++ )
   {
-    Real t = 2 * PI * i / 200, s = -2 + 4.0 * i / 200;
+    Real t = 2 * PI * i / 200, s = -1.2 + 2.4 * i / 200;
     ellipse.push_back( P3d( sqrt( A * A - C * C ) * cos( t ), sqrt( B * B - C * C ) * sin( t ), 0 ) );
     hyperbola1.push_back( P3d( sqrt( A * A - B * B ) * cosh( s ), 0, sqrt( B * B - C * C ) * sinh( s ) ) );
     hyperbola2.push_back( P3d( -sqrt( A * A - B * B ) * cosh( s ), 0, sqrt( B * B - C * C ) * sinh( s ) ) );

@@ -76,7 +76,7 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    DefaultCamera( 20, -24, 16 );
+    DefaultCamera( 18, -22, 22 );
     ParallelLight( 1, -1, 3 );
   }
 }

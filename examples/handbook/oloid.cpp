@@ -48,7 +48,7 @@ void StartRolling( )
   V3d axis = n ^ V3d( 0, 0, -1 );
   Rolling.Rotate( StrL3d( p, axis ), Deg( atan2( axis.Length( ), -n.z ) ) );
   P3d q = Rolling.Point( Contact, 0.5 );
-  Rolling.Translate( -q.x - 6, -q.y, -q.z );
+  Rolling.Translate( -q.x - 3, -q.y, -q.z );
   Track1.Def( Blue, 2000 );
   Track2.Def( Green, 2000 );
 }
@@ -75,8 +75,8 @@ void Scene::Init( )
   Wobbler.Def( Yellow, R, 160, 8 );
   K1.Def( Black, Wobbler.Center1( ) + V3d( R, 0, 0 ), StrL3d( Wobbler.Center1( ), Zdir ), 120 );
   K2.Def( Black, Wobbler.Center2( ) + V3d( R, 0, 0 ), StrL3d( Wobbler.Center2( ), Ydir ), 120 );
-  Ground.Def( LightGray, std::vector<P3d>{ P3d( -18, -12, -0.01 ), P3d( 18, -12, -0.01 ), P3d( 18, 12, -0.01 ),
-                                            P3d( -18, 12, -0.01 ) } );
+  Ground.Def( LightGray, std::vector<P3d>{ P3d( -12, -8, -0.01 ), P3d( 12, -8, -0.01 ), P3d( 12, 8, -0.01 ),
+                                            P3d( -12, 8, -0.01 ) } );
   U = 0;
   StartRolling( );
   AllowRestart( );
@@ -135,8 +135,8 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    DefaultCamera( 16, -30, 16 );
-    ChangeTarget( 1, 0, 1 );
+    DefaultCamera( 10, -17, 9 );
+    ChangeTarget( 1.5, 0, 0.5 );
     ParallelLight( 1, -2, 3 );
   }
 }

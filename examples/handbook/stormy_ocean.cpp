@@ -1,5 +1,5 @@
 // stormy_ocean: a ship floating on a stormy ocean and, hopefully, not sinking. The sea is a sum of
-// eight trochoidal (Gerstner) waves; the ship sails across it, its height follows the water
+// six trochoidal (Gerstner) waves; the ship sails across it, its height follows the water
 // under it and its attitude the mean of the surface normals under its hull (handbook preface,
 // Figure 1.2 right).
 #include "opengeom.h"
@@ -72,8 +72,8 @@ void DefShip( )
 void Scene::Init( )
 {
   std::vector<TrochoidalWave> waves = {
-    { 0.55, 11, 0, 0 }, { 0.35, 7, 25, 1 }, { 0.25, 5, -40, 2 }, { 0.15, 3.3, 70, 0.5 },
-    { 0.1, 2.1, -15, 1.5 }, { 0.06, 1.4, 110, 2.5 }, { 0.04, 0.9, 40, 3 }, { 0.03, 0.7, -80, 0.2 } };
+    { 0.56, 22, 0, 0 }, { 0.31, 13, 25, 1 }, { 0.18, 8, -40, 2 }, { 0.10, 5, 70, 0.5 },
+    { 0.057, 3, -15, 1.5 }, { 0.029, 1.8, 110, 2.5 } };
   Sea.Def( Color( 0.1, 0.35, 0.6 ), waves, 160, -25, 25, -25, 25 );
   Time = 0;
   Sea.SetTime( Time );

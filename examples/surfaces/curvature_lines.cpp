@@ -20,8 +20,8 @@ void Scene::Init( )
     P2d seed2( 0.15, 2 * PI * ( i + 0.5 ) / 14 );
     for ( int sign = -1; sign <= 1; sign += 2 )
     {
-      Lines1.push_back( Surf.CurvatureLine( seed2, 1, sign * 40 ) );
-      Lines2.push_back( Surf.CurvatureLine( seed1, 2, sign * 40 ) );
+      Lines1.push_back( Surf.CurvatureLine( seed2, 1, sign * 30, 1e-8 ) );
+      Lines2.push_back( Surf.CurvatureLine( seed1, 2, sign * 30, 1e-8 ) );
     }
   }
 }

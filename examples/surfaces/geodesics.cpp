@@ -72,7 +72,7 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    DefaultCamera( 4, -34, 22 );
+    DefaultCamera( 3, -25, 17 );
     ParallelLight( 1, -2, 3 );
   }
 }

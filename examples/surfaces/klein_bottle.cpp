@@ -8,7 +8,7 @@ TextureMap Stripes;
 
 void Scene::Init( )
 {
-  Bottle.Def( Yellow, 4, 160, 48 );
+  Bottle.Def( Yellow, 2.5, 160, 48 );
   // a 64 × 64 picture: warm stripes across u, a light band along v
   std::vector<unsigned char> rgba( 64 * 64 * 4 );
   for ( int y = 0; y < 64; y++ )
@@ -45,7 +45,7 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    DefaultCamera( 26, 14, 6 );
+    DefaultCamera( 30, 16, 8 );
     ChangeTarget( 0, 0, 0 );
     ParallelLight( 1, 2, 3 );
   }

@@ -7,7 +7,7 @@ FunctionGraph Saddle;
 
 Real Monkey( Real x, Real y )
 {
-  return 0.02 * ( x * x * x - 3 * x * y * y );
+  return 0.008 * ( x * x * x - 3 * x * y * y );
 }
 
 void Scene::Init( )

@@ -166,7 +166,9 @@ void ParamSurface::ShadeWithTexture(const TextureMap& texture, ShadeMode mode, R
   for (int i = 0; i < m1; ++i)
     for (int j = 0; j < m2; ++j) {
       // Texel centres at half-integers; column 0 at u1, the top row at v2.
-      const Real x = repeat_u * w * i / (m1 - 1) - 0.5, y = repeat_v * h * (m2 - 1 - j) / (m2 - 1) - 0.5;
+      // (clamped to the outer texel centres at the borders, wrapped between repetitions)
+      const Real x = std::clamp(repeat_u * w * i / (m1 - 1) - 0.5, Real(0), repeat_u * w - 1);
+      const Real y = std::clamp(repeat_v * h * (m2 - 1 - j) / (m2 - 1) - 0.5, Real(0), repeat_v * h - 1);
       const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
       const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
       float c[3];

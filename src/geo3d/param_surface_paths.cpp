@@ -98,9 +98,15 @@ void Trace(ParamSurface& surface, const Domain& domain, Rhs rhs, std::array<Real
   const Real chord = total / 200;
   stepper.initialize(y, 0.0, std::min(chord, 1e-3 * total));
   State x;
+  int steps = 0;
   try {
     while (stepper.current_time() < total) {
       const auto [ta, tb] = stepper.do_step(system);
+      // Steps that shrink to nothing: the field turns on the spot (an umbilic, a singularity).
+      if (++steps > 200000 || tb - ta < 1e-10 * total) {
+        path.end = PathEnd::Singular;
+        return;
+      }
       const Real end = std::min(tb, total);
       const int pieces = std::max(1, static_cast<int>(std::ceil((end - ta) / chord)));
       for (int k = 1; k <= pieces; ++k) {
@@ -263,7 +269,8 @@ SurfacePath ParamSurface::CurvatureLine(const P2d& start, int family, Real lengt
     } catch (const Error&) {
       throw Stop{PathEnd::Singular};
     }
-    if (!(k.k1 - k.k2 > 1e-7 * (std::fabs(k.k1) + std::fabs(k.k2)) + 1e-12)) throw Stop{PathEnd::Umbilic};
+    // Near an umbilic the directions turn ever faster: stop within 1e-4 (relative) of it.
+    if (!(k.k1 - k.k2 > 1e-4 * (std::fabs(k.k1) + std::fabs(k.k2)) + 1e-12)) throw Stop{PathEnd::Umbilic};
     return family == 1 ? k.p1 : k.p2;
   });
 }

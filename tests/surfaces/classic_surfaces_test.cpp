@@ -174,8 +174,9 @@ TEST(DupinCyclide, ItsParameterLinesAreLinesOfCurvature) {
   for (const Real u : {0.3, 1.5, 4.0})
     for (const Real v : {0.2, 2.5, 5.5}) {
       const FundamentalForms f = d.Forms(u, v);
-      EXPECT_NEAR(f.F, 0, 1e-9);
-      EXPECT_NEAR(f.M, 0, 1e-9);
+      // F and M vanish exactly; against E ~ 30 and L ~ 5 the differences leave ~1e-9
+      EXPECT_NEAR(f.F, 0, 1e-9 * f.E);
+      EXPECT_NEAR(f.M, 0, 1e-8 * std::fabs(f.L));
     }
   EXPECT_THROW(d.Def(Yellow, 2, 3, 1), Error);
 }
