@@ -15,7 +15,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fractals.cmake)
 og_layer(draw draw/*.cpp)
 target_link_libraries(og_draw PUBLIC og_core)
 
-og_layer(geometry geo2d/*.cpp geo3d/*.cpp canvas/*.cpp curves/*.cpp kinematics/*.cpp projective/*.cpp descriptive/*.cpp)
+og_layer(geometry geo2d/*.cpp geo3d/*.cpp canvas/*.cpp curves/*.cpp kinematics/*.cpp projective/*.cpp descriptive/*.cpp surfaces/*.cpp)
 target_link_libraries(og_geometry PUBLIC og_draw)
 # The spline batch kernels choose their instruction set with og_fractals' processor check.
 target_link_libraries(og_geometry PRIVATE og_fractals)
@@ -25,6 +25,8 @@ target_link_libraries(og_geometry PRIVATE PkgConfig::ASSIMP)
 # where the tree is (ccache shares them between checkouts).
 set_source_files_properties(geo3d/cad3_data.cpp PROPERTIES
   COMPILE_DEFINITIONS OG_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
+# The curves on surfaces integrate with Boost.Odeint (header only, in param_surface_paths.cpp).
+target_include_directories(og_geometry SYSTEM PRIVATE ${OG_BOOST_ODEINT_DIR})
 
 og_layer(render render/*.cpp)
 target_link_libraries(og_render PUBLIC og_draw PRIVATE PkgConfig::EPOXY PkgConfig::EGL PkgConfig::CAIRO

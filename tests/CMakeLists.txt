@@ -30,6 +30,7 @@ target_link_libraries(og_curves_tests PRIVATE og_occ)  # the differential test a
 og_test_folder(kinematics og_geometry)
 og_test_folder(projective og_geometry)
 og_test_folder(descriptive og_geometry)
+og_test_folder(surfaces og_geometry)
 og_test_folder(render og_render)
 find_package(ZLIB REQUIRED)
 target_link_libraries(og_render_tests PRIVATE ZLIB::ZLIB)  # reading compressed PDF streams

@@ -10,8 +10,10 @@
 namespace og {
 
 void ParamSurface::Def(const Color& col, int n1, int n2, Real a1, Real a2, Real b1, Real b2) {
-  if (n1 < 2 || n2 < 2) throw Error("ParamSurface::Def: at least 2 × 2 grid points are needed");
-  if (!(a1 < a2) || !(b1 < b2)) throw Error("ParamSurface::Def: the parameter intervals need u1 < u2 and v1 < v2");
+  if (n1 < 2 || n2 < 2) throw Error(Name() + "::Def: at least 2 × 2 grid points are needed");
+  if (!(a1 < a2) || !(b1 < b2))
+    throw Error(Name() + "::Def: the parameter intervals must not be empty or reversed (u1 < u2 and v1 < v2), got [" +
+                std::to_string(a1) + ", " + std::to_string(a2) + "] × [" + std::to_string(b1) + ", " + std::to_string(b2) + "]");
   color_ = col;
   n1_ = n1;
   n2_ = n2;
@@ -66,28 +68,6 @@ V3d ParamSurface::PlaceNormal(const V3d& n) const {
   const Real det = c0 * (c1 ^ c2);
   const V3d w = n.x * (c1 ^ c2) + n.y * (c2 ^ c0) + n.z * (c0 ^ c1);
   return w.Length() > 0 ? (det < 0 ? -1.0 : 1.0) * w.Normalized() : V3d(0, 0, 0);
-}
-
-V3d ParamSurface::NormalVector(Real u, Real v) {
-  V3d su, sv;
-  FirstDerivatives(u, v, su, sv);
-  const V3d n = su ^ sv;
-  return n.Length() > 0 ? n.Normalized() : V3d(0, 0, 0);
-}
-
-void ParamSurface::FirstDerivatives(Real u, Real v, V3d& su, V3d& sv) {
-  const Real hu = 1e-5 * (u2 - u1), hv = 1e-5 * (v2 - v1);
-  su = (SurfacePoint(u + hu, v) - SurfacePoint(u - hu, v)) / (2 * hu);
-  sv = (SurfacePoint(u, v + hv) - SurfacePoint(u, v - hv)) / (2 * hv);
-}
-
-void ParamSurface::SecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv) {
-  const Real hu = 1e-4 * (u2 - u1), hv = 1e-4 * (v2 - v1);
-  const P3d p = SurfacePoint(u, v);
-  suu = ((SurfacePoint(u + hu, v) - p) + (SurfacePoint(u - hu, v) - p)) / (hu * hu);
-  svv = ((SurfacePoint(u, v + hv) - p) + (SurfacePoint(u, v - hv) - p)) / (hv * hv);
-  suv = ((SurfacePoint(u + hu, v + hv) - SurfacePoint(u + hu, v - hv)) -
-         (SurfacePoint(u - hu, v + hv) - SurfacePoint(u - hu, v - hv))) / (4 * hu * hv);
 }
 
 void ParamSurface::GridPoints(std::span<const Real> us, std::span<const Real> vs, P3d* points, V3d* normals) {
