@@ -31,4 +31,6 @@ og_test_folder(kinematics og_geometry)
 og_test_folder(render og_render)
 find_package(ZLIB REQUIRED)
 target_link_libraries(og_render_tests PRIVATE ZLIB::ZLIB)  # reading compressed PDF streams
+# Reading the mesh files back: assimp, and tinygltf (header only, with nlohmann-json) for glTF.
+target_link_libraries(og_render_tests PRIVATE PkgConfig::ASSIMP nlohmann_json::nlohmann_json)
 og_test_folder(app og_app)

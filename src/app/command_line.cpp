@@ -39,7 +39,7 @@ void AddRenderOptions(CLI::App* command, RenderOptions& o) {
   auto* frames = command->add_option("--frames", o.frames, "render frames 1..N into a folder (mp4, gif: into one video)")->check(CLI::PositiveNumber);
   command->add_option("--frame", o.frame, "render frame K only")->check(CLI::PositiveNumber)->excludes(frames);
   command->add_option("--size", o.size, "image size WIDTHxHEIGHT (default 1280x720)");
-  command->add_option("--format", o.format, "png, svg, pdf, eps, or a video: mp4 or gif (default png)");
+  command->add_option("--format", o.format, OutputFormatList() + " (default png; mp4, gif: a video)");
   command->add_option("--out", o.out, "output file (one frame, a video) or folder (several frames)");
   command->add_option("--seed", o.seed, "seed of the random numbers (RandNum)");
   command->add_option("--keys", o.keys, "keys pressed, one a frame from frame 1, e.g. \"k k j . d\" ('.': none)");

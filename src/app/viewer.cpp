@@ -193,6 +193,8 @@ void Viewer::Impl::Execute(ViewerCommand command) {
     case C::ExportSvg: Export(OutputFormat::Svg); break;
     case C::ExportPdf: Export(OutputFormat::Pdf); break;
     case C::ExportEps: Export(OutputFormat::Eps); break;
+    case C::ExportPov: Export(OutputFormat{"pov"}); break;
+    case C::ExportPovPng: Export(OutputFormat{"pov-png"}); break;
     case C::WindowDimensions: {
       int w = 0, h = 0;
       window_.Size(w, h);
@@ -359,7 +361,10 @@ void Viewer::Impl::TurnLight(Real horizontal, Real vertical) {
 }
 
 void Viewer::Impl::Export(OutputFormat format) {
-  const std::string path = scene_->Info().name + "_" + std::to_string(scene_->LastFrame().number) + "." + Extension(format);
+  // POV-Ray's picture is a PNG file beside the window's own.
+  const std::string suffix = format.name == "pov-png" ? "_povray" : "";
+  const std::string path =
+      scene_->Info().name + "_" + std::to_string(scene_->LastFrame().number) + suffix + "." + Extension(format);
   try {
     if (format == OutputFormat::Png) {
       WritePng(canvas_.Read(), path);  // exactly the pixels in the window

@@ -31,12 +31,16 @@ void ProgramMenu(const ViewerUiState& s, ViewerRequests& r) {
   ImGui::EndMenu();
 }
 
-void ImageMenu(ViewerRequests& r) {
+void ImageMenu(const ViewerUiState& s, ViewerRequests& r) {
   if (!ImGui::BeginMenu("Image")) return;
   Item("Export PNG", nullptr, ViewerCommand::ExportPng, r);
   Item("Export SVG", nullptr, ViewerCommand::ExportSvg, r);
   Item("Export PDF", nullptr, ViewerCommand::ExportPdf, r);
   Item("Export EPS", nullptr, ViewerCommand::ExportEps, r);
+  ImGui::Separator();
+  // The exports to other programs need a 3D frame.
+  Item("Export POV-Ray scene", nullptr, ViewerCommand::ExportPov, r, s.is3d);
+  Item("Render with POV-Ray (PNG)", nullptr, ViewerCommand::ExportPovPng, r, s.is3d);
   ImGui::Separator();
   Item("Window dimensions...", "Ctrl+W", ViewerCommand::WindowDimensions, r);
   ImGui::EndMenu();
@@ -113,7 +117,7 @@ ViewerArea ViewerBars::Area(float window_width, float window_height) {
 void ViewerBars::DrawMenuBar(const ViewerUiState& s, ViewerRequests& r) const {
   if (!ImGui::BeginMainMenuBar()) return;
   ProgramMenu(s, r);
-  ImageMenu(r);
+  ImageMenu(s, r);
   SpecialViewsMenu(s, r);
   CameraMenu(s, r);
   LightMenu(s, r);

@@ -7,7 +7,7 @@ namespace og {
 
 enum class ViewerCommand {
   Restart, ShowSource, NextScene, PreviousScene, Quit, Cancel,
-  ExportPng, ExportSvg, ExportPdf, ExportEps, WindowDimensions,
+  ExportPng, ExportSvg, ExportPdf, ExportEps, ExportPov, ExportPovPng, WindowDimensions,
   TopView, FrontView, RightSideView,
   ZoomIn, ZoomOut,
   MoveLeft, MoveRight, MoveUp, MoveDown,  // arrow keys: move the 2D image, turn the 3D camera by 5°

@@ -59,6 +59,14 @@ void Box::Shade() const {
     mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
   }
   mesh.style = Style{color_, 0};
+  // The unit cube placed on the corners: the edges from corner 0 are the images of x, y, z.
+  Shape shape{BoxShape{P3d(0, 0, 0), P3d(1, 1, 1)}, Mat4::Identity()};
+  const P3d& o = corners_[0];
+  const V3d ex = corners_[1] - o, ey = corners_[2] - o, ez = corners_[4] - o;
+  shape.to_world.m[0] = {ex.x, ey.x, ez.x, o.x};
+  shape.to_world.m[1] = {ex.y, ey.y, ez.y, o.y};
+  shape.to_world.m[2] = {ex.z, ey.z, ez.z, o.z};
+  mesh.shape = std::make_shared<const Shape>(std::move(shape));
   CurrentFrame().items.push_back(std::move(mesh));
 }
 

@@ -102,6 +102,7 @@ void P3d::Mark(const Color& col, Real r1, Real /*r2*/) const {
   Mesh mesh = UnitSphere();
   for (P3d& v : mesh.vertices) v = *this + r1 * v.ToVector();
   mesh.style = Style{col, 0};
+  mesh.shape = std::make_shared<const Shape>(Shape{SphereShape{*this, r1}, Mat4::Identity()});
   CurrentFrame().items.push_back(std::move(mesh));
 }
 

@@ -95,6 +95,8 @@ V3d O3d::FaceNormal(std::size_t f) const {
   return length > 0 && std::isfinite(length) ? n / length : V3d(0, 0, 0);
 }
 
+std::optional<Shape> O3d::NativeShape(ShadeMode) const { return std::nullopt; }
+
 void O3d::Shade(ShadeMode mode, Reflection reflection) const {
   if (color_.none || faces_.empty()) return;
   std::vector<V3d> face_normal(faces_.size());
@@ -144,6 +146,7 @@ void O3d::Shade(ShadeMode mode, Reflection reflection) const {
       for (std::uint32_t k = 1; k + 1 < n; ++k) mesh.indices.insert(mesh.indices.end(), {first, first + k, first + k + 1});
     }
   }
+  if (std::optional<Shape> shape = NativeShape(mode)) mesh.shape = std::make_shared<const Shape>(std::move(*shape));
   CurrentFrame().items.push_back(std::move(mesh));
 }
 

@@ -56,6 +56,18 @@ P3d ParamSurface::Point(Real u, Real v) { return Place(SurfacePoint(u, v)); }
 
 V3d ParamSurface::Normal(Real u, Real v) { return PlaceNormal(NormalVector(u, v)); }
 
+Mat4 ParamSurface::Placement() const {
+  Mat4 m = Mat4::Identity();
+  if (!placed_) return m;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m.m[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = placement_(r, c);
+  }
+  m.m[0][3] = shift_.x;
+  m.m[1][3] = shift_.y;
+  m.m[2][3] = shift_.z;
+  return m;
+}
+
 P3d ParamSurface::Place(const P3d& p) const { return placed_ ? placement_ * p + shift_ : p; }
 
 V3d ParamSurface::PlaceNormal(const V3d& n) const {
@@ -121,6 +133,12 @@ void ParamSurface::Shade(ShadeMode mode, Reflection reflection) {
     for (int j = 0; j + 1 < n2_; ++j) {
       const auto a = static_cast<std::uint32_t>(i * n2_ + j), b = a + static_cast<std::uint32_t>(n2_);
       mesh.indices.insert(mesh.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
+    }
+  // A flat-shaded surface shows its facets on purpose: only smooth ones become exact objects.
+  if (mode == SMOOTH)
+    if (std::optional<Shape> shape = NativeShape()) {
+      shape->to_world = Placement() * shape->to_world;
+      mesh.shape = std::make_shared<const Shape>(std::move(*shape));
     }
   CurrentFrame().items.push_back(std::move(mesh));
 }

@@ -53,8 +53,41 @@ RegFrustum& RegFrustum::Def(const Color& col, Real r1, Real r2, Real height, int
   SetGeometry("RegFrustum::Def", std::move(vertices), std::move(faces));
   color_ = col;
   height_ = height;
+  r1_ = r1;
+  r2_ = r2;
   order_ = n;
+  solid_ = solid == SOLID;
   return *this;
+}
+
+std::optional<Shape> RegFrustum::NativeShape(ShadeMode mode) const {
+  constexpr int kRoundSides = 24;
+  const int n = order_;
+  if (mode != SMOOTH || n < kRoundSides || !(360.0 / n < crease_degrees_)) return std::nullopt;
+  const auto un = static_cast<std::size_t>(n);
+  const std::size_t base = 0, top = r1_ > 0 ? un : 1;
+  if (vertices_.size() != (r1_ > 0 ? un : 1) + (r2_ > 0 ? un : 1)) return std::nullopt;
+  // The vertices as they are now, whatever moved them: the centres of the two rings, and the
+  // images of the directions e1, e2 of Def from the first two vertices of a ring.
+  const auto centre = [&](std::size_t first) {
+    V3d sum;
+    for (std::size_t i = 0; i < un; ++i) sum += vertices_[first + i].ToVector();
+    return P3d(sum / static_cast<Real>(n));
+  };
+  const P3d c0 = r1_ > 0 ? centre(base) : vertices_[base];
+  const P3d c1 = r2_ > 0 ? centre(top) : vertices_[top];
+  const std::size_t ring = r1_ > 0 ? base : top;
+  const Real r = r1_ > 0 ? r1_ : r2_;
+  const P3d ring_centre = r1_ > 0 ? c0 : c1;
+  const Real step = 2 * PI / n;
+  const V3d a = vertices_[ring] - ring_centre;
+  const V3d b = (vertices_[ring + 1] - ring_centre - std::cos(step) * a) / std::sin(step);
+  const V3d e1 = a / r, e2 = b / r, e3 = (c1 - c0) / height_;
+  Shape shape{ConeShape{r1_, r2_, height_, solid_}, Mat4::Identity()};
+  shape.to_world.m[0] = {e1.x, e2.x, e3.x, c0.x};
+  shape.to_world.m[1] = {e1.y, e2.y, e3.y, c0.y};
+  shape.to_world.m[2] = {e1.z, e2.z, e3.z, c0.z};
+  return shape;
 }
 
 }  // namespace og

@@ -6,7 +6,10 @@
 
 #include "cpu/cpu_backend.h"
 #include "gl/gl_backend.h"
+#include "gltf/gltf_backend.h"
+#include "mesh/mesh_file_backend.h"
 #include "og/core/error.h"
+#include "povray/povray_backend.h"
 #include "vector/vector_file_backend.h"
 
 namespace og {
@@ -20,6 +23,12 @@ const std::vector<BackendInfo>& Backends() {
       {"svg", "svg", "svg", "SVG", false, +[] { return vector::MakeBackend(VectorFormat::Svg); }},
       {"pdf", "pdf", "pdf", "PDF", false, +[] { return vector::MakeBackend(VectorFormat::Pdf); }},
       {"eps", "eps", "eps", "Encapsulated PostScript", false, +[] { return vector::MakeBackend(VectorFormat::Eps); }},
+      {"pov", "pov", "pov", "POV-Ray scene (3D frames)", false, &povray::MakeSceneBackend},
+      {"pov-png", "pov-png", "png", "picture rendered by povray (3D frames)", false, &povray::MakePictureBackend},
+      {"glb", "glb", "glb", "binary glTF 2.0: meshes, lines, camera (3D frames)", false, &gltf::MakeBackend},
+      {"obj", "obj", "obj", "Wavefront OBJ of the meshes (3D frames)", false, +[] { return mesh::MakeBackend(mesh::MeshFormat::Obj); }},
+      {"stl", "stl", "stl", "binary STL of the meshes (3D frames)", false, +[] { return mesh::MakeBackend(mesh::MeshFormat::Stl); }},
+      {"ply", "ply", "ply", "binary PLY of the meshes (3D frames)", false, +[] { return mesh::MakeBackend(mesh::MeshFormat::Ply); }},
   };
   return backends;
 }

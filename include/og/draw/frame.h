@@ -10,6 +10,7 @@
 #include "og/core/p2d.h"
 #include "og/core/p3d.h"
 #include "og/draw/point_buffers.h"
+#include "og/draw/shape.h"
 #include "og/draw/style.h"
 #include "og/draw/view.h"
 
@@ -58,6 +59,9 @@ struct Mesh {
   std::vector<std::uint32_t> indices;  // three a triangle
   bool reflecting = false;             // specular highlight
   Style style;
+  // What the triangles approximate, where the object that recorded them knows (a sphere, a
+  // cylinder, …): backends with native objects draw that instead. Shared, so frames copy cheaply.
+  std::shared_ptr<const Shape> shape;
 };
 
 // An RGBA8 picture on the world rectangle [x1, x2] × [y1, y2] of the plane z = 0 (in 3D frames

@@ -3,6 +3,7 @@
 // flat with smooth normals across edges flatter than its crease angle, and transformed in place.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "og/core/color.h"
@@ -41,6 +42,10 @@ class O3d {
   void Contour(const Color& col, ThinOrThick weight, Real offset = -1) const;  // offset < 0: 10·DefaultOffset( )
   void ShadeWithContour(const Color& col, ThinOrThick weight) const;
   void WireFrame(const Color& col, ThinOrThick weight, Real offset = -1) const;  // every edge
+  // What the solid is, in world coordinates, when renderers know it and it is shaded so that it
+  // looks like it (RegFrustum: a cone or cylinder of revolution): Shade hands it on with the mesh,
+  // so that POV-Ray draws the exact object. None by default.
+  virtual std::optional<Shape> NativeShape(ShadeMode mode) const;
 
   int NumberOfVertices() const { return static_cast<int>(vertices_.size()); }
   int NumberOfFaces() const { return static_cast<int>(faces_.size()); }

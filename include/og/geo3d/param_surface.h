@@ -1,12 +1,14 @@
 // ParamSurface: a parametrised surface. Derive and write SurfacePoint( u, v ); it is then shaded
 // (flat or smooth, optionally reflecting), drawn as a wire frame or with its parameter lines.
 #pragma once
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "og/core/color.h"
 #include "og/core/p2d.h"
 #include "og/core/p3d.h"
+#include "og/draw/shape.h"
 #include "og/draw/view.h"
 #include "og/geo2d/fill.h"
 #include "og/geo3d/rot_matrix.h"
@@ -33,6 +35,11 @@ class ParamSurface {
   // at [i · vs.size() + j], in the surface's own coordinates. Shade evaluates its grid through
   // this one call, so a subclass with a batch evaluator (the spline surfaces) overrides it.
   virtual void GridPoints(std::span<const Real> us, std::span<const Real> vs, P3d* points, V3d* normals);
+  // What the surface is over its parameter range, in its own coordinates, when it is one that
+  // renderers know (Sphere, Torus, SurfOfRevol): Shade hands it on with a smooth mesh, so that
+  // POV-Ray draws the exact object. None by default; a subclass that changes SurfacePoint of one
+  // of these must return none as well.
+  virtual std::optional<Shape> NativeShape() const { return std::nullopt; }
 
   // n1 × n2 grid over [u1, u2] × [v1, v2]; throws og::Error for n < 2 or empty intervals.
   void Def(const Color& col, int n1, int n2, Real u1, Real u2, Real v1, Real v2);
@@ -70,6 +77,7 @@ class ParamSurface {
 
  private:
   P3d OutlinePoint(const Camera& camera, Real u, Real v, Real half_width_reference);
+  Mat4 Placement() const;  // own coordinates → world, as Place does
   RotMatrix placement_;  // drawn point = placement_ · SurfacePoint + shift_
   V3d shift_;
   bool placed_ = false;

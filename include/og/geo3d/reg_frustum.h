@@ -17,10 +17,14 @@ class RegFrustum : public O3d {
                   const StrL3d& axis = Zaxis);
   Real GetHeight() const { return height_; }
   int GetOrder() const { return order_; }
+  // The cone (or cylinder) of revolution that a smooth-shaded frustum of at least 24 sides, each
+  // within the crease angle of the next, stands for: within 1% of its radius everywhere.
+  std::optional<Shape> NativeShape(ShadeMode mode) const override;
 
  private:
-  Real height_ = 1;
+  Real height_ = 1, r1_ = 1, r2_ = 1;
   int order_ = 3;
+  bool solid_ = true;
 };
 
 class RegPrism : public RegFrustum {

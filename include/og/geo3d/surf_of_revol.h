@@ -12,6 +12,7 @@ class SurfOfRevol : public ParamSurface {
   // of the handbook (whether to draw the meridian curve) is accepted.
   void Def(const Color& col, bool show_meridian, int n, const CubicSpline3d& m, Real angle1, Real angle2, const StrL3d& axis);
   P3d SurfacePoint(Real u, Real v) override;  // u along the meridian (0 … 1), v the angle in degrees
+  std::optional<Shape> NativeShape() const override;  // a full turn: the meridian about the axis
   const StrL3d& GetAxis() const { return axis_; }
 
  private:
@@ -25,6 +26,7 @@ class Sphere : public ParamSurface {
   void Def(const Color& col, const P3d& center, Real radius, int n = 30);
   P3d SurfacePoint(Real u, Real v) override;  // u latitude, v longitude (radians)
   V3d NormalVector(Real u, Real v) override;
+  std::optional<Shape> NativeShape() const override;  // the whole sphere
 
  private:
   P3d center_;
@@ -39,6 +41,7 @@ class Torus : public ParamSurface {
   // origin, n_meridians meridian circles of radius r, the midcircle of radius R.
   void Def(const Color& col, int n_parallels, int n_meridians, Real R, Real r) { Def(col, Origin, R, r, n_meridians, n_parallels); }
   P3d SurfacePoint(Real u, Real v) override;  // u around the axis, v around the tube (radians)
+  std::optional<Shape> NativeShape() const override;  // the whole torus
 
  private:
   P3d center_;

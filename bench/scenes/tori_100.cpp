@@ -1,0 +1,29 @@
+// tori_100: two interlocking tori of 100 × 100 quads each (101 × 101 grid points), smooth — the
+// first figure of bench/compare_vector3d, drawn by gnuplot's hidden3d in the same run.
+#include "opengeom.h"
+void Scene::Animate( ) { }
+void Scene::CleanUp( ) { }
+
+Torus A, B;
+
+void Scene::Init( )
+{
+  A.Def( Orange, Origin, 2, 0.6, 101, 101 );
+  B.Def( LightBlue, Origin, 2, 0.6, 101, 101 );
+  B.Rotate( Xaxis, 90 );
+  B.Translate( 2, 0, 0 );
+}
+
+void Projection::Def( )
+{
+  if ( VeryFirstTime( ) )
+  {
+    DefaultCamera( 7, 9, 6 );
+  }
+}
+
+void Scene::Draw( )
+{
+  A.Shade( SMOOTH );
+  B.Shade( SMOOTH );
+}
