@@ -461,7 +461,7 @@ TEST_F(GlRendererTest, ThousandPolylinesOfOneStyleTakeOneDrawCall) {
 TEST_F(GlRendererTest, MixedItemsStillTakeFewDrawCalls) {
   Frame frame = ManyPolylines(300);
   for (int i = 0; i < 300; ++i) {
-    frame.Add(Disc({-10 + i * 0.06, 0}, 0.3, PureRed));
+    frame.items.emplace_back(Disc({-10 + i * 0.06, 0}, 0.3, PureRed));  // in place: moving the variant in, GCC 12 warns falsely (-Wmaybe-uninitialized)
     Text label;
     label.position = {-10 + i * 0.06, 1, 0};
     label.text = "P";
