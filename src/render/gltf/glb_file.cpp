@@ -107,11 +107,12 @@ class Document {
     b.kind = small ? Block::Shorts : Block::Ints;
     b.own = std::move(own);
     b.indices = b.own.empty() ? indices : std::span<const std::uint32_t>(b.own);
-    b.bytes = indices.size() * (small ? 2 : 4);
+    const std::size_t count = b.indices.size();
+    b.bytes = count * (small ? 2 : 4);
     const int view = View(std::move(b), kElementArrayBuffer);
     accessor_json_.push_back("{\"bufferView\":" + std::to_string(view) + ",\"componentType\":" +
                              std::to_string(small ? kUnsignedShort : kUnsignedInt) + ",\"count\":" +
-                             std::to_string(indices.size()) + ",\"type\":\"SCALAR\"}");
+                             std::to_string(count) + ",\"type\":\"SCALAR\"}");
     return static_cast<int>(accessor_json_.size()) - 1;
   }
 
