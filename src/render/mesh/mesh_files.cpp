@@ -42,15 +42,22 @@ void WriteStl(const std::vector<MeshPart>& parts, ChunkedFile& out) {
   char header[80] = "binary STL written by opengeom";
   out.Bytes(std::string_view(header, sizeof header));
   out.Put(static_cast<std::uint32_t>(count));
+  // A triangle's 50 bytes put together first, so that the buffer is checked once a triangle.
+  struct Record {
+    float xyz[12];
+  };
   for (const MeshPart& part : parts) {
     const std::vector<P3d>& v = part.mesh->vertices;
     for (std::size_t t = 0; t < part.indices.size(); t += 3) {
       const P3d &a = v[part.indices[t]], &b = v[part.indices[t + 1]], &c = v[part.indices[t + 2]];
-      PutVector(out, frontend::TriangleNormal(a, b, c));
-      PutPoint(out, a);
-      PutPoint(out, b);
-      PutPoint(out, c);
-      out.Put(std::uint16_t{0});
+      const V3d n = frontend::TriangleNormal(a, b, c);
+      const Record r = {{static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z),
+                         static_cast<float>(a.x), static_cast<float>(a.y), static_cast<float>(a.z),
+                         static_cast<float>(b.x), static_cast<float>(b.y), static_cast<float>(b.z),
+                         static_cast<float>(c.x), static_cast<float>(c.y), static_cast<float>(c.z)}};
+      char bytes[50] = {};  // the last two: the attribute count, 0
+      std::memcpy(bytes, r.xyz, sizeof r.xyz);
+      out.Bytes(std::string_view(bytes, sizeof bytes));
     }
   }
 }

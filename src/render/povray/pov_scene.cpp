@@ -50,10 +50,21 @@ std::string At(const P3d& world) { return Vec(ToPov(world)); }
 
 bool Finite(const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
+// sRGB → linear light.
+Real Linear(Real c) {
+  const Real x = std::clamp<Real>(c, 0, 1);
+  return x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4);
+}
+
 std::string Pigment(const Color& c) {
-  // Opacity becomes transmission: what is behind shows through by 1 − alpha.
-  if (c.a < 1) return Cat({"pigment{srgbt<", N(c.r), ",", N(c.g), ",", N(c.b), ",", N(1 - c.a), ">}"});
-  return Cat({"pigment{srgb<", N(c.r), ",", N(c.g), ",", N(c.b), ">}"});
+  if (!(c.a < 1)) return Cat({"pigment{srgb<", N(c.r), ",", N(c.g), ",", N(c.b), ">}"});
+  // Opacity becomes transmission. The pictures blend in sRGB, POV-Ray in linear light, where the
+  // same alpha looks paler; so transmission and colour (linear, rgbt) are chosen for the blend over
+  // white to come out as in the pictures: a black surface passes lin(1 − a), a channel c gives
+  // lin(1 − a + a·c).
+  const Real a = std::clamp<Real>(c.a, 0, 1), t = Linear(1 - a);
+  const auto channel = [&](Real x) { return t < 1 ? std::clamp<Real>((Linear(1 - a + a * x) - t) / (1 - t), 0, 1) : 0; };
+  return Cat({"pigment{rgbt<", N(channel(c.r)), ",", N(channel(c.g)), ",", N(channel(c.b)), ",", N(t), ">}"});
 }
 
 std::string Texture(const Color& c, const char* finish) {
@@ -207,18 +218,21 @@ class Writer {
   void Add(const Mesh& mesh) {
     if (!Visible(mesh.style.color)) return;
     ++stats_.meshes;
+    // Translucent surfaces are helpers seen through (planes, bounding solids): in the pictures
+    // they darken nothing behind them, so here they cast no shadow either.
+    const char* shadow = mesh.style.color.a < 1 ? " no_shadow" : "";
     const std::string texture = Texture(mesh.style.color, mesh.reflecting ? "OgShiny" : "OgLit");
     if (mesh.shape && IsAffineAndInvertible(mesh.shape->to_world)) {
       const std::string object = std::visit(NativeText{}, mesh.shape->form);
       if (!object.empty()) {
         out_ << object;
         if (!IsIdentity(mesh.shape->to_world)) out_ << " " << Matrix(mesh.shape->to_world);
-        out_ << " " << texture << "}\n";
+        out_ << " " << texture << shadow << "}\n";
         ++stats_.native_objects;
         return;
       }
     }
-    AddMesh2(mesh, texture);
+    AddMesh2(mesh, texture, shadow);
   }
 
   void AddMesh2(const Mesh& mesh, const std::string& texture, const char* extra = "") {
