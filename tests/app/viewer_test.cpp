@@ -605,6 +605,35 @@ TEST_F(ViewerXvfb, RunsCircumference) {
   EXPECT_LT(seconds, 60);
 }
 
+// The Image menu hands the 3D frame to POV-Ray: its scene file, and its picture rendered by
+// povray at the size of the drawing area. The menu's places are ImGui's layout of the bar's
+// font: "Image" is the second menu, its POV-Ray items the fifth and sixth lines.
+TEST_F(ViewerXvfb, ImageMenuExportsToPovray) {
+  if (!OnPath("povray")) GTEST_SKIP() << "povray is not installed (Debian package povray)";
+  StartOg("some_objects");
+  window_ = X("xdotool search --sync --name 'opengeom'");
+  window_ = window_.substr(0, window_.find('\n'));
+  ASSERT_FALSE(window_.empty()) << Log();
+  X("xdotool windowfocus --sync " + window_);
+  ASSERT_TRUE(StatusHas("some_objects | Perspective | frame 1 |", 30)) << Log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto choose = [&](int y) {
+    X("xdotool mousemove --window " + window_ + " 80 9 click 1");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    X("xdotool mousemove --window " + window_ + " 150 " + std::to_string(y) + " click 1");
+  };
+  choose(116);  // Export POV-Ray scene
+  ASSERT_TRUE(StatusHas("wrote some_objects_1.pov")) << Log();
+  EXPECT_EQ(Slurp(folder_ / "some_objects_1.pov").substr(0, 22), "// A frame of opengeom");
+  choose(135);  // Render with POV-Ray (PNG)
+  ASSERT_TRUE(StatusHas("wrote some_objects_1_povray.png", 60)) << Log();
+  const Image picture = ReadPng((folder_ / "some_objects_1_povray.png").string());
+  EXPECT_GT(picture.width, 1000);
+  EXPECT_GT(picture.height, 500);
+  Key("ctrl+q");
+  EXPECT_EQ(og_->WaitExit(5), 0) << Log();
+}
+
 // A missing model file: the error shows (status line and message box), the window keeps
 // answering — the animation refuses to start with a hint, Escape closes the box, Ctrl+Q quits.
 TEST_F(ViewerXvfb, MissingModelIsShownAndTheWindowStaysUsable) {
