@@ -188,6 +188,29 @@ TEST_F(PovrayProgram, RendersTheSphereAtTheTargetLitFromTheLight) {
   EXPECT_GT(luminance(200, 120), luminance(120, 120));  // world +y is to the right from +x
 }
 
+// An orthographic camera: the picture is ortho_height high whatever the distance, and its right
+// is the frame's right (world +y from an eye on +x looking at the origin, with z up).
+TEST_F(PovrayProgram, OrthographicSphereHasItsSizeAndSide) {
+  Frame frame = Frame3d();
+  frame.view.camera.ortho = true;
+  frame.view.camera.ortho_height = 24;  // 10 pixels a unit at 240 pixels
+  Mesh mesh = TorusMesh(4, 4);
+  mesh.style.color = Gray;
+  mesh.shape = std::make_shared<const Shape>(Shape{SphereShape{P3d(0, 4, 0), 2}, Mat4::Identity()});
+  frame.Add(mesh);
+  const fs::path png = Folder() / "ortho_povray.png";
+  Write(frame, "pov-png", png.string());
+  const Image image = ReadPng(png.string());
+  const auto dark = [&](int x, int y) { const auto p = image.Pixel(x, y); return p[0] + p[1] + p[2] < 3 * 250; };
+  // World y = 4 is 40 pixels right of the centre; the radius is 20 pixels.
+  EXPECT_TRUE(dark(200, 120));
+  EXPECT_TRUE(dark(200 + 18, 120));
+  EXPECT_FALSE(dark(200 + 22, 120));
+  EXPECT_TRUE(dark(200, 120 - 18));
+  EXPECT_FALSE(dark(200, 120 - 22));
+  EXPECT_FALSE(dark(120, 120));  // nothing on the left
+}
+
 TEST_F(PovrayProgram, FailuresAreOneLineAndLeaveNoFile) {
   Frame frame = Frame3d();
   frame.Add(TorusMesh(10, 10));
