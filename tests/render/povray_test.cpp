@@ -123,14 +123,12 @@ TEST(PovScene, NativeShapesMeshesDeclaredOnceAndFinishes) {
   frame.Add(moved);
   povray::PovStats stats;
   const std::string pov = Scene(frame, &stats);
-  EXPECT_NE(pov.find("sphere{<1,3,2>,0.5 texture{pigment{srgb<"), std::string::npos);
+  EXPECT_NE(pov.find("sphere{<1,3,2>,0.5 texture{pigment{rgb<"), std::string::npos);
   EXPECT_NE(pov.find("finish{OgShiny}"), std::string::npos);
   EXPECT_NE(pov.find("torus{2,0.7 matrix<1,0,0,0,1,0,0,0,1,0,1,0>"), std::string::npos);  // moved up: POV-Ray's y
   EXPECT_EQ(Count(pov, "#declare OgMesh"), 1u);
   EXPECT_EQ(Count(pov, "object{OgMesh1 "), 2u);
-  // Opacity 0.25: a transmission that lets white through as the pictures' sRGB blend does,
-  // 0.75 in sRGB, (0.75 + 0.055)^2.4 / 1.055^2.4 in linear light; blue stays full, red and green none.
-  EXPECT_NE(pov.find("rgbt<0,0,1," + std::to_string(std::pow(0.805 / 1.055, 2.4)).substr(0, 6)), std::string::npos) << pov;
+  EXPECT_NE(pov.find("rgbt<0,0,1,0.75>"), std::string::npos);  // opacity 0.25 → transmission 0.75
   EXPECT_EQ(Count(pov, "no_shadow"), 1u);  // the translucent copy only
   EXPECT_EQ(stats.native_objects, 2u);
   EXPECT_EQ(stats.meshes, 4u);

@@ -19,12 +19,14 @@ namespace og::povray {
 
 namespace {
 
-// Lighting as the renderers do it (ambient 0.3, diffuse 0.7 and a Blinn highlight of 0.45 with
-// exponent 40 for REFLECTING), but in linear light: POV-Ray shades in linear light and writes
-// sRGB, so the ambient part is 0.3 raised to the gamma 2.2 for the shadowed side to look the same.
+// Lighting as the renderers do it: ambient 0.3, diffuse 0.7 and a Blinn highlight of 0.45 with
+// exponent 40 for REFLECTING. The renderers shade and blend (alpha, antialiasing) sRGB values as
+// they are, so the scene asks POV-Ray to work in that space too (assumed_gamma 2.2): lit colours,
+// translucent surfaces and the rims of thin lines then come out as in the pictures, where linear
+// light makes midtones, faint lines and translucency paler.
 constexpr const char* kFinishes =
-    "#declare OgLit=finish{ambient 0.071 diffuse 0.929}\n"
-    "#declare OgShiny=finish{ambient 0.071 diffuse 0.929 specular 0.45 roughness 0.025}\n"
+    "#declare OgLit=finish{ambient 0.3 diffuse 0.7}\n"
+    "#declare OgShiny=finish{ambient 0.3 diffuse 0.7 specular 0.45 roughness 0.025}\n"
     "#declare OgUnlit=finish{ambient 1 diffuse 0}\n";
 
 // A number, short: 7 significant digits; rounding noise (below 1e-12) is written as 0.
@@ -43,28 +45,24 @@ std::string Cat(std::initializer_list<std::string_view> parts) {
 }
 
 std::string Vec(Real x, Real y, Real z) { return Cat({"<", N(x), ",", N(y), ",", N(z), ">"}); }
+
+// A vector to 15 digits: POV-Ray checks the camera's vectors for being perpendicular more
+// closely than 7 digits keep them.
+std::string Exact(const V3d& v) {
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "<%.15g,%.15g,%.15g>", v.x, v.y, v.z);
+  return buffer;
+}
 std::string Vec(const P3d& p) { return Vec(p.x, p.y, p.z); }
-std::string Vec(const V3d& v) { return Vec(v.x, v.y, v.z); }
 // A world point in POV-Ray's coordinates.
 std::string At(const P3d& world) { return Vec(ToPov(world)); }
 
 bool Finite(const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
-// sRGB → linear light.
-Real Linear(Real c) {
-  const Real x = std::clamp<Real>(c, 0, 1);
-  return x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4);
-}
-
 std::string Pigment(const Color& c) {
-  if (!(c.a < 1)) return Cat({"pigment{srgb<", N(c.r), ",", N(c.g), ",", N(c.b), ">}"});
-  // Opacity becomes transmission. The pictures blend in sRGB, POV-Ray in linear light, where the
-  // same alpha looks paler; so transmission and colour (linear, rgbt) are chosen for the blend over
-  // white to come out as in the pictures: a black surface passes lin(1 − a), a channel c gives
-  // lin(1 − a + a·c).
-  const Real a = std::clamp<Real>(c.a, 0, 1), t = Linear(1 - a);
-  const auto channel = [&](Real x) { return t < 1 ? std::clamp<Real>((Linear(1 - a + a * x) - t) / (1 - t), 0, 1) : 0; };
-  return Cat({"pigment{rgbt<", N(channel(c.r)), ",", N(channel(c.g)), ",", N(channel(c.b)), ",", N(t), ">}"});
+  // Opacity becomes transmission: what is behind shows through by 1 − alpha.
+  if (c.a < 1) return Cat({"pigment{rgbt<", N(c.r), ",", N(c.g), ",", N(c.b), ",", N(1 - c.a), ">}"});
+  return Cat({"pigment{rgb<", N(c.r), ",", N(c.g), ",", N(c.b), ">}"});
 }
 
 std::string Texture(const Color& c, const char* finish) {
@@ -168,19 +166,19 @@ class Writer {
     const Real aspect = static_cast<Real>(width_) / height_;
     out_ << "// A frame of opengeom (frame " << frame_.number << ") for POV-Ray 3.7; render it at its size:\n"
          << "//   povray +W" << width_ << " +H" << height_ << " +A0.3 +FN scene.pov\n"
-         << "#version 3.7;\nglobal_settings{assumed_gamma 1.0}\n";
+         << "#version 3.7;\nglobal_settings{assumed_gamma 2.2}\n";
     const Color& b = frame_.background.none ? PureWhite : frame_.background;
-    out_ << "background{srgb<" << N(b.r) << "," << N(b.g) << "," << N(b.b) << ">}\n";
+    out_ << "background{rgb<" << N(b.r) << "," << N(b.g) << "," << N(b.b) << ">}\n";
     // The image's axes as vectors, so POV-Ray takes them as they are (look_at would recompute them
     // for its own handedness).
     if (c.ortho) {
       const Real h = c.ortho_height;
-      out_ << "camera{orthographic location" << At(c.eye) << " direction" << Vec(ToPov(forward)) << " right"
-           << Vec(ToPov(right * (h * aspect))) << " up" << Vec(ToPov(top * h)) << "}\n";
+      out_ << "camera{orthographic location" << At(c.eye) << " direction" << Exact(ToPov(forward)) << " right"
+           << Exact(ToPov(right * (h * aspect))) << " up" << Exact(ToPov(top * h)) << "}\n";
     } else {
       const Real d = 0.5 / std::tan(Arc(c.fov_degrees) / 2);
-      out_ << "camera{perspective location" << At(c.eye) << " direction" << Vec(ToPov(forward * d)) << " right"
-           << Vec(ToPov(right * aspect)) << " up" << Vec(ToPov(top)) << "}\n";
+      out_ << "camera{perspective location" << At(c.eye) << " direction" << Exact(ToPov(forward * d)) << " right"
+           << Exact(ToPov(right * aspect)) << " up" << Exact(ToPov(top)) << "}\n";
     }
     Bounds();
     const Real length = frame_.light.Length();
