@@ -142,10 +142,11 @@ TEST(PovScene, LinesAreConesOfTheDrawnWidthWithSpheresAtTheJoints) {
   // 72 reference pixels = 24 pixels at 240 pixels, drawn with a rim of a quarter pixel: 24.25
   // pixels of ink, a radius of 1.2125 units.
   style.weight = 72;
-  frame.AddPolyline({{0, 0, 0}, {0, 1, 0}, {0, 1, 1}}, false, style);
+  // The second point differs from the first only beyond the digits written: no cone between them.
+  frame.AddPolyline({{0, 0, 0}, {0, 1e-13, 0}, {0, 1, 0}, {0, 1, 1}}, false, style);
   frame.AddText({0, 0, 0}, "left out", 12, TextAlign::Left, style);
   const std::string pov = Scene(frame);
-  EXPECT_EQ(Count(pov, "sphere{"), 3u);
+  EXPECT_EQ(Count(pov, "sphere{"), 4u);
   EXPECT_EQ(Count(pov, "cone{"), 2u);
   EXPECT_NE(pov.find("cone{<0,0,0>,1.2125,<0,0,1>,1.2125}"), std::string::npos) << pov;
   EXPECT_NE(pov.find("// 1 labels and pixel images"), std::string::npos);

@@ -302,10 +302,16 @@ class Writer {
     // merge, not union, for translucent lines, so that the joints are not seen twice; but merge
     // tests every part for every ray, so thin lines, faint only for their width, use union.
     out_ << (style.color.a < 1 ? "merge{\n" : "union{\n");
+    // Ends compared as written: points that differ only beyond the digits written would make a
+    // cone of length 0, which POV-Ray refuses.
+    std::string here = At(p[0]);
     for (std::size_t i = 0; i < p.size(); ++i) {
-      out_ << "sphere{" << At(p[i]) << "," << N(r[i]) << "}";
-      if (i + 1 < p.size() && p[i + 1] != p[i])
-        out_ << "cone{" << At(p[i]) << "," << N(r[i]) << "," << At(p[i + 1]) << "," << N(r[i + 1]) << "}";
+      out_ << "sphere{" << here << "," << N(r[i]) << "}";
+      if (i + 1 < p.size()) {
+        std::string next = At(p[i + 1]);
+        if (next != here) out_ << "cone{" << here << "," << N(r[i]) << "," << next << "," << N(r[i + 1]) << "}";
+        here = std::move(next);
+      }
       out_ << "\n";
     }
     out_ << Texture(color, "OgUnlit") << " no_shadow}\n";
