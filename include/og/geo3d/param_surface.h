@@ -5,6 +5,7 @@
 // sections, geodesics, curvature and asymptotic lines.
 #pragma once
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "og/core/color.h"
 #include "og/core/p2d.h"
 #include "og/core/p3d.h"
+#include "og/draw/shape.h"
 #include "og/draw/view.h"
 #include "og/geo2d/fill.h"
 #include "og/geo3d/l3d.h"
@@ -88,6 +90,12 @@ class ParamSurface {
   // Subclasses that override the hooks may still call these, e.g. near singular points.
   void NumericFirstDerivatives(Real u, Real v, V3d& su, V3d& sv);
   void NumericSecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv);
+
+  // What the surface is over its parameter range, in its own coordinates, when it is one that
+  // renderers know (Sphere, Torus, SurfOfRevol): Shade hands it on with a smooth mesh, so that
+  // POV-Ray draws the exact object. None by default; a subclass that changes SurfacePoint of one
+  // of these must return none as well.
+  virtual std::optional<Shape> NativeShape() const { return std::nullopt; }
 
   // n1 × n2 grid over [u1, u2] × [v1, v2]; throws og::Error for n < 2 or empty intervals.
   void Def(const Color& col, int n1, int n2, Real u1, Real u2, Real v1, Real v2);
@@ -200,6 +208,7 @@ class ParamSurface {
   // A size of the surface: the diagonal of its grid's bounding box.
   Real Size();
   std::string name_;
+  Mat4 Placement() const;  // own coordinates → world, as Place does
   RotMatrix placement_;  // drawn point = placement_ · SurfacePoint + shift_
   V3d shift_;
   bool placed_ = false;

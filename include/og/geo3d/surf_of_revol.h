@@ -12,6 +12,7 @@ class SurfOfRevol : public ParamSurface {
   // of the handbook (whether to draw the meridian curve) is accepted.
   void Def(const Color& col, bool show_meridian, int n, const CubicSpline3d& m, Real angle1, Real angle2, const StrL3d& axis);
   P3d SurfacePoint(Real u, Real v) override;  // u along the meridian (0 … 1), v the angle in degrees
+  std::optional<Shape> NativeShape() const override;  // a full turn: the meridian about the axis
   const StrL3d& GetAxis() const { return axis_; }
 
  private:
@@ -29,6 +30,7 @@ class Sphere : public ParamSurface {
   void SecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv) override;
   const P3d& GetCenter() const { return center_; }
   Real GetRadius() const { return radius_; }
+  std::optional<Shape> NativeShape() const override;  // the whole sphere
 
  private:
   P3d center_;
@@ -47,6 +49,7 @@ class Torus : public ParamSurface {
   void SecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv) override;
   Real GetR() const { return R_; }  // distance of the tube's centre line from the axis
   Real Getr() const { return r_; }  // radius of the tube
+  std::optional<Shape> NativeShape() const override;  // the whole torus
 
  private:
   P3d center_;
