@@ -10,7 +10,7 @@ set_target_properties(og_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BIN
 # the library's symbols from this program, as they do from og (tools/CMakeLists.txt).
 target_compile_definitions(og_bench PRIVATE OG_BENCH_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 set(og_bench_archives)
-foreach(layer IN ITEMS og_app og_render og_geometry og_draw og_fractals og_core)
+foreach(layer IN ITEMS og_app og_render og_solids og_geometry og_draw og_fractals og_core)
   list(APPEND og_bench_archives $<TARGET_FILE:${layer}>)
 endforeach()
 target_link_options(og_bench PRIVATE "LINKER:--whole-archive" ${og_bench_archives} "LINKER:--no-whole-archive")

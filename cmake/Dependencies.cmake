@@ -31,6 +31,12 @@ if(NOT Eigen3_FOUND)
   message(FATAL_ERROR "opengeom needs Eigen 3.4: apt-get install libeigen3-dev")
 endif()
 
+# CGAL (header-only, with GMP and MPFR): the Boolean operations of solids, inside og_solids only.
+find_package(CGAL 5.5 CONFIG QUIET)
+if(NOT CGAL_FOUND)
+  message(FATAL_ERROR "opengeom needs CGAL 5.5: apt-get install libcgal-dev libgmp-dev libmpfr-dev libboost-dev")
+endif()
+
 set(OG_FONT_FILE /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
 if(NOT EXISTS ${OG_FONT_FILE})
   message(FATAL_ERROR "opengeom needs ${OG_FONT_FILE}: apt-get install fonts-dejavu-core")

@@ -23,6 +23,10 @@ target_link_libraries(og_geometry PRIVATE og_fractals)
 target_link_libraries(og_geometry PRIVATE PkgConfig::ASSIMP)
 target_compile_definitions(og_geometry PRIVATE OG_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
 
+# Solids (geometry layer): CGAL's corefinement stays private to this library, in two files.
+og_layer(solids solids/*.cpp)
+target_link_libraries(og_solids PUBLIC og_geometry PRIVATE CGAL::CGAL)
+
 og_layer(render render/*.cpp)
 target_link_libraries(og_render PUBLIC og_draw PRIVATE PkgConfig::EPOXY PkgConfig::EGL PkgConfig::CAIRO
   PkgConfig::FREETYPE PkgConfig::GLU PkgConfig::PNG)
@@ -33,7 +37,7 @@ target_link_libraries(og_render PRIVATE ZLIB::ZLIB)
 target_compile_definitions(og_render PRIVATE OG_WITH_ZLIB)
 
 og_layer(app app/*.cpp)
-target_link_libraries(og_app PUBLIC og_geometry og_render og_fractals PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS})
+target_link_libraries(og_app PUBLIC og_geometry og_solids og_render og_fractals PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS})
 # The interactive window (viewer*.cpp): GLFW, Dear ImGui and its backends (copied into third_party).
 target_link_libraries(og_app PRIVATE PkgConfig::GLFW PkgConfig::IMGUI PkgConfig::EPOXY)
 target_compile_definitions(og_app PRIVATE OG_FONT_FILE="${OG_FONT_FILE}")

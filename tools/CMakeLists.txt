@@ -2,7 +2,7 @@ add_executable(og og/main.cpp)
 target_link_libraries(og PRIVATE og_gallery og_app og_options)
 # User scenes are shared objects that resolve the library's symbols from this program: it exports
 # its symbols and holds every object of the layers, whether the gallery uses it or not.
-set(og_layers og_app og_render og_geometry og_draw og_fractals og_core)
+set(og_layers og_app og_render og_solids og_geometry og_draw og_fractals og_core)
 set(og_archives)
 foreach(layer IN LISTS og_layers)
   list(APPEND og_archives $<TARGET_FILE:${layer}>)

@@ -1,0 +1,29 @@
+// DrawCache: what drawing a Solid needs that does not change with the camera — the shaded meshes
+// of its parts (smooth normals split at sharp edges, or flat) and its edges with their two
+// triangles — made once for a solid and a crease angle.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "og/draw/frame.h"
+#include "og/solids/triangle_mesh.h"
+
+namespace og::solids_detail {
+
+struct DrawCache {
+  struct Edge {
+    std::uint32_t a, b;    // vertices
+    std::uint32_t f1, f2;  // triangles on either side
+    bool sharp;            // their normals differ by more than the crease angle
+  };
+  Real crease_degrees = 30;
+  std::vector<std::uint16_t> parts;  // the parts present, in order
+  std::vector<Mesh> smooth;          // one a part in `parts`, normals a vertex
+  std::vector<Mesh> flat;            // one a part, normals left to the renderer
+  std::vector<V3d> face_normals;
+  std::vector<Edge> edges;
+
+  static DrawCache Make(const TriangleMesh& mesh, const std::vector<std::uint16_t>& part, Real crease_degrees);
+};
+
+}  // namespace og::solids_detail
