@@ -67,6 +67,11 @@
 #include "og/geo3d/rot_matrix.h"
 #include "og/geo3d/str_l3d.h"
 #include "og/geo3d/surf_of_revol.h"
+// solids: closed meshes with Boolean operations (CGAL inside the library only)
+#include "og/solids/mesh_file.h"
+#include "og/solids/solid.h"
+#include "og/solids/solid_section.h"
+#include "og/solids/triangle_mesh.h"
 // splines: Bézier, rational Bézier, NUBS and NURBS in the plane and in space
 #include "og/curves/b_spline_curve.h"
 #include "og/curves/bezier_curve.h"

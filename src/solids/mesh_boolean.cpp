@@ -13,7 +13,7 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 
-#include <chrono>
+#include <ctime>
 #include <map>
 
 #include "cgal_types.h"
@@ -32,7 +32,12 @@ constexpr const char* kNode = "v:og_node";
 
 BooleanTimes last_times;
 
-double Seconds() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+// The thread's processor time: what the step costs, whatever else the machine runs.
+double Seconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 struct CoplanarFaces {};  // ends the attempt on doubles
 
@@ -127,13 +132,14 @@ std::shared_ptr<SolidData> FromFast(FastMesh&& mesh) {
 // triangles cross.
 std::shared_ptr<SolidData> FromExact(ExactMesh&& mesh) {
   auto data = std::make_shared<SolidData>();
+  data->exact_prone = true;
   FromMesh(mesh, data->mesh, &data->part);
   std::vector<bool> rounded(mesh.number_of_vertices(), false);
   bool any = false;
   for (const auto v : mesh.vertices()) {
     const auto& p = mesh.point(v);
     for (const auto& c : {p.x(), p.y(), p.z()}) {
-      const auto& i = c.approx();  // exact evaluation (FromMesh) left the tightest interval
+      const auto& i = c.approx();  // a point interval: the number is that double
       if (i.inf() != i.sup()) rounded[v.idx()] = any = true;
     }
   }
@@ -308,7 +314,7 @@ std::shared_ptr<const SolidData> Boolean(const std::shared_ptr<const SolidData>&
     }
   }
   if (a == b && b_parts == a->part) return op == BooleanOp::Difference ? empty : a;
-  const bool exact_input = HasExactCoordinates(*a) || HasExactCoordinates(*b);
+  const bool exact_input = HasExactCoordinates(*a) || HasExactCoordinates(*b) || a->exact_prone || b->exact_prone;
   if (Disjoint(a->mesh, b->mesh)) {
     if (op == BooleanOp::Intersection) return empty;
     if (op == BooleanOp::Difference) return a;

@@ -38,8 +38,9 @@ std::shared_ptr<const SolidData> MakeSolid(std::vector<P3d> vertices, const std:
 // A mesh already known to be closed, oriented and free of self-intersections (transformed copies).
 std::shared_ptr<const SolidData> TrustedSolid(TriangleMesh mesh, std::vector<std::uint16_t> parts);
 
-// CGAL's checks of a mesh: empty when valid, else the first fault.
-std::string Diagnose(const TriangleMesh& mesh);
+// CGAL's checks of a solid (of its exact coordinates where it keeps them): empty when valid, else
+// the first fault.
+std::string Diagnose(const SolidData& solid);
 
 // The triangles of the polygons with holes (even-odd) in a plane of the given normal.
 TriangleMesh TriangulatePolygons(const std::vector<std::vector<P3d>>& loops, const V3d& normal);

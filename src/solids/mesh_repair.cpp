@@ -46,12 +46,14 @@ P3d ToP3d(const Point& p) {
   return P3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
 }
 
-// The double nearest to an exact number, or next to it: exact evaluation narrows the interval to
-// the two doubles around the value (one double when it is one).
+// A double within a few units in the last place of an exact number: the middle of its interval,
+// which exact evaluation narrows first only when the interval is wide (a long chain of steps).
 Real Rounded(const ExactKernel::FT& x) {
-  x.exact();
   const auto& i = x.approx();
-  return i.inf() == i.sup() ? i.inf() : 0.5 * (i.inf() + i.sup());
+  if (i.inf() == i.sup()) return i.inf();
+  if (!(i.sup() - i.inf() <= 1e-14 * std::max(std::fabs(i.inf()), std::fabs(i.sup())))) x.exact();
+  const auto& j = x.approx();
+  return j.inf() == j.sup() ? j.inf() : 0.5 * (j.inf() + j.sup());
 }
 
 P3d ToP3d(const ExactKernel::Point_3& p) { return P3d(Rounded(p.x()), Rounded(p.y()), Rounded(p.z())); }
@@ -143,8 +145,19 @@ FastMesh ToFastMesh(const TriangleMesh& mesh) { return ToMesh<FastMesh>(mesh); }
 ExactMesh ToExactMesh(const TriangleMesh& mesh) { return ToMesh<ExactMesh>(mesh); }
 
 ExactMesh ToExactMesh(const FastMesh& mesh) {
+  // Index by index (CGAL's copy_face_graph renumbers), so vertex i stays vertex i.
   ExactMesh out;
-  CGAL::copy_face_graph(mesh, out);
+  out.reserve(mesh.number_of_vertices(), mesh.number_of_edges(), mesh.number_of_faces());
+  for (const auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    out.add_vertex(ExactKernel::Point_3(p.x(), p.y(), p.z()));
+  }
+  for (const auto f : mesh.faces()) {
+    ExactMesh::Vertex_index t[3];
+    int k = 0;
+    for (const auto v : vertices_around_face(mesh.halfedge(f), mesh)) t[k++] = ExactMesh::Vertex_index(v.idx());
+    out.add_face(t[0], t[1], t[2]);
+  }
   return out;
 }
 
@@ -256,6 +269,7 @@ std::shared_ptr<const SolidData> Transformed(const std::shared_ptr<const SolidDa
   if (solid->mesh.triangles.empty()) return solid;
   auto data = std::make_shared<SolidData>();
   data->part = solid->part;
+  data->exact_prone = solid->exact_prone;
   data->mesh.triangles = solid->mesh.triangles;
   data->mesh.vertices.reserve(solid->mesh.vertices.size());
   const bool reflects = t.Determinant() < 0;
@@ -413,20 +427,28 @@ std::shared_ptr<const SolidData> MakeSolid(std::vector<P3d> vertices, const std:
   return result;
 }
 
-std::string Diagnose(const TriangleMesh& mesh) {
-  if (mesh.triangles.empty()) return "";
-  FastMesh fast;
+namespace {
+
+template <class Mesh>
+std::string DiagnoseMesh(const Mesh& mesh) {
+  if (!CGAL::is_closed(mesh)) return "not closed";
+  std::string which;
+  if (FindCrossing(mesh, nullptr, &which)) return "self-intersecting: " + which;
+  if (!PMP::does_bound_a_volume(mesh)) return "does not bound a volume";
+  if (!PMP::is_outward_oriented(mesh)) return "not oriented outward";
+  return "";
+}
+
+}  // namespace
+
+std::string Diagnose(const SolidData& solid) {
+  if (solid.mesh.triangles.empty()) return "";
   try {
-    fast = ToFastMesh(mesh);
+    if (HasExactCoordinates(solid)) return DiagnoseMesh(*KernelCopy(solid, true).exact);
+    return DiagnoseMesh(ToFastMesh(solid.mesh));
   } catch (const Error&) {
     return "not a 2-manifold: a triangle cannot join the surface";
   }
-  if (!CGAL::is_closed(fast)) return "not closed";
-  std::string which;
-  if (FindCrossing(fast, nullptr, &which)) return "self-intersecting: " + which;
-  if (!PMP::does_bound_a_volume(fast)) return "does not bound a volume";
-  if (!PMP::is_outward_oriented(fast)) return "not oriented outward";
-  return "";
 }
 
 TriangleMesh TriangulatePolygons(const std::vector<std::vector<P3d>>& loops, const V3d& normal) {

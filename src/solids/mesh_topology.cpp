@@ -182,17 +182,27 @@ void MakeManifold(TriangleMesh& mesh, std::vector<std::uint16_t>& parts, const s
       const P3d& pu = mesh.vertices[u];
       const V3d e = (mesh.vertices[v] - pu).Normalized();
       const V3d r1 = (std::fabs(e.x) < 0.9 ? V3d(1, 0, 0) ^ e : V3d(0, 1, 0) ^ e).Normalized(), r2 = e ^ r1;
-      std::vector<std::pair<Real, std::size_t>> around;
+      struct Around {
+        Real angle;
+        bool forward;  // runs u → v
+        std::size_t m;
+      };
+      std::vector<Around> around;
       for (std::size_t m = i; m < j; ++m) {
         const V3d w = mesh.vertices[opposite(edges[m])] - pu;
-        around.emplace_back(std::atan2(w * r2, w * r1), m);
+        around.push_back({std::atan2(w * r2, w * r1), from(edges[m]) == u, m});
       }
-      std::sort(around.begin(), around.end());
+      // Triangles folded onto each other (two parts that share a face there) have one angle: the
+      // one running u → v, whose material lies at smaller angles, comes first.
+      std::sort(around.begin(), around.end(), [](const Around& x, const Around& y) {
+        if (std::fabs(x.angle - y.angle) > 1e-12) return x.angle < y.angle;
+        return x.forward > y.forward;
+      });
       bool ok = true;
       for (std::size_t s = 0; s < count; ++s) {
-        const HalfEdge& h = edges[around[s].second];
+        const HalfEdge& h = edges[around[s].m];
         if (from(h) == u) continue;  // runs u → v: paired by its predecessor
-        const HalfEdge& g = edges[around[(s + 1) % count].second];
+        const HalfEdge& g = edges[around[(s + 1) % count].m];
         if (from(g) != u) {
           ok = false;
           break;

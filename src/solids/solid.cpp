@@ -362,7 +362,7 @@ std::vector<Solid> Solid::Pieces() const {
 }
 
 bool Solid::IsValid(std::string* why) const {
-  const std::string fault = solids_detail::Diagnose(data_->mesh);
+  const std::string fault = solids_detail::Diagnose(*data_);
   if (why) *why = fault;
   return fault.empty();
 }
