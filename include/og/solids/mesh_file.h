@@ -1,6 +1,7 @@
 // Mesh files of triangle meshes: STL (binary), OBJ, PLY (binary) and OFF, chosen by the extension.
-// Reading goes through assimp (Cad3Data's reader) after a check that the file holds what its
-// header counts; writing is atomic (a temporary file renamed into place).
+// Reading goes through assimp (Cad3Data's reader, which keeps single precision) after a check that
+// the file holds what its header counts; writing (doubles, except STL's floats) is atomic: a
+// temporary file renamed into place.
 #pragma once
 #include <string>
 

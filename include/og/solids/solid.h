@@ -97,6 +97,8 @@ class Solid {
   // The part on the side of the plane its normal points to, and the part on the other side.
   void SplitByPlane(const Plane& plane, Solid& front, Solid& back) const;
   // The cut of the surface with the plane, as closed polygons (empty where they do not meet).
+  // Faces lying in the plane count as cut when the solid lies behind them (on the side away from
+  // the plane's normal), so a plane through the top face of a box gives that face.
   SolidSection SectionWithPlane(const Plane& plane) const;
 
   // --- Transformations change the coordinates, as the polyhedra's do. Rotations by multiples of
