@@ -3,6 +3,9 @@ file(GLOB bench_sources CONFIGURE_DEPENDS *_bench.cpp)
 add_executable(og_bench ${bench_sources})
 target_link_libraries(og_bench PRIVATE og_gallery og_app og_fractals og_options benchmark::benchmark)
 target_link_libraries(og_bench PRIVATE og_occ)  # OpenCASCADE side by side in spline_bench.cpp
+# CGAL used plainly beside the solids (solids_cgal_peer.cpp, the one CGAL file of the benchmarks).
+target_sources(og_bench PRIVATE solids_cgal_peer.cpp)
+target_link_libraries(og_bench PRIVATE CGAL::CGAL)
 # scene3d_bench.cpp draws the bare OpenGL reference itself.
 target_link_libraries(og_bench PRIVATE PkgConfig::EPOXY)
 set_target_properties(og_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -3,6 +3,7 @@
 // triangulation of cut faces. Nothing of CGAL is visible here.
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -14,6 +15,15 @@
 namespace og::solids_detail {
 
 enum class BooleanOp { Union, Intersection, Difference };
+
+// The solids' coordinates lie on multiples of 2^-32 where they are smaller than 2^20, so that faces
+// meant to lie in one plane — the sides of boxes computed from different corners, the caps of
+// prisms made from one cosine — do lie in it exactly, and the Boolean operations see them as
+// coplanar instead of a hair apart. The move is at most 1.2·10^-10 units.
+inline Real Snap(Real x) {
+  constexpr Real kGrid = 4294967296.0;  // 2^32
+  return std::fabs(x) < 1048576.0 ? std::nearbyint(x * kGrid) / kGrid : x;
+}
 
 // The solid moved by t (faces turned back outward when t reflects); the exact coordinates, where
 // the solid keeps them, are moved exactly.

@@ -28,13 +28,6 @@ namespace {
 
 constexpr const char* kPart = "f:og_part";
 
-// Coordinates snap to multiples of 2^-32 where they are smaller than 2^20, so that faces meant to
-// lie in one plane — the sides of boxes computed from different corners, the caps of prisms made
-// from one cosine — do lie in it exactly, and the Boolean operations see them as coplanar instead
-// of a hair apart. The move is at most 1.2·10^-10 units.
-constexpr Real kGrid = 4294967296.0;  // 2^32
-Real Snap(Real x) { return std::fabs(x) < 1048576.0 ? std::nearbyint(x * kGrid) / kGrid : x; }
-
 std::string Format(const P3d& p) {
   std::ostringstream s;
   s << "(" << p.x << ", " << p.y << ", " << p.z << ")";

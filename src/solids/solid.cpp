@@ -183,7 +183,8 @@ Solid Solid::Difference(const Solid& other) const { return Combined(other, stati
 Solid& Solid::Translate(const V3d& v) {
   if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) throw Error("Solid::Translate: the vector is not finite");
   solids_detail::Affine t;
-  t.shift = v;
+  // On the grid of the solids' coordinates, so that moving a solid made by Def is exact.
+  t.shift = V3d(solids_detail::Snap(v.x), solids_detail::Snap(v.y), solids_detail::Snap(v.z));
   SetData(solids_detail::Transformed(data_, t));
   return *this;
 }

@@ -102,7 +102,9 @@ class Solid {
   SolidSection SectionWithPlane(const Plane& plane) const;
 
   // --- Transformations change the coordinates, as the polyhedra's do. Rotations by multiples of
-  // 90° are exact, so faces parallel to the axes stay parallel to them.
+  // 90° are exact, so faces parallel to the axes stay parallel to them. Coordinates of solids
+  // made by Def, and translations, are rounded to multiples of 2^-32 (about 2.3·10^-10), so that
+  // faces meant to be coplanar are, and moving a solid is exact.
   Solid& Translate(const V3d& v);
   Solid& Translate(Real dx, Real dy, Real dz) { return Translate(V3d(dx, dy, dz)); }
   Solid& Rotate(const StrL3d& axis, Real degrees);
