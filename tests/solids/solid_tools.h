@@ -47,7 +47,9 @@ inline void ExpectValid(const Solid& s, const std::string& what = "") {
   EXPECT_TRUE(s.IsValid(&why)) << what << ": " << why;
   EXPECT_TRUE(s.IsClosed()) << what;
   EXPECT_EQ(EulerCharacteristic(s), 2L * s.NumberOfPieces() - 2L * s.Genus()) << what;
-  if (!s.IsEmpty()) EXPECT_GT(s.Volume(), 0) << what;
+  if (!s.IsEmpty()) {
+    EXPECT_GT(s.Volume(), 0) << what;
+  }
 }
 
 // The holes of Manifold's Menger sample: boxes (w, w, 1) about the centres of a Sierpinski carpet.
