@@ -1,6 +1,9 @@
 // DrawCache: what drawing a Solid needs that does not change with the camera — the shaded meshes
 // of its parts (smooth normals split at sharp edges, or flat) and its edges with their two
-// triangles — made once for a solid and a crease angle.
+// triangles — made once for a solid and a crease angle. It works on its own copy of the triangles
+// in a canonical order (vertices by their coordinates, triangles by their vertices): CGAL's
+// corefinement breaks ties between equal boxes by their addresses in memory, so the same Boolean
+// can number its result differently from one run to the next, and a picture must not change.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -17,6 +20,8 @@ struct DrawCache {
     bool sharp;            // their normals differ by more than the crease angle
   };
   Real crease_degrees = 30;
+  TriangleMesh mesh;                 // the solid's triangles in the canonical order
+  std::vector<std::uint16_t> part;   // their parts (empty: all part 0)
   std::vector<std::uint16_t> parts;  // the parts present, in order
   std::vector<Mesh> smooth;          // one a part in `parts`, normals a vertex
   std::vector<Mesh> flat;            // one a part, normals left to the renderer

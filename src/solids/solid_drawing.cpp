@@ -33,11 +33,68 @@ Real CornerAngle(const TriangleMesh& m, const TriangleMesh::Triangle& t, int k) 
   return std::atan2((u ^ w).Length(), u * w);
 }
 
+// A coordinate to 24 bits, the precision the renderers draw with (float), and without the sign of a zero:
+// the same Boolean may place an intersection point an ulp of a double apart from one run to the
+// next (the point is rounded from another pair of triangles), which must not change a picture.
+// std::round, not the current rounding mode (which CGAL's interval arithmetic changes).
+Real Drawn(Real x) {
+  if (x == 0 || !std::isfinite(x)) return x == 0 ? 0.0 : x;
+  int e = 0;
+  std::frexp(x, &e);
+  return std::ldexp(std::round(std::ldexp(x, 24 - e)), e - 24);
+}
+
+// The triangles renumbered in an order that depends on the surface only: vertices sorted by their
+// (drawn) coordinates — those at one drawn point made one, as exact results can have two that
+// round to the same point —, each triangle turned to begin at its lowest vertex, triangles sorted;
+// triangles left with a repeated vertex are dropped (they have no area to draw).
+void Canonical(const TriangleMesh& in, const std::vector<std::uint16_t>& in_part, TriangleMesh& out, std::vector<std::uint16_t>& out_part) {
+  const std::size_t nv = in.vertices.size(), nt = in.triangles.size();
+  std::vector<P3d> drawn(nv);
+  for (std::size_t v = 0; v < nv; ++v) drawn[v] = P3d(Drawn(in.vertices[v].x), Drawn(in.vertices[v].y), Drawn(in.vertices[v].z));
+  std::vector<std::uint32_t> order(nv);
+  for (std::uint32_t v = 0; v < nv; ++v) order[v] = v;
+  auto less = [&](std::uint32_t a, std::uint32_t b) {
+    const P3d &p = drawn[a], &q = drawn[b];
+    return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && p.z < q.z)));
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<std::uint32_t> rank(nv);
+  out.vertices.clear();
+  for (std::size_t i = 0; i < nv; ++i) {
+    if (i == 0 || !(drawn[order[i]] == out.vertices.back())) out.vertices.push_back(drawn[order[i]]);
+    rank[order[i]] = static_cast<std::uint32_t>(out.vertices.size() - 1);
+  }
+  struct Keyed {
+    TriangleMesh::Triangle t;
+    std::uint16_t part;
+    bool operator<(const Keyed& o) const { return t < o.t || (t == o.t && part < o.part); }
+  };
+  std::vector<Keyed> keyed;
+  keyed.reserve(nt);
+  for (std::size_t f = 0; f < nt; ++f) {
+    TriangleMesh::Triangle t{rank[in.triangles[f][0]], rank[in.triangles[f][1]], rank[in.triangles[f][2]]};
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) continue;
+    while (t[0] > t[1] || t[0] > t[2]) t = {t[1], t[2], t[0]};
+    keyed.push_back({t, in_part.empty() ? std::uint16_t(0) : in_part[f]});
+  }
+  std::sort(keyed.begin(), keyed.end());
+  out.triangles.resize(keyed.size());
+  out_part.resize(in_part.empty() ? 0 : keyed.size());
+  for (std::size_t f = 0; f < keyed.size(); ++f) {
+    out.triangles[f] = keyed[f].t;
+    if (!in_part.empty()) out_part[f] = keyed[f].part;
+  }
+}
+
 }  // namespace
 
-DrawCache DrawCache::Make(const TriangleMesh& mesh, const std::vector<std::uint16_t>& part, Real crease_degrees) {
+DrawCache DrawCache::Make(const TriangleMesh& solid_mesh, const std::vector<std::uint16_t>& solid_part, Real crease_degrees) {
   DrawCache cache;
   cache.crease_degrees = crease_degrees;
+  Canonical(solid_mesh, solid_part, cache.mesh, cache.part);
+  const TriangleMesh& mesh = cache.mesh;
+  const std::vector<std::uint16_t>& part = cache.part;
   const std::size_t nt = mesh.triangles.size(), nv = mesh.vertices.size();
   cache.face_normals.resize(nt);
   for (std::size_t f = 0; f < nt; ++f) cache.face_normals[f] = TriangleNormal(mesh, mesh.triangles[f]);
@@ -245,12 +302,12 @@ void Solid::Contour(const Color& col, ThinOrThick weight, Real offset) const {
   for (const DrawCache::Edge& e : cache.edges) {
     bool show = e.sharp;
     if (!show) {
-      const P3d m = 0.5 * (data_->mesh.vertices[e.a] + data_->mesh.vertices[e.b]);
+      const P3d m = 0.5 * (cache.mesh.vertices[e.a] + cache.mesh.vertices[e.b]);
       show = (facing(m, cache.face_normals[e.f1]) > 0) != (facing(m, cache.face_normals[e.f2]) > 0);
     }
     if (show) segments.emplace_back(e.a, e.b);
   }
-  AddChains(data_->mesh, segments, LineStyle(col, weight, offset));
+  AddChains(cache.mesh, segments, LineStyle(col, weight, offset));
 }
 
 void Solid::ShadeWithContour(const Color& col, ThinOrThick weight, ShadeMode mode, Reflection reflection) const {
@@ -261,8 +318,9 @@ void Solid::ShadeWithContour(const Color& col, ThinOrThick weight, ShadeMode mod
 void Solid::WireFrame(const Color& col, ThinOrThick weight, Real offset) const {
   if (col.none || IsEmpty()) return;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
-  for (const DrawCache::Edge& e : Cache().edges) segments.emplace_back(e.a, e.b);
-  AddChains(data_->mesh, segments, LineStyle(col, weight, offset));
+  const DrawCache& cache = Cache();
+  for (const DrawCache::Edge& e : cache.edges) segments.emplace_back(e.a, e.b);
+  AddChains(cache.mesh, segments, LineStyle(col, weight, offset));
 }
 
 }  // namespace og
