@@ -9,7 +9,7 @@ Solid Part;
 Solid Bore( Real x, Real y, Real r, Real z0, Real z1 )
 {
   RegPrism p;
-  p.Def( Gray, r, z1 - z0, 48, SOLID, StrL3d( P3d( x, y, z0 ), Zdir ) );
+  p.Def( LightOrange, r, z1 - z0, 48, SOLID, StrL3d( P3d( x, y, z0 ), Zdir ) );
   Solid s;
   s.Def( p );
   return s;
@@ -27,18 +27,18 @@ void Scene::Init( )
       if ( j > 0 )
         Part -= Bore( 3.6 * i, 1.8 * j, 0.8, 1.9, 4 );  // counterbore
     }
-  slot.Def( Gray, P3d( -6, -0.6, 1.6 ), P3d( 6, 0.6, 3 ) );
+  slot.Def( LightOrange, P3d( -6, -0.6, 1.6 ), P3d( 6, 0.6, 3 ) );
   Solid s;
-  s.Def( Gray, slot );
+  s.Def( LightOrange, slot );
   Part -= s;
   // The cross bore along y, under the slot.
   RegPrism cross;
-  cross.Def( Gray, 0.5, 8, 48, SOLID, StrL3d( P3d( 0, -4, 0.8 ), Ydir ) );
+  cross.Def( LightOrange, 0.5, 8, 48, SOLID, StrL3d( P3d( 0, -4, 0.8 ), Ydir ) );
   s.Def( cross );
   Part -= s;
   // A chamfer: a box turned by 45° about the front top edge.
-  chamfer.Def( Gray, P3d( -6, -0.5, -0.5 ), P3d( 6, 0.5, 0.5 ) );
-  s.Def( Gray, chamfer );
+  chamfer.Def( LightOrange, P3d( -6, -0.5, -0.5 ), P3d( 6, 0.5, 0.5 ) );
+  s.Def( LightOrange, chamfer );
   s.Rotate( Xaxis, 45 );
   s.Translate( 0, -3, 2.5 );
   Part -= s;
@@ -49,7 +49,7 @@ void Projection::Def( )
   if ( VeryFirstTime( ) )
   {
     DefaultCamera( 14, -20, 16 );
-    ZoomIn( 2.0 );
+    ZoomIn( 1.45 );
     ParallelLight( 1, -2, 3 );
   }
 }

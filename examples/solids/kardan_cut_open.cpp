@@ -27,7 +27,7 @@ void Projection::Def( )
   {
     DefaultCamera( 12, -14, 9 );
     ChangeTarget( 0, 0, 1 );
-    ZoomIn( 2.0 );
+    ZoomIn( 1.35 );
     ParallelLight( 1, -2, 3 );
   }
   else

@@ -40,7 +40,7 @@ void Projection::Def( )
   if ( VeryFirstTime( ) )
   {
     DefaultCamera( 20, 14, 12 );
-    ZoomIn( 1.5 );
+    ZoomIn( 0.85 );
     ParallelLight( 3, 2, 4 );
   }
   else

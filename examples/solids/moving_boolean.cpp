@@ -45,7 +45,7 @@ void Scene::Init( )
   Sphere sphere;
   sphere.Def( Orange, Origin, 1.6 );
   Ball.Def( Orange, sphere, MeshTolerance::Length( 0.0012 ) );
-  Position.Def( -5, 0.08, -5, 5, HARMONIC );
+  Position.Def( -4.2, 0.07, -4.2, 4.2, HARMONIC );
 }
 
 void Projection::Def( )
@@ -53,7 +53,7 @@ void Projection::Def( )
   if ( VeryFirstTime( ) )
   {
     DefaultCamera( 12, -18, 10 );
-    ZoomIn( 1.6 );
+    ZoomIn( 1.3 );
     ParallelLight( 1, -2, 3 );
   }
 }

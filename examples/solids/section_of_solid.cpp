@@ -26,7 +26,7 @@ void Scene::Init( )
   h.Def( LightBlue, handle, MeshTolerance::Length( 0.01 ) );
   Vase = ( body + h ) - cavity;
   Vase.GetBoundingBox( Lo, Hi );
-  Height.Def( 0.2, 0.05, 0.1, 5.9, HARMONIC );
+  Height.Def( 3.6, 0.05, 0.1, 5.9, HARMONIC );  // from the handle, down and up again
 }
 
 void Projection::Def( )
@@ -35,7 +35,7 @@ void Projection::Def( )
   {
     DefaultCamera( 16, -20, 16 );
     ChangeTarget( 0.5, 0, 2.5 );
-    ZoomIn( 2.2 );
+    ZoomIn( 1.5 );
     ParallelLight( 1, -2, 3 );
   }
 }
@@ -53,8 +53,8 @@ void Scene::Draw( )
   cut.Draw( DarkRed, THICK );
   // The plane's trace: a square frame about the vase.
   Poly3d frame;
-  frame.Def( Gray, std::vector< P3d >{ P3d( -4, -4, Height( ) ), P3d( 5, -4, Height( ) ), P3d( 5, 4, Height( ) ),
-                                       P3d( -4, 4, Height( ) ) }, EMPTY );
+  frame.Def( Gray, std::vector< P3d >{ P3d( -3.4, -3.2, Height( ) ), P3d( 4.4, -3.2, Height( ) ), P3d( 4.4, 3.2, Height( ) ),
+                                       P3d( -3.4, 3.2, Height( ) ) }, EMPTY );
   frame.Draw( THIN );
 }
 

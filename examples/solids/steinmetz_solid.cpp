@@ -26,7 +26,7 @@ void Projection::Def( )
   if ( VeryFirstTime( ) )
   {
     DefaultCamera( 18, 12, 10 );
-    ZoomIn( 1.8 );
+    ZoomIn( 1.6 );
     ParallelLight( 2, 1, 3 );
   }
   else

@@ -5,6 +5,7 @@
 // corefinement breaks ties between equal boxes by their addresses in memory, so the same Boolean
 // can number its result differently from one run to the next, and a picture must not change.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -12,6 +13,17 @@
 #include "og/solids/triangle_mesh.h"
 
 namespace og::solids_detail {
+
+// A coordinate rounded to 24 bits, the precision the renderers draw with (float), and without the
+// sign of a zero: the same Boolean may place an intersection point an ulp of a double apart from
+// one run to the next (the point is rounded from another pair of triangles), which must not change
+// a picture. std::round, not the current rounding mode (which CGAL's interval arithmetic changes).
+inline Real DrawnCoordinate(Real x) {
+  if (x == 0 || !std::isfinite(x)) return x == 0 ? 0.0 : x;
+  int e = 0;
+  std::frexp(x, &e);
+  return std::ldexp(std::round(std::ldexp(x, 24 - e)), e - 24);
+}
 
 struct DrawCache {
   struct Edge {

@@ -33,17 +33,6 @@ Real CornerAngle(const TriangleMesh& m, const TriangleMesh::Triangle& t, int k) 
   return std::atan2((u ^ w).Length(), u * w);
 }
 
-// A coordinate to 24 bits, the precision the renderers draw with (float), and without the sign of a zero:
-// the same Boolean may place an intersection point an ulp of a double apart from one run to the
-// next (the point is rounded from another pair of triangles), which must not change a picture.
-// std::round, not the current rounding mode (which CGAL's interval arithmetic changes).
-Real Drawn(Real x) {
-  if (x == 0 || !std::isfinite(x)) return x == 0 ? 0.0 : x;
-  int e = 0;
-  std::frexp(x, &e);
-  return std::ldexp(std::round(std::ldexp(x, 24 - e)), e - 24);
-}
-
 // The triangles renumbered in an order that depends on the surface only: vertices sorted by their
 // (drawn) coordinates — those at one drawn point made one, as exact results can have two that
 // round to the same point —, each triangle turned to begin at its lowest vertex, triangles sorted;
@@ -51,7 +40,7 @@ Real Drawn(Real x) {
 void Canonical(const TriangleMesh& in, const std::vector<std::uint16_t>& in_part, TriangleMesh& out, std::vector<std::uint16_t>& out_part) {
   const std::size_t nv = in.vertices.size(), nt = in.triangles.size();
   std::vector<P3d> drawn(nv);
-  for (std::size_t v = 0; v < nv; ++v) drawn[v] = P3d(Drawn(in.vertices[v].x), Drawn(in.vertices[v].y), Drawn(in.vertices[v].z));
+  for (std::size_t v = 0; v < nv; ++v) drawn[v] = P3d(DrawnCoordinate(in.vertices[v].x), DrawnCoordinate(in.vertices[v].y), DrawnCoordinate(in.vertices[v].z));
   std::vector<std::uint32_t> order(nv);
   for (std::uint32_t v = 0; v < nv; ++v) order[v] = v;
   auto less = [&](std::uint32_t a, std::uint32_t b) {

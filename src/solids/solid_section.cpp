@@ -6,6 +6,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "draw_cache.h"
 #include "mesh_kernel.h"
 #include "og/core/error.h"
 #include "og/draw/frame.h"
@@ -23,6 +24,25 @@ Real TwiceArea(const std::vector<P3d>& loop, const V3d& n) {
   return sum * n;
 }
 
+// The loops as they are drawn: coordinates at the renderers' precision, each loop from its least
+// point, the loops in the order of those points — the same picture whatever order the solid's
+// triangles come in (see DrawCache).
+std::vector<std::vector<P3d>> DrawnLoops(const std::vector<std::vector<P3d>>& loops) {
+  using solids_detail::DrawnCoordinate;
+  auto less = [](const P3d& p, const P3d& q) { return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && p.z < q.z))); };
+  std::vector<std::vector<P3d>> drawn;
+  for (const auto& loop : loops) {
+    std::vector<P3d> d;
+    for (const P3d& p : loop) d.push_back(P3d(DrawnCoordinate(p.x), DrawnCoordinate(p.y), DrawnCoordinate(p.z)));
+    std::rotate(d.begin(), std::min_element(d.begin(), d.end(), less), d.end());
+    drawn.push_back(std::move(d));
+  }
+  std::sort(drawn.begin(), drawn.end(), [&](const std::vector<P3d>& a, const std::vector<P3d>& b) {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), less);
+  });
+  return drawn;
+}
+
 }  // namespace
 
 Real SolidSection::Area() const {
@@ -34,12 +54,12 @@ Real SolidSection::Area() const {
 void SolidSection::Draw(const Color& col, ThinOrThick weight, Real offset) const {
   Style style{col, static_cast<float>(weight)};
   style.offset = static_cast<float>(offset < 0 ? 10 * DefaultOffset() : offset);
-  for (const auto& loop : loops_) CurrentFrame().AddPolyline(loop, true, style);
+  for (auto& loop : DrawnLoops(loops_)) CurrentFrame().AddPolyline(std::move(loop), true, style);
 }
 
 void SolidSection::Shade(const Color& col) const {
   if (col.none || loops_.empty()) return;
-  const TriangleMesh cut = solids_detail::TriangulatePolygons(loops_, plane_.GetNormal());
+  const TriangleMesh cut = solids_detail::TriangulatePolygons(DrawnLoops(loops_), plane_.GetNormal());
   Mesh mesh;
   mesh.vertices = cut.vertices;
   mesh.normals.assign(cut.vertices.size(), plane_.GetNormal());

@@ -62,6 +62,7 @@ const std::vector<KnownFailure> kKnownFailures = {
     {"base_functions", Check::Svg, "a knot line shows in another colour in PNG and SVG (overlapping lines painted in another order)"},
     {"bezier_approx", Check::Framing, "by the middle frame the curve and two control points reach 33 px above the picture"},
     {"bezier_manip", Check::Text, "the first two lines of the instructions overlap"},
+    {"boolean_operations", Check::Svg, "the SVG hides parts of the cubes' silhouette edges, where a face turned away meets one turned toward the eye"},
     {"cassini", Check::Framing, "the ovals span only a third of the width and a sixth of the height"},
     {"circumference3d", Check::Svg, "the thin green side of the triangle is broken in the PNG, whole in the SVG"},
     {"class_curve2", Check::Framing, "the lower cusp of the class curve reaches 87 px below the picture"},

@@ -101,7 +101,6 @@ TEST_P(GalleryScene, RunsTheSameTheSecondTime) {
     runner.Start();
     json = Fingerprint(runner.DrawFrame(2));
   }
-  if (frames[0] != frames[1]) { size_t i = 0; while (frames[0][i] == frames[1][i]) ++i; i = i > 200 ? i - 200 : 0; printf("A: %s\nB: %s\n", frames[0].substr(i, 400).c_str(), frames[1].substr(i, 400).c_str()); }
   EXPECT_TRUE(frames[0] == frames[1]) << "the second run draws another frame 2";
 }
 
