@@ -35,6 +35,11 @@ find_path(OG_BOOST_ODEINT_DIR boost/numeric/odeint.hpp)
 if(NOT OG_BOOST_ODEINT_DIR)
   message(FATAL_ERROR "opengeom needs Boost.Odeint: apt-get install libboost-dev")
 endif()
+# CGAL (header-only, with GMP and MPFR): the Boolean operations of solids, inside og_solids only.
+find_package(CGAL 5.5 CONFIG QUIET)
+if(NOT CGAL_FOUND)
+  message(FATAL_ERROR "opengeom needs CGAL 5.5: apt-get install libcgal-dev libgmp-dev libmpfr-dev libboost-dev")
+endif()
 
 set(OG_FONT_FILE /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
 if(NOT EXISTS ${OG_FONT_FILE})
