@@ -1,36 +1,24 @@
 #include "mesh_file_backend.h"
 
-#include "og/core/atomic_file.h"
+#include "../frontend/file_backend.h"
 #include "og/core/error.h"
 
 namespace og::mesh {
 
 namespace {
 
-class MeshFileBackend final : public Backend {
+class MeshFileBackend final : public frontend::FileBackend {
  public:
-  explicit MeshFileBackend(MeshFormat format) : format_(format) {}
-
-  void Open(int width, int height) override { RequireImageSize("", width, height); }
-  void Render(const Frame& frame) override { frame_ = &frame; }
-  void Finish(const std::string& path) override {
-    if (!frame_) throw Error("cannot write " + path + ": no frame was rendered");
-    if (frame_->view.Is2d()) throw Error("cannot write " + path + ": mesh export needs a 3D frame, and this one is 2D");
-    const std::vector<frontend::MeshPart> parts = frontend::DrawableMeshes(*frame_);
-    if (parts.empty()) throw Error("cannot write " + path + ": the frame has no meshes");
-    AtomicFile file(path);
-    try {
-      WriteMeshFile(parts, format_, file.TempPath());
-    } catch (const Error& e) {
-      throw Error("cannot write " + path + ": " + e.what());
-    }
-    file.Commit();
-  }
-  void Close() override { frame_ = nullptr; }
+  explicit MeshFileBackend(MeshFormat format) : FileBackend("mesh export"), format_(format) {}
 
  private:
+  void Write(const Frame& frame, int /*width*/, int /*height*/, const std::string& temp_path) override {
+    const std::vector<frontend::MeshPart> parts = frontend::DrawableMeshes(frame);
+    if (parts.empty()) throw Error("the frame has no meshes");
+    WriteMeshFile(parts, format_, temp_path);
+  }
+
   MeshFormat format_;
-  const Frame* frame_ = nullptr;
 };
 
 }  // namespace

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "og/core/atomic_file.h"
+#include "../frontend/file_backend.h"
 #include "og/core/error.h"
 #include "pov_scene.h"
 #include "povray_program.h"
@@ -22,52 +22,33 @@ void WriteScene(const Frame& frame, int width, int height, const std::string& pa
   if (!out) throw Error("the disk refused the file");
 }
 
-class PovBackend final : public Backend {
+class PovBackend final : public frontend::FileBackend {
  public:
-  explicit PovBackend(bool picture) : picture_(picture) {}
-
-  void Open(int width, int height) override {
-    RequireImageSize("", width, height);
-    width_ = width;
-    height_ = height;
-  }
-  void Render(const Frame& frame) override { frame_ = &frame; }
-  void Finish(const std::string& path) override {
-    if (!frame_) throw Error("cannot write " + path + ": no frame was rendered");
-    // Checked before anything is written, so a 2D frame leaves no file at all.
-    if (frame_->view.Is2d()) throw Error("cannot write " + path + ": POV-Ray export needs a 3D frame, and this one is 2D");
-    AtomicFile file(path);
-    try {
-      if (!picture_) {
-        WriteScene(*frame_, width_, height_, file.TempPath());
-      } else {
-        // povray writes next to the final file, under names that are removed whatever happens.
-        const std::string scene = file.TempPath() + ".pov", png = file.TempPath() + ".png";
-        struct Remove {
-          std::string a, b;
-          ~Remove() {
-            std::error_code ignored;
-            fs::remove(a, ignored);
-            fs::remove(b, ignored);
-          }
-        } remove{scene, png};
-        WriteScene(*frame_, width_, height_, scene);
-        RunPovray(scene, png, width_, height_);
-        fs::rename(png, file.TempPath());
-      }
-    } catch (const Error& e) {
-      throw Error("cannot write " + path + ": " + e.what());
-    } catch (const fs::filesystem_error& e) {
-      throw Error("cannot write " + path + ": " + e.code().message());
-    }
-    file.Commit();
-  }
-  void Close() override { frame_ = nullptr; }
+  explicit PovBackend(bool picture) : FileBackend("POV-Ray export"), picture_(picture) {}
 
  private:
+  void Write(const Frame& frame, int width, int height, const std::string& temp_path) override {
+    if (!picture_) return WriteScene(frame, width, height, temp_path);
+    // povray writes next to the final file, under names that are removed whatever happens.
+    const std::string scene = temp_path + ".pov", png = temp_path + ".png";
+    struct Remove {
+      std::string a, b;
+      ~Remove() {
+        std::error_code ignored;
+        fs::remove(a, ignored);
+        fs::remove(b, ignored);
+      }
+    } remove{scene, png};
+    WriteScene(frame, width, height, scene);
+    RunPovray(scene, png, width, height);
+    try {
+      fs::rename(png, temp_path);
+    } catch (const fs::filesystem_error& e) {
+      throw Error(e.code().message());
+    }
+  }
+
   bool picture_;
-  int width_ = 0, height_ = 0;
-  const Frame* frame_ = nullptr;
 };
 
 }  // namespace
