@@ -130,7 +130,7 @@ void Scene::Draw( )
 void Scene::Animate( )
 {
   T += 1;
-  Phi = -7.5 + 22.5 * sin( Arc( T ) );  // g1 from -10° to 35°, away from Z2 too
+  Phi = -12.5 + 17.5 * sin( Arc( T ) );  // g1 from -10° to 25°, away from Z2 too
   Psi += 2;
 }
 
