@@ -14,6 +14,17 @@ namespace {
 
 bool Finite(const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
+// Whether the edges u = u1 and u = u2 (in_u) or v = v1 and v = v2 meet point for point, at 17
+// samples along them, to `tolerance`.
+bool OppositeEdgesMeet(ParamSurface& s, bool in_u, Real tolerance) {
+  for (int j = 0; j <= 16; ++j) {
+    const Real t = in_u ? s.v1 + (s.v2 - s.v1) * j / 16 : s.u1 + (s.u2 - s.u1) * j / 16;
+    const P3d a = in_u ? s.Point(s.u1, t) : s.Point(t, s.v1), b = in_u ? s.Point(s.u2, t) : s.Point(t, s.v2);
+    if (!Finite(a) || !Finite(b) || a.Distance(b) > tolerance) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 Real ParamSurface::Size() {
@@ -53,25 +64,9 @@ Real ParamSurface::Area(Real tolerance) {
   return IntegrateOverArea([](Real, Real) { return 1.0; }, tolerance, 0);
 }
 
-bool ParamSurface::IsClosedInU() {
-  const Real tolerance = 1e-9 * Size();
-  for (int j = 0; j <= 16; ++j) {
-    const Real v = v1 + (v2 - v1) * j / 16;
-    const P3d a = Point(u1, v), b = Point(u2, v);
-    if (!Finite(a) || !Finite(b) || a.Distance(b) > tolerance) return false;
-  }
-  return true;
-}
+bool ParamSurface::IsClosedInU() { return OppositeEdgesMeet(*this, true, 1e-9 * Size()); }
 
-bool ParamSurface::IsClosedInV() {
-  const Real tolerance = 1e-9 * Size();
-  for (int i = 0; i <= 16; ++i) {
-    const Real u = u1 + (u2 - u1) * i / 16;
-    const P3d a = Point(u, v1), b = Point(u, v2);
-    if (!Finite(a) || !Finite(b) || a.Distance(b) > tolerance) return false;
-  }
-  return true;
-}
+bool ParamSurface::IsClosedInV() { return OppositeEdgesMeet(*this, false, 1e-9 * Size()); }
 
 // The border of the parameter rectangle, run round once, is a closed chain on the surface; the
 // surface is closed when this chain is zero: edges glued in opposite senses (the seams of a

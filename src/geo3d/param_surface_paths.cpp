@@ -257,18 +257,22 @@ SurfacePath FollowField(ParamSurface& s, const P2d& start, Real length, Real tol
   return path;
 }
 
+// The principal curvatures where a path is; a point where they have no meaning ends the path.
+PrincipalCurvature PrincipalOrStop(ParamSurface& s, Real u, Real v) {
+  try {
+    return s.Principal(u, v);
+  } catch (const Error&) {
+    throw Stop{PathEnd::Singular};
+  }
+}
+
 }  // namespace
 
 SurfacePath ParamSurface::CurvatureLine(const P2d& start, int family, Real length, Real tolerance) {
   CheckStart(*this, "CurvatureLine", start, length);
   if (family != 1 && family != 2) throw Error(Name() + "::CurvatureLine: the family is 1 or 2");
   return FollowField(*this, start, length, tolerance, [&](Real u, Real v) {
-    PrincipalCurvature k;
-    try {
-      k = Principal(u, v);
-    } catch (const Error&) {
-      throw Stop{PathEnd::Singular};
-    }
+    const PrincipalCurvature k = PrincipalOrStop(*this, u, v);
     // Near an umbilic the directions turn ever faster: stop within 1e-4 (relative) of it.
     if (!(k.k1 - k.k2 > 1e-4 * (std::fabs(k.k1) + std::fabs(k.k2)) + 1e-12)) throw Stop{PathEnd::Umbilic};
     return family == 1 ? k.p1 : k.p2;
@@ -279,12 +283,7 @@ SurfacePath ParamSurface::AsymptoticLine(const P2d& start, int family, Real leng
   CheckStart(*this, "AsymptoticLine", start, length);
   if (family != 1 && family != 2) throw Error(Name() + "::AsymptoticLine: the family is 1 or 2");
   return FollowField(*this, start, length, tolerance, [&](Real u, Real v) {
-    PrincipalCurvature k;
-    try {
-      k = Principal(u, v);
-    } catch (const Error&) {
-      throw Stop{PathEnd::Singular};
-    }
+    const PrincipalCurvature k = PrincipalOrStop(*this, u, v);
     const Real scale = std::fabs(k.k1) + std::fabs(k.k2);
     if (!(scale > 1e-12)) throw Stop{PathEnd::Umbilic};  // a flat point: every direction is asymptotic
     if (k.k2 > 1e-12 * scale || k.k1 < -1e-12 * scale) throw Stop{PathEnd::Elliptic};  // K > 0
