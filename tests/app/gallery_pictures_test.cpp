@@ -34,6 +34,8 @@
 #include "og/render/text_layout.h"
 #include "og/render/vector_writer.h"
 
+#include "scene_tools.h"
+
 namespace og {
 namespace {
 
@@ -482,19 +484,8 @@ TEST_P(GalleryPictures, ShowWhatTheSceneIsAbout) {
   }
 }
 
-std::vector<std::string> SceneNames() {
-  std::vector<std::string> names;
-  for (const auto& s : SceneRegistry::Instance().Sorted()) names.push_back(s.name);
-  return names;
-}
-
-INSTANTIATE_TEST_SUITE_P(All, GalleryPictures, ::testing::ValuesIn(SceneNames()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(All, GalleryPictures, ::testing::ValuesIn(scene_tools::SceneNames()),
+                         [](const auto& info) { return scene_tools::TestName(info.param); });
 
 // Every listed scene exists and is listed once for each check.
 TEST(GalleryPicturesKnownFailures, NameGalleryScenesOnce) {

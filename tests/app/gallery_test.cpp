@@ -13,6 +13,8 @@
 #include "og/render/cpu_renderer.h"
 #include "og/render/headless_gl.h"
 
+#include "scene_tools.h"
+
 namespace og {
 namespace {
 
@@ -122,19 +124,8 @@ TEST_P(GalleryScene, CpuPictureAgreesWithOpenGl) {
   EXPECT_LT(d.fraction_over, 0.001);
 }
 
-std::vector<std::string> SceneNames() {
-  std::vector<std::string> names;
-  for (const auto& s : SceneRegistry::Instance().Sorted()) names.push_back(s.name);
-  return names;
-}
-
-INSTANTIATE_TEST_SUITE_P(All, GalleryScene, ::testing::ValuesIn(SceneNames()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(All, GalleryScene, ::testing::ValuesIn(scene_tools::SceneNames()),
+                         [](const auto& info) { return scene_tools::TestName(info.param); });
 
 }  // namespace
 }  // namespace og

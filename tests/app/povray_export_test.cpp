@@ -119,12 +119,7 @@ std::vector<std::string> Scenes3d() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Gallery3d, PovSilhouette, ::testing::ValuesIn(Scenes3d()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
-                         });
+                         [](const auto& info) { return scene_tools::TestName(info.param); });
 
 }  // namespace
 }  // namespace og

@@ -1,6 +1,7 @@
 // Test tools shared by the scene tests: a runner for a gallery scene, and what its frames show.
 #pragma once
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,21 @@
 #include "og/app/scene_runner.h"
 
 namespace og::scene_tools {
+
+// The names of every gallery scene, in the registry's order: the parameters of the tests that
+// run over the whole gallery.
+inline std::vector<std::string> SceneNames() {
+  std::vector<std::string> names;
+  for (const auto& s : SceneRegistry::Instance().Sorted()) names.push_back(s.name);
+  return names;
+}
+
+// A scene's name as a test name may be: letters, digits and '_'.
+inline std::string TestName(std::string scene) {
+  for (char& c : scene)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return scene;
+}
 
 inline SceneRunner Runner(const std::string& name) {
   const SceneInfo* info = SceneRegistry::Instance().Find(name);
