@@ -156,6 +156,14 @@ V3d ParamSurface::NormalVector(Real u, Real v) {
   return length > 0 && std::isfinite(length) ? n / length : V3d(0, 0, 0);
 }
 
+void ParamSurface::PlacedFirstDerivatives(Real u, Real v, V3d& su, V3d& sv) {
+  FirstDerivatives(u, v, su, sv);
+  if (placed_) {
+    su = placement_ * su;
+    sv = placement_ * sv;
+  }
+}
+
 SurfaceDerivatives ParamSurface::Derivatives(Real u, Real v, bool second_order) {
   SurfaceDerivatives d;
   d.point = Place(SurfacePoint(u, v));

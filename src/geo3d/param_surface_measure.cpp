@@ -44,11 +44,7 @@ Real ParamSurface::IntegrateOverArea(const std::function<Real(Real, Real)>& f, R
   const CubatureResult r = AdaptiveCubature(
       [&](Real u, Real v) {
         V3d su, sv;
-        FirstDerivatives(u, v, su, sv);
-        if (placed_) {
-          su = placement_ * su;
-          sv = placement_ * sv;
-        }
+        PlacedFirstDerivatives(u, v, su, sv);
         const Real element = (su ^ sv).Length();
         if (!std::isfinite(element)) return element;  // a surface not finite here: no integral
         return element > 0 ? f(u, v) * element : 0;   // singular points carry no area
@@ -104,11 +100,7 @@ bool ParamSurface::IsClosed() {
         const Real u = e.ua + s * (e.ub - e.ua), v = e.va + s * (e.vb - e.va);
         const P3d p = Point(u, v);
         V3d su, sv;
-        FirstDerivatives(u, v, su, sv);
-        if (placed_) {
-          su = placement_ * su;
-          sv = placement_ * sv;
-        }
+        PlacedFirstDerivatives(u, v, su, sv);
         const V3d velocity = (e.ub - e.ua) * su + (e.vb - e.va) * sv;  // d/ds
         if (!Finite(p) || !std::isfinite(velocity.Length())) return false;
         const Real weight = w[node] * 0.5 / kPieces;
@@ -132,11 +124,7 @@ Real ParamSurface::Volume(Real tolerance) {
   const CubatureResult r = AdaptiveCubature(
       [&](Real u, Real v) {
         V3d su, sv;
-        FirstDerivatives(u, v, su, sv);
-        if (placed_) {
-          su = placement_ * su;
-          sv = placement_ * sv;
-        }
+        PlacedFirstDerivatives(u, v, su, sv);
         return (Point(u, v).ToVector() - centre) * (su ^ sv) / 3;
       },
       u1, u2, v1, v2, tolerance, 1e-14 * size * size * size);

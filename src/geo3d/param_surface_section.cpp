@@ -35,11 +35,7 @@ std::vector<std::vector<P2d>> ParamSurface::SectionParameters(const Plane& plane
       if (!std::isfinite(g)) return q;
       if (std::fabs(g) <= 1e-13 * size) break;
       V3d su, sv;
-      FirstDerivatives(q.x, q.y, su, sv);
-      if (placed_) {
-        su = placement_ * su;
-        sv = placement_ * sv;
-      }
+      PlacedFirstDerivatives(q.x, q.y, su, sv);
       const V2d grad(n * su, n * sv);
       const Real g2 = grad.SquaredLength();
       if (!(g2 > 0)) break;
@@ -130,11 +126,7 @@ std::vector<LineHit> ParamSurface::LineHits(const StrL3d& line) {
       const V3d r = p - (o + h.t * d);
       if (r.Length() <= 1e-13 * size) break;
       V3d su, sv;
-      FirstDerivatives(h.u, h.v, su, sv);
-      if (placed_) {
-        su = placement_ * su;
-        sv = placement_ * sv;
-      }
+      PlacedFirstDerivatives(h.u, h.v, su, sv);
       const V3d nd = -1.0 * d;
       const Real det = su * (sv ^ nd);
       if (!(std::fabs(det) > 0)) return false;

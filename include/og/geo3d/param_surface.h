@@ -209,6 +209,8 @@ class ParamSurface {
   Real Size();
   std::string name_;
   Mat4 Placement() const;  // own coordinates → world, as Place does
+  // FirstDerivatives of the placed surface (the tangent vectors turned with it).
+  void PlacedFirstDerivatives(Real u, Real v, V3d& su, V3d& sv);
   RotMatrix placement_;  // drawn point = placement_ · SurfacePoint + shift_
   V3d shift_;
   bool placed_ = false;
