@@ -4,6 +4,12 @@ include(GoogleTest)
 
 function(og_test_folder folder library)
   file(GLOB sources CONFIGURE_DEPENDS ${folder}/*_test.cpp)
+  if(NOT OG_OCC_FOUND)
+    list(FILTER sources EXCLUDE REGEX "/occ_[a-z_]*_test\\.cpp$")
+  endif()
+  if(NOT OG_WITH_WINDOW)
+    list(FILTER sources EXCLUDE REGEX "/viewer_test\\.cpp$")
+  endif()
   if(NOT sources)
     return()
   endif()
@@ -26,9 +32,18 @@ og_test_folder(geo2d og_geometry)
 og_test_folder(canvas og_geometry)
 og_test_folder(geo3d og_geometry)
 og_test_folder(curves og_geometry)
-target_link_libraries(og_curves_tests PRIVATE og_occ)  # the differential test against OpenCASCADE
+if(OG_OCC_FOUND)
+  target_link_libraries(og_curves_tests PRIVATE og_occ)  # the differential test against OpenCASCADE
+endif()
 og_test_folder(kinematics og_geometry)
 og_test_folder(render og_render)
 find_package(ZLIB REQUIRED)
 target_link_libraries(og_render_tests PRIVATE ZLIB::ZLIB)  # reading compressed PDF streams
 og_test_folder(app og_app)
+
+# The installation, moved away from the source and build trees: og render, og run FILE.cpp and a
+# CMake project against find_package( opengeom ); the Debian package the same way.
+if(OG_INSTALL)
+  add_test(NAME install COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-install ${PROJECT_BINARY_DIR})
+  set_tests_properties(install PROPERTIES LABELS install TIMEOUT 900)
+endif()

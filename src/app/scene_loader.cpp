@@ -13,6 +13,7 @@
 
 #include "og/app/scene_registry.h"
 #include "og/core/error.h"
+#include "og/core/installation.h"
 
 namespace og {
 
@@ -44,7 +45,7 @@ std::string Replace(std::string text, const std::string& key, const std::string&
 // The same wrapper the gallery's scenes get from CMake, from the same template.
 std::string Wrapper(const std::string& name, const fs::path& file) {
   std::string id = std::regex_replace(name, std::regex("[^A-Za-z0-9_]"), "_");
-  std::string text = ReadFile(fs::path(OG_SOURCE_DIR) / "cmake" / "scene_wrapper.cpp.in");
+  std::string text = ReadFile(Installation::Current().scene_wrapper);
   text = Replace(text, "@SCENE_FILE@", file.string());
   text = Replace(text, "@SCENE_ID@", "user_" + id);
   text = Replace(text, "@SCENE_NAME@", name);
@@ -67,8 +68,9 @@ void Compile(const fs::path& wrapper, const fs::path& library, const fs::path& s
   const fs::path log = library.string() + ".log" + std::to_string(getpid());
   // Per process, so that two runs compiling the same scene do not write one file.
   const fs::path temp = library.string() + ".tmp" + std::to_string(getpid());
-  const std::string command = std::string("'") + OG_CXX_COMPILER + "' -std=c++20 -O1 -fPIC -shared -w -I'" +
-                              OG_SOURCE_DIR + "/include' -I'" + source.parent_path().string() + "' '" +
+  const Installation& og = Installation::Current();
+  const std::string command = "'" + og.compiler + "' -std=c++20 -O1 -fPIC -shared -w -I'" + og.include_dir + "' -I'" +
+                              source.parent_path().string() + "' '" +
                               wrapper.string() + "' -o '" + temp.string() + "' > '" + log.string() + "' 2>&1";
   if (std::system(command.c_str()) != 0) {
     std::error_code ec;
@@ -84,8 +86,10 @@ SceneInfo LoadFile(const fs::path& given) {
   const fs::path file = fs::absolute(given);
   const std::string name = file.stem().string();
   const std::string source = ReadFile(file);
-  // The key covers the scene, its path and this build, so a rebuilt library recompiles the scene.
-  const std::size_t key = std::hash<std::string>{}(source + file.string() + OG_BINARY_DIR + __DATE__ __TIME__);
+  // The key covers the scene, its path and this build or installation, so a rebuilt library
+  // recompiles the scene.
+  const std::size_t key =
+      std::hash<std::string>{}(source + file.string() + Installation::Current().prefix + __DATE__ __TIME__);
   const fs::path folder = CacheFolder() / (name + "-" + std::to_string(key));
   fs::create_directories(folder, ec);
   if (ec) throw Error("cannot create the scene cache " + folder.string() + ": " + ec.message());

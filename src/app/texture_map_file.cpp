@@ -2,6 +2,7 @@
 #include <filesystem>
 
 #include "og/core/error.h"
+#include "og/core/installation.h"
 #include "og/geo2d/texture_map.h"
 #include "og/render/image.h"
 
@@ -9,14 +10,15 @@ namespace og {
 
 TextureMap& TextureMap::LoadFromBitmapFile(const std::string& path) {
   namespace fs = std::filesystem;
-  const fs::path examples = fs::path(OG_SOURCE_DIR) / "examples";
-  for (const fs::path& candidate : {fs::path(path), examples / path, examples / "data" / path}) {
+  const fs::path examples = Installation::Current().examples_dir;
+  const fs::path data = Installation::Current().data_dir;
+  for (const fs::path& candidate : {fs::path(path), examples / path, data / path}) {
     std::error_code ec;
     if (!fs::is_regular_file(candidate, ec)) continue;
     Image image = ReadPng(candidate.string());
     return Def(image.width, image.height, std::move(image.rgba));
   }
-  throw Error("TextureMap::LoadFromBitmapFile: cannot find " + path + " (nor under " + examples.string() + ")");
+  throw Error("TextureMap::LoadFromBitmapFile: cannot find " + path + " (nor under " + examples.string() + " or " + data.string() + ")");
 }
 
 }  // namespace og

@@ -13,10 +13,8 @@
 #include <tuple>
 
 #include "og/core/error.h"
+#include "og/core/installation.h"
 
-#ifndef OG_DATA_DIR
-#define OG_DATA_DIR ""
-#endif
 
 namespace og {
 
@@ -79,7 +77,7 @@ std::string Cad3Data::FindFile(const std::string& path) {
   std::vector<fs::path> tried{fs::path(path)};
   if (fs::path(path).is_relative()) {
     if (const char* dir = std::getenv("OG_DATA_DIR"); dir && *dir) tried.push_back(fs::path(dir) / path);
-    if (*OG_DATA_DIR) tried.push_back(fs::path(OG_DATA_DIR) / path);
+    tried.push_back(fs::path(Installation::Current().data_dir) / path);
   }
   std::error_code ec;
   for (const fs::path& p : tried)

@@ -31,7 +31,8 @@ class Cad3Data {
   void Delete();  // no members
   // Reads a model and appends it as a member, its coordinates multiplied by `scale`, in the
   // colour of the last SetAllColors (gray). A relative path is looked for in the working
-  // directory, then in $OG_DATA_DIR, then in opengeom's examples/data. Throws og::Error (one
+  // directory, then in $OG_DATA_DIR, then in opengeom's data folder (examples/data, installed
+  // PREFIX/share/opengeom/examples/data: og/core/installation.h). Throws og::Error (one
   // line naming the file) when the file is missing, unreadable, not a model or without faces.
   void ReadNewMember(const std::string& path, Real scale = 1);
 

@@ -1,0 +1,74 @@
+#include "og/core/installation.h"
+
+#include <filesystem>
+#include <system_error>
+
+// The build tree's paths come from src/CMakeLists.txt, for this file only.
+#ifndef OG_SOURCE_DIR
+#define OG_SOURCE_DIR ""
+#endif
+#ifndef OG_BINARY_DIR
+#define OG_BINARY_DIR ""
+#endif
+#ifndef OG_CXX_COMPILER
+#define OG_CXX_COMPILER "c++"
+#endif
+
+namespace og {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string& GivenPrefix() {
+  static std::string prefix;
+  return prefix;
+}
+
+// The prefix of the running program: the folder above the one holding it (PREFIX/bin/og).
+std::string ProgramPrefix() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};
+  return exe.parent_path().parent_path().string();
+}
+
+// The compiler the library was built with when it is there, else the one on the PATH.
+std::string Compiler() {
+  std::error_code ec;
+  return fs::exists(OG_CXX_COMPILER, ec) ? OG_CXX_COMPILER : "c++";
+}
+
+}  // namespace
+
+Installation Installation::Find(const std::string& prefix) {
+  Installation at;
+  at.compiler = Compiler();
+  const fs::path share = fs::path(prefix) / "share" / "opengeom";
+  std::error_code ec;
+  if (!prefix.empty() && fs::is_regular_file(share / "scene_wrapper.cpp.in", ec)) {
+    at.installed = true;
+    at.prefix = prefix;
+    at.include_dir = (fs::path(prefix) / "include" / "opengeom").string();
+    at.scene_wrapper = (share / "scene_wrapper.cpp.in").string();
+    at.examples_dir = (share / "examples").string();
+    at.data_dir = (share / "examples" / "data").string();
+    return at;
+  }
+  const fs::path source = OG_SOURCE_DIR;
+  at.prefix = OG_BINARY_DIR;
+  at.include_dir = (source / "include").string();
+  at.scene_wrapper = (source / "cmake" / "scene_wrapper.cpp.in").string();
+  at.examples_dir = (source / "examples").string();
+  at.data_dir = (source / "examples" / "data").string();
+  return at;
+}
+
+const Installation& Installation::Current() {
+  static const Installation current = Find(GivenPrefix().empty() ? ProgramPrefix() : GivenPrefix());
+  return current;
+}
+
+void Installation::UsePrefix(const std::string& prefix) { GivenPrefix() = prefix; }
+
+}  // namespace og
