@@ -1,11 +1,11 @@
-# opengeom_add_scene( TARGET FILE [NAME name] [SECTION section] [FRAMES n] [3D] ): builds a
+# opengeom_add_scene( TARGET FILE [NAME name] [SECTION section] [FRAMES n] [3D] [DESCRIPTION text] ): builds a
 # handbook-style scene file into its own program — the og command line with this one scene
 # (`TARGET` opens the window, `TARGET render --out x.png` renders it; cmake/scene_main.cpp).
 # The scene is wrapped as the gallery's scenes are (scene_wrapper.cpp.in); NAME defaults to the
 # target, FRAMES (the frames a video shows) to 1. Given by find_package( opengeom ) and, for a
 # project that adds opengeom as a subdirectory, by opengeom's own CMakeLists.txt.
 function(opengeom_add_scene target file)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "3D" "NAME;SECTION;FRAMES" "")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "3D" "NAME;SECTION;FRAMES;DESCRIPTION" "")
   get_property(prefix GLOBAL PROPERTY OPENGEOM_PREFIX)
   if(prefix)  # an installed opengeom (opengeom-config.cmake)
     set(share ${prefix}/share/opengeom)
@@ -23,6 +23,7 @@ function(opengeom_add_scene target file)
   string(MAKE_C_IDENTIFIER "user_${SCENE_NAME}" SCENE_ID)
   set(SCENE_MODULE user)
   set(SCENE_SECTION "${arg_SECTION}")
+  string(REPLACE "\"" "\\\"" SCENE_DESCRIPTION "${arg_DESCRIPTION}")
   set(SCENE_FRAMES 1)
   if(arg_FRAMES)
     set(SCENE_FRAMES ${arg_FRAMES})

@@ -14,6 +14,7 @@
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
 #include "og/app/scene_template.h"
+#include "og/app/settings.h"
 #include "og/app/viewer.h"
 #include "og/core/error.h"
 #include "og/core/rand_num.h"
@@ -25,20 +26,20 @@ namespace {
 struct RenderOptions {
   int frames = 0;  // 0: one frame
   int frame = 1;
-  std::string size = "1280x720";
+  std::string size = Settings::Current().picture_size;
   std::string format = "png";
   std::string out;
   std::uint64_t seed = 0;
   bool seeded = false;
   std::string keys;
   int fps = 30;
-  std::string renderer = "auto";
+  std::string renderer = Settings::Current().renderer;
 };
 
 void AddRenderOptions(CLI::App* command, RenderOptions& o) {
   auto* frames = command->add_option("--frames", o.frames, "render frames 1..N into a folder (mp4, gif: into one video)")->check(CLI::PositiveNumber);
   command->add_option("--frame", o.frame, "render frame K only")->check(CLI::PositiveNumber)->excludes(frames);
-  command->add_option("--size", o.size, "image size WIDTHxHEIGHT (default 1280x720)");
+  command->add_option("--size", o.size, "image size WIDTHxHEIGHT (default " + o.size + ", og.ini picture_size)");
   command->add_option("--format", o.format, "png, svg, pdf, eps, or a video: mp4 or gif (default png)");
   command->add_option("--out", o.out, "output file (one frame, a video) or folder (several frames)");
   command->add_option("--seed", o.seed, "seed of the random numbers (RandNum)");
@@ -48,6 +49,17 @@ void AddRenderOptions(CLI::App* command, RenderOptions& o) {
                       "pixels from: auto (the CPU for pictures, OpenGL for huge frames and videos), gl or cpu");
 }
 
+// Without --out: files named after the scene in og.ini's output folder (frames in a folder there).
+std::string DefaultOut(const RenderJob& job) {
+  const std::string& folder = Settings::Current().output_folder;
+  if (folder == ".") return "";
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (!std::filesystem::is_directory(folder, ec)) throw Error("cannot create the output folder " + folder + " (og.ini)");
+  if (job.frame_count > 1 && !IsVideo(job.format)) return (std::filesystem::path(folder) / (job.scene.name + "_frames")).string();
+  return folder;
+}
+
 int Render(const std::string& scene_name, const RenderOptions& o) {
   if (o.seeded) SetRandomSeed(o.seed);
   RenderJob job;
@@ -55,7 +67,7 @@ int Render(const std::string& scene_name, const RenderOptions& o) {
   job.format = ParseOutputFormat(o.format);
   if (!o.keys.empty()) job.keys = ParseKeys(o.keys);
   job.scene = LoadScene(scene_name);
-  job.out = o.out;
+  job.out = o.out.empty() ? DefaultOut(job) : o.out;
   job.fps = o.fps;
   job.renderer = ParsePixelRenderer(o.renderer);
   job.first_frame = o.frames > 0 ? 1 : o.frame;
@@ -69,11 +81,20 @@ int Render(const std::string& scene_name, const RenderOptions& o) {
   return 0;
 }
 
+int PrintSettings() {
+  std::printf("# og.ini files, the first setting a key wins:");
+  for (const std::string& file : Settings::Files()) std::printf(" %s", file.c_str());
+  std::printf("\n");
+  for (const Settings::Entry& e : Settings::Current().entries)
+    std::printf("%-16s = %-20s # %s\n", e.key.c_str(), e.value.c_str(), e.source.c_str());
+  return 0;
+}
+
 int List(bool details) {
   for (const SceneInfo& s : SceneRegistry::Instance().Sorted()) {
     if (details) {
-      std::printf("%-28s %-10s %s %-6s %d\n", s.name.c_str(), s.module.c_str(), s.is3d ? "3d" : "2d",
-                  s.section.c_str(), s.frames);
+      std::printf("%-28s %-10s %s %-6s %-5d %s\n", s.name.c_str(), s.module.c_str(), s.is3d ? "3d" : "2d",
+                  s.section.c_str(), s.frames, s.description.c_str());
     } else {
       std::printf("%s\n", s.name.c_str());
     }
@@ -119,12 +140,18 @@ int OpenWindow(const std::string& scene_name, const std::string& what, const std
 }  // namespace
 
 int RunCommandLine(int argc, char** argv) {
+  try {
+    Settings::Current();  // a malformed og.ini: one line, before the options take its defaults
+  } catch (const Error& e) {
+    std::fprintf(stderr, "og: error: %s\n", e.what());
+    return 1;
+  }
   CLI::App app{"opengeom: geometric programming with handbook-style scenes"};
   app.require_subcommand(1);
 
   bool details = false;
   auto* list = app.add_subcommand("list", "the scenes of the gallery, one a line");
-  list->add_flag("--long", details, "with module, 2d/3d, section and frames");
+  list->add_flag("--long", details, "with module, 2d/3d, section, frames and description");
 
   std::string scene;
   RenderOptions render_options;
@@ -140,8 +167,8 @@ int RunCommandLine(int argc, char** argv) {
   frame->add_flag("--json", json, "as JSON (the only format)");
   std::string frame_keys;
   frame->add_option("--keys", frame_keys, "keys pressed, one a frame from frame 1 ('.': none)");
-  std::string frame_size = "1280x720";
-  frame->add_option("--size", frame_size, "the picture's size WIDTHxHEIGHT the frame is drawn for (default 1280x720)");
+  std::string frame_size = Settings::Current().picture_size;
+  frame->add_option("--size", frame_size, "the picture's size WIDTHxHEIGHT the frame is drawn for (default " + frame_size + ")");
 
   std::string name, folder = ".";
   bool two_d = false, three_d = false, koch = false, lsystem = false;
@@ -160,12 +187,15 @@ int RunCommandLine(int argc, char** argv) {
   run->add_flag("--render", headless, "render into files instead of opening a window");
   AddRenderOptions(run, run_options);
 
-  std::string gallery_folder = "out/gallery", gallery_size = "1280x720";
+  std::string gallery_folder = "out/gallery", gallery_size = Settings::Current().picture_size;
+  if (Settings::Current().output_folder != ".") gallery_folder = Settings::Current().output_folder + "/gallery";
   auto* gallery = app.add_subcommand("gallery", "render every scene as PNG and SVG with an index.html");
-  gallery->add_option("--out", gallery_folder, "folder (default out/gallery)");
-  gallery->add_option("--size", gallery_size, "image size (default 1280x720)");
+  gallery->add_option("--out", gallery_folder, "folder (default " + gallery_folder + ")");
+  gallery->add_option("--size", gallery_size, "image size (default " + gallery_size + ")");
   bool gallery_window = false;
   gallery->add_flag("--window", gallery_window, "open the window at the first scene instead of writing files");
+
+  app.add_subcommand("config", "the settings in effect (og.ini) and where each came from");
 
   try {
     app.parse(argc, argv);
@@ -177,6 +207,7 @@ int RunCommandLine(int argc, char** argv) {
 
   try {
     if (*list) return List(details);
+    if (app.got_subcommand("config")) return PrintSettings();
     if (*render) return Render(scene, render_options);
     if (*frame) return PrintFrame(scene, frame_k, frame_keys, frame_size);
     if (*create) {

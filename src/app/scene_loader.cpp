@@ -52,6 +52,7 @@ std::string Wrapper(const std::string& name, const fs::path& file) {
   text = Replace(text, "@SCENE_MODULE@", "user");
   text = Replace(text, "@SCENE_SECTION@", "");
   text = Replace(text, "@SCENE_IS3D@", "false");
+  text = Replace(text, "@SCENE_DESCRIPTION@", "");
   return Replace(text, "@SCENE_FRAMES@", "1");
 }
 

@@ -6,12 +6,15 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "og/app/output_format.h"
+#include "og/app/render_job.h"
 #include "og/app/scene_registry.h"
+#include "og/app/settings.h"
 #include "og/app/viewer_camera.h"
 #include "og/app/viewer_fps_counter.h"
 #include "og/app/viewer_scene.h"
@@ -29,13 +32,23 @@ namespace og {
 
 namespace {
 
-constexpr int kWidth = 1200, kHeight = 760;  // fits a 1280 × 800 screen with its frame
 constexpr Real kZoomStep = 1.25;
 constexpr Real kMoveFraction = 0.05;  // arrow keys in 2D
 constexpr Real kTurnDegrees = 5;      // arrow keys and Camera menu in 3D
 constexpr Real kLightDegrees = 15;
 constexpr Real kRotationPerFrame = 1;  // <Ctrl+R>
 constexpr const char* kCameraFile = "og_camera.txt";
+
+// A file the window writes: in og.ini's output folder.
+std::string OutputPath(const std::string& name) {
+  const std::string& folder = Settings::Current().output_folder;
+  if (folder == ".") return name;
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  return (std::filesystem::path(folder) / name).string();
+}
+
+ImageSize WindowSize() { return ParseImageSize(Settings::Current().window_size); }
 
 std::string Title(const SceneInfo& scene) { return "opengeom \xE2\x80\x94 " + scene.name; }  // an em dash
 
@@ -111,7 +124,7 @@ struct Viewer::Impl {
   bool redraw_ = false;      // the scene must draw its frame again (view or key changed)
   int settle_frames_ = 3;    // frames ImGui still needs after an event before waiting again
   long shown_revision_ = -1;  // of the frame in the canvas
-  int image_width_ = kWidth, image_height_ = kHeight;  // the canvas's pixels, for the scene's frames
+  int image_width_ = WindowSize().width, image_height_ = WindowSize().height;  // the canvas's pixels, for the scene's frames
   ViewerArea area_;
   ViewerFpsCounter fps_;
   ViewerStatus status_ = ViewerStatus::FromEnvironment();
@@ -119,7 +132,9 @@ struct Viewer::Impl {
 };
 
 Viewer::Impl::Impl(const SceneInfo& scene)
-    : window_(kWidth, kHeight, Title(scene)), gallery_(SceneRegistry::Instance().Sorted()) {
+    : window_(WindowSize().width, WindowSize().height, Title(scene)), gallery_(SceneRegistry::Instance().Sorted()) {
+  int x = 0, y = 0;
+  if (std::sscanf(Settings::Current().window_position.c_str(), "%d , %d", &x, &y) == 2) window_.SetPosition(x, y);
   Open(scene);
 }
 
@@ -381,7 +396,8 @@ void Viewer::Impl::TurnLight(Real horizontal, Real vertical) {
 }
 
 void Viewer::Impl::Export(OutputFormat format) {
-  const std::string path = scene_->Info().name + "_" + std::to_string(scene_->LastFrame().number) + "." + Extension(format);
+  const std::string path =
+      OutputPath(scene_->Info().name + "_" + std::to_string(scene_->LastFrame().number) + "." + Extension(format));
   try {
     if (format == OutputFormat::Png) {
       WritePng(canvas_.Read(), path);  // exactly the pixels in the window
@@ -396,15 +412,16 @@ void Viewer::Impl::Export(OutputFormat format) {
 
 void Viewer::Impl::WriteCamera() {
   const std::string code = ProjectionCode(scene_->GetView());
-  dialogs_.ShowCode(code, kCameraFile);
+  const std::string path = OutputPath(kCameraFile);
+  dialogs_.ShowCode(code, path);
   try {
-    AtomicFile file(kCameraFile);  // whoever reads it sees the whole code or none
+    AtomicFile file(path);  // whoever reads it sees the whole code or none
     std::ofstream out(file.TempPath());
     out << code;
     out.close();
-    if (!out) throw Error(std::string("cannot write ") + kCameraFile);
+    if (!out) throw Error("cannot write " + path);
     file.Commit();
-    message_ = std::string("wrote ") + kCameraFile;
+    message_ = "wrote " + path;
   } catch (const Error& e) {
     message_ = e.what();
   }

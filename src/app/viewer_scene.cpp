@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "og/app/scene_state.h"
+#include "og/app/settings.h"
 
 namespace og {
 
@@ -82,6 +83,7 @@ void ViewerScene::ResetLight() {
 }
 
 int ViewerScene::FrameNum() const { return runner_.FrameNum(); }
-bool ViewerScene::AllowsRestart() const { return CurrentSceneState().allow_restart; }
+// og.ini's allow_restart makes every scene restartable, as if it called AllowRestart( ).
+bool ViewerScene::AllowsRestart() const { return CurrentSceneState().allow_restart || Settings::Current().allow_restart; }
 
 }  // namespace og

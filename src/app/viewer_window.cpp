@@ -118,6 +118,7 @@ void ViewerWindow::Shutdown() {
 
 void ViewerWindow::SetTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
 void ViewerWindow::SetSize(int width, int height) { glfwSetWindowSize(window_, width, height); }
+void ViewerWindow::SetPosition(int x, int y) { glfwSetWindowPos(window_, x, y); }
 void ViewerWindow::Size(int& width, int& height) const { glfwGetWindowSize(window_, &width, &height); }
 bool ViewerWindow::ShouldClose() const { return glfwWindowShouldClose(window_); }
 void ViewerWindow::Close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }

@@ -26,6 +26,7 @@ class ViewerWindow {
 
   void SetTitle(const std::string& title);
   void SetSize(int width, int height);  // of the whole window, in screen coordinates
+  void SetPosition(int x, int y);       // of its upper left corner on the screen
   void Size(int& width, int& height) const;
   bool ShouldClose() const;
   void Close();

@@ -16,6 +16,7 @@ struct SceneInfo {
   void (*animate)() = nullptr;
   void (*cleanup)() = nullptr;
   void (*projection)() = nullptr;
+  std::string description;  // one line from the registry, e.g. "the angle at the periphery stays constant"
 };
 
 }  // namespace og
