@@ -2,7 +2,7 @@
 _og() {
   local cur prev words cword
   _init_completion || return
-  local commands="list new render frame run gallery"
+  local commands="list new render frame run gallery config"
   if ((cword == 1)); then
     COMPREPLY=($(compgen -W "$commands --help" -- "$cur"))
     return
@@ -13,7 +13,12 @@ _og() {
     --renderer) COMPREPLY=($(compgen -W "auto gl cpu" -- "$cur")); return ;;
     --out) _filedir; return ;;
     --size) COMPREPLY=($(compgen -W "1280x720 1920x1080 800x600" -- "$cur")); return ;;
-    --frames | --frame | --seed | --keys | --fps) return ;;
+    --frames | --frame | --seed | --keys | --fps | --loop-frames) return ;;
+    --scenes)  # names, comma-separated: complete the last
+      local done="" last=$cur
+      [[ $cur == *,* ]] && done=${cur%,*}, last=${cur##*,}
+      COMPREPLY=($(compgen -P "$done" -W "$("${words[0]}" list 2>/dev/null)" -- "$last"))
+      return ;;
   esac
   local command=${words[1]} options=""
   case $command in
@@ -22,7 +27,7 @@ _og() {
     render) options="$render_options" ;;
     run) options="--render $render_options" ;;
     frame) options="--frame --json --keys --size" ;;
-    gallery) options="--out --size --window" ;;
+    gallery) options="--out --size --scenes --loop-frames --window" ;;
   esac
   if [[ $cur == -* ]]; then
     COMPREPLY=($(compgen -W "$options --help" -- "$cur"))

@@ -47,3 +47,7 @@ if(OG_INSTALL)
   add_test(NAME install COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-install ${PROJECT_BINARY_DIR})
   set_tests_properties(install PROPERTIES LABELS install TIMEOUT 900)
 endif()
+
+# The interactive gallery page in headless Chromium: no console errors, search, loops, 3D viewers.
+add_test(NAME gallery_browser COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-gallery-browser ${PROJECT_BINARY_DIR})
+set_tests_properties(gallery_browser PROPERTIES LABELS browser TIMEOUT 300)

@@ -189,11 +189,17 @@ int RunCommandLine(int argc, char** argv) {
 
   std::string gallery_folder = "out/gallery", gallery_size = Settings::Current().picture_size;
   if (Settings::Current().output_folder != ".") gallery_folder = Settings::Current().output_folder + "/gallery";
-  auto* gallery = app.add_subcommand("gallery", "render every scene as PNG and SVG with an index.html");
+  auto* gallery = app.add_subcommand("gallery", "every scene as PNG, SVG, video loop and 3D model on an interactive index.html");
   gallery->add_option("--out", gallery_folder, "folder (default " + gallery_folder + ")");
   gallery->add_option("--size", gallery_size, "image size (default " + gallery_size + ")");
   bool gallery_window = false;
   gallery->add_flag("--window", gallery_window, "open the window at the first scene instead of writing files");
+  GalleryOptions gallery_options;
+  gallery->add_option("--scenes", gallery_options.scenes, "only these scenes (names or .cpp files, comma-separated)")
+      ->delimiter(',');
+  gallery->add_option("--loop-frames", gallery_options.loop_frames,
+                      "frames of an animated scene's video loop (default 90; 0: none)")
+      ->check(CLI::NonNegativeNumber);
 
   app.add_subcommand("config", "the settings in effect (og.ini) and where each came from");
 
@@ -224,7 +230,8 @@ int RunCommandLine(int argc, char** argv) {
     if (*gallery) {
       if (gallery_window) return OpenWindow("", "og gallery", "leave out --window to render the gallery into files");
       int failures = 0;
-      const int written = WriteGallery(gallery_folder, ParseImageSize(gallery_size), &failures);
+      gallery_options.size = ParseImageSize(gallery_size);
+      const int written = WriteGallery(gallery_folder, gallery_options, &failures);
       std::fprintf(stderr, "gallery: %d scenes written to %s\n", written, gallery_folder.c_str());
       return failures ? 1 : 0;
     }

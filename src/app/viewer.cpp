@@ -21,6 +21,7 @@
 #include "og/app/viewer_status.h"
 #include "og/core/atomic_file.h"
 #include "og/core/error.h"
+#include "og/core/installation.h"
 #include "og/render/image.h"
 #include "viewer_bars.h"
 #include "viewer_canvas.h"
@@ -433,7 +434,8 @@ void Viewer::Impl::ShowSource() {
     message_ = info.name + ": no source file known";
     return;
   }
-  dialogs_.ShowSource(info.source, ReadText(info.source));
+  const std::string file = Installation::Current().SceneFile(info.source);
+  dialogs_.ShowSource(file, ReadText(file));
 }
 
 Viewer::Viewer(const SceneInfo& scene) : impl_(std::make_unique<Impl>(scene)) {}

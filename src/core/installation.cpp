@@ -64,6 +64,13 @@ Installation Installation::Find(const std::string& prefix) {
   return at;
 }
 
+std::string Installation::SceneFile(const std::string& built_path) const {
+  std::error_code ec;
+  const std::size_t at = built_path.rfind("/examples/");
+  if (fs::exists(built_path, ec) || at == std::string::npos) return built_path;
+  return (fs::path(examples_dir) / built_path.substr(at + 10)).string();
+}
+
 const Installation& Installation::Current() {
   static const Installation current = Find(GivenPrefix().empty() ? ProgramPrefix() : GivenPrefix());
   return current;

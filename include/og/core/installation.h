@@ -17,6 +17,10 @@ struct Installation {
   std::string data_dir;       // the scenes' models and pictures
   std::string compiler;       // the C++ compiler user scenes are compiled with
 
+  // A gallery scene's file, registered with the path it was built from: that path while it is
+  // there, else the same file under examples_dir (an installed og away from its build).
+  std::string SceneFile(const std::string& built_path) const;
+
   // The installation of the running program, found once.
   static const Installation& Current();
   // A program that is not PREFIX/bin/… (a scene program built against an installed opengeom)
