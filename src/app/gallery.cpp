@@ -1,5 +1,6 @@
 #include "og/app/gallery.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>

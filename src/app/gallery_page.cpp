@@ -1,5 +1,8 @@
 #include "og/app/gallery_page.h"
 
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -110,7 +113,7 @@ constexpr const char* kScript = R"JS(// opengeom gallery: search, 3D viewers (th
     const box = new THREE.Box3().setFromObject(gltf.scene);
     const centre = box.getCenter(new THREE.Vector3());
     const radius = Math.max(box.getSize(new THREE.Vector3()).length() / 2, 1e-6);
-    const distance = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.05;
+    const distance = radius / Math.sin(this.camera.fov / 2 * Math.PI / 180) * 1.05;
     let direction = new THREE.Vector3(1, 0.8, 1.4);
     if (gltf.cameras && gltf.cameras.length) {
       gltf.scene.updateMatrixWorld(true);

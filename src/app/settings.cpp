@@ -52,15 +52,27 @@ const std::vector<Key>& Keys() {
          s.output_folder = v;
        },
        [](const Settings& s) { return s.output_folder; }},
-      {"picture_size", [](Settings& s, const std::string& v) { ParseImageSize(v), s.picture_size = v; },
+      {"picture_size", [](Settings& s, const std::string& v) {
+         ParseImageSize(v);
+         s.picture_size = v;
+       },
        [](const Settings& s) { return s.picture_size; }},
-      {"window_size", [](Settings& s, const std::string& v) { ParseImageSize(v), s.window_size = v; },
+      {"window_size", [](Settings& s, const std::string& v) {
+         ParseImageSize(v);
+         s.window_size = v;
+       },
        [](const Settings& s) { return s.window_size; }},
-      {"window_position", [](Settings& s, const std::string& v) { CheckPosition(v), s.window_position = v; },
+      {"window_position", [](Settings& s, const std::string& v) {
+         CheckPosition(v);
+         s.window_position = v;
+       },
        [](const Settings& s) { return s.window_position; }},
       {"allow_restart", [](Settings& s, const std::string& v) { s.allow_restart = ParseBool(v); },
        [](const Settings& s) { return std::string(s.allow_restart ? "true" : "false"); }},
-      {"renderer", [](Settings& s, const std::string& v) { ParsePixelRenderer(v), s.renderer = v; },
+      {"renderer", [](Settings& s, const std::string& v) {
+         ParsePixelRenderer(v);
+         s.renderer = v;
+       },
        [](const Settings& s) { return s.renderer; }},
   };
   return keys;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -86,7 +87,9 @@ TEST(GalleryPage, APageWithAModelForTheBrowserTest) {
   if (!dir) GTEST_SKIP() << "OG_GALLERY_PAGE_DIR is not set";
   fs::create_directories(dir);
   std::ofstream(fs::path(dir) / "tetrahedron.glb", std::ios::binary) << Tetrahedron();
-  og::WritePng(og::Image{16, 9, std::vector<std::uint8_t>(16 * 9 * 4, 255)}, (fs::path(dir) / "tetrahedron.png").string());
+  og::Image white(16, 9);
+  std::fill(white.rgba.begin(), white.rgba.end(), 255);
+  og::WritePng(white, (fs::path(dir) / "tetrahedron.png").string());
   og::GalleryPage page;
   og::GalleryCard c = Card("tetrahedron", true);
   c.model = "tetrahedron.glb";
