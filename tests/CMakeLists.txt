@@ -21,7 +21,9 @@ function(og_test_folder folder library)
   if(folder STREQUAL "app")
     target_link_libraries(og_${folder}_tests PRIVATE og_gallery)
   endif()
-  gtest_discover_tests(og_${folder}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+  # No og.ini of the user's changes a test (the working folder, build/tests, has none).
+  gtest_discover_tests(og_${folder}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder}
+    ENVIRONMENT XDG_CONFIG_HOME=${PROJECT_BINARY_DIR}/tests/no-config)
 endfunction()
 
 # Each folder's tests link only their own layer (and what it uses).

@@ -533,6 +533,30 @@ int ChangedPixels(const Pixels& a, const Pixels& b, const Area& area) {
   return changed;
 }
 
+// og.ini in the working folder: the window's size and position, the folder the window writes
+// into, and restart for a scene that does not call AllowRestart( ).
+TEST_F(ViewerXvfb, OgIniSetsTheWindowTheOutputFolderAndRestart) {
+  std::ofstream(folder_ / "og.ini") << "window_size = 800x600\nwindow_position = 40, 30\n"
+                                       "output_folder = shots\nallow_restart = yes\n";
+  StartOg("circumcircle");
+  window_ = X("xdotool search --sync --name 'opengeom'");
+  window_ = window_.substr(0, window_.find('\n'));
+  ASSERT_FALSE(window_.empty()) << Log();
+  ASSERT_TRUE(StatusHas("circumcircle | 2D | frame 1 |")) << Log();
+  const std::string geometry = X("xdotool getwindowgeometry " + window_);
+  EXPECT_NE(geometry.find("Position: 40,30"), std::string::npos) << geometry;
+  EXPECT_NE(geometry.find("Geometry: 800x600"), std::string::npos) << geometry;
+  X("xdotool windowfocus --sync " + window_);
+  Key("ctrl+1");
+  ASSERT_TRUE(StatusHas("wrote shots/og_camera.txt")) << Log();
+  EXPECT_EQ(Slurp(folder_ / "shots" / "og_camera.txt").rfind("xyCoordinates( ", 0), 0u);
+  Key("ctrl+n");
+  ASSERT_TRUE(StatusHas("| frame 2 |")) << Log();
+  Key("ctrl+shift+r");
+  EXPECT_TRUE(StatusHas("| frame 1 |")) << Log();
+  EXPECT_EQ(Status().find("does not call AllowRestart"), std::string::npos) << Log();
+}
+
 TEST_F(ViewerXvfb, RunsCircumference) {
   const auto start = Clock::now();
   StartOg("circumference");
