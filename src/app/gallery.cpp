@@ -9,6 +9,7 @@
 #include "og/app/gallery_page.h"
 #include "og/app/scene_loader.h"
 #include "og/app/scene_registry.h"
+#include "og/app/video_writer.h"
 #include "og/core/error.h"
 #include "og/core/installation.h"
 #include "og/render/backend.h"
@@ -37,23 +38,32 @@ void Render(const SceneInfo& scene, const OutputFormat& format, ImageSize size, 
   job.Run();
 }
 
-GalleryCard RenderCard(const SceneInfo& scene, const fs::path& folder, const GalleryOptions& o) {
+// The pictures, then the loop and the model: when only these fail the card keeps its pictures
+// and `problems` says what is missing.
+GalleryCard RenderCard(const SceneInfo& scene, const fs::path& folder, const GalleryOptions& o, bool loops,
+                       std::vector<std::string>& problems) {
   GalleryCard card{scene.name, scene.module, scene.section, scene.description, scene.is3d, {}, {}, {}, {}, ReadSource(scene), {}};
   try {
+    Render(scene, OutputFormat::Png, o.size, 1, folder / (scene.name + ".png"));
+    Render(scene, OutputFormat::Svg, o.size, 1, folder / (scene.name + ".svg"));
     card.picture = scene.name + ".png";
     card.vector = scene.name + ".svg";
-    Render(scene, OutputFormat::Png, o.size, 1, folder / card.picture);
-    Render(scene, OutputFormat::Svg, o.size, 1, folder / card.vector);
-    if (scene.frames > 1 && o.loop_frames > 0) {
-      card.loop = scene.name + ".mp4";
-      Render(scene, OutputFormat::Mp4, o.loop_size, std::min(scene.frames, o.loop_frames), folder / card.loop);
-    }
-    if (const std::string model = GalleryModelFormat(); scene.is3d && !model.empty()) {
-      card.model = scene.name + "." + model;
-      Render(scene, OutputFormat{model}, o.size, 1, folder / card.model);
-    }
   } catch (const Error& e) {
     card.error = e.what();
+    problems.push_back(card.error);
+    return card;
+  }
+  try {
+    if (scene.frames > 1 && loops) {
+      Render(scene, OutputFormat::Mp4, o.loop_size, std::min(scene.frames, o.loop_frames), folder / (scene.name + ".mp4"));
+      card.loop = scene.name + ".mp4";
+    }
+    if (const std::string model = GalleryModelFormat(); scene.is3d && !model.empty()) {
+      Render(scene, OutputFormat{model}, o.size, 1, folder / (scene.name + "." + model));
+      card.model = scene.name + "." + model;
+    }
+  } catch (const Error& e) {
+    problems.push_back(e.what());
   }
   return card;
 }
@@ -78,16 +88,21 @@ int WriteGallery(const std::string& folder_name, const GalleryOptions& options, 
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (!fs::is_directory(folder, ec)) throw Error("cannot create folder " + folder.string());
+  // Without ffmpeg the animated scenes are shown by their first frame.
+  const bool loops = options.loop_frames > 0 && !FindFfmpeg().empty();
+  if (options.loop_frames > 0 && !loops)
+    std::fprintf(stderr, "og gallery: no ffmpeg on the PATH: no video loops (apt-get install ffmpeg)\n");
   GalleryPage page;
   int written = 0, failed = 0;
   for (const SceneInfo& scene : Chosen(options)) {
-    GalleryCard card = RenderCard(scene, folder, options);
-    if (card.error.empty()) {
+    std::vector<std::string> problems;
+    GalleryCard card = RenderCard(scene, folder, options, loops, problems);
+    if (problems.empty()) {
       ++written;
       std::printf("%s\n", scene.name.c_str());
     } else {
       ++failed;
-      std::fprintf(stderr, "og: error: %s\n", card.error.c_str());
+      for (const std::string& problem : problems) std::fprintf(stderr, "og: error: %s\n", problem.c_str());
     }
     page.Add(std::move(card));
   }
