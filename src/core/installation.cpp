@@ -65,10 +65,11 @@ Installation Installation::Find(const std::string& prefix) {
 }
 
 std::string Installation::SceneFile(const std::string& built_path) const {
-  std::error_code ec;
   const std::size_t at = built_path.rfind("/examples/");
-  if (fs::exists(built_path, ec) || at == std::string::npos) return built_path;
-  return (fs::path(examples_dir) / built_path.substr(at + 10)).string();
+  if (!installed || at == std::string::npos) return built_path;
+  const fs::path here = fs::path(examples_dir) / built_path.substr(at + 10);
+  std::error_code ec;
+  return fs::exists(here, ec) ? here.string() : built_path;
 }
 
 const Installation& Installation::Current() {

@@ -17,8 +17,8 @@ struct Installation {
   std::string data_dir;       // the scenes' models and pictures
   std::string compiler;       // the C++ compiler user scenes are compiled with
 
-  // A gallery scene's file, registered with the path it was built from: that path while it is
-  // there, else the same file under examples_dir (an installed og away from its build).
+  // A gallery scene's file, registered with the path it was built from: for an installation the
+  // same file under examples_dir (an installed og never reads its build tree), else that path.
   std::string SceneFile(const std::string& built_path) const;
 
   // The installation of the running program, found once.
