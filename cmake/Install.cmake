@@ -18,8 +18,8 @@ install(EXPORT opengeom-targets NAMESPACE opengeom:: DESTINATION ${og_cmake})
 
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/opengeom)
 install(FILES cmake/scene_wrapper.cpp.in cmake/scene_main.cpp DESTINATION ${og_share})
-install(DIRECTORY examples/handbook examples/lecture DESTINATION ${og_share}/examples)
-install(DIRECTORY examples/data/ DESTINATION ${og_share}/examples/data FILES_MATCHING
+# Every folder of scenes with the headers they include, and the models and pictures of data/.
+install(DIRECTORY examples/ DESTINATION ${og_share}/examples FILES_MATCHING PATTERN "*.cpp" PATTERN "*.h"
   PATTERN "*.obj" PATTERN "*.stl" PATTERN "*.ply" PATTERN "*.off" PATTERN "*.png")
 
 set(OG_WINDOW_MODULES "")
