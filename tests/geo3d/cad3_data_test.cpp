@@ -2,6 +2,8 @@
 // missing or corrupt file is a one-line error naming it.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <fstream>
 #include <vector>
@@ -123,6 +125,80 @@ TEST(Cad3Data, MissingOrCorruptFilesAreOneLineErrors) {
   EXPECT_THROW(d.ReadNewMember(Data("cube.obj"), 0), Error);
   EXPECT_THROW(d[1], Error);
   EXPECT_THROW(d.Def(-1), Error);
+}
+
+// A model file of the given bytes in the test's own folder.
+std::string ModelFile(const std::string& name, const std::string& bytes) {
+  const std::string path = ::testing::TempDir() + "og_cad3_" + std::to_string(::getpid()) + "_" + name;
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+void ExpectRefused(const std::string& name, const std::string& bytes, const std::string& needle) {
+  SCOPED_TRACE(name);
+  const std::string message = ErrorOf(ModelFile(name, bytes));
+  EXPECT_EQ(message.rfind("Cad3Data::ReadNewMember: '", 0), 0u) << message;
+  EXPECT_NE(message.find(name), std::string::npos) << message;
+  EXPECT_NE(message.find(needle), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
+// Headers that claim more than their files hold are refused before anything is allocated for
+// them (assimp would allocate what they claim: 15 GB for the first).
+TEST(Cad3Data, LyingCountsAreRefusedBeforeReading) {
+  const std::string off = "OFF\n999999999 1 0\n0 0 0\n3 0 0 0\n";
+  EXPECT_LE(off.size(), 32u);
+  ExpectRefused("lies.off", off, "claims 999999999 vertices, more than the 10000000 a model may have");
+  ExpectRefused("lies_less.off", "OFF\n5000000 1 0\n0 0 0\n3 0 0 0\n",
+                "claims 5000000 vertices but its remaining 17 bytes hold at most 3: the file lies about its counts");
+  ExpectRefused("faces.off", "OFF 3 4000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "claims 4000000 faces");
+  // Without the keyword, the reader takes a first '4' for "homogeneous" and the next number for the vertices.
+  ExpectRefused("no_keyword.off", "4 9000000 0\n0 0 0\n", "claims 9000000 vertices");
+  ExpectRefused("dimension.off", "nOFF 2 9000000 1 0\n0 0\n", "claims 9000000 vertices");
+  ExpectRefused("lies.ply",
+                "ply\nformat ascii 1.0\nelement vertex 8000000\nproperty float x\nproperty float y\nproperty float z\n"
+                "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n",
+                "claims 8000000 vertex elements");
+  ExpectRefused("lies_binary.ply",
+                "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                "element face 2000000\nproperty list uchar int vertex_indices\nend_header\n" + std::string(36, '\0'),
+                "claims 2000000 face elements");
+  ExpectRefused("count.ply", "ply\nformat ascii 1.0\nelement vertex many\nend_header\n", "a PLY element line without a count");
+  ExpectRefused("endless.ply", "ply\nformat ascii 1.0\n" + std::string(70000, ' '), "has no PLY end_header");
+  // 84 + 50 · (2^31 + 1) is 134 in 32 bits: the reader would take these 134 bytes for 2^31 + 1 triangles.
+  std::string stl(134, '\0');
+  stl[80] = 1, stl[83] = static_cast<char>(0x80);
+  ExpectRefused("wraps.stl", stl, "claims 2147483649 triangles in 134 bytes: the file lies about its counts");
+  ExpectRefused("model.3ds", "whatever", "is not a model file that opengeom reads (.obj, .stl, .ply or .off)");
+  ExpectRefused("no_extension", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "is not a model file");
+}
+
+TEST(Cad3Data, TheLimitsKeepHonestFiles) {
+  Cad3Data d;
+  d.ReadNewMember(ModelFile("upper.OFF", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2"));  // no line end at the end
+  d.ReadNewMember(ModelFile("comments.off", "# a triangle\nOFF # the keyword\n# counts next\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
+  EXPECT_EQ(d.NumberOfMembers(), 2);
+  EXPECT_EQ(d.NumberOfFaces(), 2);
+}
+
+// The reader opens the model file and nothing else: a material library it names is not read.
+TEST(Cad3Data, AnObjReadsNoOtherFile) {
+  Cad3Data d;
+  d.ReadNewMember(ModelFile("materials.obj", "mtllib /dev/zero\nmtllib ../../../../etc/shadow\nusemtl x\n"
+                                             "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+  EXPECT_EQ(d.NumberOfFaces(), 1);
+}
+
+TEST(Cad3Data, IndicesBeyondTheVerticesAndHugeScalesAreErrors) {
+  EXPECT_NE(ErrorOf(ModelFile("beyond.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n")), "");
+  Cad3Data d;
+  try {
+    d.ReadNewMember(Data("cube.obj"), 1e308);  // 3e308 is infinite
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite coordinate"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(d.NumberOfMembers(), 0);
 }
 
 }  // namespace

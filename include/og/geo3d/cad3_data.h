@@ -1,6 +1,6 @@
-// Cad3Data: polyhedral models read from files — OBJ, STL, PLY, OFF (and the other formats assimp
-// reads) — as the handbook's Cad3Data reads its .llz files (handbook 3.2). Each file becomes a
-// member, an O3d with its vertices welded where they coincide and its faces as triangles.
+// Cad3Data: polyhedral models read from files — OBJ, STL, PLY, OFF through assimp — as the
+// handbook's Cad3Data reads its .llz files (handbook 3.2). Each file becomes a member, an O3d
+// with its vertices welded where they coincide and its faces as triangles.
 #pragma once
 #include <string>
 #include <vector>
@@ -32,7 +32,10 @@ class Cad3Data {
   // Reads a model and appends it as a member, its coordinates multiplied by `scale`, in the
   // colour of the last SetAllColors (gray). A relative path is looked for in the working
   // directory, then in $OG_DATA_DIR, then in opengeom's examples/data. Throws og::Error (one
-  // line naming the file) when the file is missing, unreadable, not a model or without faces.
+  // line naming the file) when the file is missing, unreadable, not a model or without faces,
+  // and before reading it when it breaks the limits: a name not ending in .obj, .stl, .ply or
+  // .off, over 1 GiB, over 10 million vertices or faces, or a header claiming more of them than
+  // the file's bytes can hold.
   void ReadNewMember(const std::string& path, Real scale = 1);
 
   int NumberOfMembers() const { return static_cast<int>(members_.size()); }

@@ -1,0 +1,171 @@
+#include "cad3_data_limits.h"
+
+#include <algorithm>
+#include <cctype>
+#include <sstream>
+#include <vector>
+
+#include "og/core/error.h"
+
+namespace og::cad3_limits {
+
+namespace {
+
+[[noreturn]] void Refuse(const std::string& who, const std::string& file, const std::string& why) {
+  throw Error(who + ": '" + file + "' " + why);
+}
+
+std::string Lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
+
+// A count as the header writes it: digits only, read without overflow (anything above the
+// limits is refused anyway, so the value saturates).
+bool ReadCount(const std::string& text, std::size_t& at, std::uint64_t& value) {
+  if (at >= text.size() || !std::isdigit(static_cast<unsigned char>(text[at]))) return false;
+  value = 0;
+  for (; at < text.size() && std::isdigit(static_cast<unsigned char>(text[at])); ++at)
+    value = std::min<std::uint64_t>(value * 10 + static_cast<std::uint64_t>(text[at] - '0'), kMaxElements * 1000);
+  return true;
+}
+
+// Whitespace and '#' comments, as the OFF reader skips them between tokens.
+void SkipOffSpace(const std::string& text, std::size_t& at) {
+  for (;;) {
+    while (at < text.size() && IsSpace(text[at])) ++at;
+    if (at >= text.size() || text[at] != '#') return;
+    while (at < text.size() && text[at] != '\n') ++at;
+  }
+}
+
+void CheckElements(const std::string& who, const std::string& file, const std::string& what, std::uint64_t count,
+                   std::uint64_t bytes_each, std::uint64_t bytes_left) {
+  if (count > kMaxElements)
+    Refuse(who, file, "claims " + std::to_string(count) + " " + what + ", more than the " + std::to_string(kMaxElements) +
+                          " a model may have");
+  if (bytes_each > 0 && count > (bytes_left + 1) / bytes_each)
+    Refuse(who, file, "claims " + std::to_string(count) + " " + what + " but its remaining " + std::to_string(bytes_left) +
+                          " bytes hold at most " + std::to_string((bytes_left + 1) / bytes_each) +
+                          ": the file lies about its counts");
+}
+
+// OFF, read the way the reader does: optional letters S T, C, N, 4, n, the keyword OFF, the
+// dimension after an 'n', then the vertex and face counts. A vertex takes at least two bytes a
+// coordinate, a face two ("0" and a line end: the reader skips it but allocates for it).
+void CheckOff(const std::string& who, const std::string& file, const std::string& head, std::uint64_t size) {
+  const std::size_t n = head.size();
+  const auto is = [&](std::size_t at, const char* text) { return head.compare(at, std::char_traits<char>::length(text), text) == 0; };
+  std::size_t at = 0;
+  SkipOffSpace(head, at);
+  if (at + 2 < n && is(at, "ST")) at += 2;
+  for (const char letter : {'C', 'N', '4'})
+    if (at + 1 < n && head[at] == letter) ++at;
+  const bool has_dimension = at + 1 < n && head[at] == 'n';
+  if (has_dimension) ++at;
+  if (at + 3 < n && is(at, "OFF")) at += 3;
+  SkipOffSpace(head, at);
+  std::uint64_t dimensions = 3;
+  if (has_dimension) {
+    ReadCount(head, at, dimensions);
+    if (dimensions > 3) return;  // the reader refuses more than three coordinates itself
+  }
+  std::uint64_t vertices = 0, faces = 0;
+  SkipOffSpace(head, at);
+  ReadCount(head, at, vertices);
+  SkipOffSpace(head, at);
+  ReadCount(head, at, faces);
+  const std::uint64_t left = size > at ? size - at : 0;
+  CheckElements(who, file, "vertices", vertices, 2 * std::max<std::uint64_t>(dimensions, 1), left);
+  CheckElements(who, file, "faces", faces, 2, left);
+}
+
+std::uint64_t PlyTypeBytes(const std::string& type) {
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+  if (type == "double" || type == "float64") return 8;
+  return 4;  // int, uint, float and their sized names
+}
+
+// PLY: every element's count times the fewest bytes one of it takes (a byte and a separator a
+// value in ASCII, the sizes of its scalars and list counts in binary) must fit after the header.
+void CheckPly(const std::string& who, const std::string& file, const std::string& head, std::uint64_t size) {
+  const std::size_t end = head.find("end_header");
+  if (end == std::string::npos)
+    Refuse(who, file, "has no PLY end_header within its first " + std::to_string(kMaxHeaderBytes / 1024) + " KB");
+  std::istringstream lines(head.substr(0, end));
+  bool ascii = true;
+  struct Element {
+    std::string name;
+    std::uint64_t count = 0, bytes = 0;
+  };
+  std::vector<Element> elements;
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "format") {
+      std::string kind;
+      words >> kind;
+      ascii = kind == "ascii";
+    } else if (keyword == "element") {
+      Element e;
+      std::string count;
+      words >> e.name >> count;
+      std::size_t at = 0;
+      if (!ReadCount(count, at, e.count) || at != count.size())
+        Refuse(who, file, "has a PLY element line without a count: '" + line.substr(0, 80) + "'");
+      elements.push_back(e);
+    } else if (keyword == "property" && !elements.empty()) {
+      std::string type, count_type;
+      words >> type;
+      if (type == "list") words >> count_type;
+      elements.back().bytes += ascii ? 2 : PlyTypeBytes(type == "list" ? count_type : type);
+    }
+  }
+  std::uint64_t left = size > end ? size - end : 0;
+  for (const Element& e : elements) {
+    CheckElements(who, file, e.name + " elements", e.count, e.bytes, left);
+    left -= std::min(left, e.count * e.bytes);
+  }
+}
+
+// Binary STL: 80 bytes of text, a 32-bit triangle count, 50 bytes a triangle. The reader takes a
+// file for binary when 84 + 50 · count equals its size in 32-bit arithmetic, which a count
+// near 2^32 / 50 satisfies for a small file.
+void CheckStl(const std::string& who, const std::string& file, const std::string& head, std::uint64_t size) {
+  if (size < 84 || head.size() < 84) return;
+  const auto byte = [&](int i) { return static_cast<std::uint64_t>(static_cast<unsigned char>(head[80 + i])); };
+  const std::uint64_t count = byte(0) | byte(1) << 8 | byte(2) << 16 | byte(3) << 24;
+  const std::uint64_t wanted = 84 + 50 * count;
+  if (static_cast<std::uint32_t>(wanted) == static_cast<std::uint32_t>(size) && wanted != size)
+    Refuse(who, file, "claims " + std::to_string(count) + " triangles in " + std::to_string(size) +
+                          " bytes: the file lies about its counts");
+  if (wanted == size) CheckElements(who, file, "triangles", count, 50, size - 84);
+}
+
+}  // namespace
+
+std::string ModelFormat(const std::string& who, const std::string& file) {
+  const std::size_t dot = file.rfind('.');
+  const std::size_t slash = file.rfind('/');
+  const std::string format = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : Lower(file.substr(dot + 1));
+  if (format != "obj" && format != "stl" && format != "ply" && format != "off")
+    Refuse(who, file, "is not a model file that opengeom reads (.obj, .stl, .ply or .off)");
+  return format;
+}
+
+void CheckCounts(const std::string& who, const std::string& file, const std::string& format, const std::string& head,
+                 std::uint64_t size) {
+  if (size > kMaxFileBytes)
+    Refuse(who, file, "has " + std::to_string(size) + " bytes, more than the " + std::to_string(kMaxFileBytes >> 20) +
+                          " MB a model file may have");
+  if (format == "off") CheckOff(who, file, head, size);
+  if (format == "ply") CheckPly(who, file, head, size);
+  if (format == "stl") CheckStl(who, file, head, size);
+}
+
+}  // namespace og::cad3_limits
