@@ -15,3 +15,4 @@ foreach(layer IN ITEMS og_app og_render og_geometry og_draw og_fractals og_core)
 endforeach()
 target_link_options(og_bench PRIVATE "LINKER:--whole-archive" ${og_bench_archives} "LINKER:--no-whole-archive")
 set_target_properties(og_bench PROPERTIES ENABLE_EXPORTS ON)
+add_dependencies(og_bench og)  # scene_worker_bench.cpp starts og as the scene worker

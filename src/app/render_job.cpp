@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <regex>
 
-#include "og/app/scene_runner.h"
 #include "og/app/video_writer.h"
 #include "og/core/error.h"
 #include "og/render/image.h"
@@ -48,7 +47,8 @@ std::vector<std::string> RenderJob::Run() const {
     throw Error("--keys gives " + std::to_string(keys.size()) + " keys but only " +
                 std::to_string(first_frame + frame_count - 1) + " frames are shown (one key a frame)");
   std::vector<std::string> written;
-  SceneRunner runner(scene);
+  const std::unique_ptr<SceneHost> host = OpenScene(scene, limits);
+  SceneHost& runner = *host;
   runner.SetKeys(keys);
   runner.Start();
   if (IsVideo(format)) return RunVideo(runner);
@@ -81,7 +81,7 @@ std::string RenderJob::VideoPath() const {
 }
 
 // All frames into one file: rendered one by one and piped to ffmpeg, so no frame files are made.
-std::vector<std::string> RenderJob::RunVideo(SceneRunner& runner) const {
+std::vector<std::string> RenderJob::RunVideo(SceneHost& runner) const {
   const std::string path = VideoPath();
   VideoWriter video(path, format == OutputFormat::Mp4 ? VideoFormat::Mp4 : VideoFormat::Gif, size.width, size.height,
                     fps);

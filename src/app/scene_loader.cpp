@@ -1,6 +1,5 @@
 #include "og/app/scene_loader.h"
 
-#include <dlfcn.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -95,10 +94,14 @@ SceneInfo LoadFile(const fs::path& given) {
     std::ofstream(wrapper) << Wrapper(name, file);
     Compile(wrapper, library, file);
   }
-  if (!dlopen(library.c_str(), RTLD_NOW | RTLD_GLOBAL)) throw Error("cannot load " + file.string() + ": " + dlerror());
-  const SceneInfo* info = SceneRegistry::Instance().Find(name);
-  if (!info) throw Error("cannot load " + file.string() + ": it registered no scene");
-  return *info;
+  // The scene is loaded by the worker process that runs it (SceneWorker), not here: its global
+  // objects are constructed there, so that not even they can take og down.
+  SceneInfo info;
+  info.name = name;
+  info.module = "user";
+  info.source = file.string();
+  info.library = library.string();
+  return info;
 }
 
 }  // namespace

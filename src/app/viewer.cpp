@@ -68,7 +68,7 @@ bool DisplayAvailable() {
 }
 
 struct Viewer::Impl {
-  explicit Impl(const SceneInfo& scene);
+  Impl(const SceneInfo& scene, const SceneLimits& limits);
   void Run();
 
  private:
@@ -98,6 +98,7 @@ struct Viewer::Impl {
   void ShowSource();
   ViewerUiState UiState() const;
 
+  SceneLimits limits_;
   ViewerWindow window_;
   ViewerCanvas canvas_;  // after the window: its GL objects need the context
   ViewerBars bars_;
@@ -115,8 +116,8 @@ struct Viewer::Impl {
   std::string message_;
 };
 
-Viewer::Impl::Impl(const SceneInfo& scene)
-    : window_(kWidth, kHeight, Title(scene)), gallery_(SceneRegistry::Instance().Sorted()) {
+Viewer::Impl::Impl(const SceneInfo& scene, const SceneLimits& limits)
+    : limits_(limits), window_(kWidth, kHeight, Title(scene)), gallery_(SceneRegistry::Instance().Sorted()) {
   Open(scene);
 }
 
@@ -274,7 +275,7 @@ void Viewer::Impl::PublishStatus() {
 
 void Viewer::Impl::Open(const SceneInfo& scene) {
   scene_.reset();  // the old scene's CleanUp runs before the new one's Init
-  scene_ = std::make_unique<ViewerScene>(scene);
+  scene_ = std::make_unique<ViewerScene>(scene, limits_);
   index_ = IndexOf(gallery_, scene.name);
   animating_ = rotating_ = false;
   dialogs_.DismissError();
@@ -397,7 +398,7 @@ void Viewer::Impl::ShowSource() {
   dialogs_.ShowSource(info.source, ReadText(info.source));
 }
 
-Viewer::Viewer(const SceneInfo& scene) : impl_(std::make_unique<Impl>(scene)) {}
+Viewer::Viewer(const SceneInfo& scene, const SceneLimits& limits) : impl_(std::make_unique<Impl>(scene, limits)) {}
 Viewer::~Viewer() = default;
 void Viewer::Run() { impl_->Run(); }
 

@@ -2,38 +2,34 @@
 
 #include <exception>
 
-#include "og/app/scene_state.h"
-
 namespace og {
 
-ViewerScene::ViewerScene(const SceneInfo& info) : runner_(info) {}
+ViewerScene::ViewerScene(const SceneInfo& info, const SceneLimits& limits) : runner_(OpenScene(info, limits)) {}
 
 // Runs a scene phase with the pending key; an error pauses the scene with its message.
 template <class F>
 bool ViewerScene::Guard(F&& f) {
   if (Failed()) return false;
-  SceneState& state = CurrentSceneState();
-  state.key_pressed = pending_key_;
+  runner_->PressKey(pending_key_);
   pending_key_ = 0;
   try {
     f();
   } catch (const std::exception& e) {
-    error_ = e.what();  // the runner has put the scene's name in front
+    error_ = e.what();  // the host has put the scene's name in front
   }
-  state.key_pressed = 0;
+  runner_->PressKey(0);
   return !Failed();
 }
 
 void ViewerScene::DrawWithView() {
-  SceneState& state = CurrentSceneState();
   // Projection::Def sets the view only the first time: afterwards the viewer's copy (which the
   // user may have turned or zoomed) is what the scene keeps drawing with.
-  if (has_view_) state.view = view_;
-  runner_.Draw();
-  runner_.SwapFrame(frame_);
+  if (has_view_) runner_->UseView(view_);
+  runner_->Draw();
+  runner_->SwapFrame(frame_);
   scene_light_ = frame_.light;
   if (light_) frame_.light = *light_;
-  view_ = state.view;  // a scene that sets its view in every frame still wins
+  view_ = runner_->SceneView();  // a scene that sets its view in every frame still wins
   has_view_ = true;
   ++revision_;
 }
@@ -43,7 +39,7 @@ bool ViewerScene::Restart() {
   has_view_ = false;
   light_.reset();
   return Guard([&] {
-    runner_.Start();
+    runner_->Start();
     DrawWithView();
   });
 }
@@ -54,7 +50,7 @@ bool ViewerScene::Redraw() {
 
 bool ViewerScene::Step() {
   return Guard([&] {
-    runner_.Advance();
+    runner_->Advance();
     DrawWithView();
   });
 }
@@ -76,7 +72,7 @@ void ViewerScene::ResetLight() {
   ++revision_;
 }
 
-int ViewerScene::FrameNum() const { return runner_.FrameNum(); }
-bool ViewerScene::AllowsRestart() const { return CurrentSceneState().allow_restart; }
+int ViewerScene::FrameNum() const { return runner_->FrameNum(); }
+bool ViewerScene::AllowsRestart() const { return runner_->AllowsRestart(); }
 
 }  // namespace og

@@ -1,10 +1,14 @@
 // The og program as a user meets it: its output, its files and its errors.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
+#include "og/app/command_line.h"
 #include "og/render/image.h"
 #include "og_command.h"
 
@@ -43,8 +47,17 @@ TEST(OgRender, WritesNumberedFramesIntoAFolder) {
     ASSERT_GT(png.size(), 100u) << name;
     EXPECT_EQ(png.substr(1, 3), "PNG") << name;
   }
-  EXPECT_NE(r.err.find("3/3"), std::string::npos);  // the progress bar
+  EXPECT_EQ(r.err, "") << "no progress bar into a file";
   EXPECT_NE(Slurp(folder / "circumference_0001.png"), Slurp(folder / "circumference_0003.png"));  // C moved
+}
+
+// The progress bar is for a terminal (here the pseudo-terminal of script(1)).
+TEST(OgRender, ShowsProgressOnATerminal) {
+  const fs::path folder = TempFolder("progress");
+  const Result r = Shell("script -qec \"'" + std::string(OG_EXE) + "' render circumference --frames 3 --size 160x100 --out '" +
+                         folder.string() + "'\" /dev/null");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("3/3"), std::string::npos) << r.out;
 }
 
 TEST(OgRender, WritesEachVectorFormat) {
@@ -103,7 +116,7 @@ void Scene::Draw( ) { K.Draw( THIN ); }
 )";
   const fs::path png = folder / "collinear.png";
   ExpectOneLineError(Og("run '" + (folder / "collinear.cpp").string() + "' --render --out '" + png.string() + "'"),
-                     "collinear: Circ2d::Def: the three points are collinear");
+                     "collinear.cpp: Scene::Init in frame 1: Circ2d::Def: the three points are collinear");
   EXPECT_FALSE(fs::exists(png));
 }
 
@@ -141,3 +154,105 @@ TEST(OgNew, TemplatesRenderWithOgRun) {
 }
 
 }  // namespace
+
+// Every mistake in the arguments: one line in plain words, status 2, and no file.
+namespace usage {
+
+void ExpectUsageError(const std::string& args, const std::string& needle) {
+  SCOPED_TRACE("og " + args);
+  const Result r = Og(args);
+  ExpectOneLineError(r, needle);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(OgUsage, NumbersOutOfRangeOrMalformedSayTheRule) {
+  const fs::path folder = TempFolder("usage");
+  const std::string out = " --out '" + (folder / "a.png").string() + "'";
+  const std::string rule = "--frame must be a whole number from 1 to 2147483647, not ";
+  ExpectUsageError("render circumcircle --frame 0" + out, rule + "'0'");
+  ExpectUsageError("render circumcircle --frame 99999999999" + out, rule + "'99999999999'");
+  ExpectUsageError("render circumcircle --frame 1.5" + out, rule + "'1.5'");
+  ExpectUsageError("render circumcircle --frame -3" + out, rule + "'-3'");
+  ExpectUsageError("render circumcircle --frame abc" + out, rule + "'abc'");
+  ExpectUsageError("frame circumcircle --frame 0 --json", rule + "'0'");
+  ExpectUsageError("render circumcircle --frames 0" + out, "--frames must be a whole number from 1");
+  ExpectUsageError("render circumcircle --fps 241" + out, "--fps must be a whole number from 1 to 240, not '241'");
+  ExpectUsageError("render circumcircle --seed -1" + out, "--seed must be a whole number from 0");
+  ExpectUsageError("render circumcircle --seed 18446744073709551616" + out, "--seed must be a whole number from 0");
+  ExpectUsageError("render circumcircle --size 0x0" + out, "invalid size '0x0'");
+  ExpectUsageError("render circumcircle --size 1280x720x3" + out, "invalid size '1280x720x3'");
+  ExpectUsageError("render circumcircle --format bmp" + out, "unknown format 'bmp'");
+  ExpectUsageError("render circumcircle --renderer vulkan" + out, "unknown renderer 'vulkan'");
+  ExpectUsageError("render circumcircle --keys 'k kk'" + out, "invalid --keys 'k kk'");
+  ExpectUsageError("render circumcircle --timeout -1" + out, "--timeout must be a number of seconds from 0");
+  ExpectUsageError("render circumcircle --timeout nan" + out, "--timeout must be a number of seconds from 0");
+  ExpectUsageError("render circumcircle --memory 1K" + out, "--memory must be at least 64M");
+  ExpectUsageError("render circumcircle --memory lots" + out, "--memory must be a size such as 512M or 4G");
+  ExpectUsageError("gallery --size 7" " --out '" + folder.string() + "'", "invalid size '7'");
+  ExpectUsageError("new 'no good' --out '" + folder.string() + "'", "invalid scene name 'no good'");
+  ExpectUsageError("new " + std::string(101, 'a') + " --out '" + folder.string() + "'", "invalid scene name");
+  EXPECT_TRUE(fs::is_empty(folder));
+}
+
+TEST(OgUsage, UnknownOrMissingPiecesAreNamed) {
+  ExpectUsageError("", "no command given");
+  ExpectUsageError("bogus", "unknown command 'bogus'");
+  ExpectUsageError("--bogus", "unknown option --bogus");
+  ExpectUsageError("render", "og render needs a SCENE");
+  ExpectUsageError("new", "og new needs a NAME");
+  ExpectUsageError("render circumcircle --bogus", "unknown option --bogus for og render");
+  ExpectUsageError("render circumcircle extra", "unexpected argument 'extra' for og render");
+  ExpectUsageError("render circumcircle --frame", "--frame needs a value");
+  ExpectUsageError("render circumcircle --frame 2 --frames 3", "cannot be given together");
+  ExpectUsageError("new a --2d --3d", "cannot be given together");
+}
+
+// The options of a command's help: the lines that start with "--" after "Options:".
+std::vector<std::string> OptionLines(const std::string& help) {
+  std::vector<std::string> lines;
+  std::istringstream in(help.substr(help.find("Options:")));
+  std::string line;
+  while (std::getline(in, line)) {
+    const std::size_t at = line.find_first_not_of(' ');
+    if (at != std::string::npos && line.compare(at, 2, "--") == 0) lines.push_back(line.substr(at));
+  }
+  return lines;
+}
+
+TEST(OgUsage, HelpListsEveryOptionWithItsDefault) {
+  const Result all = Og("--help");
+  ASSERT_EQ(all.status, 0) << all.err;
+  for (const char* command : {"list", "render", "frame", "new", "run", "gallery"}) {
+    EXPECT_NE(all.out.find(std::string("\n") + command), std::string::npos) << command;
+    const Result r = Og(std::string(command) + " --help");
+    ASSERT_EQ(r.status, 0) << command << r.err;
+    const std::vector<std::string> options = OptionLines(r.out);
+    EXPECT_FALSE(options.empty()) << command;
+    for (const std::string& line : options) {
+      EXPECT_NE(all.out.find(line), std::string::npos) << "og --help shows " << command << ": " << line;
+      // An option with a value states its default; a flag (no value after its name) is off unless given.
+      const std::string name = line.substr(0, line.find(' '));
+      const bool takes_value = line.size() > name.size() + 1 && std::isupper(static_cast<unsigned char>(line[name.size() + 1]));
+      if (takes_value) {
+        EXPECT_NE(line.find("(default: "), std::string::npos) << command << ": " << line;
+      }
+    }
+  }
+  EXPECT_EQ(all.out.rfind("opengeom: ", 0), 0u);
+  EXPECT_NE(all.out.find("Usage: og "), std::string::npos);
+  const Result render = Og("render --help");
+  for (const char* text : {"--frame K", "(default: 1)", "--size WxH", "(default: 1280x720)", "--format FORMAT",
+                           "(default: png)", "--timeout SECONDS", "(default: 10)", "--memory SIZE", "--renderer NAME",
+                           "(default: auto)", "--fps F", "(default: 30)"})
+    EXPECT_NE(render.out.find(text), std::string::npos) << text << "\n" << render.out;
+}
+
+TEST(OgUsage, CheckCommandLineSaysWhatRunCommandLinePrints) {
+  EXPECT_EQ(og::CheckCommandLine({"render", "circumcircle", "--frame", "3"}), "");
+  EXPECT_EQ(og::CheckCommandLine({"render", "--help"}), "");
+  EXPECT_EQ(og::CheckCommandLine({"render", "circumcircle", "--frame", "0"}),
+            "--frame must be a whole number from 1 to 2147483647, not '0'");
+}
+
+}  // namespace usage

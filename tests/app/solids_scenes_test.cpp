@@ -170,7 +170,7 @@ void ExpectSceneError(const std::string& name, const std::string& body, const st
   std::string err;
   EXPECT_NE(RunOg("run '" + file.string() + "' --render --out '" + png.string() + "'", &err), 0);
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-  EXPECT_NE(err.find(name + ": " + needle), std::string::npos) << err;
+  EXPECT_NE(err.find(name + ".cpp: Scene::Init in frame 1: " + needle), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(png));
 }
 
@@ -198,7 +198,7 @@ void Projection::Def( ) { if ( VeryFirstTime( ) ) { DefaultCamera( 10, 0, 0 ); C
 )";
   std::string err;
   EXPECT_NE(RunOg("run '" + file.string() + "' --render --out '" + (Folder() / "eye.png").string() + "'", &err), 0);
-  EXPECT_NE(err.find("eye_at_target: ChangeTarget: the target equals the eye point"), std::string::npos) << err;
+  EXPECT_NE(err.find("eye_at_target.cpp: Projection::Def in frame 1: ChangeTarget: the target equals the eye point"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(Folder() / "eye.png"));
 }
 
@@ -213,7 +213,7 @@ void Projection::Def( ) { if ( VeryFirstTime( ) ) { DefaultCamera( 10, 0, 0 ); S
 )";
   std::string err;
   EXPECT_NE(RunOg("run '" + file.string() + "' --render --out '" + (Folder() / "d.png").string() + "'", &err), 0);
-  EXPECT_NE(err.find("depth_range: SetDepthRange: the range needs finite min < max"), std::string::npos) << err;
+  EXPECT_NE(err.find("depth_range.cpp: Projection::Def in frame 1: SetDepthRange: the range needs finite min < max"), std::string::npos) << err;
 }
 
 }  // namespace

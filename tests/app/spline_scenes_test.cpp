@@ -121,7 +121,7 @@ void Scene::Draw( ) { Spline.Draw( THIN ); }
   const fs::path png = folder / "bad_knots.png";
   og_command::ExpectOneLineError(
       og_command::Og("run '" + (folder / "bad_knots.cpp").string() + "' --render --out '" + png.string() + "'"),
-      "og: error: bad_knots: NUBS2d::Def: the knots must not decrease");
+      "og: error: bad_knots.cpp: Scene::Init in frame 1: NUBS2d::Def: the knots must not decrease");
   EXPECT_FALSE(fs::exists(png));
   fs::remove_all(folder);
 }

@@ -34,7 +34,7 @@ TEST(OgVideo, Mp4HasTheFramesAndTheSizeAskedFor) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, file.string() + "\n");
   EXPECT_EQ(Probe(file), "320,180,24");
-  EXPECT_NE(r.err.find("24/24"), std::string::npos) << "a progress bar";
+  EXPECT_EQ(r.err, "") << "a progress bar only on a terminal";
   EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 1) << "no temporary file left";
 }
 

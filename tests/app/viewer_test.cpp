@@ -617,7 +617,7 @@ TEST_F(ViewerXvfb, MissingModelIsShownAndTheWindowStaysUsable) {
   window_ = window_.substr(0, window_.find('\n'));
   ASSERT_FALSE(window_.empty()) << Log();
   X("xdotool windowfocus --sync " + window_);
-  ASSERT_TRUE(StatusHas("error: missing_model: Cad3Data::ReadNewMember: cannot find the model file 'no_such_model.obj'", 30))
+  ASSERT_TRUE(StatusHas("error: missing_model.cpp: Scene::Init in frame 1: Cad3Data::ReadNewMember: cannot find the model file 'no_such_model.obj'", 30))
       << Log();
   if (OnPath("import")) {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -626,6 +626,43 @@ TEST_F(ViewerXvfb, MissingModelIsShownAndTheWindowStaysUsable) {
   Key("Escape");  // closes the message box, not the window
   Key("ctrl+f");
   EXPECT_TRUE(StatusHas("the scene is stopped by its error")) << Log();
+  Key("ctrl+q");
+  EXPECT_EQ(og_->WaitExit(5), 0) << Log();
+}
+
+// A user's scene that crashes in frame 3: the worker it ran in is gone, the window stays with the
+// last good picture (frame 2's circle) and says what happened; a restart begins a new worker.
+TEST_F(ViewerXvfb, ACrashingSceneLeavesTheWindowAndItsLastPicture) {
+  const fs::path scene = folder_ / "late_crash.cpp";
+  std::ofstream(scene) << "#include \"opengeom.h\"\nCirc2d K;\n"
+                          "void Scene::Init( ) { K.Def( Black, P2d( 0, 1.8 ), std::sqrt( 16 + 1.8 * 1.8 ) ); }\n"
+                          "void Scene::Draw( ) { K.Draw( THICK ); if ( FrameNum( ) == 3 ) { volatile int* p = nullptr; *p = 1; } }\n"
+                          "void Scene::Animate( ) { }\nvoid Scene::CleanUp( ) { }\n"
+                          "void Projection::Def( ) { if ( VeryFirstTime( ) ) xyCoordinates( -12.0, 12.0, -8.0, 8.0 ); }\n";
+  StartOg(scene.string());
+  window_ = X("xdotool search --sync --name 'opengeom'");
+  window_ = window_.substr(0, window_.find('\n'));
+  ASSERT_FALSE(window_.empty()) << Log();
+  X("xdotool windowfocus --sync " + window_);
+  ASSERT_TRUE(StatusHas("late_crash | 2D | frame 1 |", 30)) << Log();
+  Key("ctrl+n");
+  ASSERT_TRUE(StatusHas("| frame 2 |")) << Log();
+  Key("ctrl+n");
+  ASSERT_TRUE(StatusHas("error: late_crash.cpp: Scene::Draw in frame 3: crashed (segmentation fault, SIGSEGV)")) << Log();
+  EXPECT_NE(Slurp(folder_ / "og.log").find("og: error: late_crash.cpp: Scene::Draw in frame 3: crashed"), std::string::npos)
+      << Log();
+  if (OnPath("import")) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    Key("Escape");  // the message box
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const Pixels shot = Screenshot("after_crash");
+    ASSERT_GT(shot.image.width, 0);
+    ExpectTheCircumcircle(shot, FindArea(shot));  // the circle of frame 2 is still there
+  }
+  Key("ctrl+shift+r");
+  ASSERT_TRUE(StatusHas("late_crash | 2D | frame 1 |")) << Log();
+  Key("ctrl+n");
+  EXPECT_TRUE(StatusHas("| frame 2 |")) << Log();
   Key("ctrl+q");
   EXPECT_EQ(og_->WaitExit(5), 0) << Log();
 }

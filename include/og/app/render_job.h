@@ -4,11 +4,10 @@
 #include <vector>
 
 #include "og/app/output_format.h"
+#include "og/app/scene_host.h"
 #include "og/app/scene_info.h"
 
 namespace og {
-
-class SceneRunner;
 
 struct ImageSize {
   int width = 1280, height = 720;
@@ -29,13 +28,14 @@ struct RenderJob {
   int fps = 30;          // frames a second of a video
   // What makes the pixels of PNG files; videos use OpenGL unless Cpu is asked for.
   PixelRenderer renderer = PixelRenderer::Auto;
+  SceneLimits limits;  // for a scene of a user's file (OpenScene)
 
   // Writes the files and returns their paths. Mp4 and Gif: all frames into one video file.
   std::vector<std::string> Run() const;
 
  private:
   std::string VideoPath() const;
-  std::vector<std::string> RunVideo(SceneRunner& runner) const;
+  std::vector<std::string> RunVideo(SceneHost& runner) const;
 };
 
 }  // namespace og

@@ -16,6 +16,9 @@ struct SceneInfo {
   void (*animate)() = nullptr;
   void (*cleanup)() = nullptr;
   void (*projection)() = nullptr;
+  // A user's scene file compiled into a shared object: it runs in a worker process, which loads
+  // it (the functions above stay null in og itself).
+  std::string library;
 };
 
 }  // namespace og

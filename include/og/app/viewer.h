@@ -3,6 +3,7 @@
 #pragma once
 #include <memory>
 
+#include "og/app/scene_host.h"
 #include "og/app/scene_info.h"
 
 namespace og {
@@ -10,8 +11,10 @@ namespace og {
 class Viewer {
  public:
   // Opens the window at `scene` (gallery neighbours for next/previous come from the
-  // SceneRegistry). Throws og::Error("cannot open a window: <reason>") without a window.
-  explicit Viewer(const SceneInfo& scene);
+  // SceneRegistry). Throws og::Error("cannot open a window: <reason>") without a window. A
+  // scene of a user's file runs in a worker process within `limits`: whatever it does, the
+  // window stays and shows the last good frame with the error.
+  explicit Viewer(const SceneInfo& scene, const SceneLimits& limits = {});
   ~Viewer();
   Viewer(const Viewer&) = delete;
   Viewer& operator=(const Viewer&) = delete;

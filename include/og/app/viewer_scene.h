@@ -1,19 +1,22 @@
-// ViewerScene: the scene as the window runs it — a SceneRunner whose view the user may change
-// (kept across frames, reset by a restart), a key handed to the scene, and errors kept as
-// messages instead of ending the program.
+// ViewerScene: the scene as the window runs it — a SceneHost (this process for the gallery's
+// scenes, a worker process for a user's file) whose view the user may change (kept across
+// frames, reset by a restart), a key handed to the scene, and errors kept as messages instead of
+// ending the program: after a crash of a user's scene the last good frame stays.
 #pragma once
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "og/app/scene_host.h"
 #include "og/app/scene_info.h"
-#include "og/app/scene_runner.h"
 #include "og/draw/frame.h"
 
 namespace og {
 
 class ViewerScene {
  public:
-  explicit ViewerScene(const SceneInfo& info);  // does not start the scene: call Restart()
+  // Does not start the scene: call Restart().
+  explicit ViewerScene(const SceneInfo& info, const SceneLimits& limits = {});
 
   // Each returns false when the scene threw; ErrorMessage() then holds it and the scene
   // stays paused (Redraw and Step do nothing) until the next Restart.
@@ -36,14 +39,14 @@ class ViewerScene {
   bool Failed() const { return !error_.empty(); }
   int FrameNum() const;
   bool AllowsRestart() const;
-  const SceneInfo& Info() const { return runner_.Info(); }
+  const SceneInfo& Info() const { return runner_->Info(); }
 
  private:
   template <class F>
   bool Guard(F&& f);
   void DrawWithView();
 
-  SceneRunner runner_;
+  std::unique_ptr<SceneHost> runner_;
   Frame frame_;
   View view_;
   bool has_view_ = false;  // false until the scene's Projection::Def has set the view
