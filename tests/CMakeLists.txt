@@ -28,6 +28,7 @@ og_test_folder(geo3d og_geometry)
 og_test_folder(curves og_geometry)
 target_link_libraries(og_curves_tests PRIVATE og_occ)  # the differential test against OpenCASCADE
 og_test_folder(kinematics og_geometry)
+og_test_folder(geometry og_geometry)  # the whole layer: near-degenerate constructions of every class
 og_test_folder(render og_render)
 find_package(ZLIB REQUIRED)
 target_link_libraries(og_render_tests PRIVATE ZLIB::ZLIB)  # reading compressed PDF streams

@@ -93,7 +93,10 @@ void Canvas::stellation(int n, int k, Real cx, Real cy, Real radius, Real rotAng
 
 void Canvas::drawArc(const P2d& center, Real radius, Real startAngle, Real sweep) {
   if (!(radius > 0)) throw Error("Canvas::drawArc: the radius must be positive");
-  // Segments of at most 2° keep the arc round; each is clipped like any other line.
+  if (!std::isfinite(startAngle) || !std::isfinite(sweep)) throw Error("Canvas::drawArc: the angles must be finite");
+  // More than a full turn draws the circle once; segments of at most 2° keep the arc round, and
+  // each is clipped like any other line.
+  sweep = std::clamp(sweep, Real(-360), Real(360));
   const int n = std::max(8, static_cast<int>(std::ceil(std::fabs(sweep) / 2)));
   for (int i = 0; i <= n; ++i) {
     const Real a = Arc(startAngle + sweep * i / n);

@@ -28,8 +28,12 @@ void Frame::Clear() {
   zbuffer_off_from_ = kZbufferOn;
 }
 
+namespace {
+bool Finite(const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+}  // namespace
+
 void Frame::AddSegment(const P3d& a, const P3d& b, const Style& style) {
-  if (style.color.none) return;
+  if (style.color.none || !Finite(a) || !Finite(b)) return;
   items.push_back(Polyline{{a, b}, false, style});
 }
 
@@ -55,12 +59,14 @@ void Frame::AddPolygon(std::vector<std::vector<P3d>> loops, const Style& style) 
 }
 
 void Frame::AddArc(const P2d& center, Real radius, Real start, Real sweep, bool filled, const Style& style) {
-  if (style.color.none || !(radius > 0)) return;
+  if (style.color.none || !(radius > 0) || !std::isfinite(radius) || !std::isfinite(center.x) || !std::isfinite(center.y) ||
+      !std::isfinite(start) || !std::isfinite(sweep))
+    return;
   items.push_back(CircleArc{center, radius, start, sweep, filled, style});
 }
 
 void Frame::AddText(const P3d& position, std::string text, float size, TextAlign align, const Style& style) {
-  if (style.color.none || text.empty()) return;
+  if (style.color.none || text.empty() || !Finite(position) || !std::isfinite(size)) return;
   items.push_back(Text{position, std::move(text), size, align, style});
 }
 

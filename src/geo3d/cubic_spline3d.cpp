@@ -17,6 +17,7 @@ CubicSpline3d& CubicSpline3d::Def(const Color& col, const std::vector<P3d>& poin
 
 P3d CubicSpline3d::CurvePoint(Real u) const {
   const std::size_t n = points_.size();
+  if (n < 2) throw Error("CubicSpline3d: the curve has no points (Def it with at least 2)");
   const Real s = std::clamp(u, Real(0), Real(1)) * static_cast<Real>(n - 1);
   const std::size_t i = std::min(static_cast<std::size_t>(s), n - 2);
   const Real t = s - static_cast<Real>(i);

@@ -6,6 +6,7 @@ namespace og {
 
 void SurfOfRevol::Def(const Color& col, bool /*show_meridian*/, int n, const CubicSpline3d& m, Real angle1, Real angle2,
                       const StrL3d& axis) {
+  if (m.Size() < 2) throw Error("SurfOfRevol::Def: the meridian has no points (Def it first)");
   meridian_ = m;
   axis_ = axis;
   ParamSurface::Def(col, std::max(2, 4 * m.Size()), std::max(2, n), 0, 1, angle1, angle2);
