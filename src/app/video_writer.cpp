@@ -62,7 +62,9 @@ struct VideoWriter::Impl {
 namespace {
 std::vector<std::string> FfmpegArguments(const std::string& exe, VideoFormat format, int w, int h, int fps,
                                          const std::string& out) {
-  std::vector<std::string> a = {exe, "-nostdin", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgba",
+  // -xerror: a write that fails (a full disk) ends ffmpeg with an error status, where it would
+  // report it and still exit with 0, leaving a cut file to be renamed into place.
+  std::vector<std::string> a = {exe, "-nostdin", "-xerror", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgba",
                                 "-s", std::to_string(w) + "x" + std::to_string(h), "-r", std::to_string(fps),
                                 "-i", "pipe:0"};
   if (format == VideoFormat::Mp4) {
