@@ -224,13 +224,17 @@ int List(bool details) {
   return 0;
 }
 
-int PrintFrame(const std::string& scene_name, int k, const std::string& keys, const SceneLimits& limits) {
+int PrintFrame(const std::string& scene_name, int k, const std::string& keys, const std::string& size,
+               const SceneLimits& limits) {
   std::vector<int> script;
   if (!keys.empty()) script = ParseKeys(keys);
+  const ImageSize image = ParseImageSize(size);
   const std::unique_ptr<SceneHost> runner = OpenScene(LoadScene(scene_name), limits);
   runner->SetKeys(script);
+  runner->SetImageSize(image.width, image.height);
   runner->Start();
-  std::printf("%s\n", FrameToJson(runner->DrawFrame(k)).c_str());
+  std::printf("%s
+", FrameToJson(runner->DrawFrame(k)).c_str());
   return 0;
 }
 
@@ -312,6 +316,7 @@ class CommandLine {
   int frame_k_ = 1;
   bool json_ = false;
   std::string frame_keys_;
+  std::string frame_size_ = "1280x720";
   LimitOptions frame_limits_;
   std::string name_, folder_ = ".";
   bool two_d_ = false, three_d_ = false, koch_ = false, lsystem_ = false;
@@ -347,6 +352,10 @@ CommandLine::CommandLine() {
       ->type_name("KEYS")
       ->default_str("none")
       ->check(Checked([](const std::string& text) { ParseKeys(text); }));
+  frame_->add_option("--size", frame_size_, "the size of the picture the frame is drawn for")
+      ->type_name("WxH")
+      ->default_str(frame_size_)
+      ->check(Checked([](const std::string& text) { ParseImageSize(text); }));
   AddLimitOptions(frame_, frame_limits_);
 
   create_ = app_.add_subcommand("new", "write a scene template NAME.cpp");
@@ -437,7 +446,7 @@ std::string CommandLine::UsageMessage(const CLI::ParseError& e, int argc, char**
 int CommandLine::Run() {
   if (*list_) return List(details_);
   if (*render_) return Render(scene_, render_options_);
-  if (*frame_) return PrintFrame(scene_, frame_k_, frame_keys_, frame_limits_.Limits());
+  if (*frame_) return PrintFrame(scene_, frame_k_, frame_keys_, frame_size_, frame_limits_.Limits());
   if (*create_) {
     const SceneKind kind = three_d_ ? SceneKind::k3d : koch_ ? SceneKind::kKoch : lsystem_ ? SceneKind::kLSystem : SceneKind::k2d;
     return NewScene(name_, kind, folder_);

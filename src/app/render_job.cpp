@@ -50,6 +50,7 @@ std::vector<std::string> RenderJob::Run() const {
   const std::unique_ptr<SceneHost> host = OpenScene(scene, limits);
   SceneHost& runner = *host;
   runner.SetKeys(keys);
+  runner.SetImageSize(size.width, size.height);
   runner.Start();
   if (IsVideo(format)) return RunVideo(runner);
   std::error_code ec;
