@@ -13,11 +13,12 @@ namespace {
 
 const SceneInfo& Scene(const char* name) { return *SceneRegistry::Instance().Find(name); }
 
-// Frame k drawn again and again: the steady state of an animation or of a window's redraws.
+// Frame k drawn again and again (Draw, not DrawFrame, which returns a frame already drawn as it
+// is): the steady state of an animation or of a window's redraws.
 void DrawAgain(benchmark::State& state, SceneHost& host, int k, double points) {
   host.Start();
   host.DrawFrame(k);
-  for (auto _ : state) benchmark::DoNotOptimize(host.DrawFrame(k).Size());
+  for (auto _ : state) benchmark::DoNotOptimize(host.Draw().Size());
   if (points > 0) state.counters["points/s"] = benchmark::Counter(points * state.iterations(), benchmark::Counter::kIsRate);
 }
 

@@ -5,3 +5,9 @@ if(OG_SANITIZE)
   target_compile_options(og_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(og_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(OG_FUZZ)
+  # Coverage for libFuzzer in every library; the harnesses link the fuzzer itself.
+  target_compile_options(og_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -gline-tables-only)
+  target_link_options(og_options INTERFACE -fsanitize=address,undefined)
+endif()

@@ -57,6 +57,7 @@ class LocalScene : public SceneHost {
   }
   int FrameNum() const override { return runner_.FrameNum(); }
   void SetKeys(std::vector<int> keys) override { runner_.SetKeys(std::move(keys)); }
+  void SetImageSize(int width, int height) override { runner_.SetImageSize(width, height); }
   const SceneInfo& Info() const override { return runner_.Info(); }
   const Frame& LastFrame() const override { return runner_.LastFrame(); }
   void SwapFrame(Frame& other) override { runner_.SwapFrame(other); }

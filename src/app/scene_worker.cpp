@@ -17,6 +17,7 @@
 #include "og/core/error.h"
 #include "og/core/rand_num.h"
 #include "og/draw/frame_codec.h"
+#include "og/render/image.h"
 #include "worker_protocol.h"
 
 extern char** environ;
@@ -142,7 +143,9 @@ std::vector<std::uint8_t> SceneWorker::Request(int kind) const {
   ByteWriter out(message);
   out.Put(static_cast<worker::Request>(kind));
   const auto k = static_cast<worker::Request>(kind);
-  if (k != worker::Request::Load && k != worker::Request::Quit && k != worker::Request::SetKeys) out.Put<std::int32_t>(key_);
+  if (k != worker::Request::Load && k != worker::Request::Quit && k != worker::Request::SetKeys &&
+      k != worker::Request::SetImageSize)
+    out.Put<std::int32_t>(key_);
   return message;
 }
 
@@ -184,6 +187,7 @@ void SceneWorker::Spawn() {
   out.Put<std::uint64_t>(limits_.memory_bytes);
   Call(load);
   if (!keys_.empty()) SetKeys(keys_);
+  if (width_ > 0) SetImageSize(width_, height_);
 }
 
 void SceneWorker::Call(const std::vector<std::uint8_t>& request) {
@@ -293,6 +297,19 @@ void SceneWorker::SetKeys(std::vector<int> keys) {
   ByteWriter out(request);
   out.Put<std::uint64_t>(keys_.size());
   for (const int key : keys_) out.Put<std::int32_t>(key);
+  Call(request);
+}
+
+void SceneWorker::SetImageSize(int width, int height) {
+  RequireImageSize(Where(0, 0), width, height);
+  if (width == width_ && height == height_) return;  // the window asks every loop
+  width_ = width;
+  height_ = height;
+  if (!process_) return;
+  std::vector<std::uint8_t> request = Request(static_cast<int>(worker::Request::SetImageSize));
+  ByteWriter out(request);
+  out.Put<std::int32_t>(width);
+  out.Put<std::int32_t>(height);
   Call(request);
 }
 

@@ -165,7 +165,8 @@ bool Worker::Handle(const std::vector<std::uint8_t>& request, std::vector<std::u
   try {
     std::size_t frame_bytes = 0;
     const auto kind = in.Get<worker::Request>();
-    if (kind != worker::Request::Load && kind != worker::Request::Quit && kind != worker::Request::SetKeys)
+    if (kind != worker::Request::Load && kind != worker::Request::Quit && kind != worker::Request::SetKeys &&
+        kind != worker::Request::SetImageSize)
       state.key_pressed = in.Get<std::int32_t>();
     switch (kind) {
       case worker::Request::Load: Load(in); break;
@@ -175,6 +176,11 @@ bool Worker::Handle(const std::vector<std::uint8_t>& request, std::vector<std::u
         std::vector<int> keys(static_cast<std::size_t>(n));
         for (int& key : keys) key = in.Get<std::int32_t>();
         Runner().SetKeys(std::move(keys));
+        break;
+      }
+      case worker::Request::SetImageSize: {
+        const int width = in.Get<std::int32_t>();
+        Runner().SetImageSize(width, in.Get<std::int32_t>());
         break;
       }
       case worker::Request::Start: Runner().Start(); break;

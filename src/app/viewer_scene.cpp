@@ -61,7 +61,12 @@ void ViewerScene::SetView(const View& view) {
 }
 
 bool ViewerScene::SetImageSize(int width, int height) {
-  runner_.SetImageSize(width, height);
+  try {
+    runner_->SetImageSize(width, height);
+  } catch (const std::exception& e) {
+    if (error_.empty()) error_ = e.what();  // a worker found gone: shown as any error of the scene
+    return false;
+  }
   return frame_.uses_size && (frame_.width != width || frame_.height != height);
 }
 

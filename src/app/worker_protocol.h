@@ -35,6 +35,7 @@ inline constexpr std::size_t kFrameOffset = 4096;  // the frame's bytes, after t
 enum class Request : std::uint8_t {
   Load,       // library, scene name, random seed, memory limit
   SetKeys,    // the key script
+  SetImageSize,  // width, height of the picture the frames are drawn for
   Start,      // key
   Draw,       // key, whether a view follows, the view
   Advance,    // key

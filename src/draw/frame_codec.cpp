@@ -19,12 +19,13 @@ static_assert(sizeof(Polyline) == 64 && sizeof(FilledPolygon) == 56 && sizeof(Ci
                   sizeof(Mesh) == 112 && sizeof(PixelImage) == 88,
               "update frame_codec.cpp for the new field of a primitive");
 static_assert(std::variant_size_v<Primitive> == 6, "update frame_codec.cpp for the new kind of primitive");
+static_assert(sizeof(Frame) == 312, "update frame_codec.cpp for the new field of Frame");
 static_assert(std::is_trivially_copyable_v<P3d> && sizeof(P3d) == 3 * sizeof(Real));
 
 namespace {
 
 constexpr std::uint32_t kMagic = 0x4f474652;  // "OGFR"
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
 
 [[noreturn]] void Malformed(const std::string& why) { throw Error("malformed frame: " + why); }
 
@@ -326,9 +327,22 @@ void EncodeFrame(const Frame& frame, ByteWriter& out) {
   WriteView(out, frame.view);
   WriteColor(out, frame.background);
   out.Put<std::int32_t>(frame.number);
+  out.Put<std::int32_t>(frame.width);
+  out.Put<std::int32_t>(frame.height);
+  out.Put<std::uint8_t>(frame.uses_size);
   out.Put(frame.light.x);
   out.Put(frame.light.y);
   out.Put(frame.light.z);
+  // The runs of items recorded while Essential( true ) was on, as [first, last) pairs.
+  std::vector<std::uint64_t> essential;
+  for (std::size_t i = 0; i < frame.items.size(); ++i) {
+    const bool on = frame.IsEssential(i);
+    if (on == (essential.size() % 2 == 1)) continue;
+    essential.push_back(i);
+  }
+  if (essential.size() % 2 == 1) essential.push_back(frame.items.size());
+  out.Put<std::uint64_t>(essential.size() / 2);
+  for (const std::uint64_t i : essential) out.Put(i);
   out.Put<std::uint64_t>(frame.items.size());
   for (const Primitive& item : frame.items) std::visit([&](const auto& p) { WriteItem(out, p); }, item);
 }
@@ -347,11 +361,26 @@ void DecodeFrame(ByteReader& in, Frame& frame) {
     frame.view = ReadView(in);
     frame.background = ReadColor(in);
     frame.number = in.Get<std::int32_t>();
+    frame.width = in.Get<std::int32_t>();
+    frame.height = in.Get<std::int32_t>();
+    frame.uses_size = in.GetBool();
     frame.light = ReadV3d(in);
+    const std::uint64_t runs = in.Get<std::uint64_t>();
+    if (runs > in.Left() / 16) Malformed(std::to_string(runs) + " essential runs are more than the bytes left");
+    std::vector<std::uint64_t> essential(static_cast<std::size_t>(2 * runs));
+    for (std::uint64_t& i : essential) i = in.Get<std::uint64_t>();
     const std::uint64_t n = in.Get<std::uint64_t>();
     if (n > in.Left()) Malformed(std::to_string(n) + " items are more than the bytes left");
+    for (std::size_t k = 0; k < essential.size(); ++k)
+      if (essential[k] > n || (k > 0 && essential[k] <= essential[k - 1]))
+        Malformed("the essential items are not runs of increasing, distinct items");
     frame.items.reserve(static_cast<std::size_t>(n));
-    for (std::uint64_t i = 0; i < n; ++i) ReadItem(in, frame);
+    std::size_t next = 0;  // the next boundary of an essential run
+    for (std::uint64_t i = 0; i < n; ++i) {
+      for (; next < essential.size() && essential[next] == i; ++next) frame.SetEssential(next % 2 == 0);
+      ReadItem(in, frame);
+    }
+    frame.SetEssential(false);
   } catch (const Error&) {
     frame.Clear();
     throw;

@@ -32,6 +32,9 @@ Frame Sample() {
   f.view.camera.depth_max = 9;
   f.background = Color(0.1f, 0.2f, 0.3f, 0.4f);
   f.number = 17;
+  f.width = 640;
+  f.height = 480;
+  f.uses_size = true;
   f.light = V3d(0.5, -1, 2);
   Style s;
   s.color = Color(0.9f, 0.8f, 0.7f, 0.6f);
@@ -40,8 +43,10 @@ Frame Sample() {
   s.offset = 0.125f;
   std::vector<P3d> chain;
   for (int i = 0; i < 5000; ++i) chain.emplace_back(i * 0.1, std::sin(i * 0.1), -i);
+  f.SetEssential(true);  // the first two items and the mesh are what the picture is about
   f.Add(Polyline{chain, true, s});
   f.Add(FilledPolygon{{{P3d(0, 0, 0), P3d(1, 0, 0), P3d(0, 1, 0)}, {P3d(0.1, 0.1, 0), P3d(0.2, 0.1, 0), P3d(0.1, 0.2, 0)}}, s});
+  f.SetEssential(false);
   f.Add(CircleArc{P2d(1, -2), 3.5, 0.25, -1.5, true, s});
   f.Add(Text{P3d(1, 2, 3), "γ=65.772 \x01\xff", 21.5f, TextAlign::Right, s});
   Mesh m;
@@ -50,7 +55,9 @@ Frame Sample() {
   m.indices = {0, 1, 2, 0, 2, 3};
   m.reflecting = true;
   m.style = s;
+  f.SetEssential(true);
   f.Add(m);
+  f.SetEssential(false);
   Style nothing;
   nothing.color = NoColor;
   f.Add(Polyline{{P3d(0, 0, 0), P3d(1, 1, 1)}, false, nothing});  // kept as drawn, invisible
@@ -83,6 +90,11 @@ TEST(FrameCodec, EveryItemComesBackAsItWent) {
   EXPECT_EQ(b.view.camera, a.view.camera);
   EXPECT_EQ(b.background, a.background);
   EXPECT_EQ(b.number, 17);
+  EXPECT_EQ(b.width, 640);
+  EXPECT_EQ(b.height, 480);
+  EXPECT_TRUE(b.uses_size);
+  for (std::size_t i = 0; i < a.items.size(); ++i) EXPECT_EQ(b.IsEssential(i), a.IsEssential(i)) << i;
+  EXPECT_TRUE(b.IsEssential(4) && !b.IsEssential(3));
   EXPECT_EQ(b.light, a.light);
   ASSERT_EQ(b.items.size(), a.items.size());
   EXPECT_EQ(Item<Polyline>(b, 0).points, Item<Polyline>(a, 0).points);
@@ -163,10 +175,11 @@ TEST(FrameCodec, DamagedCountsAndKindsAreErrors) {
     }
     return std::string();
   };
-  // The head is 200 bytes (magic, version, view, background, number, light, item count); then
-  // the first item's kind and style, whose colour's "none" flag is byte 217.
-  const std::size_t magic = 0, version = 4, view_kind = 8, count = 192, kind = 200, flag = 217;
-  for (const std::size_t at : {magic, version, view_kind, count + 5, kind, flag}) {
+  // The head is 217 bytes (magic, version, view, background, number, size, light, the essential
+  // runs, item count) with the sample's runs at 201 (a count and two pairs of 8 bytes: 33 bytes);
+  // then the first item's kind and style, whose colour's "none" flag is 17 bytes after the kind.
+  const std::size_t magic = 0, version = 4, view_kind = 8, runs = 201, count = 201 + 40, kind = 249, flag = 266;
+  for (const std::size_t at : {magic, version, view_kind, runs + 5, count + 5, kind, flag}) {
     for (const std::uint8_t value : {std::uint8_t(9), std::uint8_t(0xff)}) {
       std::vector<std::uint8_t> damaged = bytes;
       damaged[at] = value;

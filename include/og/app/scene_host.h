@@ -40,6 +40,9 @@ class SceneHost {
   virtual int FrameNum() const = 0;
   // A scripted keyboard (SceneRunner::SetKeys).
   virtual void SetKeys(std::vector<int> keys) = 0;
+  // The size of the picture the frames are drawn for (SceneRunner::SetImageSize); og::Error for
+  // a size no renderer makes.
+  virtual void SetImageSize(int width, int height) = 0;
   virtual const SceneInfo& Info() const = 0;
   virtual const Frame& LastFrame() const = 0;
   // Exchanges the frame drawn last with `other` (SceneRunner::SwapFrame).

@@ -27,6 +27,7 @@ class SceneWorker : public SceneHost {
   const Frame& DrawFrame(int k) override;
   int FrameNum() const override { return frame_num_; }
   void SetKeys(std::vector<int> keys) override;
+  void SetImageSize(int width, int height) override;
   const SceneInfo& Info() const override { return info_; }
   const Frame& LastFrame() const override { return frame_; }
   void SwapFrame(Frame& other) override { std::swap(frame_, other); }
@@ -58,6 +59,7 @@ class SceneWorker : public SceneHost {
   bool allow_restart_ = false;
   int key_ = 0;
   std::vector<int> keys_;
+  int width_ = 0, height_ = 0;  // 0: the runner's default
 };
 
 // The program started as the worker: the running og itself once the command line has said so
