@@ -42,5 +42,5 @@ target_link_libraries(og_app PRIVATE PkgConfig::GLFW PkgConfig::IMGUI PkgConfig:
 target_compile_definitions(og_app PRIVATE OG_FONT_FILE="${OG_FONT_FILE}")
 file(GLOB_RECURSE og_imgui_backends CONFIGURE_DEPENDS app/third_party/imgui_backends/*.cpp)
 set_source_files_properties(${og_imgui_backends} PROPERTIES COMPILE_OPTIONS -w)
-set_source_files_properties(app/scene_loader.cpp app/texture_map_file.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(app/scene_loader.cpp app/scene_worker.cpp app/texture_map_file.cpp PROPERTIES COMPILE_DEFINITIONS
   "OG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";OG_BINARY_DIR=\"${PROJECT_BINARY_DIR}\";OG_CXX_COMPILER=\"${CMAKE_CXX_COMPILER}\"")

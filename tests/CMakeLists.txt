@@ -33,3 +33,4 @@ og_test_folder(render og_render)
 find_package(ZLIB REQUIRED)
 target_link_libraries(og_render_tests PRIVATE ZLIB::ZLIB)  # reading compressed PDF streams
 og_test_folder(app og_app)
+add_subdirectory(fuzz)  # the fuzz harnesses replaying their corpora (libFuzzer runs: scripts/fuzz)

@@ -233,8 +233,7 @@ int PrintFrame(const std::string& scene_name, int k, const std::string& keys, co
   runner->SetKeys(script);
   runner->SetImageSize(image.width, image.height);
   runner->Start();
-  std::printf("%s
-", FrameToJson(runner->DrawFrame(k)).c_str());
+  std::printf("%s\n", FrameToJson(runner->DrawFrame(k)).c_str());
   return 0;
 }
 

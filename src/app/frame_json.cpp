@@ -76,7 +76,8 @@ std::string FrameToJson(const Frame& frame, int indent) {
   }
   json j = {{"frame", frame.number}, {"view", ViewJson(frame.view)}, {"background", frame.background.Hex()},
             {"size", json::array({frame.width, frame.height})}, {"items", items}};
-  return j.dump(indent);
+  // Text of a scene may hold any bytes: invalid UTF-8 becomes U+FFFD, as the renderers draw it.
+  return j.dump(indent, ' ', false, json::error_handler_t::replace);
 }
 
 }  // namespace og
