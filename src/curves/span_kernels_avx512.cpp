@@ -7,8 +7,12 @@
 
 #include "og/core/real.h"
 
+#if defined(__clang__)  // clang ignores GCC's target pragma; its own applies to every function
+#pragma clang attribute push(__attribute__((target("avx512f,avx2,fma"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx2,fma")
+#endif
 #define OG_SPAN_KERNEL_LANES
 #include "span_kernel.h"
 
@@ -36,7 +40,11 @@ const KernelTable& Avx512Kernels() {
 }
 
 }  // namespace og::curves::detail
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 #else
 #include "span_kernel.h"
 namespace og::curves::detail {

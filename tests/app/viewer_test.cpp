@@ -465,7 +465,15 @@ class ViewerXvfb : public ::testing::Test {
                                       {"OG_VIEWER_STATUS_FILE", (folder_ / "status.txt").string()}},
                                   folder_, folder_ / "og.log");
   }
-  std::string X(const std::string& command) { return Shell("timeout 15 env " + screen_.Env() + " " + command + " 2>&1"); }
+  std::string X(const std::string& command, int seconds = 15) {
+    return Shell("timeout " + std::to_string(seconds) + " env " + screen_.Env() + " " + command + " 2>&1");
+  }
+  // The window's id once it shows: a user's scene is compiled first, which takes a while on a
+  // busy machine.
+  std::string FindWindow() {
+    const std::string found = X("xdotool search --sync --name 'opengeom'", 90);
+    return found.substr(0, found.find('\n'));
+  }
   void Key(const std::string& keys) { X("xdotool key --window " + window_ + " " + keys); }
   std::string Status() { return Slurp(folder_ / "status.txt"); }
   int FrameInStatus() {
@@ -536,8 +544,7 @@ int ChangedPixels(const Pixels& a, const Pixels& b, const Area& area) {
 TEST_F(ViewerXvfb, RunsCircumference) {
   const auto start = Clock::now();
   StartOg("circumference");
-  window_ = X("xdotool search --sync --name 'opengeom'");
-  window_ = window_.substr(0, window_.find('\n'));
+  window_ = FindWindow();
   ASSERT_FALSE(window_.empty()) << Log();
   ASSERT_TRUE(std::all_of(window_.begin(), window_.end(), ::isdigit)) << window_ << Log();
   EXPECT_NE(X("xdotool getwindowname " + window_).find("opengeom \xE2\x80\x94 circumference"), std::string::npos);
@@ -613,8 +620,7 @@ TEST_F(ViewerXvfb, MissingModelIsShownAndTheWindowStaysUsable) {
                           "void Scene::Init( ) { D.ReadNewMember( \"no_such_model.obj\" ); }\n"
                           "void Scene::Draw( ) { D.Shade( ); }\n";
   StartOg(scene.string());
-  window_ = X("xdotool search --sync --name 'opengeom'");
-  window_ = window_.substr(0, window_.find('\n'));
+  window_ = FindWindow();
   ASSERT_FALSE(window_.empty()) << Log();
   X("xdotool windowfocus --sync " + window_);
   ASSERT_TRUE(StatusHas("error: missing_model.cpp: Scene::Init in frame 1: Cad3Data::ReadNewMember: cannot find the model file 'no_such_model.obj'", 30))
@@ -640,8 +646,7 @@ TEST_F(ViewerXvfb, ACrashingSceneLeavesTheWindowAndItsLastPicture) {
                           "void Scene::Animate( ) { }\nvoid Scene::CleanUp( ) { }\n"
                           "void Projection::Def( ) { if ( VeryFirstTime( ) ) xyCoordinates( -12.0, 12.0, -8.0, 8.0 ); }\n";
   StartOg(scene.string());
-  window_ = X("xdotool search --sync --name 'opengeom'");
-  window_ = window_.substr(0, window_.find('\n'));
+  window_ = FindWindow();
   ASSERT_FALSE(window_.empty()) << Log();
   X("xdotool windowfocus --sync " + window_);
   ASSERT_TRUE(StatusHas("late_crash | 2D | frame 1 |", 30)) << Log();
