@@ -39,6 +39,7 @@ if(OG_OCC_FOUND)
 endif()
 og_test_folder(kinematics og_geometry)
 og_test_folder(solids og_solids)
+og_test_folder(geometry og_geometry)  # the whole layer: near-degenerate constructions of every class
 og_test_folder(projective og_geometry)
 og_test_folder(descriptive og_geometry)
 og_test_folder(surfaces og_geometry)
@@ -59,3 +60,5 @@ endif()
 # The interactive gallery page in headless Chromium: no console errors, search, loops, 3D viewers.
 add_test(NAME gallery_browser COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-gallery-browser ${PROJECT_BINARY_DIR})
 set_tests_properties(gallery_browser PROPERTIES LABELS browser TIMEOUT 300)
+
+add_subdirectory(fuzz)  # the fuzz harnesses replaying their corpora (libFuzzer runs: scripts/fuzz)

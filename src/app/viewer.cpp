@@ -82,7 +82,7 @@ bool DisplayAvailable() {
 }
 
 struct Viewer::Impl {
-  explicit Impl(const SceneInfo& scene);
+  Impl(const SceneInfo& scene, const SceneLimits& limits);
   void Run();
 
  private:
@@ -114,6 +114,7 @@ struct Viewer::Impl {
   void ShowSource();
   ViewerUiState UiState() const;
 
+  SceneLimits limits_;
   ViewerWindow window_;
   ViewerCanvas canvas_;  // after the window: its GL objects need the context
   ViewerBars bars_;
@@ -132,8 +133,9 @@ struct Viewer::Impl {
   std::string message_;
 };
 
-Viewer::Impl::Impl(const SceneInfo& scene)
-    : window_(WindowSize().width, WindowSize().height, Title(scene)), gallery_(SceneRegistry::Instance().Sorted()) {
+Viewer::Impl::Impl(const SceneInfo& scene, const SceneLimits& limits)
+    : limits_(limits), window_(WindowSize().width, WindowSize().height, Title(scene)),
+      gallery_(SceneRegistry::Instance().Sorted()) {
   int x = 0, y = 0;
   if (std::sscanf(Settings::Current().window_position.c_str(), "%d , %d", &x, &y) == 2) window_.SetPosition(x, y);
   Open(scene);
@@ -313,7 +315,7 @@ void Viewer::Impl::PublishStatus() {
 
 void Viewer::Impl::Open(const SceneInfo& scene) {
   scene_.reset();  // the old scene's CleanUp runs before the new one's Init
-  scene_ = std::make_unique<ViewerScene>(scene);
+  scene_ = std::make_unique<ViewerScene>(scene, limits_);
   scene_->SetImageSize(image_width_, image_height_);
   index_ = IndexOf(gallery_, scene.name);
   animating_ = rotating_ = false;
@@ -442,7 +444,7 @@ void Viewer::Impl::ShowSource() {
   dialogs_.ShowSource(file, ReadText(file));
 }
 
-Viewer::Viewer(const SceneInfo& scene) : impl_(std::make_unique<Impl>(scene)) {}
+Viewer::Viewer(const SceneInfo& scene, const SceneLimits& limits) : impl_(std::make_unique<Impl>(scene, limits)) {}
 Viewer::~Viewer() = default;
 void Viewer::Run() { impl_->Run(); }
 

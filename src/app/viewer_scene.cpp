@@ -2,39 +2,36 @@
 
 #include <exception>
 
-#include "og/app/scene_state.h"
 #include "og/app/settings.h"
 
 namespace og {
 
-ViewerScene::ViewerScene(const SceneInfo& info) : runner_(info) {}
+ViewerScene::ViewerScene(const SceneInfo& info, const SceneLimits& limits) : runner_(OpenScene(info, limits)) {}
 
 // Runs a scene phase with the pending key; an error pauses the scene with its message.
 template <class F>
 bool ViewerScene::Guard(F&& f) {
   if (Failed()) return false;
-  SceneState& state = CurrentSceneState();
-  state.key_pressed = pending_key_;
+  runner_->PressKey(pending_key_);
   pending_key_ = 0;
   try {
     f();
   } catch (const std::exception& e) {
-    error_ = e.what();  // the runner has put the scene's name in front
+    error_ = e.what();  // the host has put the scene's name in front
   }
-  state.key_pressed = 0;
+  runner_->PressKey(0);
   return !Failed();
 }
 
 void ViewerScene::DrawWithView() {
-  SceneState& state = CurrentSceneState();
   // Projection::Def sets the view only the first time: afterwards the viewer's copy (which the
   // user may have turned or zoomed) is what the scene keeps drawing with.
-  if (has_view_) state.view = view_;
-  runner_.Draw();
-  runner_.SwapFrame(frame_);
+  if (has_view_) runner_->UseView(view_);
+  runner_->Draw();
+  runner_->SwapFrame(frame_);
   scene_light_ = frame_.light;
   if (light_) frame_.light = *light_;
-  view_ = state.view;  // a scene that sets its view in every frame still wins
+  view_ = runner_->SceneView();  // a scene that sets its view in every frame still wins
   has_view_ = true;
   ++revision_;
 }
@@ -44,7 +41,7 @@ bool ViewerScene::Restart() {
   has_view_ = false;
   light_.reset();
   return Guard([&] {
-    runner_.Start();
+    runner_->Start();
     DrawWithView();
   });
 }
@@ -55,7 +52,7 @@ bool ViewerScene::Redraw() {
 
 bool ViewerScene::Step() {
   return Guard([&] {
-    runner_.Advance();
+    runner_->Advance();
     DrawWithView();
   });
 }
@@ -66,7 +63,12 @@ void ViewerScene::SetView(const View& view) {
 }
 
 bool ViewerScene::SetImageSize(int width, int height) {
-  runner_.SetImageSize(width, height);
+  try {
+    runner_->SetImageSize(width, height);
+  } catch (const std::exception& e) {
+    if (error_.empty()) error_ = e.what();  // a worker found gone: shown as any error of the scene
+    return false;
+  }
   return frame_.uses_size && (frame_.width != width || frame_.height != height);
 }
 
@@ -82,8 +84,8 @@ void ViewerScene::ResetLight() {
   ++revision_;
 }
 
-int ViewerScene::FrameNum() const { return runner_.FrameNum(); }
+int ViewerScene::FrameNum() const { return runner_->FrameNum(); }
 // og.ini's allow_restart makes every scene restartable, as if it called AllowRestart( ).
-bool ViewerScene::AllowsRestart() const { return CurrentSceneState().allow_restart || Settings::Current().allow_restart; }
+bool ViewerScene::AllowsRestart() const { return runner_->AllowsRestart() || Settings::Current().allow_restart; }
 
 }  // namespace og

@@ -17,6 +17,9 @@ struct SceneInfo {
   void (*cleanup)() = nullptr;
   void (*projection)() = nullptr;
   std::string description;  // one line from the registry, e.g. "the angle at the periphery stays constant"
+  // A user's scene file compiled into a shared object: it runs in a worker process, which loads
+  // it (the functions above stay null in og itself).
+  std::string library;
 };
 
 }  // namespace og
