@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "og/app/gallery_page.h"
+#include "og/app/scene_host.h"
 #include "og/app/scene_loader.h"
 #include "og/app/scene_registry.h"
 #include "og/app/video_writer.h"
@@ -38,6 +40,13 @@ void Render(const SceneInfo& scene, const OutputFormat& format, ImageSize size, 
   job.Run();
 }
 
+// A 3D scene whose first frame draws nothing (the template minimal3d) has no model to show.
+bool DrawsSomething(const SceneInfo& scene) {
+  const std::unique_ptr<SceneHost> host = OpenScene(scene);
+  host->Start();
+  return !host->DrawFrame(1).items.empty();
+}
+
 // The pictures, then the loop and the model: when only these fail the card keeps its pictures
 // and `problems` says what is missing.
 GalleryCard RenderCard(const SceneInfo& scene, const fs::path& folder, const GalleryOptions& o, bool loops,
@@ -58,7 +67,7 @@ GalleryCard RenderCard(const SceneInfo& scene, const fs::path& folder, const Gal
       Render(scene, OutputFormat::Mp4, o.loop_size, std::min(scene.frames, o.loop_frames), folder / (scene.name + ".mp4"));
       card.loop = scene.name + ".mp4";
     }
-    if (const std::string model = GalleryModelFormat(); scene.is3d && !model.empty()) {
+    if (const std::string model = GalleryModelFormat(); scene.is3d && !model.empty() && DrawsSomething(scene)) {
       Render(scene, OutputFormat{model}, o.size, 1, folder / (scene.name + "." + model));
       card.model = scene.name + "." + model;
     }
