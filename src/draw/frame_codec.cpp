@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "og/core/error.h"
+#include "og/draw/shape.h"
 
 namespace og {
 
@@ -16,16 +17,18 @@ static_assert(sizeof(Color) == 20 && sizeof(Style) == 32, "update frame_codec.cp
 static_assert(sizeof(Window2d) == 32 && sizeof(Camera) == 120 && sizeof(View) == 160,
               "update frame_codec.cpp for the new field of the view");
 static_assert(sizeof(Polyline) == 64 && sizeof(FilledPolygon) == 56 && sizeof(CircleArc) == 80 && sizeof(Text) == 96 &&
-                  sizeof(Mesh) == 112 && sizeof(PixelImage) == 88,
+                  sizeof(Mesh) == 152 && sizeof(PixelImage) == 88,
               "update frame_codec.cpp for the new field of a primitive");
 static_assert(std::variant_size_v<Primitive> == 6, "update frame_codec.cpp for the new kind of primitive");
+static_assert(std::variant_size_v<decltype(Shape::form)> == 6 && sizeof(Shape) == sizeof(Shape::form) + sizeof(Mat4),
+              "update frame_codec.cpp for the new kind or field of a shape");
 static_assert(sizeof(Frame) == 312, "update frame_codec.cpp for the new field of Frame");
 static_assert(std::is_trivially_copyable_v<P3d> && sizeof(P3d) == 3 * sizeof(Real));
 
 namespace {
 
 constexpr std::uint32_t kMagic = 0x4f474652;  // "OGFR"
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;
 
 [[noreturn]] void Malformed(const std::string& why) { throw Error("malformed frame: " + why); }
 
@@ -133,13 +136,107 @@ void WriteItem(ByteWriter& out, const Text& t) {
   out.Put(static_cast<std::uint8_t>(t.align));
 }
 
+// Colours one by one, not as bytes: their flag `none` must come back 0 or 1.
+void WriteColors(ByteWriter& out, const std::vector<Color>& colors) {
+  out.Put<std::uint64_t>(colors.size());
+  for (const Color& c : colors) WriteColor(out, c);
+}
+
+void ReadColors(ByteReader& in, std::vector<Color>& colors) {
+  const std::uint64_t n = in.Get<std::uint64_t>();
+  if (n > in.Left() / 17) Malformed("a mesh of " + std::to_string(n) + " colours is longer than the bytes left");
+  colors.resize(static_cast<std::size_t>(n));
+  for (Color& c : colors) c = ReadColor(in);
+}
+
+void WriteShapeForm(ByteWriter& out, const SphereShape& f) {
+  WriteP3d(out, f.center);
+  out.Put(f.radius);
+}
+void WriteShapeForm(ByteWriter& out, const TorusShape& f) {
+  out.Put(f.major);
+  out.Put(f.minor);
+}
+void WriteShapeForm(ByteWriter& out, const ConeShape& f) {
+  out.Put(f.base_radius);
+  out.Put(f.top_radius);
+  out.Put(f.height);
+  out.Put<std::uint8_t>(f.capped);
+}
+void WriteShapeForm(ByteWriter& out, const BoxShape& f) {
+  WriteP3d(out, f.min);
+  WriteP3d(out, f.max);
+}
+void WriteShapeForm(ByteWriter& out, const RevolutionShape& f) { WriteArray(out, f.meridian); }
+void WriteShapeForm(ByteWriter& out, const BezierPatchShape& f) {
+  for (const P3d& b : f.control) WriteP3d(out, b);
+}
+
+// A mesh's shape: 0 for none, else 1 + the kind, its numbers and the matrix to the world.
+void WriteShape(ByteWriter& out, const std::shared_ptr<const Shape>& shape) {
+  if (!shape) {
+    out.Put<std::uint8_t>(0);
+    return;
+  }
+  out.Put<std::uint8_t>(static_cast<std::uint8_t>(1 + shape->form.index()));
+  std::visit([&](const auto& form) { WriteShapeForm(out, form); }, shape->form);
+  for (const auto& row : shape->to_world.m)
+    for (const Real x : row) out.Put(x);
+}
+
+std::shared_ptr<const Shape> ReadShape(ByteReader& in) {
+  const auto kind = in.Get<std::uint8_t>();
+  if (kind == 0) return nullptr;
+  auto shape = std::make_shared<Shape>();
+  switch (kind - 1) {
+    case 0: shape->form = SphereShape{ReadP3d(in), in.Get<Real>()}; break;
+    case 1: {
+      const Real major = in.Get<Real>();
+      shape->form = TorusShape{major, in.Get<Real>()};
+      break;
+    }
+    case 2: {
+      ConeShape cone;
+      cone.base_radius = in.Get<Real>();
+      cone.top_radius = in.Get<Real>();
+      cone.height = in.Get<Real>();
+      cone.capped = in.GetBool();
+      shape->form = cone;
+      break;
+    }
+    case 3: {
+      const P3d min = ReadP3d(in);
+      shape->form = BoxShape{min, ReadP3d(in)};
+      break;
+    }
+    case 4: {
+      RevolutionShape revolution;
+      ReadArray(in, revolution.meridian);
+      shape->form = std::move(revolution);
+      break;
+    }
+    case 5: {
+      BezierPatchShape patch;
+      for (P3d& b : patch.control) b = ReadP3d(in);
+      shape->form = patch;
+      break;
+    }
+    default: Malformed("a shape of kind " + std::to_string(kind));
+  }
+  for (auto& row : shape->to_world.m)
+    for (Real& x : row) x = in.Get<Real>();
+  return shape;
+}
+
 void WriteItem(ByteWriter& out, const Mesh& m) {
   out.Put(Tag::Mesh);
   WriteStyle(out, m.style);
   out.Put<std::uint8_t>(m.reflecting);
   WriteArray(out, m.vertices);
   WriteArray(out, m.normals);
+  WriteColors(out, m.colors);
   WriteArray(out, m.indices);
+  WriteShape(out, m.shape);
 }
 
 void WriteItem(ByteWriter& out, const PixelImage& image) {
@@ -213,7 +310,9 @@ void ReadItem(ByteReader& in, Frame& frame) {
       m.reflecting = in.GetBool();
       ReadArray(in, m.vertices);
       ReadArray(in, m.normals);
+      ReadColors(in, m.colors);
       ReadArray(in, m.indices);
+      m.shape = ReadShape(in);
       if (!m.normals.empty() && m.normals.size() != m.vertices.size()) Malformed("a mesh with normals not one a vertex");
       if (m.indices.size() % 3 != 0) Malformed("a mesh whose indices are not three a triangle");
       for (const std::uint32_t i : m.indices)

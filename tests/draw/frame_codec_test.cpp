@@ -12,6 +12,7 @@
 #include "og/core/error.h"
 #include "og/draw/frame.h"
 #include "og/draw/frame_codec.h"
+#include "og/draw/shape.h"
 
 namespace og {
 namespace {
@@ -53,8 +54,15 @@ Frame Sample() {
   m.vertices = {P3d(0, 0, 0), P3d(1, 0, 0), P3d(0, 1, 0), P3d(0, 0, 1)};
   m.normals = {V3d(0, 0, 1), V3d(0, 0, 1), V3d(0, 0, 1), V3d(1, 0, 0)};
   m.indices = {0, 1, 2, 0, 2, 3};
+  m.colors = {Color(1, 0, 0), Color(0, 1, 0), Color(0, 0, 1), Color(0.5f, 0.5f, 0.5f, 0.25f)};
   m.reflecting = true;
   m.style = s;
+  auto patch = std::make_shared<Shape>();
+  BezierPatchShape control;
+  for (int k = 0; k < 16; ++k) control.control[k] = P3d(k % 4, k / 4, 0.125 * k);
+  patch->form = control;
+  patch->to_world = Mat4::Translation(V3d(1, 2, 3));
+  m.shape = patch;
   f.SetEssential(true);
   f.Add(m);
   f.SetEssential(false);
@@ -114,7 +122,12 @@ TEST(FrameCodec, EveryItemComesBackAsItWent) {
   EXPECT_EQ(Item<Mesh>(b, 4).vertices, Item<Mesh>(a, 4).vertices);
   EXPECT_EQ(Item<Mesh>(b, 4).normals, Item<Mesh>(a, 4).normals);
   EXPECT_EQ(Item<Mesh>(b, 4).indices, Item<Mesh>(a, 4).indices);
+  EXPECT_EQ(Item<Mesh>(b, 4).colors, Item<Mesh>(a, 4).colors);
   EXPECT_TRUE(Item<Mesh>(b, 4).reflecting);
+  ASSERT_TRUE(Item<Mesh>(b, 4).shape);
+  EXPECT_EQ(std::get<BezierPatchShape>(Item<Mesh>(b, 4).shape->form).control,
+            std::get<BezierPatchShape>(Item<Mesh>(a, 4).shape->form).control);
+  EXPECT_EQ(Item<Mesh>(b, 4).shape->to_world.m, Item<Mesh>(a, 4).shape->to_world.m);
   EXPECT_TRUE(Item<Polyline>(b, 5).style.color.none);
   const PixelImage& image = Item<PixelImage>(b, 6);
   EXPECT_EQ(image.width, 3);
