@@ -57,19 +57,28 @@ TEST(FailedWrite, LeavesTheOldVideoOrNone) {
 TEST(FailedWrite, TheGalleryLeavesOnlyWholeFiles) {
   const fs::path folder = TempFolder("full_gallery");
   std::ofstream(folder / "index.html") << kOld;
-  const Result r = OgLimited("gallery --size 96x64 --out '" + folder.string() + "'");
+  // Fourteen 2D scenes without video loops: enough for the limit to cut some files and not others.
+  const Result r = OgLimited(
+      "gallery --size 96x64 --loop-frames 0 --scenes circumcircle,circumference,minimal2d,paramcurve2d,quadratrix,"
+      "get_evolute,get_pedal,get_orthonomic,get_anti_pedal,get_offset,pencil_of_circles,confocal_conics,cassini,"
+      "koch_curve --out '" + folder.string() + "'");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("og: error: "), std::string::npos);
   int pictures = 0;
   for (const auto& entry : fs::directory_iterator(folder)) {
     const std::string name = entry.path().filename().string();
     ASSERT_NE(name[0], '.') << "a temporary file is left: " << name;
+    if (entry.is_directory()) continue;  // three/: the copied three.js
     const std::string text = Slurp(entry.path());
     if (name.ends_with(".png")) {
       EXPECT_NO_THROW(ReadPng(entry.path().string())) << name;
       ++pictures;
     } else if (name.ends_with(".svg")) {
       EXPECT_TRUE(text.ends_with("</svg>\n")) << name;
+    } else if (name == "gallery.css") {
+      EXPECT_TRUE(text.ends_with(".failed { color: #a00; }\n")) << "gallery.css is cut";
+    } else if (name == "gallery.js") {
+      EXPECT_TRUE(text.ends_with("})();\n")) << "gallery.js is cut";
     } else if (name == "index.html") {
       EXPECT_TRUE(text == kOld || text.ends_with("</html>\n")) << "index.html is cut";
     } else {
