@@ -15,8 +15,8 @@ std::string Num(Real x) {
   return s.str();
 }
 
-// The non-zero basis functions N_{r−p} … N_r of degree p at u and their derivatives up to nd
-// (The NURBS Book, A2.3): ders[j*(p+1) + i] is the j-th derivative of N_{r−p+i}.
+}  // namespace
+
 void BasisDerivatives(const std::vector<Real>& t, int r, int p, Real u, int nd, std::vector<Real>& ders) {
   const int w = p + 1;
   // Scratch kept per thread: single-point derivatives allocate nothing after the first call.
@@ -73,8 +73,7 @@ void BasisDerivatives(const std::vector<Real>& t, int r, int p, Real u, int nd, 
   }
 }
 
-// The span r in [k − 1, n] with t_r ≤ u < t_{r+1}, non-empty; the last one for u at the right end.
-int SpanOf(const std::vector<Real>& t, int k, int n, Real u) {
+int KnotSpan(const std::vector<Real>& t, int k, int n, Real u) {
   const auto first = t.begin() + (k - 1), last = t.begin() + (n + 2);
   int r = static_cast<int>(std::upper_bound(first, last, u) - t.begin()) - 1;
   r = std::clamp(r, k - 1, n);
@@ -83,11 +82,7 @@ int SpanOf(const std::vector<Real>& t, int k, int n, Real u) {
   return r;
 }
 
-}  // namespace
-
-template <int D>
-void BSplineCore<D>::Def(const std::string& name, int order, std::vector<Real> knots, std::vector<H> points) {
-  const int n_points = static_cast<int>(points.size());
+void CheckKnots(const std::string& name, int order, const std::vector<Real>& knots, int n_points) {
   if (order < 1) throw Error(name + ": the order must be at least 1, got " + std::to_string(order));
   if (n_points < order)
     throw Error(name + ": a spline of order " + std::to_string(order) + " needs at least " + std::to_string(order) +
@@ -101,10 +96,6 @@ void BSplineCore<D>::Def(const std::string& name, int order, std::vector<Real> k
       throw Error(name + ": the knots must not decrease, but knot " + std::to_string(i) + " = " + Num(knots[i]) +
                   " < knot " + std::to_string(i - 1) + " = " + Num(knots[i - 1]));
   }
-  for (int i = 0; i < n_points; ++i)
-    for (int c = 0; c < D; ++c)
-      if (!std::isfinite(points[static_cast<std::size_t>(i)][c]))
-        throw Error(name + ": control point " + std::to_string(i) + " is not finite");
   if (!(knots[static_cast<std::size_t>(order - 1)] < knots[static_cast<std::size_t>(n_points)]))
     throw Error(name + ": the domain [t_" + std::to_string(order - 1) + ", t_" + std::to_string(n_points) +
                 "] is empty; the knots there must differ");
@@ -112,6 +103,16 @@ void BSplineCore<D>::Def(const std::string& name, int order, std::vector<Real> k
     if (order > 1 && knots[i] == knots[i + static_cast<std::size_t>(order)])
       throw Error(name + ": knot " + Num(knots[i]) + " occurs more than " + std::to_string(order) +
                   " times (the order)");
+}
+
+template <int D>
+void BSplineCore<D>::Def(const std::string& name, int order, std::vector<Real> knots, std::vector<H> points) {
+  const int n_points = static_cast<int>(points.size());
+  CheckKnots(name, order, knots, n_points);
+  for (int i = 0; i < n_points; ++i)
+    for (int c = 0; c < D; ++c)
+      if (!std::isfinite(points[static_cast<std::size_t>(i)][c]))
+        throw Error(name + ": control point " + std::to_string(i) + " is not finite");
   name_ = name;
   k_ = order;
   t_ = std::move(knots);
@@ -137,7 +138,7 @@ void BSplineCore<D>::CheckDomain(Real u) const {
 
 template <int D>
 int BSplineCore<D>::FindSpan(Real u) const {
-  return SpanOf(t_, k_, PointNum() - 1, u);
+  return KnotSpan(t_, k_, PointNum() - 1, u);
 }
 
 template <int D>
@@ -397,7 +398,7 @@ std::vector<HPoint<D>> InterpolationPoints(const std::string& name, const std::v
   auto A = [&](int i, int j) -> Real& { return band[static_cast<std::size_t>(i * w + (j - i + p))]; };
   std::vector<Real> ders;
   for (int i = 0; i < m; ++i) {
-    const int r = SpanOf(knots, order, m - 1, params[i]);
+    const int r = KnotSpan(knots, order, m - 1, params[i]);
     BasisDerivatives(knots, r, p, params[i], 0, ders);
     for (int q = 0; q <= p; ++q) {
       const int j = r - p + q;
@@ -429,6 +430,8 @@ std::vector<HPoint<D>> InterpolationPoints(const std::string& name, const std::v
 template std::vector<Real> ChordLengthParameters<2>(const std::vector<HPoint<2>>&);
 template std::vector<Real> ChordLengthParameters<3>(const std::vector<HPoint<3>>&);
 template std::vector<HPoint<2>> InterpolationPoints<2>(const std::string&, const std::vector<HPoint<2>>&,
+                                                       const std::vector<Real>&, const std::vector<Real>&, int);
+template std::vector<HPoint<4>> InterpolationPoints<4>(const std::string&, const std::vector<HPoint<4>>&,
                                                        const std::vector<Real>&, const std::vector<Real>&, int);
 template std::vector<HPoint<3>> InterpolationPoints<3>(const std::string&, const std::vector<HPoint<3>>&,
                                                        const std::vector<Real>&, const std::vector<Real>&, int);

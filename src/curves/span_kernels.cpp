@@ -39,6 +39,14 @@ void EvaluatePolynomialDerivative(const Real* coef, int degree, Real center, con
   Table().derivative[detail::KindIndex(D, Rational)](coef, degree, center, u, m, out);
 }
 
+template <int D, bool Rational>
+void EvaluatePolynomialNormals(const Real* coef, const Real* coef_u, int degree, Real center, const Real* v, int m,
+                               Real* points, Real* normals) {
+  Table().normals[Rational ? 1 : 0](coef, coef_u, degree, center, v, m, points, normals);
+}
+
+template void EvaluatePolynomialNormals<3, false>(const Real*, const Real*, int, Real, const Real*, int, Real*, Real*);
+template void EvaluatePolynomialNormals<4, true>(const Real*, const Real*, int, Real, const Real*, int, Real*, Real*);
 template void EvaluatePolynomialDerivative<2, false>(const Real*, int, Real, const Real*, int, Real*);
 template void EvaluatePolynomialDerivative<3, false>(const Real*, int, Real, const Real*, int, Real*);
 template void EvaluatePolynomialDerivative<3, true>(const Real*, int, Real, const Real*, int, Real*);

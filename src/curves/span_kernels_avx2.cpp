@@ -26,6 +26,8 @@ struct Avx2 {
   static V Mul(V a, V b) { return _mm256_mul_pd(a, b); }
   static V Div(V a, V b) { return _mm256_div_pd(a, b); }
   static V Fma(V a, V b, V c) { return _mm256_fmadd_pd(a, b, c); }
+  static V Sqrt(V a) { return _mm256_sqrt_pd(a); }
+  static V Max(V a, V b) { return _mm256_max_pd(a, b); }
   static void Store(V v, Real* p) { _mm256_store_pd(p, v); }
 };
 }  // namespace

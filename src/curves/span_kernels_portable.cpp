@@ -1,4 +1,6 @@
 // The batch kernel in plain C++, one parameter at a time (any processor).
+#include <cmath>
+
 #define OG_SPAN_KERNEL_LANES
 #include "span_kernel.h"
 
@@ -16,6 +18,8 @@ struct Scalar {
   static V Mul(V a, V b) { return a * b; }
   static V Div(V a, V b) { return a / b; }
   static V Fma(V a, V b, V c) { return a * b + c; }
+  static V Sqrt(V a) { return std::sqrt(a); }
+  static V Max(V a, V b) { return a > b ? a : b; }
   static void Store(V v, Real* p) { *p = v; }
 };
 }  // namespace

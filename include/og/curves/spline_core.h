@@ -15,6 +15,18 @@ namespace og::curves {
 template <int D>
 using HPoint = std::array<Real, D>;
 
+// The non-zero basis functions N_{r−p} … N_r of degree p at u and their derivatives up to nd
+// (The NURBS Book, A2.3): ders[j·(p + 1) + i] is the j-th derivative of N_{r−p+i}. Any real u
+// is allowed: outside [t_r, t_{r+1}] it continues the span's polynomials.
+void BasisDerivatives(const std::vector<Real>& t, int r, int p, Real u, int nd, std::vector<Real>& ders);
+// The span r in [k − 1, n] with t_r ≤ u < t_{r+1}, non-empty, of a spline of order k with control
+// points 0 … n; the last non-empty one for u at (or beyond) the right end, the first before the left.
+int KnotSpan(const std::vector<Real>& t, int k, int n, Real u);
+// The rules a knot vector of n_points control points and order k obeys (order ≥ 1, at least k
+// points, n + k + 1 knots, finite and non-decreasing, at most k equal, a domain of positive
+// length); og::Error starting with `name` otherwise.
+void CheckKnots(const std::string& name, int order, const std::vector<Real>& knots, int n_points);
+
 // A Bézier curve of degree n = b.size( ) − 1 over [0, 1]; any real u is allowed (enlarging).
 template <int D>
 class BezierCore {
@@ -101,6 +113,13 @@ void EvaluatePolynomial(const Real* coef, int degree, Real center, const Real* u
 // Its first derivative (of the projected curve when rational), D or D − 1 reals a point.
 template <int D, bool Rational>
 void EvaluatePolynomialDerivative(const Real* coef, int degree, Real center, const Real* u, int m, Real* out);
+// Points and unit normals along one parameter line u = const of a tensor-product surface: coef
+// is the line's polynomial in v (the points), coef_u that of the u-derivative, both D-tuples
+// (homogeneous when rational; D = 3 integral or 4 rational). points and normals get 3 reals a
+// point; the normal is S_u × S_v normalised, or zero where that vanishes.
+template <int D, bool Rational>
+void EvaluatePolynomialNormals(const Real* coef, const Real* coef_u, int degree, Real center, const Real* v, int m,
+                               Real* points, Real* normals);
 // The same on the grid u_i = u0 + (i0 + i)·h, i = 0 … m − 1.
 template <int D, bool Rational>
 void EvaluatePolynomialGrid(const Real* coef, int degree, Real center, Real u0, Real h, long i0, int m,
