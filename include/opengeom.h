@@ -70,6 +70,11 @@
 // splines: Bézier, rational Bézier, NUBS and NURBS in the plane and in space
 #include "og/curves/b_spline_curve.h"
 #include "og/curves/bezier_curve.h"
+// free-form surfaces and sweeps: Bézier, rational Bézier, NUBS and NURBS surfaces, path surfaces, pipes
+#include "og/freeform/b_spline_surface.h"
+#include "og/freeform/bezier_surface.h"
+#include "og/freeform/path_surface.h"
+#include "og/freeform/tube_surface.h"
 // kinematics
 #include "og/kinematics/equiangular_spiral.h"
 #include "og/kinematics/four_bar_linkage.h"

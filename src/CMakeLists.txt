@@ -15,7 +15,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fractals.cmake)
 og_layer(draw draw/*.cpp)
 target_link_libraries(og_draw PUBLIC og_core)
 
-og_layer(geometry geo2d/*.cpp geo3d/*.cpp canvas/*.cpp curves/*.cpp kinematics/*.cpp)
+og_layer(geometry geo2d/*.cpp geo3d/*.cpp canvas/*.cpp curves/*.cpp freeform/*.cpp kinematics/*.cpp)
 target_link_libraries(og_geometry PUBLIC og_draw)
 # The spline batch kernels choose their instruction set with og_fractals' processor check.
 target_link_libraries(og_geometry PRIVATE og_fractals)

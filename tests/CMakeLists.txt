@@ -27,6 +27,8 @@ og_test_folder(canvas og_geometry)
 og_test_folder(geo3d og_geometry)
 og_test_folder(curves og_geometry)
 target_link_libraries(og_curves_tests PRIVATE og_occ)  # the differential test against OpenCASCADE
+og_test_folder(freeform og_geometry)
+target_link_libraries(og_freeform_tests PRIVATE og_occ)  # surfaces against OpenCASCADE too
 og_test_folder(kinematics og_geometry)
 og_test_folder(render og_render)
 find_package(ZLIB REQUIRED)

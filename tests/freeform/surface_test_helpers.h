@@ -1,0 +1,87 @@
+// Seeded random nets, weights and knot vectors, and numerical derivatives for the surface tests.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "og/core/ridders.h"
+#include "og/freeform/spline_surface.h"
+
+namespace og {
+
+// The norm Ridders' extrapolation measures vectors with (found by argument-dependent lookup).
+inline Real Norm(const V3d& v) { return v.Length(); }
+
+}  // namespace og
+
+namespace og::test {
+
+inline freeform::Net RandomNet(std::mt19937_64& rng, int rows, int cols, Real spread = 10) {
+  std::uniform_real_distribution<Real> x(-spread, spread);
+  freeform::Net net(static_cast<std::size_t>(rows));
+  for (auto& row : net)
+    for (int j = 0; j < cols; ++j) row.emplace_back(x(rng), x(rng), x(rng));
+  return net;
+}
+
+inline freeform::NetWeights RandomWeights(std::mt19937_64& rng, int rows, int cols, Real lo = 0.5, Real hi = 2) {
+  std::uniform_real_distribution<Real> x(lo, hi);
+  freeform::NetWeights w(static_cast<std::size_t>(rows));
+  for (auto& row : w)
+    for (int j = 0; j < cols; ++j) row.push_back(x(rng));
+  return w;
+}
+
+// A random non-decreasing knot vector of `count` knots for the degree: interior knots at most
+// `degree` times, the ends at most degree + 1 times (OpenCASCADE's rules too), clamped or not.
+inline std::vector<Real> RandomKnots(std::mt19937_64& rng, int count, int degree, bool clamped) {
+  std::uniform_real_distribution<Real> unit(0, 1);
+  for (;;) {
+    std::vector<Real> t;
+    Real x = unit(rng) - 0.5;
+    for (int i = 0; i < count; ++i) {
+      if (t.empty() || unit(rng) > 0.2) x += 0.05 + unit(rng);
+      t.push_back(x);
+    }
+    if (clamped)
+      for (int i = 0; i <= degree; ++i) {
+        t[i] = t[degree];
+        t[count - 1 - i] = t[count - 1 - degree];
+      }
+    bool ok = t[count - 1 - degree] > t[degree];
+    for (int i = 0; i < count && ok; ++i) {
+      const long m = std::count(t.begin(), t.end(), t[i]);
+      const bool end = t[i] == t.front() || t[i] == t.back();
+      ok = m <= (end ? degree + 1 : degree);
+    }
+    if (ok) return t;
+  }
+}
+
+inline Real NetScale(const freeform::Net& net) {
+  Real s = 1;
+  for (const auto& row : net)
+    for (const P3d& p : row) s = std::max(s, p.ToVector().Length());
+  return s;
+}
+
+// Ridders' extrapolation of central differences of SurfacePoint in u and in v.
+inline void NumericalFirst(ParamSurface& s, Real u, Real v, V3d& su, V3d& sv, Real h) {
+  su = RiddersLimit<V3d>([&](Real d) { return (s.SurfacePoint(u + d, v) - s.SurfacePoint(u - d, v)) / (2 * d); }, h);
+  sv = RiddersLimit<V3d>([&](Real d) { return (s.SurfacePoint(u, v + d) - s.SurfacePoint(u, v - d)) / (2 * d); }, h);
+}
+
+// The second derivatives as differences of the exact first ones.
+inline void NumericalSecond(ParamSurface& s, Real u, Real v, V3d& suu, V3d& suv, V3d& svv, Real h) {
+  auto first = [&](Real a, Real b, bool in_u) {
+    V3d x, y;
+    s.FirstDerivatives(a, b, x, y);
+    return in_u ? x : y;
+  };
+  suu = RiddersLimit<V3d>([&](Real d) { return (first(u + d, v, true) - first(u - d, v, true)) / (2 * d); }, h);
+  suv = RiddersLimit<V3d>([&](Real d) { return (first(u + d, v, false) - first(u - d, v, false)) / (2 * d); }, h);
+  svv = RiddersLimit<V3d>([&](Real d) { return (first(u, v + d, false) - first(u, v - d, false)) / (2 * d); }, h);
+}
+
+}  // namespace og::test
