@@ -15,3 +15,10 @@ foreach(layer IN ITEMS og_app og_render og_geometry og_draw og_fractals og_core)
 endforeach()
 target_link_options(og_bench PRIVATE "LINKER:--whole-archive" ${og_bench_archives} "LINKER:--no-whole-archive")
 set_target_properties(og_bench PROPERTIES ENABLE_EXPORTS ON)
+# The surface benchmark runs once in the test suite, ours beside OpenCASCADE's, so that CI builds
+# and runs it; the figures are in bench/README.md (no timing is asserted).
+if(OG_BUILD_TESTS)
+  add_test(NAME og_bench_surfaces COMMAND og_bench --benchmark_min_time=0.01
+    "--benchmark_filter=Og_Grid/rational:1/normals:1/threads:1|Occ_SurfaceAdaptor_D1Normals/rational:1/threads:1")
+  set_tests_properties(og_bench_surfaces PROPERTIES LABELS bench TIMEOUT 120)
+endif()
