@@ -30,7 +30,13 @@ target_link_libraries(og_curves_tests PRIVATE og_occ)  # the differential test a
 og_test_folder(freeform og_geometry)
 target_link_libraries(og_freeform_tests PRIVATE og_occ)  # surfaces against OpenCASCADE too
 og_test_folder(kinematics og_geometry)
+og_test_folder(solids og_solids)
+og_test_folder(projective og_geometry)
+og_test_folder(descriptive og_geometry)
+og_test_folder(surfaces og_geometry)
 og_test_folder(render og_render)
 find_package(ZLIB REQUIRED)
 target_link_libraries(og_render_tests PRIVATE ZLIB::ZLIB)  # reading compressed PDF streams
+# Reading the mesh files back: assimp, and tinygltf (header only, with nlohmann-json) for glTF.
+target_link_libraries(og_render_tests PRIVATE PkgConfig::ASSIMP nlohmann_json::nlohmann_json)
 og_test_folder(app og_app)

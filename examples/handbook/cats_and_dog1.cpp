@@ -9,6 +9,8 @@ P2d Dog, Cat1, Cat2, M1, M2;
 Real VelCat1, VelCat2, VelDog;  // degrees a frame about M1, M2; the dog's step
 PathCurve2d DogPath, Cat1Path, Cat2Path;
 TextureMap DogMap, CatMap;
+Circ2d Run1, Run2;  // the circles the cats run on
+Real Xmin, Xmax, Ymin, Ymax;  // the window: the cats' circles and the dog's start, with room
 Rect2d DogRect, Cat1Rect, Cat2Rect;
 const Real DogW = 2.6, DogH = 1.95, CatW = 1.8, CatH = 1.8;
 
@@ -18,11 +20,15 @@ void Scene::Init( )
   rnd.Def( -6, 6 );
   M1.Def( rnd( ), 0.6 * rnd( ) );
   M2.Def( rnd( ), 0.6 * rnd( ) );
-  RandNum rad( 1.5, 4.5 ), phi( 0, 360 ), vel( 0.8, 2.5 ), sign( -1, 1 );
+  RandNum rad( 1.5, 4.5 ), phi( 0, 360 ), vel( 0.8, 1.6 ), sign( -1, 1 );
   Cat1 = M1 + rad( ) * V2d( 1, 0 ).Rotate( phi( ) );
   Cat2 = M2 + rad( ) * V2d( 1, 0 ).Rotate( phi( ) );
+  // the characteristic VelCat1 : VelCat2 of the trochoid: random, but never near 1 : 1, where
+  // the midpoint of the cats would only turn on a circle
+  RandNum pick( 0, 6 );
+  const Real ratio[6] = { 2, 3, -2, -3, 1.5, -1.5 };
   VelCat1 = vel( ) * ( sign( ) < 0 ? -1 : 1 );
-  VelCat2 = vel( ) * ( sign( ) < 0 ? -1 : 1 );
+  VelCat2 = VelCat1 * ratio[ (int) pick( ) ];
   RandNum dog_pos( -10, 10 ), dog_vel( 0.06, 0.2 );
   Dog.Def( dog_pos( ), 0.8 * dog_pos( ) );
   VelDog = dog_vel( );
@@ -39,11 +45,22 @@ void Scene::Init( )
   Cat1Rect.Translate( Cat1.x - 0.5 * CatW, Cat1.y );
   Cat2Rect.Def( NoColor, CatW, CatH );
   Cat2Rect.Translate( Cat2.x - 0.5 * CatW, Cat2.y );
+  // the window holds this chase, not every possible one: the cats' circles, the dog's start
+  // (the dog only comes closer), room for the pictures above the points and for the caption
+  const Real r1 = Cat1.Distance( M1 ), r2 = Cat2.Distance( M2 );
+  Run1.Def( LightBlue, M1, r1 );
+  Run2.Def( LightGreen, M2, r2 );
+  Xmin = fmin( fmin( M1.x - r1, M2.x - r2 ), Dog.x ) - 1.5;
+  Xmax = fmax( fmax( M1.x + r1, M2.x + r2 ), Dog.x ) + 1.5;
+  Ymin = fmin( fmin( M1.y - r1, M2.y - r2 ), Dog.y ) - 0.8;
+  Ymax = fmax( fmax( M1.y + r1, M2.y + r2 ), Dog.y ) + 3.2;
   AllowRestart( );
 }
 
 void Scene::Draw( )
 {
+  Run1.Draw( THIN );
+  Run2.Draw( THIN );
   Cat1Path.Draw( THIN );
   Cat2Path.Draw( THIN );
   DogPath.Draw( MEDIUM );
@@ -55,7 +72,7 @@ void Scene::Draw( )
   Cat1Rect.ShadeWithTexture( CatMap );
   Cat2Rect.ShadeWithTexture( CatMap );
   DogRect.ShadeWithTexture( DogMap );
-  PrintString( Black, -12.5, 9.0, "the dog runs towards both cats (seed %llu)", (unsigned long long) RandomSeed( ) );
+  PrintString( Black, Xmin + 0.3, Ymax - 0.6, "the dog runs towards both cats (seed %llu)", (unsigned long long) RandomSeed( ) );
 }
 
 void Scene::Animate( )
@@ -92,6 +109,6 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    xyCoordinates( -13.0, 13.0, -9.0, 9.5 );
+    xyCoordinates( Xmin, Xmax, Ymin, Ymax );
   }
 }

@@ -10,8 +10,10 @@
 namespace og {
 
 void ParamSurface::Def(const Color& col, int n1, int n2, Real a1, Real a2, Real b1, Real b2) {
-  if (n1 < 2 || n2 < 2) throw Error("ParamSurface::Def: at least 2 × 2 grid points are needed");
-  if (!(a1 < a2) || !(b1 < b2)) throw Error("ParamSurface::Def: the parameter intervals need u1 < u2 and v1 < v2");
+  if (n1 < 2 || n2 < 2) throw Error(Name() + "::Def: at least 2 × 2 grid points are needed");
+  if (!(a1 < a2) || !(b1 < b2))
+    throw Error(Name() + "::Def: the parameter intervals must not be empty or reversed (u1 < u2 and v1 < v2), got [" +
+                std::to_string(a1) + ", " + std::to_string(a2) + "] × [" + std::to_string(b1) + ", " + std::to_string(b2) + "]");
   color_ = col;
   n1_ = n1;
   n2_ = n2;
@@ -56,6 +58,18 @@ P3d ParamSurface::Point(Real u, Real v) { return Place(SurfacePoint(u, v)); }
 
 V3d ParamSurface::Normal(Real u, Real v) { return PlaceNormal(NormalVector(u, v)); }
 
+Mat4 ParamSurface::Placement() const {
+  Mat4 m = Mat4::Identity();
+  if (!placed_) return m;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m.m[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = placement_(r, c);
+  }
+  m.m[0][3] = shift_.x;
+  m.m[1][3] = shift_.y;
+  m.m[2][3] = shift_.z;
+  return m;
+}
+
 P3d ParamSurface::Place(const P3d& p) const { return placed_ ? placement_ * p + shift_ : p; }
 
 V3d ParamSurface::PlaceNormal(const V3d& n) const {
@@ -66,28 +80,6 @@ V3d ParamSurface::PlaceNormal(const V3d& n) const {
   const Real det = c0 * (c1 ^ c2);
   const V3d w = n.x * (c1 ^ c2) + n.y * (c2 ^ c0) + n.z * (c0 ^ c1);
   return w.Length() > 0 ? (det < 0 ? -1.0 : 1.0) * w.Normalized() : V3d(0, 0, 0);
-}
-
-V3d ParamSurface::NormalVector(Real u, Real v) {
-  V3d su, sv;
-  FirstDerivatives(u, v, su, sv);
-  const V3d n = su ^ sv;
-  return n.Length() > 0 ? n.Normalized() : V3d(0, 0, 0);
-}
-
-void ParamSurface::FirstDerivatives(Real u, Real v, V3d& su, V3d& sv) {
-  const Real hu = 1e-5 * (u2 - u1), hv = 1e-5 * (v2 - v1);
-  su = (SurfacePoint(u + hu, v) - SurfacePoint(u - hu, v)) / (2 * hu);
-  sv = (SurfacePoint(u, v + hv) - SurfacePoint(u, v - hv)) / (2 * hv);
-}
-
-void ParamSurface::SecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv) {
-  const Real hu = 1e-4 * (u2 - u1), hv = 1e-4 * (v2 - v1);
-  const P3d p = SurfacePoint(u, v);
-  suu = ((SurfacePoint(u + hu, v) - p) + (SurfacePoint(u - hu, v) - p)) / (hu * hu);
-  svv = ((SurfacePoint(u, v + hv) - p) + (SurfacePoint(u, v - hv) - p)) / (hv * hv);
-  suv = ((SurfacePoint(u + hu, v + hv) - SurfacePoint(u + hu, v - hv)) -
-         (SurfacePoint(u - hu, v + hv) - SurfacePoint(u - hu, v - hv))) / (4 * hu * hv);
 }
 
 void ParamSurface::GridPoints(std::span<const Real> us, std::span<const Real> vs, P3d* points, V3d* normals) {
@@ -121,6 +113,12 @@ void ParamSurface::Shade(ShadeMode mode, Reflection reflection) {
     for (int j = 0; j + 1 < n2_; ++j) {
       const auto a = static_cast<std::uint32_t>(i * n2_ + j), b = a + static_cast<std::uint32_t>(n2_);
       mesh.indices.insert(mesh.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
+    }
+  // A flat-shaded surface shows its facets on purpose: only smooth ones become exact objects.
+  if (mode == SMOOTH)
+    if (std::optional<Shape> shape = NativeShape()) {
+      shape->to_world = Placement() * shape->to_world;
+      mesh.shape = std::make_shared<const Shape>(std::move(*shape));
     }
   CurrentFrame().items.push_back(std::move(mesh));
 }

@@ -11,6 +11,7 @@
 #include "og/core/p2d.h"
 #include "og/core/p3d.h"
 #include "og/draw/point_buffers.h"
+#include "og/draw/shape.h"
 #include "og/draw/style.h"
 #include "og/draw/view.h"
 
@@ -53,12 +54,18 @@ struct Text {
 };
 
 // A triangle mesh in space; one normal a vertex (smooth) or empty (flat, computed by the renderer).
+// Colours: one a vertex (their red, green and blue; the style's alpha is the opacity), or empty
+// for the style's colour everywhere.
 struct Mesh {
   std::vector<P3d> vertices;
   std::vector<V3d> normals;
+  std::vector<Color> colors;
   std::vector<std::uint32_t> indices;  // three a triangle
   bool reflecting = false;             // specular highlight
   Style style;
+  // What the triangles approximate, where the object that recorded them knows (a sphere, a
+  // cylinder, …): backends with native objects draw that instead. Shared, so frames copy cheaply.
+  std::shared_ptr<const Shape> shape;
 };
 
 // An RGBA8 picture on the world rectangle [x1, x2] × [y1, y2] of the plane z = 0 (in 3D frames
