@@ -10,11 +10,6 @@ namespace og::freeform {
 
 namespace {
 
-template <bool Rational>
-std::string Name() {
-  return Rational ? "NURBS_Surf" : "NUBS_Surf";
-}
-
 // The knots of class C^continuity for pnum points in one direction, as the curves' second
 // definition makes them: k-fold end knots when open; when closed, the first continuity + 1
 // points repeated (count of them in all) over uniform knots.
@@ -77,8 +72,7 @@ void BSplineSurf<Rational>::Finish(const std::string& name, const Color& col, in
                                    std::vector<Real> knots_u, std::vector<Real> knots_v, int rows, int cols,
                                    std::vector<H> net) {
   this->core_.Def(name, order_u, order_v, std::move(knots_u), std::move(knots_v), rows, cols, std::move(net));
-  this->name_ = Name<Rational>();
-  this->core_.SetName(this->name_);
+  this->core_.SetName(this->Name());
   ParamSurface::Def(col, n1, n2, this->core_.LoU(), this->core_.HiU(), this->core_.LoV(), this->core_.HiV());
   this->Changed();
 }
@@ -86,7 +80,7 @@ void BSplineSurf<Rational>::Finish(const std::string& name, const Color& col, in
 template <bool Rational>
 void BSplineSurf<Rational>::Def(const Color& col, int n1, int n2, const std::vector<Real>& knots_u,
                                 const std::vector<Real>& knots_v, const Net& net, const NetWeights& weights) {
-  const std::string name = Name<Rational>() + "::Def";
+  const std::string name = this->Name() + "::Def";
   int rows = 0, cols = 0;
   auto h = this->Homogeneous(name, net, weights, rows, cols);
   auto need_more = [&](const char* dir, int points, std::size_t knots) {
@@ -123,7 +117,7 @@ void BSplineSurf<Rational>::Def(const Color& col, int n1, int n2, int knum1, con
 template <bool Rational>
 void BSplineSurf<Rational>::Def(const Color& col, int n1, int n2, const Net& net, const NetWeights& weights,
                                 int continuity_u, int continuity_v, bool closed_u, bool closed_v) {
-  const std::string name = Name<Rational>() + "::Def";
+  const std::string name = this->Name() + "::Def";
   if (continuity_u < 0 || continuity_v < 0)
     throw Error(name + ": the continuity classes must be ≥ 0, got " + std::to_string(continuity_u) + " and " +
                 std::to_string(continuity_v));
@@ -157,7 +151,7 @@ void BSplineSurf<Rational>::Def(const Color& col, int n1, int n2, const Net& net
 template <bool Rational>
 void BSplineSurf<Rational>::DefInterpolating(const Color& col, int n1, int n2, const Net& data, int continuity_u,
                                              int continuity_v, ParameterChoice choice) {
-  const std::string name = Name<Rational>() + "::DefInterpolating";
+  const std::string name = this->Name() + "::DefInterpolating";
   if (continuity_u < 0 || continuity_v < 0)
     throw Error(name + ": the continuity classes must be ≥ 0, got " + std::to_string(continuity_u) + " and " +
                 std::to_string(continuity_v));
@@ -200,7 +194,7 @@ void BSplineSurf<Rational>::DefInterpolating(const Color& col, int n1, int n2, c
 template <bool Rational>
 Real BSplineSurf<Rational>::GetInterpolationParameterU(int i) const {
   if (i < 0 || i >= static_cast<int>(params_u_.size()))
-    throw Error(Name<Rational>() + "::GetInterpolationParameterU: index " + std::to_string(i) + " is not in 0 … " +
+    throw Error(this->Name() + "::GetInterpolationParameterU: index " + std::to_string(i) + " is not in 0 … " +
                 std::to_string(static_cast<int>(params_u_.size()) - 1) + " (an interpolating or lofted surface)");
   return params_u_[static_cast<std::size_t>(i)];
 }
@@ -208,7 +202,7 @@ Real BSplineSurf<Rational>::GetInterpolationParameterU(int i) const {
 template <bool Rational>
 Real BSplineSurf<Rational>::GetInterpolationParameterV(int j) const {
   if (j < 0 || j >= static_cast<int>(params_v_.size()))
-    throw Error(Name<Rational>() + "::GetInterpolationParameterV: index " + std::to_string(j) + " is not in 0 … " +
+    throw Error(this->Name() + "::GetInterpolationParameterV: index " + std::to_string(j) + " is not in 0 … " +
                 std::to_string(static_cast<int>(params_v_.size()) - 1) + " (an interpolating surface)");
   return params_v_[static_cast<std::size_t>(j)];
 }
@@ -253,7 +247,7 @@ void BSplineSurf<Rational>::DefLoft(const Color& col, int n1, int n2, const std:
 template <bool Rational>
 void BSplineSurf<Rational>::Loft(const Color& col, int n1, int n2, std::vector<Section> sections, int continuity,
                                  ParameterChoice choice) {
-  const std::string name = Name<Rational>() + "::DefLoft";
+  const std::string name = this->Name() + "::DefLoft";
   const int count = static_cast<int>(sections.size());
   if (count < 2) throw Error(name + ": lofting needs at least 2 section curves, got " + std::to_string(count));
   if (continuity < 0) throw Error(name + ": the continuity class must be ≥ 0, got " + std::to_string(continuity));
@@ -356,7 +350,7 @@ void BSplineSurf<Rational>::DefExtrusion(const Color& col, int n1, int n2, const
 
 template <bool Rational>
 void BSplineSurf<Rational>::Extrude(const Color& col, int n1, int n2, const Section& profile, const V3d& d) {
-  const std::string name = Name<Rational>() + "::DefExtrusion";
+  const std::string name = this->Name() + "::DefExtrusion";
   if (profile.points.empty()) throw Error(name + ": the profile curve is not defined");
   if (!(d.Length() > 0) || !std::isfinite(d.Length()))
     throw Error(name + ": the direction of extrusion must be a finite non-zero vector");
@@ -402,7 +396,7 @@ void BSplineSurf<Rational>::Revolve(const Color& col, int n1, int n2, const Sect
                                     Real angle)
   requires Rational
 {
-  const std::string name = Name<Rational>() + "::DefRevolution";
+  const std::string name = this->Name() + "::DefRevolution";
   if (meridian.points.empty()) throw Error(name + ": the meridian curve is not defined");
   if (!(angle > 0 && angle <= 360))
     throw Error(name + ": the angle of revolution must lie in (0°, 360°], got " + std::to_string(angle));
@@ -451,7 +445,7 @@ void BSplineSurf<Rational>::DefTorus(const Color& col, int n1, int n2, const P3d
   requires Rational
 {
   if (!(r > 0) || !(R > r) || !std::isfinite(R))
-    throw Error(Name<Rational>() + "::DefTorus: the radii need 0 < r < R, got R = " + std::to_string(R) + ", r = " +
+    throw Error(this->Name() + "::DefTorus: the radii need 0 < r < R, got R = " + std::to_string(R) + ", r = " +
                 std::to_string(r));
   // The meridian circle about (R, 0, 0) in the xz-plane, counter-clockwise from its outer point:
   // nine points, the corners of its square with weight √2/2, knots in quarters.
@@ -473,7 +467,7 @@ void BSplineSurf<Rational>::DefSphere(const Color& col, int n1, int n2, const P3
   requires Rational
 {
   if (!(radius > 0) || !std::isfinite(radius))
-    throw Error(Name<Rational>() + "::DefSphere: the radius must be positive, got " + std::to_string(radius));
+    throw Error(this->Name() + "::DefSphere: the radius must be positive, got " + std::to_string(radius));
   // The meridian half circle from the south pole through (r, 0, 0) to the north pole.
   const Real s = std::sqrt(0.5);
   const Real x[5] = {0, 1, 1, 1, 0}, z[5] = {-1, -1, 0, 1, 1};
@@ -507,7 +501,7 @@ void BSplineSurf<Rational>::InsertKnotV(Real v) {
 template <bool Rational>
 Real BSplineSurf<Rational>::GetKnotU(int i) const {
   if (i < 0 || i >= GetKnotNumU())
-    throw Error(Name<Rational>() + "::GetKnotU: index " + std::to_string(i) + " is not in 0 … " +
+    throw Error(this->Name() + "::GetKnotU: index " + std::to_string(i) + " is not in 0 … " +
                 std::to_string(GetKnotNumU() - 1));
   return this->core_.KnotsU()[static_cast<std::size_t>(i)];
 }
@@ -515,7 +509,7 @@ Real BSplineSurf<Rational>::GetKnotU(int i) const {
 template <bool Rational>
 Real BSplineSurf<Rational>::GetKnotV(int j) const {
   if (j < 0 || j >= GetKnotNumV())
-    throw Error(Name<Rational>() + "::GetKnotV: index " + std::to_string(j) + " is not in 0 … " +
+    throw Error(this->Name() + "::GetKnotV: index " + std::to_string(j) + " is not in 0 … " +
                 std::to_string(GetKnotNumV() - 1));
   return this->core_.KnotsV()[static_cast<std::size_t>(j)];
 }

@@ -9,11 +9,6 @@ namespace og::freeform {
 
 namespace {
 
-template <bool Rational>
-std::string Name() {
-  return Rational ? "RatBezierSurface" : "BezierSurface";
-}
-
 // The knots of a Bézier patch of `count` points in one direction: count-fold 0 and 1.
 std::vector<Real> BezierKnots(int count) {
   std::vector<Real> t(static_cast<std::size_t>(2 * count), 0);
@@ -25,16 +20,15 @@ std::vector<Real> BezierKnots(int count) {
 
 template <bool Rational>
 void BezierSurf<Rational>::Redefine(int rows, int cols, std::vector<H> net) {
-  this->core_.Def(this->name_ + "::Def", rows, cols, BezierKnots(rows), BezierKnots(cols), rows, cols, std::move(net));
+  this->core_.Def(this->Name() + "::Def", rows, cols, BezierKnots(rows), BezierKnots(cols), rows, cols, std::move(net));
   this->core_.SetUnbounded(true);
-  this->core_.SetName(this->name_);
+  this->core_.SetName(this->Name());
   this->Changed();
 }
 
 template <bool Rational>
 void BezierSurf<Rational>::Def(const Color& col, int n1, int n2, const Net& net, const NetWeights& weights) {
-  this->name_ = Name<Rational>();
-  const std::string name = this->name_ + "::Def";
+  const std::string name = this->Name() + "::Def";
   int rows = 0, cols = 0;
   auto h = this->Homogeneous(name, net, weights, rows, cols);
   if (rows < 2 || cols < 2)
@@ -102,7 +96,7 @@ void BezierSurf<Rational>::ForEachLine(bool columns, F change) {
 template <bool Rational>
 void BezierSurf<Rational>::SplitU(Real u, bool second_half) {
   this->CheckDefined("SplitU");
-  if (!std::isfinite(u)) throw Error(this->name_ + "::SplitU: the parameter is not finite");
+  if (!std::isfinite(u)) throw Error(this->Name() + "::SplitU: the parameter is not finite");
   // The curves' Split starts the second half at the old end point; turned back, the patch keeps
   // its orientation (and its normals).
   ForEachLine(true, [&](auto& line) {
@@ -114,7 +108,7 @@ void BezierSurf<Rational>::SplitU(Real u, bool second_half) {
 template <bool Rational>
 void BezierSurf<Rational>::SplitV(Real v, bool second_half) {
   this->CheckDefined("SplitV");
-  if (!std::isfinite(v)) throw Error(this->name_ + "::SplitV: the parameter is not finite");
+  if (!std::isfinite(v)) throw Error(this->Name() + "::SplitV: the parameter is not finite");
   ForEachLine(false, [&](auto& line) {
     line.Split(v, second_half);
     if (second_half) line.Reverse();
@@ -125,7 +119,7 @@ template <bool Rational>
 void BezierSurf<Rational>::ElevateDegreeU(int times) {
   this->CheckDefined("ElevateDegreeU");
   if (times < 0)
-    throw Error(this->name_ + "::ElevateDegreeU: cannot lower the degree (got " + std::to_string(times) + ")");
+    throw Error(this->Name() + "::ElevateDegreeU: cannot lower the degree (got " + std::to_string(times) + ")");
   ForEachLine(true, [&](auto& line) { line.ElevateDegree(times); });
 }
 
@@ -133,7 +127,7 @@ template <bool Rational>
 void BezierSurf<Rational>::ElevateDegreeV(int times) {
   this->CheckDefined("ElevateDegreeV");
   if (times < 0)
-    throw Error(this->name_ + "::ElevateDegreeV: cannot lower the degree (got " + std::to_string(times) + ")");
+    throw Error(this->Name() + "::ElevateDegreeV: cannot lower the degree (got " + std::to_string(times) + ")");
   ForEachLine(false, [&](auto& line) { line.ElevateDegree(times); });
 }
 

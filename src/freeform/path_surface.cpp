@@ -8,7 +8,7 @@
 
 #include "og/core/error.h"
 #include "og/core/ridders.h"
-#include "surface_normal.h"
+#include "og/geo3d/regular_unit_normal.h"
 
 namespace og {
 
@@ -335,27 +335,14 @@ void PathSurface::SecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv
   svv = f.scale * (ddp.x * f.e1 + ddp.y * f.e2 + ddp.z * f.e3);
 }
 
-V3d PathSurface::NormalVector(Real u, Real v) {
-  V3d su, sv, n;
-  FirstDerivatives(u, v, su, sv);
-  if (freeform::RegularNormal(su, sv, n)) return n;
-  V3d suu, suv, svv;
-  SecondDerivatives(u, v, suu, suv, svv);
-  n = freeform::CollapsedNormal(su, sv, suv, u - u1 <= u2 - u ? 1 : -1, v - v1 <= v2 - v ? 1 : -1);
-  if (n.Length() > 0) return n;
-  const Real du = 1e-7 * (u2 - u1) * (u - u1 <= u2 - u ? 1 : -1), dv = 1e-7 * (v2 - v1) * (v - v1 <= v2 - v ? 1 : -1);
-  FirstDerivatives(u + du, v + dv, su, sv);
-  return freeform::RegularNormal(su, sv, n) ? n : V3d(0, 0, 0);
-}
-
-bool PathSurface::IsClosedU() const {
+bool PathSurface::ClosesInU() const {
   if (!profile_ || !path_closed_) return false;
   if (kind_ == Kind::kRevolution) return true;
   const Real turns = twist_ / 360;
   return kind_ == Kind::kPath && end_scale_ == 1 && std::fabs(turns - std::round(turns)) < 1e-12;
 }
 
-bool PathSurface::IsClosedV() const {
+bool PathSurface::ClosesInV() const {
   if (!profile_) return false;
   const P3d a = profile_->CurvePoint(profile_->u1), b = profile_->CurvePoint(profile_->u2);
   const P3d m = profile_->CurvePoint(0.5 * (profile_->u1 + profile_->u2));
@@ -382,17 +369,17 @@ void PathSurface::GridPoints(std::span<const Real> us, std::span<const Real> vs,
       const V3d su = m.d_origin + m.d_scale * l + f.scale * (m.omega ^ l);
       const V3d sv = f.scale * (dp[j].x * f.e1 + dp[j].y * f.e2 + dp[j].z * f.e3);
       V3d n;
-      normals[i * nv + j] = freeform::RegularNormal(su, sv, n) ? n : NormalVector(us[i], vs[j]);
+      normals[i * nv + j] = RegularUnitNormal(su, sv, n) ? n : NormalVector(us[i], vs[j]);
     }
   }
   // A closed sweep's seam, bit for bit, when the grid spans the domain.
   auto at = [](Real x, Real end, Real lo, Real hi) { return std::fabs(x - end) <= 1e-12 * (hi - lo); };
-  if (IsClosedU() && nu > 1 && at(us.front(), u1, u1, u2) && at(us.back(), u2, u1, u2))
+  if (ClosesInU() && nu > 1 && at(us.front(), u1, u1, u2) && at(us.back(), u2, u1, u2))
     for (std::size_t j = 0; j < nv; ++j) {
       points[(nu - 1) * nv + j] = points[j];
       if (normals) normals[(nu - 1) * nv + j] = normals[j];
     }
-  if (IsClosedV() && nv > 1 && at(vs.front(), v1, v1, v2) && at(vs.back(), v2, v1, v2))
+  if (ClosesInV() && nv > 1 && at(vs.front(), v1, v1, v2) && at(vs.back(), v2, v1, v2))
     for (std::size_t i = 0; i < nu; ++i) {
       points[i * nv + nv - 1] = points[i * nv];
       if (normals) normals[i * nv + nv - 1] = normals[i * nv];

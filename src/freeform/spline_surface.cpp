@@ -6,7 +6,6 @@
 #include "og/core/error.h"
 #include "og/draw/frame.h"
 #include "og/geo3d/drawing3d.h"
-#include "surface_normal.h"
 
 namespace og::freeform {
 
@@ -87,14 +86,14 @@ std::vector<typename SplineSurface<Rational>::H> SplineSurface<Rational>::Homoge
 
 template <bool Rational>
 void SplineSurface<Rational>::CheckDefined(const char* what) const {
-  if (core_.Empty()) throw Error(name_ + "::" + what + ": the surface is not defined (call Def first)");
+  if (core_.Empty()) throw Error(Name() + "::" + what + ": the surface is not defined (call Def first)");
 }
 
 template <bool Rational>
 void SplineSurface<Rational>::CheckIndex(int i, int j, const char* what) const {
   CheckDefined(what);
   if (i < 0 || i >= core_.Rows() || j < 0 || j >= core_.Cols())
-    throw Error(name_ + "::" + what + ": index (" + std::to_string(i) + ", " + std::to_string(j) + ") is not in (0 … " +
+    throw Error(Name() + "::" + what + ": index (" + std::to_string(i) + ", " + std::to_string(j) + ") is not in (0 … " +
                 std::to_string(core_.Rows() - 1) + ", 0 … " + std::to_string(core_.Cols() - 1) + ")");
 }
 
@@ -168,7 +167,7 @@ void SplineSurface<Rational>::ProjectedDerivatives(Real u, Real v, int nd, V3d* 
 
 template <bool Rational>
 V3d SplineSurface<Rational>::Derivative(Real u, Real v, int a, int b) {
-  if (a < 0 || b < 0) throw Error(name_ + "::Derivative: the orders must be ≥ 0");
+  if (a < 0 || b < 0) throw Error(Name() + "::Derivative: the orders must be ≥ 0");
   const int nd = a + b;
   std::vector<V3d> out(static_cast<std::size_t>((nd + 1) * (nd + 1)));
   ProjectedDerivatives(u, v, nd, out.data());
@@ -190,23 +189,6 @@ void SplineSurface<Rational>::SecondDerivatives(Real u, Real v, V3d& suu, V3d& s
   suu = d[6];
   suv = d[4];
   svv = d[2];
-}
-
-template <bool Rational>
-V3d SplineSurface<Rational>::NormalVector(Real u, Real v) {
-  V3d d[9];
-  ProjectedDerivatives(u, v, 1, d);
-  V3d n;
-  if (RegularNormal(d[2], d[1], n)) return n;
-  // A collapsed border: the limit through the mixed derivative, from inside the domain.
-  const V3d su = d[2], sv = d[1];
-  ProjectedDerivatives(u, v, 2, d);
-  n = CollapsedNormal(su, sv, d[4], u - u1 <= u2 - u ? 1 : -1, v - v1 <= v2 - v ? 1 : -1);
-  if (n.Length() > 0) return n;
-  // Both derivatives vanish, or are parallel: the normal a little inside the domain.
-  const Real du = 1e-7 * (u2 - u1) * (u - u1 <= u2 - u ? 1 : -1), dv = 1e-7 * (v2 - v1) * (v - v1 <= v2 - v ? 1 : -1);
-  ProjectedDerivatives(u + du, v + dv, 1, d);
-  return RegularNormal(d[2], d[1], n) ? n : V3d(0, 0, 0);
 }
 
 template <bool Rational>
@@ -293,7 +275,7 @@ template <bool Rational>
 void SplineSurface<Rational>::SetControlPoint(int i, int j, const P3d& p) {
   CheckIndex(i, j, "SetControlPoint");
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-    throw Error(name_ + "::SetControlPoint: the point is not finite");
+    throw Error(Name() + "::SetControlPoint: the point is not finite");
   SetNetPoint(i, j, ToH(p, GetWeight(i, j)));
 }
 
@@ -308,10 +290,10 @@ template <bool Rational>
 void SplineSurface<Rational>::SetWeight(int i, int j, Real w) {
   CheckIndex(i, j, "SetWeight");
   if constexpr (!Rational) {
-    throw Error(name_ + "::SetWeight: an integral surface has no weights (use the rational kind)");
+    throw Error(Name() + "::SetWeight: an integral surface has no weights (use the rational kind)");
   } else {
     if (!(w >= 0) || !std::isfinite(w))
-      throw Error(name_ + "::SetWeight: weights must be finite and non-negative, got " + std::to_string(w));
+      throw Error(Name() + "::SetWeight: weights must be finite and non-negative, got " + std::to_string(w));
     SetNetPoint(i, j, ToH(GetControlPoint(i, j), w));
   }
 }

@@ -9,6 +9,7 @@
 #include "og/core/error.h"
 #include "og/core/ridders.h"
 #include "og/geo3d/param_surface.h"
+#include "og/geo3d/regular_unit_normal.h"
 
 namespace og {
 
@@ -140,20 +141,36 @@ void ParamSurface::SecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& sv
   NumericSecondDerivatives(u, v, suu, suv, svv);
 }
 
+bool RegularUnitNormal(const V3d& su, const V3d& sv, V3d& n) {
+  const V3d c = su ^ sv;
+  const Real a = su.Length(), b = sv.Length(), length = c.Length();
+  if (!(length > 1e-10 * a * b) || !(a > 1e-9 * b) || !(b > 1e-9 * a) || !std::isfinite(length)) return false;
+  n = c / length;
+  return true;
+}
+
+// The normalised su × sv; at a singular point (a pole, an apex) its limit from inside the
+// domain, through the mixed second derivative; zero where it has none.
 V3d ParamSurface::NormalVector(Real u, Real v) {
-  V3d su, sv;
+  V3d su, sv, n;
   FirstDerivatives(u, v, su, sv);
-  V3d n = su ^ sv;
+  if (RegularUnitNormal(su, sv, n)) return n;
+  if (!Finite(su) || !Finite(sv)) return V3d(0, 0, 0);
+  // A singular point such as a pole. Where su vanishes along a border v = const, inside the
+  // domain su ≈ δ suv for a step δ into it, so su × sv tends to sign( δ ) suv × sv (and to
+  // sign( δ ) su × suv where sv vanishes): the sign says from which side the domain lies.
+  const Real into_u = u - u1 <= u2 - u ? 1 : -1, into_v = v - v1 <= v2 - v ? 1 : -1;
+  V3d suu, suv, svv;
+  SecondDerivatives(u, v, suu, suv, svv);
   const Real a = su.Length(), b = sv.Length();
-  if (!(n.Length() > 1e-10 * a * b) && Finite(su) && Finite(sv)) {
-    // A singular point such as a pole, where sv (or su) vanishes: nearby su × sv ≈ δ su × suv,
-    // so the normal's limit along u is su × suv (or suv × sv).
-    V3d suu, suv, svv;
-    SecondDerivatives(u, v, suu, suv, svv);
-    n = b <= a ? su ^ suv : suv ^ sv;
-  }
-  const Real length = n.Length();
-  return length > 0 && std::isfinite(length) ? n / length : V3d(0, 0, 0);
+  if (a <= 1e-8 * b) n = into_v * (suv ^ sv);
+  else if (b <= 1e-8 * a) n = into_u * (su ^ suv);
+  else n = V3d(0, 0, 0);
+  Real length = n.Length();
+  if (length > 0 && std::isfinite(length)) return n / length;
+  // Both derivatives vanish, or they are parallel: the normal a little inside the domain.
+  FirstDerivatives(u + 1e-7 * (u2 - u1) * into_u, v + 1e-7 * (v2 - v1) * into_v, su, sv);
+  return RegularUnitNormal(su, sv, n) ? n : V3d(0, 0, 0);
 }
 
 void ParamSurface::PlacedFirstDerivatives(Real u, Real v, V3d& su, V3d& sv) {

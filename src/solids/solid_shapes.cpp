@@ -1,12 +1,9 @@
 // Solids of curved shapes: closed parametrised surfaces, extrusions of closed polygons and curves,
 // solids of revolution — each triangulated to a tolerance and made valid by MakeSolid.
-#include <cxxabi.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <string>
-#include <typeinfo>
 #include <unordered_map>
 
 #include "mesh_kernel.h"
@@ -19,15 +16,6 @@
 namespace og {
 
 namespace {
-
-std::string TypeName(const std::type_info& type) {
-  int status = 0;
-  char* name = abi::__cxa_demangle(type.name(), nullptr, nullptr, &status);
-  std::string s = status == 0 && name ? name : type.name();
-  std::free(name);
-  if (s.rfind("og::", 0) == 0) s.erase(0, 4);
-  return s;
-}
 
 // The tolerance in world units at a point: pixels become lengths with the current view's camera
 // (or the default camera before any Projection::Def), as seen at that point.
@@ -123,7 +111,7 @@ int Steps(Real interval, Real h, Real second, Real length, int at_least) {
 }  // namespace
 
 Solid& Solid::Def(const Color& col, ParamSurface& surface, MeshTolerance tol) {
-  const std::string who = "Solid::Def: the " + TypeName(typeid(surface));
+  const std::string who = "Solid::Def: the " + surface.Name();
   const Real u1 = surface.u1, u2 = surface.u2, v1 = surface.v1, v2 = surface.v2;
   if (!(u1 < u2) || !(v1 < v2)) throw Error(who + " has empty parameter intervals");
   // A first look on a 33 × 33 grid: the size and place of the surface, its second differences.

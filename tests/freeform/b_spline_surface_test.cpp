@@ -168,8 +168,8 @@ TEST(NUBS_Surf, AClosedDefinitionIsPeriodicAndKeepsItsRepeatedPointsTogether) {
   const auto net = test::RandomNet(rng, 5, 4);
   NUBS_Surf s;
   s.Def(Yellow, 20, 20, net, 2, 1, true, false);
-  EXPECT_TRUE(s.IsClosedU());
-  EXPECT_FALSE(s.IsClosedV());
+  EXPECT_TRUE(s.IsClosedInU());
+  EXPECT_FALSE(s.IsClosedInV());
   EXPECT_EQ(s.GetOrderU(), 4);
   EXPECT_EQ(s.GetPointNumU(), 5 + 3);
   const Real period = s.u2 - s.u1;
@@ -203,8 +203,8 @@ TEST(NURBS_Surf, TheTorusLiesOnTheExactTorusWithOutwardNormalsAndAClosedGrid) {
   const Real R = 4, r = 1.5;
   NURBS_Surf t;
   t.DefTorus(Yellow, 61, 31, c, R, r);
-  EXPECT_TRUE(t.IsClosedU());
-  EXPECT_TRUE(t.IsClosedV());
+  EXPECT_TRUE(t.IsClosedInU());
+  EXPECT_TRUE(t.IsClosedInV());
   std::vector<Real> us, vs;
   for (int i = 0; i < 61; ++i) us.push_back(t.u1 + (t.u2 - t.u1) * i / 60);
   for (int j = 0; j < 31; ++j) vs.push_back(t.v1 + (t.v2 - t.v1) * j / 30);
@@ -269,7 +269,7 @@ TEST(NURBS_Surf, RevolutionTurnsEveryMeridianPointAboutTheAxis) {
     P3d end = meridian.CurvePoint(0.4);
     end.Rotate(axis, angle);
     EXPECT_LE(s.SurfacePoint(1, 0.4).Distance(end), 1e-11) << angle;
-    EXPECT_EQ(s.IsClosedU(), angle == 360);
+    EXPECT_EQ(s.IsClosedInU(), angle == 360);
   }
 }
 
@@ -281,7 +281,7 @@ TEST(NUBS_Surf, ExtrusionMovesTheProfileAlongTheDirection) {
   NUBS_Surf s;
   const V3d d(1, 2, 6);
   s.DefExtrusion(Yellow, 10, 30, profile, d);
-  EXPECT_TRUE(s.IsClosedV());
+  EXPECT_TRUE(s.IsClosedInV());
   for (Real u : {0.0, 0.25, 1.0})
     for (Real v : {profile.u1, 0.5 * (profile.u1 + profile.u2), profile.u2})
       EXPECT_LE(s.SurfacePoint(u, v).Distance(profile.CurvePoint(v) + u * d), 1e-12 * 20);

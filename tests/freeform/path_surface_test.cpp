@@ -133,7 +133,7 @@ TEST(PathSurface, AClosedSweepClosesWithItsHolonomySpreadOut) {
   PathSurface s;
   s.Def(Yellow, 200, 30, knot, profile);
   EXPECT_TRUE(s.IsPathClosed());
-  EXPECT_TRUE(s.IsClosedU());
+  EXPECT_TRUE(s.IsClosedInU());
   EXPECT_GT(std::fabs(s.Holonomy()), 1e-2);  // the trefoil's frame comes back turned
   Real worst = 0;
   for (int k = 0; k <= 50; ++k) {
@@ -215,8 +215,8 @@ TEST(PathSurface, ExtrusionAndRevolutionMoveThePlaneProfileRigidly) {
   const V3d d(0.5, 4, 1);
   extrusion.DefExtrusion(Yellow, 10, 30, profile, d);
   revolution.DefRevolution(Yellow, 40, 30, profile, Zaxis, 270);
-  EXPECT_FALSE(revolution.IsClosedU());
-  EXPECT_TRUE(revolution.IsClosedV());
+  EXPECT_FALSE(revolution.IsClosedInU());
+  EXPECT_TRUE(revolution.IsClosedInV());
   for (Real u : {0.0, 0.4, 1.0})
     for (Real v : {0.0, 2.0, 5.0}) {
       EXPECT_LE(extrusion.SurfacePoint(u, v).Distance(profile.CurvePoint(v) + u * d), 1e-13);
@@ -226,7 +226,7 @@ TEST(PathSurface, ExtrusionAndRevolutionMoveThePlaneProfileRigidly) {
     }
   PathSurface full;
   full.DefRevolution(Yellow, 40, 30, profile, Zaxis);
-  EXPECT_TRUE(full.IsClosedU());
+  EXPECT_TRUE(full.IsClosedInU());
 }
 
 TEST(PathSurface, TwistAndScaleTurnAndGrowTheProfileUniformly) {
@@ -242,7 +242,7 @@ TEST(PathSurface, TwistAndScaleTurnAndGrowTheProfileUniformly) {
     EXPECT_NEAR(b.scale, 1 + f, 1e-15);
     EXPECT_NEAR(twisted.SurfacePoint(u, 0).Distance(helix.CurvePoint(u)), 0.6 * (1 + f), 1e-12);
   }
-  EXPECT_FALSE(twisted.IsClosedU());
+  EXPECT_FALSE(twisted.IsClosedInU());
 }
 
 TEST(PathSurface, ExactDerivativesAndTheGridAgreeWithSinglePoints) {

@@ -26,6 +26,9 @@ class BSplineSurf : public SplineSurface<Rational> {
  public:
   using H = typename SplineSurface<Rational>::H;
 
+  // The handbook's class name starts every error (SetName changes it, as for any ParamSurface).
+  BSplineSurf() { this->SetName(Rational ? "NURBS_Surf" : "NUBS_Surf"); }
+
   // The handbook's first method, knots and points: the orders are k_u = knots_u.size( ) − rows
   // and k_v = knots_v.size( ) − columns of the net (and weights for NURBS; empty = all 1).
   // og::Error for a ragged net, too few points for the order, decreasing knots, knots that do

@@ -17,6 +17,9 @@ class BezierSurf : public SplineSurface<Rational> {
  public:
   using H = typename SplineSurface<Rational>::H;
 
+  // The handbook's class name starts every error (SetName changes it, as for any ParamSurface).
+  BezierSurf() { this->SetName(Rational ? "RatBezierSurface" : "BezierSurface"); }
+
   // Colour, the n1 × n2 grid Shade uses (as ParamSurface::Def), and the net of (m + 1) × (n + 1)
   // control points net[i][j], i along u; og::Error for fewer than 2 × 2 points, a ragged net, a
   // point that is not finite, weights of another shape or negative ones.

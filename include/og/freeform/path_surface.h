@@ -59,7 +59,6 @@ class PathSurface : public ParamSurface {
   void FirstDerivatives(Real u, Real v, V3d& su, V3d& sv) override;
   // Exact but for the Frenet frame's rate of torsion, which is extrapolated.
   void SecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv) override;
-  V3d NormalVector(Real u, Real v) override;  // with the limit at collapsed borders (a profile point on the axis)
   // One frame per row of the grid, the profile's points once per column; no allocation per point.
   void GridPoints(std::span<const Real> us, std::span<const Real> vs, P3d* points, V3d* normals) override;
 
@@ -70,10 +69,6 @@ class PathSurface : public ParamSurface {
   // tangent after one round of a closed path, before it is spread over the path; 0 otherwise.
   Real Holonomy() const { return holonomy_; }
   bool IsPathClosed() const { return path_closed_; }
-  // Whether the surface closes: a closed path (with no twist but whole turns, no scale), a
-  // closed profile. A grid over the whole domain then has bit-equal first and last rows (columns).
-  bool IsClosedU() const;
-  bool IsClosedV() const;
   // The smallest radius of curvature of the path at the frames (infinite when it is straight).
   Real MinimalRadiusOfCurvature() const { return min_radius_; }
 
@@ -85,6 +80,11 @@ class PathSurface : public ParamSurface {
   std::shared_ptr<ParamCurve3d> owned_profile_;  // profiles the surface makes itself (polylines, circles)
 
  private:
+  // Whether the sweep closes by its definition (what IsClosedInU and IsClosedInV find on the
+  // surface): a closed path with no twist but whole turns and no scale; a closed profile. A grid
+  // over the whole domain then gets bit-equal first and last rows (columns).
+  bool ClosesInU() const;
+  bool ClosesInV() const;
   struct Motion {
     MovingFrame f;
     V3d d_origin, omega, dd_origin, d_omega;

@@ -27,9 +27,6 @@ class SplineSurface : public ParamSurface {
   // Exact partial derivatives (The NURBS Book A3.6; A4.4 for the rational kinds).
   void FirstDerivatives(Real u, Real v, V3d& su, V3d& sv) override;
   void SecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv) override;
-  // The unit normal S_u × S_v; where it vanishes at a collapsed edge (the pole of a sphere) the
-  // limit from inside the domain, through the mixed derivative.
-  V3d NormalVector(Real u, Real v) override;
   // The exact partial derivative ∂^(a+b) S / ∂u^a ∂v^b (a, b ≥ 0; a = b = 0 is the point).
   V3d Derivative(Real u, Real v, int a, int b);
   // Batch grid (TensorCore::Grid): points and unit normals for Shade and the renderers. A surface
@@ -45,8 +42,6 @@ class SplineSurface : public ParamSurface {
   void SetWeight(int i, int j, Real w);
   Net GetControlNet() const;
   NetWeights GetWeights() const;
-  bool IsClosedU() const { return closed_u_; }
-  bool IsClosedV() const { return closed_v_; }
 
   // The placed net: its rows and columns as polylines, and its points marked.
   void DrawControlNet(const Color& col, ThinOrThick weight) const;
@@ -75,7 +70,6 @@ class SplineSurface : public ParamSurface {
   // Which borders (u = u1, u = u2, v = v1, v = v2) are single points, found when first needed.
   const std::array<bool, 4>& CollapsedBorders();
 
-  std::string name_ = "spline surface";
   TensorCore<kH> core_;
   bool closed_u_ = false, closed_v_ = false;
   // A closed definition (periodic knots) keeps the surface closed through knot insertion; its rows
