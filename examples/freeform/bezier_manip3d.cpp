@@ -58,7 +58,7 @@ void Scene::Draw( )
   Patch.MarkControlPoints( Blue, 0.15, 0.1 );
   P.Mark( Red, 0.3, 0.2 );
 
-  const Real x = -17, y = 9;
+  const Real x = -13, y = 9;
   PrintString( Black, x, y, "Start Animation (Ctrl + 'f'), then manipulate the control points:" );
   PrintString( Green, x, y - 1, "'l', 'r'...x -/+     'f', 'b'...y -/+     'u', 'd'...z +/-" );
   PrintString( Green, x, y - 1.7, "'+', '-'...index     'I', 'i'...double, half increment" );

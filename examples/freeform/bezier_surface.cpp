@@ -35,8 +35,8 @@ void Scene::Draw( )
   Patch.DrawControlNet( Blue, THIN );
   Patch.MarkControlPoints( Blue, 0.15, 0.1 );
   Patch.GetControlPoint( I, J ).Mark( Red, 0.3, 0.2 );
-  PrintString( Black, -16, 9, "bicubic Bezier patch: 4 x 4 control points" );
-  PrintString( Red, -16, 8, "control point (%d, %d) at height %.2f", I, J, Patch.GetControlPoint( I, J ).z );
+  PrintString( Black, -13, 9, "bicubic Bezier patch: 4 x 4 control points" );
+  PrintString( Red, -13, 8, "control point (%d, %d) at height %.2f", I, J, Patch.GetControlPoint( I, J ).z );
 }
 
 void Scene::Animate( )

@@ -41,7 +41,7 @@ void Scene::Draw( )
   // The sections are the parameter lines u = u_k of the loft.
   for ( int k = 0; k < N; k++ )
     Vase.ULine( Red, Vase.GetInterpolationParameterU( k ), VERY_THICK );
-  PrintString( Black, -16, 9, "loft through %d NURBS sections: %d x %d control points", N, Vase.GetPointNumU( ),
+  PrintString( Black, -13, 9, "loft through %d NURBS sections: %d x %d control points", N, Vase.GetPointNumU( ),
                Vase.GetPointNumV( ) );
 }
 

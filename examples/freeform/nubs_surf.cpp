@@ -34,7 +34,7 @@ void Scene::Draw( )
   Surf.Contour( Black, MEDIUM );
   Surf.DrawControlNet( Blue, THIN );
   Surf.MarkControlPoints( Blue, 0.15, 0.1 );
-  PrintString( Black, -16, 9, "NUBS_Surf: orders %d x %d, %d x %d control points, closed in v", Surf.GetOrderU( ),
+  PrintString( Black, -13, 9, "NUBS_Surf: orders %d x %d, %d x %d control points, closed in v", Surf.GetOrderU( ),
                Surf.GetOrderV( ), Surf.GetPointNumU( ), Surf.GetPointNumV( ) );
 }
 

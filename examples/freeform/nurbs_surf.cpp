@@ -29,9 +29,9 @@ void Scene::Draw( )
   Torus.Contour( Black, MEDIUM );
   Torus.DrawControlNet( Blue, THIN );
   Torus.MarkControlPoints( Blue, 0.15, 0.1 );
-  PrintString( Black, -16, 9, "NURBS torus: 9 x 9 control points, weight of the corner points %.3f", Weight( ) );
+  PrintString( Black, -13, 9, "NURBS torus: 9 x 9 control points, weight of the corner points %.3f", Weight( ) );
   if ( fabs( Weight( ) - sqrt( 0.5 ) ) < 0.006 )
-    PrintString( Red, -16, 8, "= sqrt(2)/2: the exact torus" );
+    PrintString( Red, -13, 8, "= sqrt(2)/2: the exact torus" );
 }
 
 void Scene::Animate( )

@@ -70,7 +70,7 @@ void Scene::Draw( )
       if ( d > worst )
         worst = d;
     }
-  PrintString( Black, -14, 8.5, "rational Bezier patch: on the sphere" );
+  PrintString( Black, -13, 8.5, "rational Bezier patch: on the sphere" );
   PrintString( Black, 3, 8.5, "integral, same net: off by up to %.3f", worst );
 }
 

@@ -23,7 +23,7 @@ void Scene::Init( )
       const Real x = 2.0 * i - 6, y = 1.6 * j - 6.4;
       Data[i].push_back( P3d( x, y, 2 * sin( 0.5 * x ) * cos( 0.4 * y ) ) );
     }
-  Height.Def( Data[4][3].z, 0.08, -3, 4, HARMONIC );
+  Height.Def( Data[4][3].z, 0.08, -2.5, 3, HARMONIC );
   Interpolate( );
   AllowRestart( );
 }
@@ -40,7 +40,7 @@ void Scene::Draw( )
   for ( int i = 0; i < Rows; i++ )
     for ( int j = 0; j < Cols; j++ )
       Data[i][j].Mark( i == 4 && j == 3 ? Red : Black, 0.15, 0.1 );
-  PrintString( Black, -16, 9, "C2 surface through %d x %d points (global interpolation)", Rows, Cols );
+  PrintString( Black, -13, 9, "C2 surface through %d x %d points (global interpolation)", Rows, Cols );
 }
 
 void Scene::Animate( )

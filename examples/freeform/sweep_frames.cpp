@@ -1,8 +1,8 @@
 // sweep_frames: an ellipse swept along a helix twice — carried by the Frenet frame (left) and by
 // the rotation-minimizing frame of the double reflection method (right). The Frenet frame turns
 // about the tangent with the helix's torsion, the rotation-minimizing one does not: the lines
-// through the ellipses' vertices (black and dark red) keep facing the axis and away from it on
-// the left, and wind round the tube on the right. The arrows show e1 (red, the ellipse's long axis) and e2 (green) of both frames
+// through the ends of the ellipses' short axes (black and dark red) keep to the top and the
+// bottom of the coil on the left, and wind round the tube on the right. The arrows show e1 (red, the ellipse's long axis) and e2 (green) of both frames
 // at a point running along the paths (sweeps, chapter 3).
 #include "opengeom.h"
 
@@ -59,8 +59,8 @@ void Scene::Init( )
   LeftPath.Def( -5.5 );
   RightPath.Def( 5.5 );
   Profile.Def( 1.2, 0.45 );
-  Frenet.Def( Yellow, 161, 33, LeftPath, Profile, FRENET_FRAME );
-  Rmf.Def( LightBlue, 161, 33, RightPath, Profile, ROTATION_MINIMIZING_FRAME );
+  Frenet.Def( Yellow, 161, 49, LeftPath, Profile, FRENET_FRAME );
+  Rmf.Def( LightBlue, 161, 49, RightPath, Profile, ROTATION_MINIMIZING_FRAME );
   U = 0.3;
   AllowRestart( );
 }
@@ -69,16 +69,16 @@ void Scene::Draw( )
 {
   Frenet.Shade( SMOOTH, REFLECTING );
   Rmf.Shade( SMOOTH, REFLECTING );
-  // The ellipse's two vertices on its long axis (v = 0 and π), carried along.
-  Frenet.VLine( Black, 0, THICK );
-  Rmf.VLine( Black, 0, THICK );
-  Frenet.VLine( DarkRed, PI, THICK );
-  Rmf.VLine( DarkRed, PI, THICK );
+  // The ends of the ellipse's short axis (v = π/2 and 3π/2), carried along.
+  Frenet.VLine( Black, PI / 2, THICK );
+  Rmf.VLine( Black, PI / 2, THICK );
+  Frenet.VLine( DarkRed, 1.5 * PI, THICK );
+  Rmf.VLine( DarkRed, 1.5 * PI, THICK );
   DrawFrame( Frenet, U );
   DrawFrame( Rmf, U );
   StraightLine3d( Gray, P3d( -5.5, 0, -6 ), P3d( -5.5, 0, 6 ), THIN );
   StraightLine3d( Gray, P3d( 5.5, 0, -6 ), P3d( 5.5, 0, 6 ), THIN );
-  PrintString( Black, -15, 9, "Frenet frame" );
+  PrintString( Black, -13, 9, "Frenet frame" );
   PrintString( Black, 4, 9, "rotation-minimizing frame" );
 }
 

@@ -32,7 +32,7 @@ Real U;
 void Scene::Init( )
 {
   Knot.Def( Black, 300, 0, 2 * PI );
-  Tube.Def( Orange, 361, 37, Knot, 0.8 );
+  Tube.Def( Orange, 361, 49, Knot, 0.8 );
   U = 0;
   AllowRestart( );
 }
@@ -41,10 +41,10 @@ void Scene::Draw( )
 {
   Tube.Shade( SMOOTH, REFLECTING );
   for ( int k = 0; k < 4; k++ )
-    Tube.VLine( k % 2 ? DarkGreen : DarkBlue, k * PI / 2, THICK );
+    Tube.VLine( k % 2 ? DarkGreen : DarkBlue, k * PI / 2, MEDIUM );
   Tube.ULine( Black, U, THICK );
-  PrintString( Black, -16, 9, "pipe of radius %.1f round a trefoil knot", Tube.GetRadius( ) );
-  PrintString( Black, -16, 8, "holonomy of the rotation-minimizing frame: %.2f degrees, spread over the knot",
+  PrintString( Black, -13, 9, "pipe of radius %.1f round a trefoil knot", Tube.GetRadius( ) );
+  PrintString( Black, -13, 8, "holonomy of the rotation-minimizing frame: %.2f degrees, spread over the knot",
                Deg( Tube.Holonomy( ) ) );
 }
 

@@ -26,8 +26,9 @@ struct Avx512 {
   static V Mul(V a, V b) { return _mm512_mul_pd(a, b); }
   static V Div(V a, V b) { return _mm512_div_pd(a, b); }
   static V Fma(V a, V b, V c) { return _mm512_fmadd_pd(a, b, c); }
-  static V Sqrt(V a) { return _mm512_sqrt_pd(a); }
-  // The masked form: GCC 12's plain _mm512_max_pd starts from an undefined vector and warns.
+  // The masked forms: GCC 12's plain _mm512_sqrt_pd and _mm512_max_pd start from an undefined
+  // vector and warn that it may be used uninitialized.
+  static V Sqrt(V a) { return _mm512_mask_sqrt_pd(a, 0xFF, a); }
   static V Max(V a, V b) { return _mm512_mask_max_pd(a, 0xFF, a, b); }
   static void Store(V v, Real* p) { _mm512_store_pd(p, v); }
 };

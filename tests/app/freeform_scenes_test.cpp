@@ -76,13 +76,14 @@ TEST(FreeformScenes, ThePipeRoundTheKnotKeepsItsRadius) {
   const auto meshes = Meshes(frame, Orange);
   ASSERT_EQ(meshes.size(), 1u);
   const Mesh& m = *meshes[0];
-  ASSERT_EQ(m.vertices.size(), 361u * 37u);
+  constexpr int kColumns = 49;  // round the tube
+  ASSERT_EQ(m.vertices.size(), 361u * kColumns);
   for (int i = 0; i < 361; ++i) {
     const Real t = 2 * PI * i / 360;
     const P3d c(2 * (std::sin(t) + 2 * std::sin(2 * t)), 2 * (std::cos(t) - 2 * std::cos(2 * t)), -2 * std::sin(3 * t));
-    for (int j = 0; j < 37; ++j) ASSERT_NEAR(m.vertices[i * 37 + j].Distance(c), 0.8, 1e-9) << i << ", " << j;
+    for (int j = 0; j < kColumns; ++j) ASSERT_NEAR(m.vertices[i * kColumns + j].Distance(c), 0.8, 1e-9) << i << ", " << j;
   }
-  for (int j = 0; j < 37; ++j) EXPECT_EQ(m.vertices[j], m.vertices[360 * 37 + j]);  // closed, bit for bit
+  for (int j = 0; j < kColumns; ++j) EXPECT_EQ(m.vertices[j], m.vertices[360 * kColumns + j]);  // closed, bit for bit
 }
 
 TEST(FreeformScenes, TheFrenetFrameFacesTheHelixAxisAndTheRotationMinimizingOneDoesNot) {

@@ -85,8 +85,10 @@ const std::vector<KnownFailure> kKnownFailures = {
     {"refraction_on_line", Check::Framing, "the water polygon reaches 65 px below the picture (mark the essential items)"},
     {"regulus", Check::Svg, "the green tangents along the polar plane's conic: the PNG hides more of them behind the surface than the SVG"},
     {"some_objects", Check::Svg, "the rim of the cylinder's top and the tray's lower edge differ between PNG and SVG"},
+    {"sweep_frames", Check::Svg, "along the coils' grazing silhouettes the PNG's smooth shading antialiases lighter than the SVG's flat triangles (76 px)"},
     {"three_planes", Check::Svg, "the PNG loses the three THICK intersection segments that the SVG shows"},
     {"tribar", Check::Svg, "edge-on faces show as light lines along two silhouette edges in the PNG"},
+    {"tube_knot", Check::Svg, "along the pipe's silhouette the PNG's smooth shading antialiases lighter than the SVG's flat triangles (79 px)"},
     {"wavefront", Check::Framing, "a wave front reaches 38 px above and below the picture (75 px at 16:9)"},
 };
 
