@@ -37,6 +37,10 @@ og_test_folder(curves og_geometry)
 if(OG_OCC_FOUND)
   target_link_libraries(og_curves_tests PRIVATE og_occ)  # the differential test against OpenCASCADE
 endif()
+og_test_folder(freeform og_geometry)
+if(OG_OCC_FOUND)
+  target_link_libraries(og_freeform_tests PRIVATE og_occ)  # surfaces against OpenCASCADE too
+endif()
 og_test_folder(kinematics og_geometry)
 og_test_folder(solids og_solids)
 og_test_folder(geometry og_geometry)  # the whole layer: near-degenerate constructions of every class
