@@ -95,11 +95,12 @@
 #include "og/kinematics/kinematic_map.h"
 #include "og/kinematics/maltese_gear.h"
 #include "og/kinematics/motion2d.h"
-// descriptive geometry: hidden lines, Monge's method, axonometry
+// descriptive geometry: hidden lines, Monge's method, axonometry, shadows
 #include "og/descriptive/axonometry.h"
 #include "og/descriptive/hidden_lines.h"
 #include "og/descriptive/monge_sheet.h"
 #include "og/descriptive/monge_view.h"
+#include "og/descriptive/shadow.h"
 // projective geometry: cross ratio, projectivities, Steiner's conics, collineations, reguli, polarity
 #include "og/projective/collineation2d.h"
 #include "og/projective/complete_quadrangle.h"

@@ -76,6 +76,11 @@ std::string FrameToJson(const Frame& frame, int indent) {
   }
   json j = {{"frame", frame.number}, {"view", ViewJson(frame.view)}, {"background", frame.background.Hex()},
             {"size", json::array({frame.width, frame.height})}, {"items", items}};
+  if (frame.shadows) {  // CastShadows: the light that casts them
+    const ShadowLight light = frame.Light();
+    j["shadows"] = light.central ? json{{"light", "central"}, {"point", {light.position.x, light.position.y, light.position.z}}}
+                                 : json{{"light", "parallel"}, {"direction", {light.direction.x, light.direction.y, light.direction.z}}};
+  }
   return j.dump(indent);
 }
 

@@ -101,7 +101,24 @@ void RotateVertically(Real degrees) {
 void ParallelLight(Real x, Real y, Real z) {
   if (x == 0 && y == 0 && z == 0) throw Error("ParallelLight: the light direction is the zero vector");
   CurrentSceneState().light = V3d(x, y, z);
+  CurrentSceneState().central_light = false;
 }
+
+void PointLight(Real x, Real y, Real z) {
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) throw Error("PointLight: the light point must be finite");
+  SceneState& state = CurrentSceneState();
+  state.central_light = true;
+  state.light_point = P3d(x, y, z);
+  // The direction the viewer turns and LightDirection( ) reads: from the target toward the lamp.
+  const V3d toward = state.light_point - state.view.camera.target;
+  if (toward.Length() > 0) state.light = toward;
+}
+
+void PointLight(const P3d& light_point) { PointLight(light_point.x, light_point.y, light_point.z); }
+
+void CastShadows(bool on_off) { CurrentSceneState().shadows = on_off; }
+
+P3d LightPoint() { return CurrentSceneState().light_point; }
 
 void SetDepthRange(Real min, Real max) {
   if (!(min < max) || !std::isfinite(min) || !std::isfinite(max))

@@ -64,6 +64,9 @@ const Frame& SceneRunner::Draw() {
   ScopedFrame scope(frame_);
   Project();
   frame_.light = state.light;
+  frame_.shadows = state.shadows;
+  frame_.central_light = state.central_light;
+  frame_.light_point = state.light_point;
   frame_.view = state.view;  // known before Draw, so curves can sample to the screen's resolution
   PressScriptedKey();
   Call("Draw", [&] { if (info_.draw) info_.draw(); });

@@ -23,6 +23,12 @@ ScopedFrame::~ScopedFrame() { SetCurrentFrame(previous_); }
 
 namespace og {
 
+ShadowLight Frame::Light() const {
+  if (central_light) return ShadowLight::Central(light_point);
+  const Real length = light.Length();
+  return ShadowLight::Parallel(length > 0 && std::isfinite(length) ? light : V3d(0, 0, 1));
+}
+
 void Frame::Clear() {
   for (Primitive& item : items)
     if (auto* polyline = std::get_if<Polyline>(&item)) buffers.Keep(std::move(polyline->points));

@@ -26,6 +26,12 @@ void RotateVertically(Real degrees);      // the eye up or down about the horizo
 // principal ray, positive toward the eye; throws og::Error unless min < max.
 void SetDepthRange(Real min, Real max);
 void ParallelLight(Real x, Real y, Real z);  // light from the direction (x, y, z)
+void PointLight(Real x, Real y, Real z);     // a central light at the point (x, y, z), until ParallelLight
+void PointLight(const P3d& light_point);
+// Cast shadows (on by default with the argument true): every renderer darkens what the light
+// does not reach — from the scene on, or for the frames drawn while it is on.
+void CastShadows(bool on_off = true);
+P3d LightPoint();                            // the central light's point
 P3d GetPosition();                        // the eye point
 
 // The camera functions as members, callable anywhere (handbook 3.2: TheCamera.ZoomIn( 1.02 )).

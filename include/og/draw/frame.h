@@ -11,6 +11,7 @@
 #include "og/core/p2d.h"
 #include "og/core/p3d.h"
 #include "og/draw/point_buffers.h"
+#include "og/draw/shadow_light.h"
 #include "og/draw/shape.h"
 #include "og/draw/style.h"
 #include "og/draw/view.h"
@@ -104,6 +105,14 @@ class Frame {
   // Set when Draw read that size (PixelCanvas::Fit), so that a new size needs a new Draw.
   bool uses_size = false;
   V3d light{1, 1, 1};  // direction toward the parallel light
+  // CastShadows( true ): the renderers darken what the light does not reach (raster: a shadow
+  // map; vector files: the shadows on planes as polygons). PointLight( P ) makes the light
+  // central, from `light_point`, for the shading as well.
+  bool shadows = false;
+  bool central_light = false;
+  P3d light_point;
+  // The light as the shadows see it: parallel from `light`, or central from `light_point`.
+  ShadowLight Light() const;
   PointBuffers buffers;
 
   void Add(Primitive p) { items.push_back(std::move(p)); }

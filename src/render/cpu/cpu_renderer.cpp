@@ -39,6 +39,7 @@ struct CpuRenderer::Impl {
   frontend::FrameBatcher batcher;
   cpu::ImageStage images;
   std::vector<std::unique_ptr<cpu::DrawCommand>> commands;
+  std::shared_ptr<const cpu::ShadowMap> shadow;  // this frame's, when it casts shadows
 };
 
 CpuRenderer::CpuRenderer(int samples) : impl_(std::make_unique<Impl>(samples)) {}
@@ -52,7 +53,8 @@ Image CpuRenderer::Render(const Frame& frame, int width, int height) {
 
 Image CpuRenderer::Impl::Render(const Frame& frame, int width, int height) {
   const frontend::FrameBatches& batches = batcher.Build(frame, width, height, atlas);
-  const frontend::Uniforms u = frontend::Uniforms::For(frame, width, height, samples);
+  const frontend::Uniforms u = frontend::Uniforms::For(frame, width, height, samples, &batches);
+  shadow = cpu::ShadowMap::Render(batches.opaque_triangles, u);
   const cpu::BandLayout layout = cpu::BandLayout::For(width, height, samples);
   images.Prepare(batches);
   PrepareCommands(batches, u, layout);
@@ -77,6 +79,7 @@ Image CpuRenderer::Impl::Render(const Frame& frame, int width, int height) {
     work();
   }
   commands.clear();
+  shadow.reset();
   return image;
 }
 
@@ -87,7 +90,7 @@ void CpuRenderer::Impl::PrepareCommands(const frontend::FrameBatches& b, const f
   using Mode = cpu::SegmentStage::Mode;
   commands.clear();
   const cpu::MergeState opaque{DepthFunc::LessEqual, true, Blend::None};
-  commands.push_back(cpu::TriangleStage::Prepare(b.opaque_triangles, 0, b.opaque_triangles.size(), u, layout, opaque));
+  commands.push_back(cpu::TriangleStage::Prepare(b.opaque_triangles, 0, b.opaque_triangles.size(), u, layout, opaque, shadow));
   commands.push_back(images.Prepare(b.opaque_images, 0, b.opaque_images.size(), u, layout, opaque));
   // Line rims are blended (alpha = coverage); in 3D cores first, then rims without depth writes
   // (see GlRenderer::Impl::DrawOpaque for why).
@@ -119,7 +122,7 @@ void CpuRenderer::Impl::PrepareTranslucentRun(const frontend::FrameBatches& b, c
       break;
     }
     case frontend::BatchKind::Triangles:
-      commands.push_back(cpu::TriangleStage::Prepare(b.translucent_triangles, run.first, run.count, u, layout, state));
+      commands.push_back(cpu::TriangleStage::Prepare(b.translucent_triangles, run.first, run.count, u, layout, state, shadow));
       break;
     case frontend::BatchKind::Glyphs:
       commands.push_back(cpu::GlyphStage::Prepare(b.glyphs, run.first, run.count, atlas, u, layout, state));

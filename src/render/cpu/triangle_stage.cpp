@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <utility>
 
 namespace og::cpu {
 
@@ -37,14 +39,18 @@ ClipVertex Transform(const frontend::TriangleVertex& t, const frontend::Uniforms
 // The flat value of a triangle is its shading: 0 unlit, 1 diffuse, 2 diffuse + specular.
 // In floats, as the shader computes.
 struct Shade {
-  float eye[3], toward_eye[3], light[3];
-  bool ortho;
+  float eye[3], toward_eye[3], light[3], light_point[3];
+  bool ortho, central_light;
+  std::shared_ptr<const ShadowMap> shadow;
 
-  explicit Shade(const frontend::Uniforms& u)
+  Shade(const frontend::Uniforms& u, std::shared_ptr<const ShadowMap> map)
       : eye{float(u.eye.x), float(u.eye.y), float(u.eye.z)},
         toward_eye{float(u.toward_eye.x), float(u.toward_eye.y), float(u.toward_eye.z)},
         light{float(u.light.x), float(u.light.y), float(u.light.z)},
-        ortho(u.ortho) {}
+        light_point{float(u.light_point.x), float(u.light_point.y), float(u.light_point.z)},
+        ortho(u.ortho),
+        central_light(u.central_light),
+        shadow(std::move(map)) {}
 
   static float Dot(const float (&a)[3], const float (&b)[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
   static void Normalize(float (&a)[3]) {
@@ -69,12 +75,19 @@ struct Shade {
       }
       if (Dot(n, view) < 0)  // surfaces are two-sided: light the side that is seen
         for (float& c : n) c = -c;
-      const float diffuse = kAmbient + (1.0f - kAmbient) * std::max(Dot(n, light), 0.0f);
+      const float p[3] = {w.Attr(b, 0), w.Attr(b, 1), w.Attr(b, 2)};
+      float l[3] = {light[0], light[1], light[2]};
+      if (central_light) {
+        for (int k = 0; k < 3; ++k) l[k] = light_point[k] - p[k];
+        Normalize(l);
+      }
+      const float lit = shadow ? shadow->LitFraction(p, n, l) : 1.0f;
+      const float diffuse = kAmbient + (1.0f - kAmbient) * std::max(Dot(n, l), 0.0f) * lit;
       for (int k = 0; k < 3; ++k) rgba[k] *= diffuse;
       if (shading >= 2) {
-        float h[3] = {light[0] + view[0], light[1] + view[1], light[2] + view[2]};
+        float h[3] = {l[0] + view[0], l[1] + view[1], l[2] + view[2]};
         Normalize(h);
-        const auto specular = static_cast<float>(0.45 * Pow40(std::max(Dot(n, h), 0.0f)));
+        const auto specular = static_cast<float>(0.45 * Pow40(std::max(Dot(n, h), 0.0f)) * lit);
         for (int k = 0; k < 3; ++k) rgba[k] += specular;
       }
     }
@@ -87,7 +100,7 @@ struct Shade {
 
 std::unique_ptr<DrawCommand> TriangleStage::Prepare(const std::vector<frontend::TriangleVertex>& vertices, std::size_t first,
                                                     std::size_t count, const frontend::Uniforms& u, const BandLayout& layout,
-                                                    const MergeState& state) {
+                                                    const MergeState& state, std::shared_ptr<const ShadowMap> shadow) {
   auto geometry = std::make_shared<Geometry>(layout, 10);
   geometry->Reserve(count / 3);
   for (std::size_t i = first; i + 2 < first + count && i + 2 < vertices.size(); i += 3) {
@@ -96,7 +109,7 @@ std::unique_ptr<DrawCommand> TriangleStage::Prepare(const std::vector<frontend::
     const float shading = vertices[i + 2].shading;  // flat: GL takes the last corner's
     geometry->Add(polygon, shading > 1.5f ? 2u : shading > 0.5f ? 1u : 0u);
   }
-  return MakeCommand(std::move(geometry), Shade{u}, state);
+  return MakeCommand(std::move(geometry), Shade(u, std::move(shadow)), state);
 }
 
 }  // namespace og::cpu

@@ -1,5 +1,6 @@
 // TriangleStage: the CPU twin of the triangle pipeline — filled 2D areas and lit meshes
-// (ambient, diffuse, and the specular term of REFLECTING surfaces, two-sided).
+// (ambient, diffuse, and the specular term of REFLECTING surfaces, two-sided; darkened where the
+// shadow map says the light does not reach).
 #pragma once
 #include <cstddef>
 #include <vector>
@@ -8,6 +9,7 @@
 #include "../frontend/uniforms.h"
 #include "rasteriser.h"
 #include "shader_math.h"
+#include "shadow_map.h"
 
 namespace og::cpu {
 
@@ -16,7 +18,7 @@ class TriangleStage {
   // The draw call of vertices [first, first + count) of `vertices`, three a triangle.
   static std::unique_ptr<DrawCommand> Prepare(const std::vector<frontend::TriangleVertex>& vertices, std::size_t first,
                                               std::size_t count, const frontend::Uniforms& u, const BandLayout& layout,
-                                              const MergeState& state);
+                                              const MergeState& state, std::shared_ptr<const ShadowMap> shadow = nullptr);
 };
 
 }  // namespace og::cpu

@@ -22,7 +22,12 @@ bool IsFiniteLoop(const std::vector<P3d>& loop) {
 struct PolygonTessellator::Callbacks {
   static PolygonTessellator& Self(void* data) { return *static_cast<PolygonTessellator*>(data); }
 
-  static void Begin(GLenum, void*) {}
+  static void Begin(GLenum, void* data) {
+    if (auto* outline = Self(data).outline_) {
+      outline->emplace_back();
+      Self(data).out_ = &outline->back();
+    }
+  }
   static void EdgeFlag(GLboolean, void*) {}
   static void Vertex(void* vertex, void* data) {
     const auto& v = *static_cast<const std::array<double, 3>*>(vertex);
@@ -68,6 +73,34 @@ void PolygonTessellator::Triangulate(const std::vector<std::vector<P3d>>& loops,
   }
   gluTessEndPolygon(tess_);
   if (failed_ || triangles.size() % 3 != 0) triangles.clear();
+  out_ = nullptr;
+}
+
+void PolygonTessellator::Outline(const std::vector<std::vector<P3d>>& loops, const V3d& normal, int at_least,
+                                 std::vector<std::vector<P3d>>& outline) {
+  outline.clear();
+  vertices_.clear();
+  outline_ = &outline;
+  failed_ = false;
+  gluTessProperty(tess_, GLU_TESS_WINDING_RULE, at_least >= 2 ? GLU_TESS_WINDING_ABS_GEQ_TWO : GLU_TESS_WINDING_POSITIVE);
+  gluTessProperty(tess_, GLU_TESS_BOUNDARY_ONLY, GL_TRUE);
+  gluTessNormal(tess_, normal.x, normal.y, normal.z);
+  gluTessBeginPolygon(tess_, this);
+  for (const auto& loop : loops) {
+    if (loop.size() < 3 || !IsFiniteLoop(loop)) continue;
+    gluTessBeginContour(tess_);
+    for (const P3d& p : loop) {
+      vertices_.push_back({p.x, p.y, p.z});
+      gluTessVertex(tess_, vertices_.back().data(), &vertices_.back());
+    }
+    gluTessEndContour(tess_);
+  }
+  gluTessEndPolygon(tess_);
+  // Back to what Triangulate expects.
+  gluTessProperty(tess_, GLU_TESS_BOUNDARY_ONLY, GL_FALSE);
+  gluTessProperty(tess_, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ODD);
+  if (failed_) outline.clear();
+  outline_ = nullptr;
   out_ = nullptr;
 }
 

@@ -21,6 +21,12 @@ class PolygonTessellator {
   // `normal` is the polygon's plane normal, or the zero vector to let GLU find it.
   void Triangulate(const std::vector<std::vector<P3d>>& loops, const V3d& normal, std::vector<P3d>& triangles);
 
+  // Replaces `outline` by the boundary of the region whose winding number (about `normal`) is
+  // positive (`at_least` = 1: the union of counter-clockwise loops) or at least two (the common
+  // part of two such regions): loops that the even-odd rule fills as that region.
+  void Outline(const std::vector<std::vector<P3d>>& loops, const V3d& normal, int at_least,
+               std::vector<std::vector<P3d>>& outline);
+
   struct Callbacks;  // GLU's entry points, defined with the implementation
 
  private:
@@ -28,6 +34,7 @@ class PolygonTessellator {
   GLUtesselator* tess_;
   std::deque<std::array<double, 3>> vertices_;  // GLU keeps pointers into it until the polygon ends
   std::vector<P3d>* out_ = nullptr;
+  std::vector<std::vector<P3d>>* outline_ = nullptr;  // set while Outline runs: loops, not triangles
   bool failed_ = false;
 };
 

@@ -14,7 +14,7 @@ V3d UnitOr(const V3d& v, const V3d& fallback) {
 
 }  // namespace
 
-Uniforms Uniforms::For(const Frame& frame, int width, int height, int samples) {
+Uniforms Uniforms::For(const Frame& frame, int width, int height, int samples, const FrameBatches* batches) {
   Uniforms u;
   u.world_to_clip = frame.view.WorldToClip(width, height);
   u.viewport[0] = width;
@@ -27,6 +27,9 @@ Uniforms Uniforms::For(const Frame& frame, int width, int height, int samples) {
   u.ortho = is_2d || camera.ortho;
   u.clip_near = !is_2d;
   u.samples = samples;
+  u.central_light = !is_2d && frame.central_light;
+  u.light_point = frame.light_point.ToVector();
+  if (batches) u.shadow = ShadowView::For(frame, *batches);
   return u;
 }
 

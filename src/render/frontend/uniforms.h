@@ -4,6 +4,7 @@
 #pragma once
 #include "og/core/mat4.h"
 #include "og/draw/frame.h"
+#include "shadow_view.h"
 
 namespace og::frontend {
 
@@ -14,8 +15,19 @@ struct Uniforms {
   bool ortho = true;
   bool clip_near = false;
   int samples = 1;
+  bool central_light = false;  // the light comes from light_point, not along `light`
+  V3d light_point;
+  ShadowView shadow;           // on only when the frame casts shadows and `batches` were given
 
-  static Uniforms For(const Frame& frame, int width, int height, int samples);
+  static Uniforms For(const Frame& frame, int width, int height, int samples, const FrameBatches* batches = nullptr);
+
+  // The shaders' TowardLight: the unit direction from p to the light.
+  V3d TowardLight(const V3d& p) const {
+    if (!central_light) return light;
+    const V3d d = light_point - p;
+    const Real length = d.Length();
+    return length > 0 ? d / length : light;
+  }
 
   // The shaders' TowardEye: the unit direction from p to the viewer.
   V3d TowardEye(const V3d& p) const {

@@ -1,5 +1,6 @@
 // FrameUniforms: the per-frame values every shader reads (transform, viewport, camera, light).
 #pragma once
+#include "../frontend/frame_batches.h"
 #include "og/draw/frame.h"
 #include "shader_program.h"
 
@@ -14,9 +15,23 @@ struct FrameUniforms {
   bool ortho = true;
   bool clip_near = false;
   int samples = 1;
+  bool central_light = false;
+  float light_point[3];
+  // The shadow map's view (frontend::ShadowView as floats); shadows only when `shadows`.
+  bool shadows = false;
+  float world_to_light[16];
+  float light_origin[3], light_forward[3];
+  float light_depth[2];  // scale, offset
+  float light_texel = 0;
+  int shadow_size = 0;
 
-  static FrameUniforms For(const Frame& frame, int width, int height, int samples);
+  // With `batches`, the shadow map's view too (frames that cast shadows).
+  static FrameUniforms For(const Frame& frame, int width, int height, int samples,
+                           const frontend::FrameBatches* batches = nullptr);
   void ApplyTo(ShaderProgram& program) const;
+  void ApplyShadowTo(ShaderProgram& program) const;  // the shadow map's uniforms only
+
+  static constexpr int kShadowMapUnit = 1;  // the texture unit of the shadow map
 };
 
 }  // namespace og::gl

@@ -11,6 +11,7 @@
 #include "image_pipeline.h"
 #include "og/core/error.h"
 #include "segment_pipeline.h"
+#include "shadow_map.h"
 #include "triangle_pipeline.h"
 
 namespace og {
@@ -50,6 +51,7 @@ struct GlRenderer::Impl {
   gl::TrianglePipeline triangles;
   gl::GlyphPipeline glyphs;
   gl::ImagePipeline images;
+  gl::ShadowMap shadow_map;
   GlStats stats;
 };
 
@@ -71,12 +73,18 @@ void GlRenderer::Draw(const Frame& frame, int width, int height) {
 void GlRenderer::Impl::Draw(const Frame& frame, int width, int height) {
   stats = {};
   const frontend::FrameBatches& batches = batcher.Build(frame, width, height, atlas);
-  const gl::FrameUniforms u = gl::FrameUniforms::For(frame, width, height, CurrentSamples());
+  const gl::FrameUniforms u = gl::FrameUniforms::For(frame, width, height, CurrentSamples(), &batches);
   segments.Upload(batches);
   triangles.Upload(batches);
   glyphs.Upload(batches, atlas);
   images.Upload(batches);
 
+  if (u.shadows) {  // the depth pass from the light, into the map the triangle shader reads
+    shadow_map.Begin(u.shadow_size);
+    triangles.DrawShadowCasters(u, stats);
+    shadow_map.End();
+    shadow_map.Bind(gl::FrameUniforms::kShadowMapUnit);
+  }
   glViewport(0, 0, width, height);
   Clear(frame.background);
   DrawOpaque(u);

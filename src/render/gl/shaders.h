@@ -141,7 +141,8 @@ in vec3 v_world;
 in vec3 v_normal;
 in vec4 v_color;
 flat in float v_shading;
-uniform vec3 u_light;  // unit vector toward the light
+uniform vec3 u_light;  // unit vector toward the parallel light
+uniform vec3 u_light_point;
 out vec4 o_color;
 
 const float kAmbient = 0.3;
@@ -152,14 +153,77 @@ void main() {
     vec3 n = normalize(v_normal);
     vec3 v = TowardEye(v_world);
     if (dot(n, v) < 0.0) n = -n;  // surfaces are two-sided: light the side that is seen
-    color.rgb *= kAmbient + (1.0 - kAmbient) * max(dot(n, u_light), 0.0);
+    vec3 l = u_central_light ? normalize(u_light_point - v_world) : u_light;
+    float lit = u_shadows ? LitFraction(v_world, n, l) : 1.0;
+    color.rgb *= kAmbient + (1.0 - kAmbient) * max(dot(n, l), 0.0) * lit;
     if (v_shading > 1.5) {
-      vec3 h = normalize(u_light + v);
-      color.rgb += vec3(0.45 * pow(max(dot(n, h), 0.0), 40.0));
+      vec3 h = normalize(l + v);
+      color.rgb += vec3(0.45 * pow(max(dot(n, h), 0.0), 40.0) * lit);
     }
   }
   o_color = vec4(min(color.rgb, vec3(1.0)), color.a);
 }
+)";
+
+// The shadow test of lit fragments (cpu::ShadowMap::LitFraction is the same in C++): the
+// fragment's linear depth from the light, less a bias of one texel and two per unit of slope,
+// against the (2·1 + 1)² nearest texels of the map; the fraction that passes is how lit it is.
+inline constexpr const char* kShadowLookup = R"(
+uniform bool u_central_light;
+uniform bool u_shadows;
+uniform sampler2D u_shadow_map;
+uniform mat4 u_world_to_light;
+uniform vec3 u_light_origin;
+uniform vec3 u_light_forward;
+uniform vec2 u_light_depth;  // scale, offset
+uniform float u_light_texel;
+uniform int u_shadow_size;
+
+float LitFraction(vec3 p, vec3 n, vec3 l) {
+  vec4 c = u_world_to_light * vec4(p, 1.0);
+  if (c.w <= 0.0) return 1.0;
+  vec2 t = (c.xy / c.w * 0.5 + 0.5) * float(u_shadow_size);
+  float along = dot(u_light_forward, p - u_light_origin);
+  float depth = along * u_light_depth.x + u_light_depth.y;
+  float texel = u_light_texel * (u_central_light ? along : 1.0);
+  float cosine = clamp(abs(dot(n, l)), 0.05, 1.0);
+  float slope = min(sqrt(1.0 - cosine * cosine) / cosine, 8.0);
+  float reference = depth - texel * (1.0 + 2.0 * slope) * u_light_depth.x;
+  ivec2 centre = ivec2(floor(t));
+  float lit = 0.0;
+  for (int j = -1; j <= 1; ++j)
+    for (int i = -1; i <= 1; ++i) {
+      ivec2 q = centre + ivec2(i, j);
+      if (q.x < 0 || q.y < 0 || q.x >= u_shadow_size || q.y >= u_shadow_size) lit += 1.0;
+      else if (reference <= texelFetch(u_shadow_map, q, 0).r) lit += 1.0;
+    }
+  return lit / 9.0;
+}
+)";
+
+// The depth pass from the light: the linear depth of every casting triangle into an R32F map.
+inline constexpr const char* kShadowVertex = R"(
+layout(location = 0) in vec3 a_position;
+layout(location = 3) in float a_layer;
+layout(location = 5) in float a_shading;
+uniform mat4 u_world_to_light;
+uniform vec3 u_light_origin;
+uniform vec3 u_light_forward;
+uniform vec2 u_light_depth;
+out float v_depth;
+
+void main() {
+  v_depth = dot(u_light_forward, a_position - u_light_origin) * u_light_depth.x + u_light_depth.y;
+  bool casts = a_shading > 0.5 && a_layer > 1.5;  // frontend::ShadowView::Casts
+  gl_Position = casts ? u_world_to_light * vec4(a_position, 1.0) : vec4(2.0, 2.0, 2.0, 1.0);
+}
+)";
+
+inline constexpr const char* kShadowFragment = R"(
+in float v_depth;
+out vec4 o_depth;
+
+void main() { o_depth = vec4(v_depth, 0.0, 0.0, 1.0); }
 )";
 
 inline constexpr const char* kGlyphVertex = R"(

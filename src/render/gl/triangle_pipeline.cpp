@@ -9,12 +9,15 @@ namespace og::gl {
 
 namespace {
 
-std::string Source(const char* body) { return std::string(shaders::kVersion) + shaders::kCommon + body; }
+std::string Source(const char* body, const char* before = "") {
+  return std::string(shaders::kVersion) + shaders::kCommon + before + body;
+}
 
 }  // namespace
 
 TrianglePipeline::TrianglePipeline()
-    : program_("triangle", Source(shaders::kTriangleVertex), Source(shaders::kTriangleFragment)) {
+    : program_("triangle", Source(shaders::kTriangleVertex), Source(shaders::kTriangleFragment, shaders::kShadowLookup)),
+      shadow_program_("shadow", Source(shaders::kShadowVertex), Source(shaders::kShadowFragment)) {
   glGenVertexArrays(1, &vao_);
   glBindVertexArray(vao_);
   buffer_.Bind();
@@ -34,6 +37,15 @@ TrianglePipeline::~TrianglePipeline() { glDeleteVertexArrays(1, &vao_); }
 void TrianglePipeline::Upload(const frontend::FrameBatches& batches) {
   opaque_count_ = batches.opaque_triangles.size();
   buffer_.Upload(batches.opaque_triangles, batches.translucent_triangles);
+}
+
+void TrianglePipeline::DrawShadowCasters(const FrameUniforms& u, GlStats& stats) {
+  if (opaque_count_ == 0) return;
+  u.ApplyShadowTo(shadow_program_);
+  glBindVertexArray(vao_);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(opaque_count_));
+  ++stats.draw_calls;
+  stats.vertices += static_cast<long long>(opaque_count_);
 }
 
 void TrianglePipeline::DrawOpaque(const FrameUniforms& u, GlStats& stats) { Draw(u, 0, opaque_count_, stats); }

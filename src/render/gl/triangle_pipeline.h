@@ -17,12 +17,15 @@ class TrianglePipeline {
 
   void Upload(const frontend::FrameBatches& batches);
   void DrawOpaque(const FrameUniforms& u, GlStats& stats);
+  // The depth pass from the light: the opaque triangles that cast shadows, into the bound map.
+  void DrawShadowCasters(const FrameUniforms& u, GlStats& stats);
   void DrawTranslucent(const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats);
 
  private:
   void Draw(const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats);
 
   ShaderProgram program_;
+  ShaderProgram shadow_program_;
   StreamBuffer buffer_;
   GLuint vao_ = 0;
   std::size_t opaque_count_ = 0;

@@ -183,9 +183,12 @@ class Writer {
     Bounds();
     const Real length = frame_.light.Length();
     const V3d toward_light = length > 0 && std::isfinite(length) ? frame_.light / length : V3d(0, 0, 1);
-    out_ << "light_source{" << At(center_ + (100 * radius_) * toward_light) << " color rgb 1 parallel point_at"
-         << At(center_) << "}\n"
-         << kFinishes;
+    if (frame_.central_light)  // a lamp: a point light where the frame's is
+      out_ << "light_source{" << At(frame_.light_point) << " color rgb 1}\n" << kFinishes;
+    else
+      out_ << "light_source{" << At(center_ + (100 * radius_) * toward_light) << " color rgb 1 parallel point_at"
+           << At(center_) << "}\n"
+           << kFinishes;
   }
 
   // A sphere around everything drawn in 3D, for placing the light.

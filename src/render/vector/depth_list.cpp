@@ -158,7 +158,9 @@ void DepthList::AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1
     base.g = (ca.g + cb.g + cc.g) / 3;
     base.b = (ca.b + cb.b + cc.b) / 3;
   }
-  const Color color = FlatShade(base, normal, eye, has_light_ ? light_ : eye, mesh.reflecting);
+  V3d light = has_light_ ? light_ : eye;
+  if (light_point_ && (*light_point_ - centroid).Length() > 0) light = (*light_point_ - centroid).Normalized();
+  const Color color = FlatShade(base, normal, eye, light, mesh.reflecting);
   StartShape({PathPaint::FillNonZero, color, 0, color.a >= 1 ? kSeamPx : 0});
   AddLoop({ToClip(a, offset_), ToClip(b, offset_), ToClip(c, offset_)}, true);
   FinishShape();

@@ -1,5 +1,6 @@
 // DepthList: the projected segments and filled areas of a frame, in painting order.
 #pragma once
+#include <optional>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -30,6 +31,8 @@ class DepthList {
  public:
   // `light` points toward the frame's parallel light.
   DepthList(const PixelMapper& mapper, const V3d& light);
+  // A central light: each triangle is shaded for the direction from its centroid to the point.
+  void SetLightPoint(const P3d& light_point) { light_point_ = light_point; }
 
   // Cuts segments into pieces at most this long on screen (0: never). The order cuts segments
   // where they cross a surface's plane anyway; short pieces still help two lines that cross,
@@ -71,6 +74,7 @@ class DepthList {
   const PixelMapper& mapper_;
   V3d light_;
   bool has_light_;
+  std::optional<P3d> light_point_;
   Real offset_ = 0;  // Style::offset of the item being added
   Real max_segment_px_ = 0;
   std::vector<DepthShape> shapes_;

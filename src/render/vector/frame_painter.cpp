@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "../frontend/arc_tessellation.h"
+#include "../frontend/shadow_polygons.h"
 #include "../frontend/utf8.h"
 #include "clipped_path.h"
 
@@ -81,10 +82,21 @@ void FramePainter::Paint3d() {
   // sorted: those that use the z-buffer lie beneath everything, like a floor in z = 0, the
   // others beneath what is drawn on top.
   DepthList sorted(mapper_, frame_.light), on_top(mapper_, frame_.light);
+  if (frame_.central_light) {
+    sorted.SetLightPoint(frame_.light_point);
+    on_top.SetLightPoint(frame_.light_point);
+  }
   if (HasSortedSurfaces(frame_)) sorted.SetMaxSegmentPixels(kMaxSortedSegmentPx);
-  for (const Primitive& item : frame_.items) {
+  // Cast shadows on planes: polygons on their receiver, right after it, so that the order of
+  // coplanar shapes paints them over it and the objects in front over them.
+  const std::vector<frontend::ShadowPolygon> shadows = frontend::ShadowPolygons(frame_);
+  std::size_t next_shadow = 0;
+  for (std::size_t i = 0; i < frame_.items.size(); ++i) {
+    const Primitive& item = frame_.items[i];
     if (std::holds_alternative<Text>(item) || std::holds_alternative<PixelImage>(item)) continue;
     (StyleOf(item).zbuffer ? sorted : on_top).Add(item);
+    for (; next_shadow < shadows.size() && shadows[next_shadow].receiver == i; ++next_shadow)
+      sorted.Add(Primitive(shadows[next_shadow].polygon));
   }
   sorted.OrderBackToFront();
   for (const bool zbuffer : {true, false}) {
@@ -255,6 +267,7 @@ void FramePainter::PaintImagePart(const PixelImage& image, int u0, int u1, int v
 
 void FramePainter::PaintMesh(const Mesh& mesh) {
   DepthList list(mapper_, frame_.light);
+  if (frame_.central_light) list.SetLightPoint(frame_.light_point);
   list.Add(mesh);
   list.OrderBackToFront();
   PaintShapes(list);

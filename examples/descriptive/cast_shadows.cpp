@@ -1,0 +1,93 @@
+// cast_shadows: solids on a floor cast their shadows — for the first half of the animation in the
+// sun (a parallel light turning about the vertical), then under a lamp (a central light circling
+// above them, marked by a small ball). The renderers draw the shadows on the floor and on the
+// other solids (a shadow map in the window and the PNG, exact polygons on the floor in SVG, PDF
+// and EPS). On top, two constructions of descriptive geometry: the light ray through the top
+// corner of the cube to its shadow on the floor, and the outline of the ball's shadow — an exact
+// conic, an ellipse in the sun (handbook 5.1, descriptive geometry: shadows).
+#include "opengeom.h"
+
+Poly3d Floor;
+Box Cube;
+RegPrism Column;
+RegFrustum Cone;
+Sphere Ball;
+Solid Block;  // a solid of src/solids: a slab with a square hole
+const P3d CubeCorner( -3, -1, 4 );
+const P3d BallCenter( 2.5, 3, 3.2 );
+const Real BallRadius = 1.5;
+const int Half = 180;  // frames in the sun, then as many under the lamp
+Real Phi;
+
+// The light of the frame: the sun turning about the vertical, or the lamp circling above.
+void SetLight( )
+{
+  if ( FrameNum( ) <= Half )
+    ParallelLight( cos( Arc( Phi ) ), sin( Arc( Phi ) ), 1.4 );
+  else
+    PointLight( 7 * cos( Arc( Phi ) ), 7 * sin( Arc( Phi ) ), 13 );
+}
+
+void Scene::Init( )
+{
+  Floor.Def( Gray, { P3d( -13, -10, 0 ), P3d( 13, -10, 0 ), P3d( 13, 10, 0 ), P3d( -13, 10, 0 ) } );
+  Cube.Def( Red, P3d( -7, -5, 0 ), CubeCorner );
+  Column.Def( Green, 1.2, 6, 48 );
+  Column.Translate( 6, -3, 0 );
+  Cone.Def( Orange, 2, 0.01, 4, 48 );
+  Cone.Translate( -6, 5, 0 );
+  Ball.Def( Blue, BallCenter, BallRadius, 40 );
+  Box slab, hole;
+  slab.Def( Yellow, P3d( 3, -8, 0 ), P3d( 9, -6.5, 3 ) );
+  hole.Def( Yellow, P3d( 5, -9, 0.8 ), P3d( 7, -6, 2.2 ) );
+  Solid cut;
+  cut.Def( Yellow, hole );
+  Block.Def( Yellow, slab );
+  Block = Block - cut;
+  Phi = 200;
+  CastShadows( );
+  SetLight( );
+  AllowRestart( );
+}
+
+void Scene::Draw( )
+{
+  Floor.Shade( );
+  Cube.Shade( );
+  Column.Shade( );
+  Cone.Shade( );
+  Ball.Shade( SMOOTH, REFLECTING );
+  Block.Shade( );
+
+  // The constructions: a shadow is where the light ray meets the receiving plane.
+  const ShadowLight light = FrameNum( ) <= Half ? ShadowLight::Parallel( LightDirection( ) )
+                                                : ShadowLight::Central( LightPoint( ) );
+  const Shadow shadow( light, Plane( Origin, V3d( 0, 0, 1 ) ) );
+  const P3d corner_shadow = shadow.OfPoint( CubeCorner );
+  StraightLine3d( Black, CubeCorner, corner_shadow, THIN, 0.02 );
+  corner_shadow.Mark( Black, 0.15 );
+  CubeCorner.Mark( Black, 0.15 );
+  Conic3d ball_shadow = shadow.OfSphere( BallCenter, BallRadius, Black );
+  ball_shadow.Draw( MEDIUM );
+  if ( light.central )
+    light.position.Mark( Orange, 0.4 );
+}
+
+void Scene::Animate( )
+{
+  Phi += 2;
+  SetLight( );
+}
+
+void Scene::CleanUp( )
+{
+}
+
+void Projection::Def( )
+{
+  if ( VeryFirstTime( ) )
+  {
+    DefaultCamera( 24, -32, 22 );
+    ChangeTarget( 0, 0, 1 );
+  }
+}

@@ -1,0 +1,160 @@
+// Cast shadows in the renderers: the shadow map of OpenGL and of the CPU rasteriser darken the
+// same pixels (the floor under a cube, for a parallel and a central light), and the vector output
+// holds the exact shadow polygon on the floor.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+#include <string>
+
+#include "../../src/render/frontend/shadow_polygons.h"
+#include "og/render/cpu_renderer.h"
+#include "og/render/headless_gl.h"
+#include "og/render/image.h"
+#include "vector_tools.h"
+
+namespace og {
+namespace {
+
+constexpr int kWidth = 320, kHeight = 240;
+const Color kFloor{0.8f, 0.8f, 0.8f};
+
+Mesh Quad(const std::vector<P3d>& corners, const Color& c) {
+  Mesh mesh;
+  mesh.vertices = corners;
+  mesh.normals.assign(corners.size(), ((corners[1] - corners[0]) ^ (corners[2] - corners[0])).Normalized());
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  mesh.style.color = c;
+  return mesh;
+}
+
+// The cube [−1, 1]² × [1, 3] as six flat quads.
+void AddCube(Frame& frame) {
+  const Real x0 = -1, x1 = 1, y0 = -1, y1 = 1, z0 = 1, z1 = 3;
+  const Color red{0.9f, 0.1f, 0.1f};
+  frame.Add(Quad({{x0, y0, z1}, {x1, y0, z1}, {x1, y1, z1}, {x0, y1, z1}}, red));
+  frame.Add(Quad({{x0, y0, z0}, {x0, y1, z0}, {x1, y1, z0}, {x1, y0, z0}}, red));
+  frame.Add(Quad({{x0, y0, z0}, {x1, y0, z0}, {x1, y0, z1}, {x0, y0, z1}}, red));
+  frame.Add(Quad({{x0, y1, z0}, {x0, y1, z1}, {x1, y1, z1}, {x1, y1, z0}}, red));
+  frame.Add(Quad({{x0, y0, z0}, {x0, y0, z1}, {x0, y1, z1}, {x0, y1, z0}}, red));
+  frame.Add(Quad({{x1, y0, z0}, {x1, y1, z0}, {x1, y1, z1}, {x1, y0, z1}}, red));
+}
+
+// A floor with a cube floating above it, lit from (1, 0, 1): the cube's shadow on the floor is
+// the rectangle [−4, 0] × [−1, 1] (the bottom square moved by −1 in x, the top one by −3).
+Frame CubeOverFloor(bool shadows) {
+  Frame frame;
+  frame.view.kind = View::ThreeD;
+  frame.view.camera.eye = {6, -22, 16};
+  frame.view.camera.target = {-1, 0, 0.5};
+  frame.background = PureWhite;
+  frame.light = V3d(1, 0, 1);
+  frame.shadows = shadows;
+  frame.Add(Quad({{-8, -6, 0}, {8, -6, 0}, {8, 6, 0}, {-8, 6, 0}}, kFloor));
+  AddCube(frame);
+  return frame;
+}
+
+int Grey(const Image& image, const P3d& world, const Frame& frame) {
+  const P3d p = frame.view.ToPixel(world, image.width, image.height);
+  return image.Pixel(static_cast<int>(p.x), static_cast<int>(p.y))[1];
+}
+
+TEST(Shadows, TheFloorIsDarkInTheCubesShadowAndLitBesideIt) {
+  const Frame lit = CubeOverFloor(false), shadowed = CubeOverFloor(true);
+  CpuRenderer cpu;
+  const Image without = cpu.Render(lit, kWidth, kHeight), with = cpu.Render(shadowed, kWidth, kHeight);
+  // In the shadow: ambient light only, 0.3 of the floor's grey; beside it the floor as lit before.
+  const P3d in_shadow(-3.2, 0, 0), beside(-3.2, 3, 0);
+  const int ambient = static_cast<int>(std::lround(0.8 * 0.3 * 255));
+  EXPECT_NEAR(Grey(with, in_shadow, shadowed), ambient, 2);
+  EXPECT_GT(Grey(without, in_shadow, lit), ambient + 60);
+  EXPECT_EQ(Grey(with, beside, shadowed), Grey(without, beside, lit));
+}
+
+TEST(Shadows, OpenGlAndTheCpuRasteriserCastTheSameShadows) {
+  HeadlessGl gl(kWidth, kHeight);
+  CpuRenderer cpu;
+  for (const bool central : {false, true}) {
+    Frame frame = CubeOverFloor(true);
+    if (central) {
+      frame.central_light = true;
+      frame.light_point = P3d(4, 1, 9);
+    }
+    const Image a = gl.Render(frame), b = cpu.Render(frame, kWidth, kHeight);
+    const ImageDifference d = CompareImages(a, b);
+    SCOPED_TRACE(central ? "central light" : "parallel light");
+    EXPECT_LT(d.mean, 0.5);
+    EXPECT_LT(d.fraction_over, 0.002);
+    // The shadow is there in both: a pixel well inside it is at the ambient level.
+    const P3d inside = central ? P3d(-2, 0, 0) : P3d(-3.2, 0, 0);
+    EXPECT_LT(Grey(a, inside, frame), 70);
+    EXPECT_LT(Grey(b, inside, frame), 70);
+  }
+}
+
+// The SVG paints the shadow as one polygon in the floor's colour in the shade, and its corners
+// are those of the exact shadow, the rectangle [−4, 0] × [−1, 1] seen by the camera.
+TEST(Shadows, TheSvgHoldsTheExactShadowPolygon) {
+  const Frame frame = CubeOverFloor(true);
+  const auto path = vector_tools::Folder() / "shadow.svg";
+  WriteVector(frame, kWidth, kHeight, VectorFormat::Svg, path.string());
+  const std::string svg = vector_tools::Slurp(path);
+  const Color shade = frontend::InTheShade(kFloor);
+  char fill[32];
+  const auto byte = [](float v) { return static_cast<int>(std::clamp(v, 0.0f, 1.0f) * 255 + 0.5f); };
+  std::snprintf(fill, sizeof fill, "fill=\"#%02x%02x%02x\"", byte(shade.r), byte(shade.g), byte(shade.b));
+  const std::regex shape("<path d=\"([^\"]*)\" " + std::string(fill));
+  std::smatch match;
+  ASSERT_TRUE(std::regex_search(svg, match, shape)) << "no path filled with " << fill;
+  // Every point of the path lies on the image of the rectangle's border, and the four corners
+  // are among them.
+  const P3d corners[4] = {{-4, -1, 0}, {0, -1, 0}, {0, 1, 0}, {-4, 1, 0}};
+  P3d image[4];
+  for (int k = 0; k < 4; ++k) image[k] = frame.view.ToPixel(corners[k], kWidth, kHeight);
+  const std::string d = match[1];
+  const std::regex number("-?[0-9]+(\\.[0-9]+)?");
+  std::vector<Real> values;
+  for (auto it = std::sregex_iterator(d.begin(), d.end(), number); it != std::sregex_iterator(); ++it)
+    values.push_back(std::stod(it->str()));
+  ASSERT_EQ(values.size() % 2, 0u);
+  ASSERT_GE(values.size(), 8u);
+  int corners_found = 0;
+  for (int k = 0; k < 4; ++k) {
+    bool found = false;
+    for (std::size_t i = 0; i < values.size(); i += 2)
+      found = found || std::hypot(values[i] - image[k].x, values[i + 1] - image[k].y) < 0.02;
+    corners_found += found;
+  }
+  EXPECT_EQ(corners_found, 4);
+  for (std::size_t i = 0; i < values.size(); i += 2) {
+    Real nearest = 1e9;
+    for (int k = 0; k < 4; ++k) {
+      const P3d& a = image[k];
+      const P3d& b = image[(k + 1) % 4];
+      const Real ex = b.x - a.x, ey = b.y - a.y;
+      const Real t = std::clamp(((values[i] - a.x) * ex + (values[i + 1] - a.y) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+      nearest = std::min(nearest, std::hypot(values[i] - a.x - t * ex, values[i + 1] - a.y - t * ey));
+    }
+    EXPECT_LT(nearest, 0.02) << "path point (" << values[i] << ", " << values[i + 1] << ")";
+  }
+}
+
+// A shadow falls only where the receiver is: the floor's outline cuts it.
+TEST(Shadows, ShadowPolygonsAreCutToTheirReceiver) {
+  Frame frame = CubeOverFloor(true);
+  std::get<Mesh>(frame.items[0]) = Quad({{-2, -6, 0}, {8, -6, 0}, {8, 6, 0}, {-2, 6, 0}}, kFloor);
+  const auto shadows = frontend::ShadowPolygons(frame);
+  ASSERT_EQ(shadows.size(), 1u);
+  EXPECT_EQ(shadows[0].receiver, 0u);
+  for (const auto& loop : shadows[0].polygon.loops)
+    for (const P3d& p : loop) {
+      EXPECT_GE(p.x, -2 - 1e-9);
+      EXPECT_LE(p.x, 0 + 1e-9);
+      EXPECT_NEAR(p.z, 0, 1e-12);
+    }
+}
+
+}  // namespace
+}  // namespace og
