@@ -33,6 +33,7 @@ std::string ErrorOf(F&& f) {
 TEST(Shadow, TheSphereUnderParallelLightCastsThePredictedEllipse) {
   std::mt19937 random(16);
   std::uniform_real_distribution<Real> unit(-1, 1);
+  int checked = 0;
   for (int trial = 0; trial < 20; ++trial) {
     const V3d n = V3d(unit(random), unit(random), 2 + unit(random)).Normalized();
     const Plane plane(P3d(unit(random), unit(random), unit(random)), n);
@@ -50,7 +51,9 @@ TEST(Shadow, TheSphereUnderParallelLightCastsThePredictedEllipse) {
     EXPECT_NEAR(std::min(ellipse.DistMA(), ellipse.DistMC()), r, 1e-9);
     EXPECT_LT((ellipse.GetM() - shadow.OfPoint(center)).Length(), 1e-9);
     EXPECT_LT(plane.Distance(ellipse.GetM()), 1e-9);
+    ++checked;
   }
+  EXPECT_GE(checked, 10);
 }
 
 // Under a lamp straight above the centre the shadow is a circle: the tangent cone from L cut

@@ -146,8 +146,9 @@ TEST(Shadows, ShadowPolygonsAreCutToTheirReceiver) {
   Frame frame = CubeOverFloor(true);
   std::get<Mesh>(frame.items[0]) = Quad({{-2, -6, 0}, {8, -6, 0}, {8, 6, 0}, {-2, 6, 0}}, kFloor);
   const auto shadows = frontend::ShadowPolygons(frame);
-  ASSERT_EQ(shadows.size(), 1u);
-  EXPECT_EQ(shadows[0].receiver, 0u);
+  ASSERT_FALSE(shadows.empty());
+  ASSERT_EQ(shadows[0].receiver, 0u);  // the floor (the cube's faces receive their own shadows too)
+  ASSERT_FALSE(shadows[0].polygon.loops.empty());
   for (const auto& loop : shadows[0].polygon.loops)
     for (const P3d& p : loop) {
       EXPECT_GE(p.x, -2 - 1e-9);

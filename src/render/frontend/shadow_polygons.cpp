@@ -148,6 +148,10 @@ std::vector<ShadowPolygon> ShadowPolygons(const Frame& frame) {
     const Real toward = light.central ? plane->n * (light.position - o) : plane->n * light.direction;
     if (!(std::fabs(toward) > 1e-9)) continue;
     if (toward < 0) *plane = {-1.0 * plane->n, -plane->d};
+    // The side the camera sees turned away from the light is dark already: no shadow to add.
+    const Camera& camera = frame.view.camera;
+    const V3d to_eye = camera.ortho ? camera.eye - camera.target : camera.eye - o;
+    if (plane->n * to_eye < 0) continue;
     std::vector<std::vector<P3d>> loops;
     for (std::size_t c = 0; c < frame.items.size(); ++c)
       if (c != r && IsOpaqueSurface(frame.items[c])) AddCaster(std::get<Mesh>(frame.items[c]), light, *plane, loops);
