@@ -52,7 +52,8 @@ void Scene::Init( )
 
 void Scene::Draw( )
 {
-  Floor.Shade( );
+  Floor.Shade( );  // larger than the picture: the solids and their shadows are what it is about
+  Essential( true );
   Cube.Shade( );
   Column.Shade( );
   Cone.Shade( );
@@ -69,6 +70,7 @@ void Scene::Draw( )
   CubeCorner.Mark( Black, 0.15 );
   Conic3d ball_shadow = shadow.OfSphere( BallCenter, BallRadius, Black );
   ball_shadow.Draw( MEDIUM );
+  Essential( false );
   if ( light.central )
     light.position.Mark( Orange, 0.4 );
 }

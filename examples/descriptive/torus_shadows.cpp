@@ -37,7 +37,8 @@ void Scene::Init( )
 
 void Scene::Draw( )
 {
-  Floor.Shade( );
+  Floor.Shade( );  // larger than the picture: the torus is what it is about
+  Essential( true );
   Torus.Shade( SMOOTH, REFLECTING );
   DrawSelfShadowBoundary( Torus, ShadowLight::Parallel( LightDirection( ) ), Black, MEDIUM );
   Torus.GetAxis( ).Draw( Black, -3, A.Distance( B ) + 3, MEDIUM );
@@ -47,6 +48,7 @@ void Scene::Draw( )
   A.Mark( Red, 0.2, 0.1 );
   B.Mark( Red, 0.2, 0.1 );
   C.Mark( Green, 0.2, 0.1 );
+  Essential( false );
 }
 
 void Scene::Animate( )
