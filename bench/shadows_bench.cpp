@@ -1,6 +1,6 @@
 // Cast shadows: frames per second of the `cast_shadows` scene headless at 1280×720, as the window
 // draws it (frame built, drawn by OpenGL on llvmpipe, finished; no read-back), with shadows
-// (the depth pass from the light into the 2048² map, then the 3 × 3 comparison per fragment) and,
+// (the depth pass from the light into the 1024² map, then the 3 × 3 comparison per fragment) and,
 // as the peer in the same run, the same frames with the shadows switched off; the CPU rasteriser
 // on the same frames; and the exact shadow polygons of the vector output. Results: bench/README.md.
 #include <benchmark/benchmark.h>
@@ -50,6 +50,21 @@ void BM_CastShadowsGlWithoutShadows(benchmark::State& state) { CastShadowsFrames
 void BM_CastShadowsCpu(benchmark::State& state) { CastShadowsFrames(state, Renderer::Cpu, true); }
 void BM_CastShadowsCpuWithoutShadows(benchmark::State& state) { CastShadowsFrames(state, Renderer::Cpu, false); }
 
+// Building the frames alone (Animate, Projection::Def, Draw), what every renderer's figure includes.
+void BM_CastShadowsFrameBuild(benchmark::State& state) {
+  const SceneInfo* info = SceneRegistry::Instance().Find("cast_shadows");
+  if (!info) {
+    state.SkipWithError("no scene cast_shadows");
+    return;
+  }
+  SceneRunner runner(*info);
+  runner.Start();
+  for (auto _ : state) {
+    runner.Advance();
+    benchmark::DoNotOptimize(runner.Draw().Size());
+  }
+}
+
 // The vector output's shadow polygons of one frame (every caster projected on the floor, the union
 // traced by GLU's tessellator and cut to the floor).
 void BM_CastShadowsPolygons(benchmark::State& state) {
@@ -68,6 +83,7 @@ BENCHMARK(BM_CastShadowsGl)->Unit(benchmark::kMillisecond)->UseRealTime()->Itera
 BENCHMARK(BM_CastShadowsGlWithoutShadows)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(120);
 BENCHMARK(BM_CastShadowsCpu)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(40);
 BENCHMARK(BM_CastShadowsCpuWithoutShadows)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(40);
+BENCHMARK(BM_CastShadowsFrameBuild)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(120);
 BENCHMARK(BM_CastShadowsPolygons)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -67,6 +67,7 @@ void Projection::Def( )
   if ( VeryFirstTime( ) )
   {
     DefaultCamera( 28, 18, 12 );
-    ChangeTarget( 0, 0, -2 );
+    ChangeTarget( 0, 0, -1.5 );
+    ZoomOut( 1.2 );
   }
 }

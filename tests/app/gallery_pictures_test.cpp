@@ -86,6 +86,7 @@ const std::vector<KnownFailure> kKnownFailures = {
     {"regulus", Check::Svg, "the green tangents along the polar plane's conic: the PNG hides more of them behind the surface than the SVG"},
     {"some_objects", Check::Svg, "the rim of the cylinder's top and the tray's lower edge differ between PNG and SVG"},
     {"three_planes", Check::Svg, "the PNG loses the three THICK intersection segments that the SVG shows"},
+    {"torus_shadows", Check::Svg, "the torus's shadow on itself is drawn by the raster renderers only; the SVG has the shadows on the floor"},
     {"tribar", Check::Svg, "edge-on faces show as light lines along two silhouette edges in the PNG"},
     {"wavefront", Check::Framing, "a wave front reaches 38 px above and below the picture (75 px at 16:9)"},
 };

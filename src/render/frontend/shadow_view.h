@@ -19,7 +19,7 @@ struct ShadowView {
   Real texel = 0;       // a texel's size in world units: at unit distance (central) or anywhere (parallel)
   int size = 0;         // texels a side
 
-  static constexpr int kSize = 2048;
+  static constexpr int kSize = 1024;
   static constexpr int kFilter = 1;  // percentage-closer filtering over (2·kFilter + 1)² texels
 
   // Shadows only for a 3D frame that asks for them and has triangles to cast them.
