@@ -81,7 +81,8 @@ std::string FrameToJson(const Frame& frame, int indent) {
     j["shadows"] = light.central ? json{{"light", "central"}, {"point", {light.position.x, light.position.y, light.position.z}}}
                                  : json{{"light", "parallel"}, {"direction", {light.direction.x, light.direction.y, light.direction.z}}};
   }
-  return j.dump(indent);
+  // Text of a scene may hold any bytes: invalid UTF-8 becomes U+FFFD, as the renderers draw it.
+  return j.dump(indent, ' ', false, json::error_handler_t::replace);
 }
 
 }  // namespace og

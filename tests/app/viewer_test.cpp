@@ -465,7 +465,15 @@ class ViewerXvfb : public ::testing::Test {
                                       {"OG_VIEWER_STATUS_FILE", (folder_ / "status.txt").string()}},
                                   folder_, folder_ / "og.log");
   }
-  std::string X(const std::string& command) { return Shell("timeout 15 env " + screen_.Env() + " " + command + " 2>&1"); }
+  std::string X(const std::string& command, int seconds = 15) {
+    return Shell("timeout " + std::to_string(seconds) + " env " + screen_.Env() + " " + command + " 2>&1");
+  }
+  // The window's id once it shows: a user's scene is compiled first, which takes a while on a
+  // busy machine.
+  std::string FindWindow() {
+    const std::string found = X("xdotool search --sync --name 'opengeom'", 90);
+    return found.substr(0, found.find('\n'));
+  }
   void Key(const std::string& keys) { X("xdotool key --window " + window_ + " " + keys); }
   std::string Status() { return Slurp(folder_ / "status.txt"); }
   int FrameInStatus() {
@@ -560,8 +568,7 @@ TEST_F(ViewerXvfb, OgIniSetsTheWindowTheOutputFolderAndRestart) {
 TEST_F(ViewerXvfb, RunsCircumference) {
   const auto start = Clock::now();
   StartOg("circumference");
-  window_ = X("xdotool search --sync --name 'opengeom'");
-  window_ = window_.substr(0, window_.find('\n'));
+  window_ = FindWindow();
   ASSERT_FALSE(window_.empty()) << Log();
   ASSERT_TRUE(std::all_of(window_.begin(), window_.end(), ::isdigit)) << window_ << Log();
   EXPECT_NE(X("xdotool getwindowname " + window_).find("opengeom \xE2\x80\x94 circumference"), std::string::npos);
@@ -666,11 +673,10 @@ TEST_F(ViewerXvfb, MissingModelIsShownAndTheWindowStaysUsable) {
                           "void Scene::Init( ) { D.ReadNewMember( \"no_such_model.obj\" ); }\n"
                           "void Scene::Draw( ) { D.Shade( ); }\n";
   StartOg(scene.string());
-  window_ = X("xdotool search --sync --name 'opengeom'");
-  window_ = window_.substr(0, window_.find('\n'));
+  window_ = FindWindow();
   ASSERT_FALSE(window_.empty()) << Log();
   X("xdotool windowfocus --sync " + window_);
-  ASSERT_TRUE(StatusHas("error: missing_model: Cad3Data::ReadNewMember: cannot find the model file 'no_such_model.obj'", 30))
+  ASSERT_TRUE(StatusHas("error: missing_model.cpp: Scene::Init in frame 1: Cad3Data::ReadNewMember: cannot find the model file 'no_such_model.obj'", 30))
       << Log();
   if (OnPath("import")) {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -679,6 +685,42 @@ TEST_F(ViewerXvfb, MissingModelIsShownAndTheWindowStaysUsable) {
   Key("Escape");  // closes the message box, not the window
   Key("ctrl+f");
   EXPECT_TRUE(StatusHas("the scene is stopped by its error")) << Log();
+  Key("ctrl+q");
+  EXPECT_EQ(og_->WaitExit(5), 0) << Log();
+}
+
+// A user's scene that crashes in frame 3: the worker it ran in is gone, the window stays with the
+// last good picture (frame 2's circle) and says what happened; a restart begins a new worker.
+TEST_F(ViewerXvfb, ACrashingSceneLeavesTheWindowAndItsLastPicture) {
+  const fs::path scene = folder_ / "late_crash.cpp";
+  std::ofstream(scene) << "#include \"opengeom.h\"\nCirc2d K;\n"
+                          "void Scene::Init( ) { K.Def( Black, P2d( 0, 1.8 ), std::sqrt( 16 + 1.8 * 1.8 ) ); }\n"
+                          "void Scene::Draw( ) { K.Draw( THICK ); if ( FrameNum( ) == 3 ) { volatile int* p = nullptr; *p = 1; } }\n"
+                          "void Scene::Animate( ) { }\nvoid Scene::CleanUp( ) { }\n"
+                          "void Projection::Def( ) { if ( VeryFirstTime( ) ) xyCoordinates( -12.0, 12.0, -8.0, 8.0 ); }\n";
+  StartOg(scene.string());
+  window_ = FindWindow();
+  ASSERT_FALSE(window_.empty()) << Log();
+  X("xdotool windowfocus --sync " + window_);
+  ASSERT_TRUE(StatusHas("late_crash | 2D | frame 1 |", 30)) << Log();
+  Key("ctrl+n");
+  ASSERT_TRUE(StatusHas("| frame 2 |")) << Log();
+  Key("ctrl+n");
+  ASSERT_TRUE(StatusHas("error: late_crash.cpp: Scene::Draw in frame 3: crashed (segmentation fault, SIGSEGV)")) << Log();
+  EXPECT_NE(Slurp(folder_ / "og.log").find("og: error: late_crash.cpp: Scene::Draw in frame 3: crashed"), std::string::npos)
+      << Log();
+  if (OnPath("import")) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    Key("Escape");  // the message box
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const Pixels shot = Screenshot("after_crash");
+    ASSERT_GT(shot.image.width, 0);
+    ExpectTheCircumcircle(shot, FindArea(shot));  // the circle of frame 2 is still there
+  }
+  Key("ctrl+shift+r");
+  ASSERT_TRUE(StatusHas("late_crash | 2D | frame 1 |")) << Log();
+  Key("ctrl+n");
+  EXPECT_TRUE(StatusHas("| frame 2 |")) << Log();
   Key("ctrl+q");
   EXPECT_EQ(og_->WaitExit(5), 0) << Log();
 }
