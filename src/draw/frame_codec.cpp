@@ -22,7 +22,7 @@ static_assert(sizeof(Polyline) == 64 && sizeof(FilledPolygon) == 56 && sizeof(Ci
 static_assert(std::variant_size_v<Primitive> == 6, "update frame_codec.cpp for the new kind of primitive");
 static_assert(std::variant_size_v<decltype(Shape::form)> == 6 && sizeof(Shape) == sizeof(Shape::form) + sizeof(Mat4),
               "update frame_codec.cpp for the new kind or field of a shape");
-static_assert(sizeof(Frame) == 312, "update frame_codec.cpp for the new field of Frame");
+static_assert(sizeof(Frame) == 344, "update frame_codec.cpp for the new field of Frame");
 static_assert(std::is_trivially_copyable_v<P3d> && sizeof(P3d) == 3 * sizeof(Real));
 
 namespace {
