@@ -4,7 +4,7 @@
 // surface (normal ⟂ ray), which parts its lit side from the side turned away. The handbook made
 // this picture with POV-Ray; here the renderers cast the shadows (a shadow map in the window and
 // the PNG; in SVG, PDF and EPS the shadow on the floor is an exact polygon, the torus's shadow on
-// itself is left to the raster renderers). The sun swings slowly to and fro; C runs on the torus' edge.
+// itself is left to the raster renderers). The sun turns slowly; C runs on the torus' edge.
 #include "opengeom.h"
 
 P3d A, B, C, M;
@@ -12,7 +12,7 @@ Circ3d CircumCircle;
 PulsingReal Phi;  // where C is on the circumcircle (degrees), as in torus_as_locus2
 SurfOfRevol Torus;
 Poly3d Floor;
-PulsingReal Sun;  // the sun's azimuth (degrees), swinging so that the side toward the eye stays lit
+Real Sun;  // the sun's azimuth (degrees)
 
 void Scene::Init( )
 {
@@ -29,9 +29,9 @@ void Scene::Init( )
   Torus.Def( Yellow, false, 60, m, 5, 250, StrL3d( A, B ) );
   const Real z = -8.5;
   Floor.Def( LightGray, { P3d( -16, -16, z ), P3d( 16, -16, z ), P3d( 16, 16, z ), P3d( -16, 16, z ) } );
-  Sun.Def( 60, 0.3, 0, 75, LINEAR );
+  Sun = 60;
   CastShadows( );
-  ParallelLight( cos( Arc( Sun( ) ) ), sin( Arc( Sun( ) ) ), 1.6 );
+  ParallelLight( cos( Arc( Sun ) ), sin( Arc( Sun ) ), 1.6 );
   AllowRestart( );
 }
 
@@ -54,8 +54,8 @@ void Scene::Draw( )
 void Scene::Animate( )
 {
   C = CircumCircle.PointOnCircle( Phi.Next( ) );
-  const Real sun = Sun.Next( );
-  ParallelLight( cos( Arc( sun ) ), sin( Arc( sun ) ), 1.6 );
+  Sun += 0.5;
+  ParallelLight( cos( Arc( Sun ) ), sin( Arc( Sun ) ), 1.6 );
 }
 
 void Scene::CleanUp( )
