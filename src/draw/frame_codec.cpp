@@ -22,7 +22,7 @@ static_assert(sizeof(Polyline) == 64 && sizeof(FilledPolygon) == 56 && sizeof(Ci
 static_assert(std::variant_size_v<Primitive> == 6, "update frame_codec.cpp for the new kind of primitive");
 static_assert(std::variant_size_v<decltype(Shape::form)> == 6 && sizeof(Shape) == sizeof(Shape::form) + sizeof(Mat4),
               "update frame_codec.cpp for the new kind or field of a shape");
-static_assert(sizeof(Frame) == 312, "update frame_codec.cpp for the new field of Frame");
+static_assert(sizeof(Frame) == 344, "update frame_codec.cpp for the new field of Frame");
 static_assert(std::is_trivially_copyable_v<P3d> && sizeof(P3d) == 3 * sizeof(Real));
 
 namespace {
@@ -444,6 +444,13 @@ void EncodeFrame(const Frame& frame, ByteWriter& out) {
   for (const std::uint64_t i : essential) out.Put(i);
   out.Put<std::uint64_t>(frame.items.size());
   for (const Primitive& item : frame.items) std::visit([&](const auto& p) { WriteItem(out, p); }, item);
+  // The shadows (CastShadows, PointLight) after the items: frames without this tail (written
+  // before it existed, the fuzz seeds among them) decode as frames without shadows.
+  out.Put<std::uint8_t>(frame.shadows);
+  out.Put<std::uint8_t>(frame.central_light);
+  out.Put(frame.light_point.x);
+  out.Put(frame.light_point.y);
+  out.Put(frame.light_point.z);
 }
 
 std::size_t EncodedSize(const Frame& frame) {
@@ -480,6 +487,13 @@ void DecodeFrame(ByteReader& in, Frame& frame) {
       ReadItem(in, frame);
     }
     frame.SetEssential(false);
+    frame.shadows = frame.central_light = false;
+    if (in.Left() > 0) {
+      frame.shadows = in.GetBool();
+      frame.central_light = in.GetBool();
+      const V3d light_point = ReadV3d(in);
+      frame.light_point = P3d(light_point.x, light_point.y, light_point.z);
+    }
   } catch (const Error&) {
     frame.Clear();
     throw;

@@ -37,6 +37,9 @@ Frame Sample() {
   f.height = 480;
   f.uses_size = true;
   f.light = V3d(0.5, -1, 2);
+  f.shadows = true;
+  f.central_light = true;
+  f.light_point = P3d(3, -4, 12.5);
   Style s;
   s.color = Color(0.9f, 0.8f, 0.7f, 0.6f);
   s.weight = 2.5f;
@@ -104,6 +107,9 @@ TEST(FrameCodec, EveryItemComesBackAsItWent) {
   for (std::size_t i = 0; i < a.items.size(); ++i) EXPECT_EQ(b.IsEssential(i), a.IsEssential(i)) << i;
   EXPECT_TRUE(b.IsEssential(4) && !b.IsEssential(3));
   EXPECT_EQ(b.light, a.light);
+  EXPECT_TRUE(b.shadows);
+  EXPECT_TRUE(b.central_light);
+  EXPECT_EQ(b.light_point.ToVector(), a.light_point.ToVector());
   ASSERT_EQ(b.items.size(), a.items.size());
   EXPECT_EQ(Item<Polyline>(b, 0).points, Item<Polyline>(a, 0).points);
   EXPECT_TRUE(Item<Polyline>(b, 0).closed);
