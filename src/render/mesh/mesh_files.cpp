@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <memory>
 
 #include "../frontend/chunked_file.h"
 #include "og/core/error.h"
@@ -39,27 +40,31 @@ void WriteStl(const std::vector<MeshPart>& parts, ChunkedFile& out) {
   const std::size_t count = frontend::TriangleCount(parts);
   if (count > std::numeric_limits<std::uint32_t>::max())
     throw Error("the frame has " + std::to_string(count) + " triangles, more than binary STL can hold (2^32 - 1)");
-  char header[80] = "binary STL written by opengeom";
-  out.Bytes(std::string_view(header, sizeof header));
-  out.Put(static_cast<std::uint32_t>(count));
-  // A triangle's 50 bytes put together first, so that the buffer is checked once a triangle.
-  struct Record {
-    float xyz[12];
-  };
+  // The whole file in one buffer and one write: the 1 MB chunks of ChunkedFile checked for room
+  // every triangle cost more than the triangles' arithmetic.
+  constexpr std::size_t kHeader = 84, kRecord = 50;
+  // (Not zeroed first: every byte is written below.)
+  const std::size_t size = kHeader + kRecord * count;
+  const std::unique_ptr<char[]> file = std::make_unique_for_overwrite<char[]>(size);
+  const char header[80] = "binary STL written by opengeom";
+  std::memcpy(file.get(), header, sizeof header);
+  const auto count32 = static_cast<std::uint32_t>(count);
+  std::memcpy(file.get() + 80, &count32, sizeof count32);
+  char* record = file.get() + kHeader;
   for (const MeshPart& part : parts) {
     const std::vector<P3d>& v = part.mesh->vertices;
-    for (std::size_t t = 0; t < part.indices.size(); t += 3) {
+    for (std::size_t t = 0; t < part.indices.size(); t += 3, record += kRecord) {
       const P3d &a = v[part.indices[t]], &b = v[part.indices[t + 1]], &c = v[part.indices[t + 2]];
       const V3d n = frontend::TriangleNormal(a, b, c);
-      const Record r = {{static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z),
-                         static_cast<float>(a.x), static_cast<float>(a.y), static_cast<float>(a.z),
-                         static_cast<float>(b.x), static_cast<float>(b.y), static_cast<float>(b.z),
-                         static_cast<float>(c.x), static_cast<float>(c.y), static_cast<float>(c.z)}};
-      char bytes[50] = {};  // the last two: the attribute count, 0
-      std::memcpy(bytes, r.xyz, sizeof r.xyz);
-      out.Bytes(std::string_view(bytes, sizeof bytes));
+      const float xyz[12] = {static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z),
+                             static_cast<float>(a.x), static_cast<float>(a.y), static_cast<float>(a.z),
+                             static_cast<float>(b.x), static_cast<float>(b.y), static_cast<float>(b.z),
+                             static_cast<float>(c.x), static_cast<float>(c.y), static_cast<float>(c.z)};
+      std::memcpy(record, xyz, sizeof xyz);
+      record[48] = record[49] = 0;  // the attribute byte count
     }
   }
+  out.Bytes(std::string_view(file.get(), size));
 }
 
 // ---- OBJ ----

@@ -9,6 +9,7 @@
 #include "bsp_order.h"
 #include "flat_shading.h"
 #include "near_clip.h"
+#include "occlusion_cull.h"
 
 namespace og::vector {
 
@@ -42,6 +43,8 @@ void DepthList::Add(const Primitive& item) {
 }
 
 void DepthList::OrderBackToFront() {
+  // What opaque areas hide wholly is dropped first: it would only be painted over.
+  shapes_ = OcclusionCull(loops_, points_, paints_, mapper_.Width(), mapper_.Height()).Visible(shapes_);
   BspOrder order(loops_, points_, paints_, std::max(mapper_.Width(), mapper_.Height()));
   shapes_ = order.Order(shapes_);
 }

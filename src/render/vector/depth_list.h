@@ -38,8 +38,9 @@ class DepthList {
 
   // Projects an item and appends its shapes in drawing order. Text is not a shape and is ignored.
   void Add(const Primitive& item);
-  // Puts the shapes in visibility order, back to front (BspOrder): exact among filled shapes, which
-  // are split where no order is right; coplanar shapes keep their drawing order.
+  // Drops the shapes that opaque areas hide wholly (OcclusionCull) and puts the others in visibility
+  // order, back to front (BspOrder): exact among filled shapes, which are split where no order is
+  // right; coplanar shapes keep their drawing order.
   void OrderBackToFront();
 
   const std::vector<DepthShape>& Shapes() const { return shapes_; }
