@@ -46,7 +46,7 @@ PixelPoint Between(const PixelPoint& p, const PixelPoint& q, Real t) {
 
 // The strongly connected components of the constraint graph (Tarjan's, without recursion):
 // shapes in a cycle of constraints, or in a conflict, share one. Returns their number.
-std::uint32_t StrongComponents(const std::vector<std::vector<std::uint32_t>>& after, std::vector<std::uint32_t>& component) {
+std::uint32_t StrongComponents(const Adjacency& after, std::vector<std::uint32_t>& component) {
   const auto n = static_cast<std::uint32_t>(after.size());
   component.assign(n, 0);
   std::uint32_t components = 0;
@@ -90,6 +90,15 @@ std::uint32_t StrongComponents(const std::vector<std::vector<std::uint32_t>>& af
 }
 
 }  // namespace
+
+void Adjacency::Build(std::size_t n, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
+  start.assign(n + 1, 0);
+  for (const auto& e : edges) ++start[e.first + 1];
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  to.resize(edges.size());
+  std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
+  for (const auto& e : edges) to[cursor[e.first]++] = e.second;
+}
 
 BspOrder::BspOrder(std::vector<PointRange>& loops, std::vector<PixelPoint>& points, std::span<const PathPaint> paints,
                    Real image_size)
@@ -200,7 +209,7 @@ std::uint32_t BspOrder::MakePlane(const DepthShape& shape) {
 
 void BspOrder::Sort(std::vector<std::uint32_t> ids) {
   // "i must be painted before j" for every pair that overlaps on screen; a conflict both ways.
-  std::vector<std::vector<std::uint32_t>> after;
+  Adjacency after;
   if (ids.size() < 2 || !OverlapConstraints(ids, after)) {
     Partitioned(std::move(ids));
     return;
@@ -210,7 +219,7 @@ void BspOrder::Sort(std::vector<std::uint32_t> ids) {
   PaintComponents(ids, after, component, components);
 }
 
-bool BspOrder::OverlapConstraints(const std::vector<std::uint32_t>& ids, std::vector<std::vector<std::uint32_t>>& after) {
+bool BspOrder::OverlapConstraints(const std::vector<std::uint32_t>& ids, Adjacency& after) {
   const std::size_t n = ids.size();
   std::vector<Box> boxes(n);
   Real x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
@@ -228,23 +237,34 @@ bool BspOrder::OverlapConstraints(const std::vector<std::uint32_t>& ids, std::ve
   const int rows = std::clamp(static_cast<int>((y1 - y0) / cell) + 1, 1, 4096);
   const auto column = [&](Real x) { return std::clamp(static_cast<int>((x - x0) / cell), 0, columns - 1); };
   const auto row = [&](Real y) { return std::clamp(static_cast<int>((y - y0) / cell), 0, rows - 1); };
-  std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows));
+  // The cells' lists of boxes in one array (counted, then filled), each sorted by left edge.
+  const std::size_t cells = static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows);
+  std::vector<std::uint32_t> cell_start(cells + 1, 0);
   std::vector<std::pair<int, int>> first_cell(n);  // column and row of each box's corner
+  const auto for_cells = [&](std::size_t i, const auto& f) {
+    for (int r = first_cell[i].second; r <= row(boxes[i].y1); ++r)
+      for (int c = first_cell[i].first; c <= column(boxes[i].x1); ++c) f(static_cast<std::size_t>(r) * columns + c);
+  };
   for (std::size_t i = 0; i < n; ++i) {
     first_cell[i] = {column(boxes[i].x0), row(boxes[i].y0)};
-    for (int r = first_cell[i].second; r <= row(boxes[i].y1); ++r)
-      for (int c = first_cell[i].first; c <= column(boxes[i].x1); ++c)
-        grid[static_cast<std::size_t>(r) * columns + c].push_back(static_cast<std::uint32_t>(i));
+    for_cells(i, [&](std::size_t k) { ++cell_start[k + 1]; });
   }
-  after.assign(n, {});
-  const auto must_precede = [&](std::uint32_t i, std::uint32_t j) { after[i].push_back(j); };
+  for (std::size_t k = 0; k < cells; ++k) cell_start[k + 1] += cell_start[k];
+  std::vector<std::uint32_t> in_cells(cell_start.back());
+  {
+    std::vector<std::uint32_t> cursor(cell_start.begin(), cell_start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) for_cells(i, [&](std::size_t k) { in_cells[cursor[k]++] = static_cast<std::uint32_t>(i); });
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;  // i must be painted before j
+  edges.reserve(4 * n);
   // A frame whose shapes pile up in one spot (thousands of lines through one point) would make
   // the pairs quadratic: beyond this budget the BSP tree orders everything.
   std::size_t budget = kPairsPerShape * n + 1000000;
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < columns; ++c) {
       // Sorted by left edge, each box meets only the following ones that start before it ends.
-      std::vector<std::uint32_t>& here = grid[static_cast<std::size_t>(r) * columns + c];
+      const std::size_t k = static_cast<std::size_t>(r) * columns + c;
+      const std::span<std::uint32_t> here(in_cells.data() + cell_start[k], cell_start[k + 1] - cell_start[k]);
       std::sort(here.begin(), here.end(), [&](std::uint32_t i, std::uint32_t j) { return boxes[i].x0 < boxes[j].x0; });
       for (std::size_t u = 0; u < here.size(); ++u)
         for (std::size_t v = u + 1; v < here.size() && boxes[here[v]].x0 <= boxes[here[u]].x1; ++v) {
@@ -258,34 +278,41 @@ bool BspOrder::OverlapConstraints(const std::vector<std::uint32_t>& ids, std::ve
             continue;
           switch (Relate(ids[i], ids[j], a, b)) {
             case Unrelated: break;
-            case FirstBehind: must_precede(i, j); break;
-            case SecondBehind: must_precede(j, i); break;
-            case Conflict: must_precede(i, j), must_precede(j, i); break;
+            case FirstBehind: edges.push_back({i, j}); break;
+            case SecondBehind: edges.push_back({j, i}); break;
+            case Conflict: edges.push_back({i, j}), edges.push_back({j, i}); break;
           }
         }
     }
+  after.Build(n, edges);
   return true;
 }
 
-void BspOrder::PaintComponents(const std::vector<std::uint32_t>& ids, const std::vector<std::vector<std::uint32_t>>& after,
+void BspOrder::PaintComponents(const std::vector<std::uint32_t>& ids, const Adjacency& after,
                                const std::vector<std::uint32_t>& component, std::uint32_t components) {
   const auto n = static_cast<std::uint32_t>(ids.size());
   // The components in topological order (Kahn's), farthest mean depth first among the free ones;
   // a single shape is painted as it is, a cycle by the BSP tree (whose pieces keep the whole
-  // shape's relations to the others).
-  std::vector<std::vector<std::uint32_t>> members(components);
-  for (std::uint32_t i = 0; i < n; ++i) members[component[i]].push_back(i);
-  std::vector<std::vector<std::uint32_t>> next(components);
+  // shape's relations to the others). Members and successors of the components in compressed
+  // rows: a frame has about as many components as shapes.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (std::uint32_t i = 0; i < n; ++i) edges.push_back({component[i], i});
+  Adjacency members;
+  members.Build(components, edges);  // each component's shapes in increasing order
+  edges.clear();
   std::vector<std::uint32_t> before_count(components, 0);
   std::vector<Real> depth(components, 0);
   for (std::uint32_t i = 0; i < n; ++i) {
     depth[component[i]] += pieces_[ids[i]].shape.depth / static_cast<Real>(members[component[i]].size());
     for (const std::uint32_t j : after[i])
       if (component[i] != component[j]) {
-        next[component[i]].push_back(component[j]);
+        edges.push_back({component[i], component[j]});
         ++before_count[component[j]];
       }
   }
+  Adjacency next;
+  next.Build(components, edges);
+  edges = {};
   const auto later = [&](std::uint32_t a, std::uint32_t b) {
     return depth[a] != depth[b] ? depth[a] < depth[b] : members[a].front() > members[b].front();
   };

@@ -3,11 +3,25 @@
 #pragma once
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "depth_list.h"
 
 namespace og::vector {
+
+// Lists of successors of the nodes 0 … n − 1 of a graph, all in one array (compressed rows):
+// large frames have a list for every shape, and a vector each cost more than the constraints.
+struct Adjacency {
+  std::vector<std::uint32_t> start;  // node i's successors are to[start[i] … start[i + 1])
+  std::vector<std::uint32_t> to;
+  // From the edges (from, to) of n nodes, each list in the order of the edges.
+  void Build(std::size_t n, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges);
+  std::size_t size() const { return start.empty() ? 0 : start.size() - 1; }
+  std::span<const std::uint32_t> operator[](std::size_t i) const {
+    return std::span(to).subspan(start[i], start[i + 1] - start[i]);
+  }
+};
 
 // Orders projected shapes back to front exactly, splitting those that no order can paint right
 // (triangles piercing each other, cyclic overlaps).
@@ -92,9 +106,9 @@ class BspOrder {
   void Sort(std::vector<std::uint32_t> ids);
   // after[i]: the shapes (indices into ids) to paint after shape i. False when the shapes pile up
   // so that the pairs would be too many (the BSP tree then orders them all).
-  bool OverlapConstraints(const std::vector<std::uint32_t>& ids, std::vector<std::vector<std::uint32_t>>& after);
+  bool OverlapConstraints(const std::vector<std::uint32_t>& ids, Adjacency& after);
   // Paints the strongly connected components in topological order, farthest first among the free.
-  void PaintComponents(const std::vector<std::uint32_t>& ids, const std::vector<std::vector<std::uint32_t>>& after,
+  void PaintComponents(const std::vector<std::uint32_t>& ids, const Adjacency& after,
                        const std::vector<std::uint32_t>& component, std::uint32_t components);
   // Paints the shapes in the order of a BSP tree over them.
   void Partitioned(std::vector<std::uint32_t> ids);

@@ -92,10 +92,9 @@ void DepthList::AddPolygon(const FilledPolygon& polygon) {
   if (!Visible(polygon.style.color)) return;
   StartShape({PathPaint::FillEvenOdd, polygon.style.color, 0, 0});
   for (const std::vector<P3d>& loop : polygon.loops) {
-    std::vector<Vec4> clip;
-    clip.reserve(loop.size());
-    for (const P3d& p : loop) clip.push_back(ToClip(p, offset_));
-    AddLoop(std::move(clip), false);
+    clip_.clear();
+    for (const P3d& p : loop) clip_.push_back(ToClip(p, offset_));
+    AddLoop(false);
   }
   FinishShape();
 }
@@ -123,17 +122,22 @@ void DepthList::AddArc(const CircleArc& arc) {
   }
   if (!Visible(arc.style.color)) return;
   if (!arc.IsFullCircle()) points.push_back(P3d(arc.center));  // a sector
-  std::vector<Vec4> clip;
-  clip.reserve(points.size());
-  for (const P3d& p : points) clip.push_back(ToClip(p, offset_));
+  clip_.clear();
+  for (const P3d& p : points) clip_.push_back(ToClip(p, offset_));
   StartShape({PathPaint::FillNonZero, arc.style.color, 0, 0});
-  AddLoop(std::move(clip), true);
+  AddLoop(true);
   FinishShape();
 }
 
 void DepthList::AddMesh(const Mesh& mesh) {
   if (!Visible(mesh.style.color)) return;
   const std::size_t n = mesh.vertices.size();
+  // One shape, loop and paint (its shade) a triangle, three points: grown once, not by doubling.
+  const std::size_t triangles = mesh.indices.size() / 3;
+  shapes_.reserve(shapes_.size() + triangles);
+  loops_.reserve(loops_.size() + triangles);
+  paints_.reserve(paints_.size() + triangles);
+  points_.reserve(points_.size() + 3 * triangles);
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     const std::uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
     if (i0 < n && i1 < n && i2 < n) AddTriangle(mesh, i0, i1, i2);
@@ -163,7 +167,8 @@ void DepthList::AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1
   }
   const Color color = FlatShade(base, normal, eye, has_light_ ? light_ : eye, mesh.reflecting);
   StartShape({PathPaint::FillNonZero, color, 0, color.a >= 1 ? kSeamPx : 0});
-  AddLoop({ToClip(a, offset_), ToClip(b, offset_), ToClip(c, offset_)}, true);
+  clip_.assign({ToClip(a, offset_), ToClip(b, offset_), ToClip(c, offset_)});
+  AddLoop(true);
   FinishShape();
 }
 
@@ -173,11 +178,11 @@ void DepthList::StartShape(const PathPaint& paint) {
                      static_cast<std::uint32_t>(shapes_.size())});
 }
 
-void DepthList::AddLoop(std::vector<Vec4> clip_loop, bool orient) {
-  NearClipLoop(clip_loop);
-  std::vector<PixelPoint> loop;
-  loop.reserve(clip_loop.size());
-  for (const Vec4& v : clip_loop) {
+void DepthList::AddLoop(bool orient) {
+  NearClipLoop(clip_);
+  std::vector<PixelPoint>& loop = loop_;
+  loop.clear();
+  for (const Vec4& v : clip_) {
     const PixelPoint p = mapper_.FromClip(v);
     if (p.IsFinite()) loop.push_back(p);
   }

@@ -61,9 +61,10 @@ class DepthList {
   void AddChain(const std::vector<P3d>& points, bool closed, const Style& style);
   void AddSegment(const P3d& a, const P3d& b, const PathPaint& paint);
 
-  // Building a shape: StartShape, one or more AddLoop, FinishShape (which computes the depth).
+  // Building a shape: StartShape, one or more AddLoop (of the points in clip_), FinishShape
+  // (which computes the depth).
   void StartShape(const PathPaint& paint);
-  void AddLoop(std::vector<Vec4> clip_loop, bool orient);
+  void AddLoop(bool orient);
   void FinishShape();
 
   Vec4 ToClip(const P3d& world, Real offset) const;
@@ -78,6 +79,9 @@ class DepthList {
   std::vector<PathPaint> paints_;
   std::vector<PointRange> loops_;
   std::vector<PixelPoint> points_;
+  // A loop being added, in clip space and in pixels (kept to allocate once, not once a triangle).
+  std::vector<Vec4> clip_;
+  std::vector<PixelPoint> loop_;
 };
 
 }  // namespace og::vector
