@@ -77,21 +77,26 @@ void OcclusionCull::Rasterise(const PixelPoint& a, const PixelPoint& b, const Pi
   const int j0 = std::max(0, static_cast<int>(std::ceil(std::max(y0 - 0.5, -1.0))));
   const int j1 = std::min(height_ - 1, static_cast<int>(std::floor(std::min(y1 - 0.5, static_cast<Real>(height_)))));
   if (i0 > i1 || j0 > j1) return;
-  // Barycentric weights of b and c, and the depth along them.
+  // The edge functions (each 1 at the opposite corner, 0 on the edge) and the depth are affine in
+  // x and y: evaluated at the first centre of a row and stepped along it.
   const Real inv = 1 / area;
+  struct Affine {
+    Real at, dx, dy;  // the value at the pixel centre (i0, j0), and its steps
+  };
+  const Real x = i0 + 0.5, y = j0 + 0.5;
+  const auto edge = [&](const PixelPoint& p, const PixelPoint& q) {
+    return Affine{Edge(p, q, x, y) * inv, -(q.y - p.y) * inv, (q.x - p.x) * inv};
+  };
+  const Affine e0 = edge(a, b), e1 = edge(b, c), e2 = edge(c, a);
   const Real dzdx = ((b.z - a.z) * (c.y - a.y) - (c.z - a.z) * (b.y - a.y)) * inv;
   const Real dzdy = ((c.z - a.z) * (b.x - a.x) - (b.z - a.z) * (c.x - a.x)) * inv;
+  const Affine z{a.z + (x - a.x) * dzdx + (y - a.y) * dzdy, dzdx, dzdy};
   for (int j = j0; j <= j1; ++j) {
-    const Real y = j + 0.5;
+    const Real rows = j - j0;
+    Real w0 = e0.at + rows * e0.dy, w1 = e1.at + rows * e1.dy, w2 = e2.at + rows * e2.dy, depth = z.at + rows * z.dy;
     float* row = &depth_[static_cast<std::size_t>(j) * static_cast<std::size_t>(width_)];
-    for (int i = i0; i <= i1; ++i) {
-      const Real x = i + 0.5;
-      // Inside: on the same side of every edge as the triangle's own corners.
-      const Real e0 = Edge(a, b, x, y) * inv, e1 = Edge(b, c, x, y) * inv, e2 = Edge(c, a, x, y) * inv;
-      if (e0 < 0 || e1 < 0 || e2 < 0) continue;
-      const float z = static_cast<float>(a.z + (x - a.x) * dzdx + (y - a.y) * dzdy);
-      row[i] = std::min(row[i], z);
-    }
+    for (int i = i0; i <= i1; ++i, w0 += e0.dx, w1 += e1.dx, w2 += e2.dx, depth += z.dx)
+      if (w0 >= 0 && w1 >= 0 && w2 >= 0) row[i] = std::min(row[i], static_cast<float>(depth));
   }
 }
 
