@@ -45,8 +45,32 @@ void DepthList::Add(const Primitive& item) {
 void DepthList::OrderBackToFront() {
   // What opaque areas hide wholly is dropped first: it would only be painted over.
   shapes_ = OcclusionCull(loops_, points_, paints_, mapper_.Width(), mapper_.Height()).Visible(shapes_);
+  Compact();
   BspOrder order(loops_, points_, paints_, std::max(mapper_.Width(), mapper_.Height()));
   shapes_ = order.Order(shapes_);
+}
+
+// The loops and points of the hidden shapes go, and the arrays get room for the pieces that the
+// order cuts, so that they grow in place instead of doubling (these are the largest arrays of a
+// large frame).
+void DepthList::Compact() {
+  std::size_t loop_count = 0, point_count = 0;
+  for (const DepthShape& s : shapes_)
+    for (const PointRange& r : LoopsOf(s)) ++loop_count, point_count += r.count;
+  std::vector<PointRange> loops;
+  std::vector<PixelPoint> points;
+  loops.reserve(loop_count + loop_count / 4 + 16);
+  points.reserve(point_count + point_count / 4 + 64);
+  for (DepthShape& s : shapes_) {
+    const auto first_loop = static_cast<std::uint32_t>(loops.size());
+    for (const PointRange& r : LoopsOf(s)) {
+      loops.push_back({static_cast<std::uint32_t>(points.size()), r.count});
+      points.insert(points.end(), points_.begin() + r.first, points_.begin() + r.first + r.count);
+    }
+    s.first_loop = first_loop;
+  }
+  loops_ = std::move(loops);
+  points_ = std::move(points);
 }
 
 Vec4 DepthList::ToClip(const P3d& world, Real offset) const {

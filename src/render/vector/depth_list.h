@@ -67,6 +67,7 @@ class DepthList {
   void AddLoop(bool orient);
   void FinishShape();
 
+  void Compact();
   Vec4 ToClip(const P3d& world, Real offset) const;
   Real RadiusInPixels(const CircleArc& arc) const;
 
