@@ -21,6 +21,14 @@ constexpr Real kSeamPx = 0.5;
 
 bool Visible(const Color& c) { return !c.none && c.a > 0; }
 
+// Room for `more` elements, growing at least twofold (a reserve of the exact size for every one of
+// many small meshes would copy the whole array each time).
+template <class T>
+void Reserve(std::vector<T>& v, std::size_t more) {
+  const std::size_t needed = v.size() + more;
+  if (needed > v.capacity()) v.reserve(std::max(needed, 2 * v.capacity()));
+}
+
 
 }  // namespace
 
@@ -158,10 +166,10 @@ void DepthList::AddMesh(const Mesh& mesh) {
   const std::size_t n = mesh.vertices.size();
   // One shape, loop and paint (its shade) a triangle, three points: grown once, not by doubling.
   const std::size_t triangles = mesh.indices.size() / 3;
-  shapes_.reserve(shapes_.size() + triangles);
-  loops_.reserve(loops_.size() + triangles);
-  paints_.reserve(paints_.size() + triangles);
-  points_.reserve(points_.size() + 3 * triangles);
+  Reserve(shapes_, triangles);
+  Reserve(loops_, triangles);
+  Reserve(paints_, triangles);
+  Reserve(points_, 3 * triangles);
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     const std::uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
     if (i0 < n && i1 < n && i2 < n) AddTriangle(mesh, i0, i1, i2);

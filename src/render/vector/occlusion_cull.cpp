@@ -12,6 +12,8 @@ namespace {
 constexpr Real kDepthMargin = 0.01;
 // Beyond its box (and its seam or stroke), the pixels a shape's antialiased edge may touch.
 constexpr Real kEdgePx = 1.5;
+// Larger images (a 64 MB buffer) are left to the order alone.
+constexpr std::size_t kMaxPixels = std::size_t{1} << 24;
 
 // Twice the signed area of the triangle a, b, p (> 0 when p is left of a→b, y down).
 Real Edge(const PixelPoint& a, const PixelPoint& b, Real px, Real py) {
@@ -30,6 +32,7 @@ std::vector<DepthShape> OcclusionCull::Visible(const std::vector<DepthShape>& sh
     for (const PointRange& r : loops_.subspan(s.first_loop, s.loop_count))
       for (const PixelPoint& p : points_.subspan(r.first, r.count)) low = std::min(low, p.z), high = std::max(high, p.z);
   if (!(high > low) || !std::isfinite(high - low)) return shapes;  // all at one depth: nothing is behind
+  if (static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) > kMaxPixels) return shapes;
   margin_ = static_cast<float>(kDepthMargin * (high - low));
   depth_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_),
                 std::numeric_limits<float>::infinity());

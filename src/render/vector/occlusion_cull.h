@@ -19,7 +19,7 @@ namespace og::vector {
 // everything near the visible surface, so touching, crossing and interlocking shapes all go to the
 // exact order as before, and removing a shape can change no pixel beyond what a sub-pixel gap in
 // the front surface would show between two samples. Translucent shapes hide nothing (they can be
-// hidden).
+// hidden). Images of more than 16 M pixels are not culled (the buffer would take over 64 MB).
 class OcclusionCull {
  public:
   OcclusionCull(std::span<const PointRange> loops, std::span<const PixelPoint> points, std::span<const PathPaint> paints,
