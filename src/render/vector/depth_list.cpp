@@ -9,6 +9,7 @@
 #include "bsp_order.h"
 #include "flat_shading.h"
 #include "near_clip.h"
+#include "occlusion_cull.h"
 
 namespace og::vector {
 
@@ -19,6 +20,14 @@ namespace {
 constexpr Real kSeamPx = 0.5;
 
 bool Visible(const Color& c) { return !c.none && c.a > 0; }
+
+// Room for `more` elements, growing at least twofold (a reserve of the exact size for every one of
+// many small meshes would copy the whole array each time).
+template <class T>
+void Reserve(std::vector<T>& v, std::size_t more) {
+  const std::size_t needed = v.size() + more;
+  if (needed > v.capacity()) v.reserve(std::max(needed, 2 * v.capacity()));
+}
 
 
 }  // namespace
@@ -42,8 +51,34 @@ void DepthList::Add(const Primitive& item) {
 }
 
 void DepthList::OrderBackToFront() {
+  // What opaque areas hide wholly is dropped first: it would only be painted over.
+  shapes_ = OcclusionCull(loops_, points_, paints_, mapper_.Width(), mapper_.Height()).Visible(shapes_);
+  Compact();
   BspOrder order(loops_, points_, paints_, std::max(mapper_.Width(), mapper_.Height()));
   shapes_ = order.Order(shapes_);
+}
+
+// The loops and points of the hidden shapes go, and the arrays get room for the pieces that the
+// order cuts, so that they grow in place instead of doubling (these are the largest arrays of a
+// large frame).
+void DepthList::Compact() {
+  std::size_t loop_count = 0, point_count = 0;
+  for (const DepthShape& s : shapes_)
+    for (const PointRange& r : LoopsOf(s)) ++loop_count, point_count += r.count;
+  std::vector<PointRange> loops;
+  std::vector<PixelPoint> points;
+  loops.reserve(loop_count + loop_count / 4 + 16);
+  points.reserve(point_count + point_count / 4 + 64);
+  for (DepthShape& s : shapes_) {
+    const auto first_loop = static_cast<std::uint32_t>(loops.size());
+    for (const PointRange& r : LoopsOf(s)) {
+      loops.push_back({static_cast<std::uint32_t>(points.size()), r.count});
+      points.insert(points.end(), points_.begin() + r.first, points_.begin() + r.first + r.count);
+    }
+    s.first_loop = first_loop;
+  }
+  loops_ = std::move(loops);
+  points_ = std::move(points);
 }
 
 Vec4 DepthList::ToClip(const P3d& world, Real offset) const {
@@ -89,10 +124,9 @@ void DepthList::AddPolygon(const FilledPolygon& polygon) {
   if (!Visible(polygon.style.color)) return;
   StartShape({PathPaint::FillEvenOdd, polygon.style.color, 0, 0});
   for (const std::vector<P3d>& loop : polygon.loops) {
-    std::vector<Vec4> clip;
-    clip.reserve(loop.size());
-    for (const P3d& p : loop) clip.push_back(ToClip(p, offset_));
-    AddLoop(std::move(clip), false);
+    clip_.clear();
+    for (const P3d& p : loop) clip_.push_back(ToClip(p, offset_));
+    AddLoop(false);
   }
   FinishShape();
 }
@@ -120,17 +154,22 @@ void DepthList::AddArc(const CircleArc& arc) {
   }
   if (!Visible(arc.style.color)) return;
   if (!arc.IsFullCircle()) points.push_back(P3d(arc.center));  // a sector
-  std::vector<Vec4> clip;
-  clip.reserve(points.size());
-  for (const P3d& p : points) clip.push_back(ToClip(p, offset_));
+  clip_.clear();
+  for (const P3d& p : points) clip_.push_back(ToClip(p, offset_));
   StartShape({PathPaint::FillNonZero, arc.style.color, 0, 0});
-  AddLoop(std::move(clip), true);
+  AddLoop(true);
   FinishShape();
 }
 
 void DepthList::AddMesh(const Mesh& mesh) {
   if (!Visible(mesh.style.color)) return;
   const std::size_t n = mesh.vertices.size();
+  // One shape, loop and paint (its shade) a triangle, three points: grown once, not by doubling.
+  const std::size_t triangles = mesh.indices.size() / 3;
+  Reserve(shapes_, triangles);
+  Reserve(loops_, triangles);
+  Reserve(paints_, triangles);
+  Reserve(points_, 3 * triangles);
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     const std::uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
     if (i0 < n && i1 < n && i2 < n) AddTriangle(mesh, i0, i1, i2);
@@ -162,7 +201,8 @@ void DepthList::AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1
   if (light_point_ && (*light_point_ - centroid).Length() > 0) light = (*light_point_ - centroid).Normalized();
   const Color color = FlatShade(base, normal, eye, light, mesh.reflecting);
   StartShape({PathPaint::FillNonZero, color, 0, color.a >= 1 ? kSeamPx : 0});
-  AddLoop({ToClip(a, offset_), ToClip(b, offset_), ToClip(c, offset_)}, true);
+  clip_.assign({ToClip(a, offset_), ToClip(b, offset_), ToClip(c, offset_)});
+  AddLoop(true);
   FinishShape();
 }
 
@@ -172,11 +212,11 @@ void DepthList::StartShape(const PathPaint& paint) {
                      static_cast<std::uint32_t>(shapes_.size())});
 }
 
-void DepthList::AddLoop(std::vector<Vec4> clip_loop, bool orient) {
-  NearClipLoop(clip_loop);
-  std::vector<PixelPoint> loop;
-  loop.reserve(clip_loop.size());
-  for (const Vec4& v : clip_loop) {
+void DepthList::AddLoop(bool orient) {
+  NearClipLoop(clip_);
+  std::vector<PixelPoint>& loop = loop_;
+  loop.clear();
+  for (const Vec4& v : clip_) {
     const PixelPoint p = mapper_.FromClip(v);
     if (p.IsFinite()) loop.push_back(p);
   }

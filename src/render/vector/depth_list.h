@@ -41,8 +41,9 @@ class DepthList {
 
   // Projects an item and appends its shapes in drawing order. Text is not a shape and is ignored.
   void Add(const Primitive& item);
-  // Puts the shapes in visibility order, back to front (BspOrder): exact among filled shapes, which
-  // are split where no order is right; coplanar shapes keep their drawing order.
+  // Drops the shapes that opaque areas hide wholly (OcclusionCull) and puts the others in visibility
+  // order, back to front (BspOrder): exact among filled shapes, which are split where no order is
+  // right; coplanar shapes keep their drawing order.
   void OrderBackToFront();
 
   const std::vector<DepthShape>& Shapes() const { return shapes_; }
@@ -63,11 +64,13 @@ class DepthList {
   void AddChain(const std::vector<P3d>& points, bool closed, const Style& style);
   void AddSegment(const P3d& a, const P3d& b, const PathPaint& paint);
 
-  // Building a shape: StartShape, one or more AddLoop, FinishShape (which computes the depth).
+  // Building a shape: StartShape, one or more AddLoop (of the points in clip_), FinishShape
+  // (which computes the depth).
   void StartShape(const PathPaint& paint);
-  void AddLoop(std::vector<Vec4> clip_loop, bool orient);
+  void AddLoop(bool orient);
   void FinishShape();
 
+  void Compact();
   Vec4 ToClip(const P3d& world, Real offset) const;
   Real RadiusInPixels(const CircleArc& arc) const;
 
@@ -81,6 +84,9 @@ class DepthList {
   std::vector<PathPaint> paints_;
   std::vector<PointRange> loops_;
   std::vector<PixelPoint> points_;
+  // A loop being added, in clip space and in pixels (kept to allocate once, not once a triangle).
+  std::vector<Vec4> clip_;
+  std::vector<PixelPoint> loop_;
 };
 
 }  // namespace og::vector
