@@ -8,7 +8,7 @@
 #include "og/app/render_job.h"
 
 namespace og {
-
+/// What `og gallery` renders: the picture size, the scenes, the loops.
 struct GalleryOptions {
   ImageSize size;                   // the pictures
   std::vector<std::string> scenes;  // the scenes, in this order; empty: every scene, sorted

@@ -1,14 +1,14 @@
-// GalleryPage: the gallery's interactive index.html — a card a scene with its name, section,
-// description, picture (an animated scene as a short video loop, a 3D scene as a glTF model
-// turned with the mouse in three.js) and source code; a search box. The folder is the whole
-// page: styles, script, three.js (Debian's libjs-three, copied) and the models as scripts, so
-// that it works from file:// and from any web server.
+/// GalleryPage: the gallery's interactive index.html — a card a scene with its name, section,
+/// description, picture (an animated scene as a short video loop, a 3D scene as a glTF model
+/// turned with the mouse in three.js) and source code; a search box. The folder is the whole
+/// page: styles, script, three.js (Debian's libjs-three, copied) and the models as scripts, so
+/// that it works from file:// and from any web server.
 #pragma once
 #include <string>
 #include <vector>
 
 namespace og {
-
+/// One scene on the gallery page: its name, section, description, pictures and source.
 struct GalleryCard {
   std::string name, module, section, description;
   bool is3d = false;

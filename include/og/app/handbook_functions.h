@@ -28,7 +28,7 @@ void SetDepthRange(Real min, Real max);
 void ParallelLight(Real x, Real y, Real z);  // light from the direction (x, y, z)
 P3d GetPosition();                        // the eye point
 
-// The camera functions as members, callable anywhere (handbook 3.2: TheCamera.ZoomIn( 1.02 )).
+/// The camera functions as members, callable anywhere (handbook 3.2: TheCamera.ZoomIn( 1.02 )).
 struct CameraAccess {
   void ChangeTarget(Real x, Real y, Real z) const { og::ChangeTarget(x, y, z); }
   void ChangeFocus(Real focal_length) const { og::ChangeFocus(focal_length); }
@@ -43,8 +43,8 @@ struct CameraAccess {
 };
 inline constexpr CameraAccess TheCamera{};
 
-// The direction toward the parallel light, as the handbook's global LightDirection:
-// LightDirection( ) reads it, LightDirection.Rotate( Zaxis, 5 ) turns it.
+/// The direction toward the parallel light, as the handbook's global LightDirection:
+/// LightDirection( ) reads it, LightDirection.Rotate( Zaxis, 5 ) turns it.
 struct LightDirectionAccess {
   V3d operator()() const;
   operator V3d() const { return (*this)(); }  // NOLINT: used where the handbook reads the vector

@@ -1,5 +1,5 @@
-// OutputFormat: the kinds of file `og render` writes — each format of a render backend (found in
-// the registry of og/render/backend.h) and the videos — and writing one frame as such a file.
+/// OutputFormat: the kinds of file `og render` writes — each format of a render backend (found in
+/// the registry of og/render/backend.h) and the videos — and writing one frame as such a file.
 #pragma once
 #include <string>
 

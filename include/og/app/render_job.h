@@ -1,4 +1,4 @@
-// RenderJob: renders frames of a scene to files — the work behind `og render` and `og gallery`.
+/// RenderJob: renders frames of a scene to files — the work behind `og render` and `og gallery`.
 #pragma once
 #include <string>
 #include <vector>
@@ -8,7 +8,7 @@
 #include "og/app/scene_info.h"
 
 namespace og {
-
+/// The size of a picture in pixels.
 struct ImageSize {
   int width = 1280, height = 720;
 };

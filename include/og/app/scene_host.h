@@ -11,8 +11,8 @@
 
 namespace og {
 
-// What a scene of a user's file may spend. The timeout is for one call of the scene's functions
-// (its global objects, Init, Projection::Def + Draw of a frame, Animate); 0 means no limit.
+/// What a scene of a user's file may spend. The timeout is for one call of the scene's functions
+/// (its global objects, Init, Projection::Def + Draw of a frame, Animate); 0 means no limit.
 struct SceneLimits {
   static constexpr double kDefaultTimeout = 10;  // seconds
   double timeout_seconds = kDefaultTimeout;
@@ -24,7 +24,7 @@ struct SceneLimits {
   static bool MemoryLimitEnforced();
 };
 
-// The operations of SceneRunner, plus what the window hands to a scene between them.
+/// The operations of SceneRunner, plus what the window hands to a scene between them.
 class SceneHost {
  public:
   virtual ~SceneHost() = default;  // CleanUp once if the scene was started

@@ -1,4 +1,4 @@
-// SceneInfo: what the gallery knows of one scene — its name, where it comes from, its entry points.
+/// SceneInfo: what the gallery knows of one scene — its name, where it comes from, its entry points.
 #pragma once
 #include <string>
 

@@ -1,4 +1,4 @@
-// SceneRegistry: every scene of the program (the gallery), in registration order.
+/// SceneRegistry: every scene of the program (the gallery), in registration order.
 #pragma once
 #include <string>
 #include <vector>
@@ -19,7 +19,7 @@ class SceneRegistry {
   std::vector<SceneInfo> scenes_;
 };
 
-// Registers a scene at static-initialisation time (used by the generated scene wrappers).
+/// Registers a scene at static-initialisation time (used by the generated scene wrappers).
 struct SceneRegistration {
   explicit SceneRegistration(const SceneInfo& info) { SceneRegistry::Instance().Add(info); }
 };

@@ -1,5 +1,5 @@
-// SceneRunner: drives a scene frame by frame — Init, then Projection::Def + Draw for each frame,
-// Animate between frames — for the command line, the tests and the window alike.
+/// SceneRunner: drives a scene frame by frame — Init, then Projection::Def + Draw for each frame,
+/// Animate between frames — for the command line, the tests and the window alike.
 #pragma once
 #include <utility>
 #include <string>

@@ -1,5 +1,5 @@
-// SceneState: the handbook's program-wide state — frame number, first-time flag, the view that
-// Projection::Def sets, and the options a scene asks for (HiQuality, AllowRestart, Silent).
+/// SceneState: the handbook's program-wide state — frame number, first-time flag, the view that
+/// Projection::Def sets, and the options a scene asks for (HiQuality, AllowRestart, Silent).
 #pragma once
 #include "og/core/v3d.h"
 #include "og/draw/view.h"

@@ -1,7 +1,7 @@
-// SceneWorker: a scene run in a worker process (`og scene-worker`, src/app/worker_protocol.h) —
-// og's side. Frames come over shared memory; a crash, a hang past the timeout, memory run out or
-// anything thrown becomes one og::Error naming the scene file, the function and the frame, and
-// the next Start begins a fresh worker. The window keeps its context and camera meanwhile.
+/// SceneWorker: a scene run in a worker process (`og scene-worker`, src/app/worker_protocol.h) —
+/// og's side. Frames come over shared memory; a crash, a hang past the timeout, memory run out or
+/// anything thrown becomes one og::Error naming the scene file, the function and the frame, and
+/// the next Start begins a fresh worker. The window keeps its context and camera meanwhile.
 #pragma once
 #include <memory>
 #include <string>

@@ -1,8 +1,8 @@
-// Settings: og.ini (handbook 7.3) — the output folder, the default picture size, the window's
-// size and position, automatic AllowRestart( ) and the default renderer. Read from og.ini in the
-// working folder, then $XDG_CONFIG_HOME/opengeom/og.ini (~/.config/opengeom/og.ini); a key set
-// in the first wins. Lines are `key = value`; `#` and `;` begin comments; `[sections]` are
-// allowed and ignored. The command line's options override what a file sets.
+/// Settings: og.ini (handbook 7.3) — the output folder, the default picture size, the window's
+/// size and position, automatic AllowRestart( ) and the default renderer. Read from og.ini in the
+/// working folder, then $XDG_CONFIG_HOME/opengeom/og.ini (~/.config/opengeom/og.ini); a key set
+/// in the first wins. Lines are `key = value`; `#` and `;` begin comments; `[sections]` are
+/// allowed and ignored. The command line's options override what a file sets.
 #pragma once
 #include <string>
 #include <vector>
@@ -16,7 +16,7 @@ struct Settings {
   std::string window_position = "auto";   // window_position: X,Y of the window, or auto
   bool allow_restart = false;             // allow_restart: every scene as if it called AllowRestart( )
   std::string renderer = "auto";          // renderer: auto, gl or cpu
-
+  /// One setting in effect and where it came from.
   struct Entry {
     std::string key, value;
     std::string source;  // "FILE:LINE", or "default"

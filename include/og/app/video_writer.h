@@ -1,6 +1,6 @@
-// VideoWriter: frames as a video file (MP4/H.264 or GIF) through the ffmpeg program — raw RGBA
-// frames go down a pipe to ffmpeg's standard input; the file appears under its name only when
-// ffmpeg has finished it.
+/// VideoWriter: frames as a video file (MP4/H.264 or GIF) through the ffmpeg program — raw RGBA
+/// frames go down a pipe to ffmpeg's standard input; the file appears under its name only when
+/// ffmpeg has finished it.
 #pragma once
 #include <memory>
 #include <string>

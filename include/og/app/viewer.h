@@ -1,5 +1,5 @@
-// Viewer: the interactive window of the handbook (1.5) — the scene drawn with OpenGL under a menu
-// bar, a button bar and a status bar; animation, camera, light, export, restart, scene leafing.
+/// Viewer: the interactive window of the handbook (1.5) — the scene drawn with OpenGL under a menu
+/// bar, a button bar and a status bar; animation, camera, light, export, restart, scene leafing.
 #pragma once
 #include <memory>
 

@@ -1,4 +1,4 @@
-// ViewerFpsCounter: frames per second of the running animation, averaged over half a second.
+/// ViewerFpsCounter: frames per second of the running animation, averaged over half a second.
 #pragma once
 
 namespace og {

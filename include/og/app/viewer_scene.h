@@ -1,7 +1,7 @@
-// ViewerScene: the scene as the window runs it — a SceneHost (this process for the gallery's
-// scenes, a worker process for a user's file) whose view the user may change (kept across
-// frames, reset by a restart), a key handed to the scene, and errors kept as messages instead of
-// ending the program: after a crash of a user's scene the last good frame stays.
+/// ViewerScene: the scene as the window runs it — a SceneHost (this process for the gallery's
+/// scenes, a worker process for a user's file) whose view the user may change (kept across
+/// frames, reset by a restart), a key handed to the scene, and errors kept as messages instead of
+/// ending the program: after a crash of a user's scene the last good frame stays.
 #pragma once
 #include <memory>
 #include <optional>

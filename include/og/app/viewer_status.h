@@ -1,10 +1,10 @@
-// ViewerStatus: the window's status line (scene, 2D / Perspective / Ortho3d, frame, frames per
-// second, last message), optionally mirrored into a file so that scripts and tests can read it.
+/// ViewerStatus: the window's status line (scene, 2D / Perspective / Ortho3d, frame, frames per
+/// second, last message), optionally mirrored into a file so that scripts and tests can read it.
 #pragma once
 #include <string>
 
 namespace og {
-
+/// What the status line shows.
 struct ViewerStatusFields {
   std::string scene;
   std::string view;  // View::Name()

@@ -1,7 +1,7 @@
-// Canvas: the lecture's drawing canvas — a world window mapped to a viewport of the screen
-// window, a current position (CP) and direction (CD) for relative and turtle drawing, clipping.
-// It draws into the current frame in screen-window pixels: the scene calls
-// xyCoordinates( 0, width, 0, height ) for the screen window.
+/// Canvas: the lecture's drawing canvas — a world window mapped to a viewport of the screen
+/// window, a current position (CP) and direction (CD) for relative and turtle drawing, clipping.
+/// It draws into the current frame in screen-window pixels: the scene calls
+/// xyCoordinates( 0, width, 0, height ) for the screen window.
 #pragma once
 #include <vector>
 

@@ -1,5 +1,5 @@
-// LSystem: an atom, production rules and a turn angle; the produced string drives a turtle on a
-// Canvas: F forward drawing, f forward moving, + turn right, - turn left, [ push, ] pop.
+/// LSystem: an atom, production rules and a turn angle; the produced string drives a turtle on a
+/// Canvas: F forward drawing, f forward moving, + turn right, - turn left, [ push, ] pop.
 #pragma once
 #include <map>
 #include <string>
@@ -9,7 +9,7 @@
 #include "og/core/rand_num.h"
 
 namespace og {
-
+/// How the turtle draws an L-system: step, jitter of turns and lengths.
 struct TurtleOptions {
   Real step = 1;            // length of F
   Real angle_jitter = 0;    // each turn varies by up to ± this many degrees (random trees)

@@ -6,7 +6,7 @@
 #include "og/core/p2d.h"
 
 namespace og {
-
+/// A rectangle in world coordinates (left, right, bottom, top).
 struct RealRect {
   Real l = 0, r = 1, b = 0, t = 1;
   Real Width() const { return r - l; }
@@ -14,14 +14,14 @@ struct RealRect {
   Real Aspect() const { return Width() / Height(); }  // width / height
   bool Contains(const P2d& p) const { return p.x >= l && p.x <= r && p.y >= b && p.y <= t; }
 };
-
+/// A rectangle in pixels (left, right, bottom, top).
 struct IntRect {
   int l = 0, r = 640, b = 0, t = 480;
   int Width() const { return r - l; }
   int Height() const { return t - b; }
 };
 
-// sx = A x + C, sy = B y + D: maps the window's corners to the viewport's corners.
+/// sx = A x + C, sy = B y + D: maps the window's corners to the viewport's corners.
 class WindowToViewport {
  public:
   WindowToViewport() = default;

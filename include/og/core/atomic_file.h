@@ -1,5 +1,5 @@
-// AtomicFile: write a file under a temporary name and rename it into place, so a failed or
-// interrupted write never leaves a partial output file behind.
+/// AtomicFile: write a file under a temporary name and rename it into place, so a failed or
+/// interrupted write never leaves a partial output file behind.
 #pragma once
 #include <string>
 

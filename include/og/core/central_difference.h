@@ -1,7 +1,7 @@
-// CentralDifferences: first and second derivatives of a smooth function of one variable from the
-// values at x ± h, x ± 2h, x ± 3h, extrapolated to sixth order (Richardson), with the size of the
-// fourth-order correction as an error estimate. Fixed cost (seven values), so batch work stays
-// fast; callers fall back to RiddersLimit where the estimate is poor.
+/// CentralDifferences: first and second derivatives of a smooth function of one variable from the
+/// values at x ± h, x ± 2h, x ± 3h, extrapolated to sixth order (Richardson), with the size of the
+/// fourth-order correction as an error estimate. Fixed cost (seven values), so batch work stays
+/// fast; callers fall back to RiddersLimit where the estimate is poor.
 #pragma once
 #include "og/core/real.h"
 

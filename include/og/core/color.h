@@ -3,7 +3,7 @@
 #include <string>
 
 namespace og {
-
+/// An RGBA colour in [0, 1]; NoColor draws nothing.
 struct Color {
   float r = 0, g = 0, b = 0, a = 1;
   bool none = false;  // NoColor: draw nothing

@@ -1,4 +1,4 @@
-// Complex: a complex number with the handbook's arithmetic (used by Newton and Mandelbrot fractals).
+/// Complex: a complex number with the handbook's arithmetic (used by Newton and Mandelbrot fractals).
 #pragma once
 #include <cmath>
 

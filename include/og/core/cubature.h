@@ -6,7 +6,7 @@
 #include "og/core/real.h"
 
 namespace og {
-
+/// The value of an integral over a rectangle, its error estimate and the cells used.
 struct CubatureResult {
   Real value = 0;
   Real error = 0;  // the estimate: Σ |7-point − 5-point| over the final cells

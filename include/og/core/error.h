@@ -4,7 +4,7 @@
 #include <string>
 
 namespace og {
-
+/// The exception of opengeom: its message names the object and the rule it broke.
 class Error : public std::runtime_error {
  public:
   explicit Error(const std::string& message) : std::runtime_error(message) {}

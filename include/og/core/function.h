@@ -1,5 +1,5 @@
-// Function: a real function of one variable with the handbook's root finding (CalcZeros,
-// Solution) and Integral( ), the adaptive Gauss–Kronrod quadrature.
+/// Function: a real function of one variable with the handbook's root finding (CalcZeros,
+/// Solution) and Integral( ), the adaptive Gauss–Kronrod quadrature.
 #pragma once
 #include <functional>
 #include <vector>

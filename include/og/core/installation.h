@@ -1,8 +1,8 @@
-// Installation: where opengeom's own files are — the headers and the scene wrapper that user
-// scenes are compiled with, the gallery's scene files, and the data (models, pictures) scenes
-// read. An installed program finds them relative to its own prefix (PREFIX/bin/og →
-// PREFIX/share/opengeom), so a copied or moved prefix keeps working; a program of the build tree
-// finds them in the source tree it was built from.
+/// Installation: where opengeom's own files are — the headers and the scene wrapper that user
+/// scenes are compiled with, the gallery's scene files, and the data (models, pictures) scenes
+/// read. An installed program finds them relative to its own prefix (PREFIX/bin/og →
+/// PREFIX/share/opengeom), so a copied or moved prefix keeps working; a program of the build tree
+/// finds them in the source tree it was built from.
 #pragma once
 #include <string>
 

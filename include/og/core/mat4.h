@@ -1,11 +1,11 @@
-// Mat4: a 4×4 matrix acting on column vectors (homogeneous coordinates), row-major storage.
+/// Mat4: a 4×4 matrix acting on column vectors (homogeneous coordinates), row-major storage.
 #pragma once
 #include <array>
 
 #include "og/core/p3d.h"
 
 namespace og {
-
+/// A homogeneous 4-vector.
 struct Vec4 {
   Real x = 0, y = 0, z = 0, w = 1;
 };

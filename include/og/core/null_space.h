@@ -5,7 +5,7 @@
 #include "og/core/real.h"
 
 namespace og {
-
+/// The unit vector that A maps nearest to zero, with the singular values that say how well defined it is.
 struct NullVectorResult {
   std::vector<Real> x;  // unit vector minimising |A x|
   Real smallest = 0;    // smallest singular value (relative to the largest)

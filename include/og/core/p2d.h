@@ -1,4 +1,4 @@
-// P2d: a point in the plane. Affine combinations (0.5 * (A + B)) are allowed; A - B is a V2d.
+/// P2d: a point in the plane. Affine combinations (0.5 * (A + B)) are allowed; A - B is a V2d.
 #pragma once
 #include "og/core/color.h"
 #include "og/core/v2d.h"

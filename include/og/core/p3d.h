@@ -1,4 +1,4 @@
-// P3d: a point in space. Affine combinations are allowed; A - B is a V3d.
+/// P3d: a point in space. Affine combinations are allowed; A - B is a V3d.
 #pragma once
 #include "og/core/color.h"
 #include "og/core/p2d.h"

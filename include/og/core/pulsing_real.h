@@ -1,4 +1,4 @@
-// PulsingReal: a number that swings between two bounds, one step per Next(), for animations.
+/// PulsingReal: a number that swings between two bounds, one step per Next(), for animations.
 #pragma once
 #include "og/core/real.h"
 

@@ -1,4 +1,4 @@
-// RandNum: uniformly distributed random numbers in [min, max), reproducible from a seed.
+/// RandNum: uniformly distributed random numbers in [min, max), reproducible from a seed.
 #pragma once
 #include <cstdint>
 #include <random>

@@ -1,4 +1,4 @@
-// V2d: a vector in the plane (a displacement, not a position); dot product with *.
+/// V2d: a vector in the plane (a displacement, not a position); dot product with *.
 #pragma once
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// V3d: a vector in space; dot product with *, cross product with ^ (as in the handbook).
+/// V3d: a vector in space; dot product with *, cross product with ^ (as in the handbook).
 #pragma once
 #include <cmath>
 

@@ -12,7 +12,7 @@
 
 namespace og {
 namespace curves {
-
+/// The B-spline curves (NUBS, NURBS) of dimension 2 or 3, integral or rational.
 template <class Point, bool Rational>
 class BSpline : public CurveSpace<Point>::Base {
  public:

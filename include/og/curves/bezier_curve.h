@@ -11,7 +11,7 @@
 
 namespace og {
 namespace curves {
-
+/// The Bézier curves of dimension 2 or 3, integral or rational.
 template <class Point, bool Rational>
 class Bezier : public CurveSpace<Point>::Base {
  public:

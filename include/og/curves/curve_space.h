@@ -1,5 +1,5 @@
-// CurveSpace: what the spline classes need to know of the plane and of space — the base class
-// (ParamCurve2d or ParamCurve3d), the vector type, and the conversion of points to tuples.
+/// CurveSpace: what the spline classes need to know of the plane and of space — the base class
+/// (ParamCurve2d or ParamCurve3d), the vector type, and the conversion of points to tuples.
 #pragma once
 #include <span>
 #include <vector>
@@ -12,7 +12,7 @@ namespace og::curves {
 
 template <class Point>
 struct CurveSpace;
-
+/// The plane: the points, vectors and curve base of the 2D splines.
 template <>
 struct CurveSpace<P2d> {
   using Base = ParamCurve2d;
@@ -22,7 +22,7 @@ struct CurveSpace<P2d> {
   static P2d Make(const Real* c) { return P2d(c[0], c[1]); }
   static Vector MakeVector(const Real* c) { return V2d(c[0], c[1]); }
 };
-
+/// Space: the points, vectors and curve base of the 3D splines.
 template <>
 struct CurveSpace<P3d> {
   using Base = ParamCurve3d;

@@ -15,7 +15,7 @@ namespace og::curves {
 template <int D>
 using HPoint = std::array<Real, D>;
 
-// A Bézier curve of degree n = b.size( ) − 1 over [0, 1]; any real u is allowed (enlarging).
+/// A Bézier curve of degree n = b.size( ) − 1 over [0, 1]; any real u is allowed (enlarging).
 template <int D>
 class BezierCore {
  public:
@@ -36,8 +36,8 @@ class BezierCore {
   void TaylorCoefficients(std::vector<Real>& coef, Real& center) const;
 };
 
-// A B-spline of order k (degree k − 1) with control points d_0 … d_n and knots t_0 … t_{n+k}
-// (the handbook's names). Its domain is [t_{k−1}, t_{n+1}].
+/// A B-spline of order k (degree k − 1) with control points d_0 … d_n and knots t_0 … t_{n+k}
+/// (the handbook's names). Its domain is [t_{k−1}, t_{n+1}].
 template <int D>
 class BSplineCore {
  public:

@@ -1,9 +1,9 @@
-// Axonometry: a picture of space from the images O, X, Y, Z of the origin and of the unit points
-// of the three axes: P = (x, y, z) is drawn at O + x (X − O) + y (Y − O) + z (Z − O). Pohlke's
-// theorem: whatever the three axis images (not all on one line), the picture is a parallel
-// projection — oblique in general — of space scaled by one factor; here are that projection's
-// direction, its angle with the image plane and the scale, and Gauss's test for an orthogonal
-// axonometry ((X − O)² + (Y − O)² + (Z − O)² = 0 with the images read as complex numbers).
+/// Axonometry: a picture of space from the images O, X, Y, Z of the origin and of the unit points
+/// of the three axes: P = (x, y, z) is drawn at O + x (X − O) + y (Y − O) + z (Z − O). Pohlke's
+/// theorem: whatever the three axis images (not all on one line), the picture is a parallel
+/// projection — oblique in general — of space scaled by one factor; here are that projection's
+/// direction, its angle with the image plane and the scale, and Gauss's test for an orthogonal
+/// axonometry ((X − O)² + (Y − O)² + (Z − O)² = 0 with the images read as complex numbers).
 #pragma once
 #include "og/core/p2d.h"
 #include "og/core/p3d.h"

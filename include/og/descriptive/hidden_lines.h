@@ -1,13 +1,13 @@
-// HiddenLines: the classic line drawing of descriptive geometry — for polyhedra, triangle meshes,
-// planar polygons and the silhouettes of surfaces, the visible and the invisible parts of every
-// edge, computed exactly for one view (a perspective or orthographic camera, or any parallel
-// projection, oblique ones included).
-//
-// Every edge is cut where its image crosses the image of a contour (silhouette or border) that
-// lies in front of it, or where it pierces a face; on each piece the quantitative invisibility
-// (the number of front faces between it and the eye) is constant and is found at its midpoint.
-// Visible parts are drawn solid, hidden parts dashed or left out — as polylines of the frame, so
-// every renderer and file format carries them.
+/// HiddenLines: the classic line drawing of descriptive geometry — for polyhedra, triangle meshes,
+/// planar polygons and the silhouettes of surfaces, the visible and the invisible parts of every
+/// edge, computed exactly for one view (a perspective or orthographic camera, or any parallel
+/// projection, oblique ones included).
+///
+/// Every edge is cut where its image crosses the image of a contour (silhouette or border) that
+/// lies in front of it, or where it pierces a face; on each piece the quantitative invisibility
+/// (the number of front faces between it and the eye) is constant and is found at its midpoint.
+/// Visible parts are drawn solid, hidden parts dashed or left out — as polylines of the frame, so
+/// every renderer and file format carries them.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -29,7 +29,7 @@ enum HiddenMode { HIDDEN_DASHED, HIDDEN_OMITTED };
 
 class HiddenLines {
  public:
-  // One visible or hidden stretch of a line: from a to b (in space), with its invisibility.
+  /// One visible or hidden stretch of a line: from a to b (in space), with its invisibility.
   struct Piece {
     int line = 0;          // the index of the line (in the order the objects' lines were found)
     P3d a, b;

@@ -1,11 +1,11 @@
-// MongeSheet: Monge's method on one drawing sheet, a 2D frame — the top view below the ground line
-// x12 (the sheet's x-axis), the front view above it, the side view (seen from the left) to the
-// right of the second ground line x23, the ordinate lines that join the images of a point
-// (through the 45° mitre line between top and side view), and the labels P', P'', P'''.
-// Objects are drawn into the views with their hidden edges dashed (HiddenLines, per view).
-// Space: z up, the viewer of the front view at −y; the frontal image plane is y = y2 and the
-// profile plane x = x3, both behind the object (world coordinates); x23 is drawn at the sheet's
-// x = x3, where the front view shows the profile plane (handbook 5.1).
+/// MongeSheet: Monge's method on one drawing sheet, a 2D frame — the top view below the ground line
+/// x12 (the sheet's x-axis), the front view above it, the side view (seen from the left) to the
+/// right of the second ground line x23, the ordinate lines that join the images of a point
+/// (through the 45° mitre line between top and side view), and the labels P', P'', P'''.
+/// Objects are drawn into the views with their hidden edges dashed (HiddenLines, per view).
+/// Space: z up, the viewer of the front view at −y; the frontal image plane is y = y2 and the
+/// profile plane x = x3, both behind the object (world coordinates); x23 is drawn at the sheet's
+/// x = x3, where the front view shows the profile plane (handbook 5.1).
 #pragma once
 #include <vector>
 

@@ -1,9 +1,9 @@
-// MongeView: one view of Monge's method — the normal projection onto an image plane, laid into the
-// drawing sheet by turning the image plane about its ground line. The top, front and side views
-// come from MongeSheet; every further (auxiliary) view is derived from one that exists: its image
-// plane is normal to that view's, their common line drawn as the new ground line, and the
-// distances of the new images from it are those of the old view's images from the older ground
-// line (handbook 5.1, descriptive geometry).
+/// MongeView: one view of Monge's method — the normal projection onto an image plane, laid into the
+/// drawing sheet by turning the image plane about its ground line. The top, front and side views
+/// come from MongeSheet; every further (auxiliary) view is derived from one that exists: its image
+/// plane is normal to that view's, their common line drawn as the new ground line, and the
+/// distances of the new images from it are those of the old view's images from the older ground
+/// line (handbook 5.1, descriptive geometry).
 #pragma once
 #include "og/core/p2d.h"
 #include "og/core/p3d.h"

@@ -1,5 +1,5 @@
-// Frame: the backend-neutral record of what a scene drew, in world coordinates and drawing order.
-// Every renderer (OpenGL, Cairo, JSON) reads the same frame; geometry never calls a renderer.
+/// Frame: the backend-neutral record of what a scene drew, in world coordinates and drawing order.
+/// Every renderer (OpenGL, Cairo, JSON) reads the same frame; geometry never calls a renderer.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -17,21 +17,21 @@
 
 namespace og {
 
-// An open or closed chain of segments.
+/// An open or closed chain of segments.
 struct Polyline {
   std::vector<P3d> points;
   bool closed = false;
   Style style;
 };
 
-// A filled area bounded by one or more loops (even-odd rule, so inner loops are holes).
+/// A filled area bounded by one or more loops (even-odd rule, so inner loops are holes).
 struct FilledPolygon {
   std::vector<std::vector<P3d>> loops;
   Style style;
 };
 
-// A circle, arc, disc or sector in the plane z = 0, kept exact so that each backend
-// tessellates it to its own device tolerance (SVG and PDF write true arcs).
+/// A circle, arc, disc or sector in the plane z = 0, kept exact so that each backend
+/// tessellates it to its own device tolerance (SVG and PDF write true arcs).
 struct CircleArc {
   P2d center;
   Real radius = 1;
@@ -44,7 +44,7 @@ struct CircleArc {
 
 enum class TextAlign { Left, Center, Right };
 
-// UTF-8 text at a world position (its left end of the baseline unless aligned otherwise).
+/// UTF-8 text at a world position (its left end of the baseline unless aligned otherwise).
 struct Text {
   P3d position;
   std::string text;
@@ -53,9 +53,9 @@ struct Text {
   Style style;
 };
 
-// A triangle mesh in space; one normal a vertex (smooth) or empty (flat, computed by the renderer).
-// Colours: one a vertex (their red, green and blue; the style's alpha is the opacity), or empty
-// for the style's colour everywhere.
+/// A triangle mesh in space; one normal a vertex (smooth) or empty (flat, computed by the renderer).
+/// Colours: one a vertex (their red, green and blue; the style's alpha is the opacity), or empty
+/// for the style's colour everywhere.
 struct Mesh {
   std::vector<P3d> vertices;
   std::vector<V3d> normals;
@@ -68,12 +68,12 @@ struct Mesh {
   std::shared_ptr<const Shape> shape;
 };
 
-// An RGBA8 picture on the world rectangle [x1, x2] × [y1, y2] of the plane z = 0 (in 3D frames
-// too): pixel column 0 starts at x = x1 and row 0, the top row, at y = y2, so pixel (i, j) covers
-// [x1 + i·dx, x1 + (i+1)·dx] × [y2 − (j+1)·dy, y2 − j·dy] with dx = (x2 − x1)/width and
-// dy = (y2 − y1)/height (x1 > x2 or y1 > y2 mirror it). The pixels are shared and must not change
-// once the image is in a frame that was drawn: frames copy it cheaply, and a renderer may keep
-// its texture for as long as the same pixels come back.
+/// An RGBA8 picture on the world rectangle [x1, x2] × [y1, y2] of the plane z = 0 (in 3D frames
+/// too): pixel column 0 starts at x = x1 and row 0, the top row, at y = y2, so pixel (i, j) covers
+/// [x1 + i·dx, x1 + (i+1)·dx] × [y2 − (j+1)·dy, y2 − j·dy] with dx = (x2 − x1)/width and
+/// dy = (y2 − y1)/height (x1 > x2 or y1 > y2 mirror it). The pixels are shared and must not change
+/// once the image is in a frame that was drawn: frames copy it cheaply, and a renderer may keep
+/// its texture for as long as the same pixels come back.
 struct PixelImage {
   int width = 0, height = 0;
   std::shared_ptr<const std::vector<std::uint8_t>> rgba;  // 4·width·height bytes, not premultiplied
@@ -160,7 +160,7 @@ class Frame {
 Frame& CurrentFrame();
 void SetCurrentFrame(Frame* frame);  // nullptr restores the default frame
 
-// Sets a frame as current for the lifetime of this object.
+/// Sets a frame as current for the lifetime of this object.
 class ScopedFrame {
  public:
   explicit ScopedFrame(Frame& frame);

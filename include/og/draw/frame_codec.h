@@ -14,8 +14,8 @@
 
 namespace og {
 
-// Appends values to memory given (which must be large enough: count first with a writer that
-// has none), to a growing byte vector, or only counts them.
+/// Appends values to memory given (which must be large enough: count first with a writer that
+/// has none), to a growing byte vector, or only counts them.
 class ByteWriter {
  public:
   ByteWriter() = default;  // counts only
@@ -37,7 +37,7 @@ class ByteWriter {
   std::vector<std::uint8_t>* vector_ = nullptr;
   std::size_t size_ = 0;
 };
-
+/// Reads what ByteWriter wrote, checking every count against the bytes there are.
 class ByteReader {
  public:
   ByteReader(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}

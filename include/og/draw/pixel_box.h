@@ -1,6 +1,6 @@
-// PixelBox: where a frame's item lies in a picture of a given size — its bounding box in pixels
-// (x to the right, y down, (0, 0) the top left corner), line widths included — for the checks
-// that a picture shows what a scene draws (framing, essential items inside the picture).
+/// PixelBox: where a frame's item lies in a picture of a given size — its bounding box in pixels
+/// (x to the right, y down, (0, 0) the top left corner), line widths included — for the checks
+/// that a picture shows what a scene draws (framing, essential items inside the picture).
 #pragma once
 #include <limits>
 

@@ -1,7 +1,7 @@
-// PointBuffers: point storage kept from a frame's polylines when the frame is cleared, handed out
-// again for the next frame's large polylines. A scene that draws millions of points every frame
-// (a Koch curve of level 12) then writes into memory it already owns instead of having fresh pages
-// mapped — which costs more than the copying itself.
+/// PointBuffers: point storage kept from a frame's polylines when the frame is cleared, handed out
+/// again for the next frame's large polylines. A scene that draws millions of points every frame
+/// (a Koch curve of level 12) then writes into memory it already owns instead of having fresh pages
+/// mapped — which costs more than the copying itself.
 #pragma once
 #include <cstddef>
 #include <vector>

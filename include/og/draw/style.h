@@ -13,7 +13,7 @@ inline constexpr Real THICK = 3.0;
 inline constexpr Real VERY_THICK = 4.5;
 
 inline constexpr Real kReferenceHeight = 720;
-
+/// How an item is drawn: colour, line weight, depth test, line style.
 struct Style {
   Color color = Black;
   float weight = 1;       // line width in reference pixels

@@ -1,4 +1,4 @@
-// View: how world coordinates reach the image — a 2D world window or a 3D camera.
+/// View: how world coordinates reach the image — a 2D world window or a 3D camera.
 #pragma once
 #include "og/core/mat4.h"
 #include "og/core/p2d.h"
@@ -6,13 +6,13 @@
 
 namespace og {
 
-// The world rectangle [x1, x2] × [y1, y2] that must be visible (handbook: xyCoordinates).
+/// The world rectangle [x1, x2] × [y1, y2] that must be visible (handbook: xyCoordinates).
 struct Window2d {
   Real x1 = -12, x2 = 12, y1 = -10, y2 = 10;
   bool operator==(const Window2d&) const = default;
 };
 
-// A camera looking from `eye` at `target`; orthographic when `ortho` (handbook: Ortho3d).
+/// A camera looking from `eye` at `target`; orthographic when `ortho` (handbook: Ortho3d).
 struct Camera {
   P3d eye{28, 18, 12};
   P3d target{0, 0, 0};

@@ -5,7 +5,7 @@
 
 namespace og {
 
-// counts[j * width + i] is pixel (i, j); row 0 is the top row.
+/// counts[j * width + i] is pixel (i, j); row 0 is the top row.
 struct EscapeImage {
   int width = 0, height = 0;
   std::vector<std::uint16_t> counts;

@@ -6,8 +6,8 @@
 
 namespace og {
 
-// Pixel (i, j) samples the centre of its cell: c = (x_min + (i + ½)·dx, y_max − (j + ½)·dy) with
-// dx = (x_max − x_min) / width and dy = (y_max − y_min) / height; y decreases downwards.
+/// Pixel (i, j) samples the centre of its cell: c = (x_min + (i + ½)·dx, y_max − (j + ½)·dy) with
+/// dx = (x_max − x_min) / width and dy = (y_max − y_min) / height; y decreases downwards.
 struct MandelbrotParams {
   double x_min = -2.5, x_max = 1, y_min = -1.3125, y_max = 1.3125;
   int width = 640, height = 480;

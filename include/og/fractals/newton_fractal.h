@@ -8,7 +8,7 @@
 
 namespace og {
 
-// Pixel (i, j) starts at the centre of its cell, as for MandelbrotParams; y decreases downwards.
+/// Pixel (i, j) starts at the centre of its cell, as for MandelbrotParams; y decreases downwards.
 struct NewtonParams {
   std::vector<std::complex<double>> coefficients;  // low to high, degree ≥ 1
   double x_min = -2, x_max = 2, y_min = -1.5, y_max = 1.5;
@@ -21,7 +21,7 @@ struct NewtonParams {
   FractalIsa isa = FractalIsa::kBest;
   bool keep_final_z = false;  // fill NewtonImage::final_z
 };
-
+/// A Newton fractal's picture: for each pixel the root it converges to and the steps it takes.
 struct NewtonImage {
   int width = 0, height = 0;
   std::vector<std::complex<double>> roots;  // PolynomialRoots(coefficients)

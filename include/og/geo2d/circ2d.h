@@ -1,4 +1,4 @@
-// Circ2d: a circle (or disc, when FILLED) in the plane.
+/// Circ2d: a circle (or disc, when FILLED) in the plane.
 #pragma once
 #include "og/core/color.h"
 #include "og/core/p2d.h"

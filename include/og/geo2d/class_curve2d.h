@@ -1,5 +1,5 @@
-// ClassCurve2d: a plane curve given by its tangents. Derive and write Tangent( u ); the points
-// are the envelope of the tangents, and every ParamCurve2d method works.
+/// ClassCurve2d: a plane curve given by its tangents. Derive and write Tangent( u ); the points
+/// are the envelope of the tangents, and every ParamCurve2d method works.
 #pragma once
 #include "og/geo2d/param_curve2d.h"
 

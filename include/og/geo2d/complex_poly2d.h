@@ -1,4 +1,4 @@
-// ComplexPoly2d: a filled area bounded by several loops — non-convex, with holes (even-odd rule).
+/// ComplexPoly2d: a filled area bounded by several loops — non-convex, with holes (even-odd rule).
 #pragma once
 #include <vector>
 

@@ -1,5 +1,5 @@
-// Conic: a conic section in the plane, from any of the handbook's six definitions or its equation
-// a x² + 2b xy + c y² + 2d x + 2e y + f = 0; type, centre, axes, foci, polarity and intersections.
+/// Conic: a conic section in the plane, from any of the handbook's six definitions or its equation
+/// a x² + 2b xy + c y² + 2d x + 2e y + f = 0; type, centre, axes, foci, polarity and intersections.
 #pragma once
 #include <array>
 #include <string>

@@ -1,4 +1,4 @@
-// FunctionCurve2d: a ParamCurve2d whose points come from a function, for curves made in code.
+/// FunctionCurve2d: a ParamCurve2d whose points come from a function, for curves made in code.
 #pragma once
 #include <functional>
 

@@ -1,5 +1,5 @@
-// ImplicitCurve2d: the curve F(x, y) = 0 in a rectangle, by contouring (marching squares on a
-// grid, each crossing refined on its cell edge).
+/// ImplicitCurve2d: the curve F(x, y) = 0 in a rectangle, by contouring (marching squares on a
+/// grid, each crossing refined on its cell edge).
 
 #pragma once
 #include <functional>

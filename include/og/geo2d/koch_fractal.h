@@ -1,5 +1,5 @@
-// KochFractal: teragons of a Koch-type fractal. Derive and write Generator( ), which replaces the
-// points by the next teragon (O2d::Def, pPoints, IncreaseStep) — one step a frame in the handbook.
+/// KochFractal: teragons of a Koch-type fractal. Derive and write Generator( ), which replaces the
+/// points by the next teragon (O2d::Def, pPoints, IncreaseStep) — one step a frame in the handbook.
 #pragma once
 #include "og/geo2d/o2d.h"
 

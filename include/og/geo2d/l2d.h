@@ -1,4 +1,4 @@
-// L2d: a chain of points in the plane (an open polyline), indexed from 1 as in the handbook.
+/// L2d: a chain of points in the plane (an open polyline), indexed from 1 as in the handbook.
 #pragma once
 #include <vector>
 

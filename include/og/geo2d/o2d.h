@@ -1,4 +1,4 @@
-// O2d: the handbook's plain array of plane points (pPoints, indexed from 0), base of KochFractal.
+/// O2d: the handbook's plain array of plane points (pPoints, indexed from 0), base of KochFractal.
 #pragma once
 #include <vector>
 

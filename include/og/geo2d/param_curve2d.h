@@ -1,5 +1,5 @@
-// ParamCurve2d: a parametrised plane curve. Derive from it and write CurvePoint( u ); it then has
-// tangents, normals, curvature, arc length and all the associated curves of handbook 2.1.
+/// ParamCurve2d: a parametrised plane curve. Derive from it and write CurvePoint( u ); it then has
+/// tangents, normals, curvature, arc length and all the associated curves of handbook 2.1.
 #pragma once
 #include "og/geo2d/circ2d.h"
 #include "og/geo2d/l2d.h"

@@ -1,4 +1,4 @@
-// PathCurve2d: the path of a moving point — points added one by one (AddPoint), at most n kept.
+/// PathCurve2d: the path of a moving point — points added one by one (AddPoint), at most n kept.
 #pragma once
 #include "og/geo2d/l2d.h"
 

@@ -12,13 +12,13 @@
 
 namespace og {
 
-// A width × height grid of RGBA pixels over a world rectangle, drawn into the frame as one
-// PixelImage. Pixel (i, j) — column i from the left, row j from the top — covers
-// [x1 + i·dx, x1 + (i+1)·dx] × [y2 − (j+1)·dy, y2 − j·dy]. Unmarked pixels are transparent.
-//
-// Fitted to the view, the canvas covers exactly what a picture of its own size shows of the
-// current 2D view (the visible window, wider or taller than the xyCoordinates window): at that
-// output size one canvas pixel is one picture pixel, at other sizes it is scaled.
+/// A width × height grid of RGBA pixels over a world rectangle, drawn into the frame as one
+/// PixelImage. Pixel (i, j) — column i from the left, row j from the top — covers
+/// [x1 + i·dx, x1 + (i+1)·dx] × [y2 − (j+1)·dy, y2 − j·dy]. Unmarked pixels are transparent.
+///
+/// Fitted to the view, the canvas covers exactly what a picture of its own size shows of the
+/// current 2D view (the visible window, wider or taller than the xyCoordinates window): at that
+/// output size one canvas pixel is one picture pixel, at other sizes it is scaled.
 class PixelCanvas {
  public:
   // Fitted to the current frame's view at width × height pixels, when it is first used (so a

@@ -1,4 +1,4 @@
-// Poly2d: a closed polygon in the plane, outlined or FILLED; vertices indexed from 1.
+/// Poly2d: a closed polygon in the plane, outlined or FILLED; vertices indexed from 1.
 #pragma once
 #include "og/geo2d/l2d.h"
 

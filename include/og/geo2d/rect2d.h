@@ -1,4 +1,4 @@
-// Rect2d: a rectangle of given width and height, lower left vertex at the origin until moved.
+/// Rect2d: a rectangle of given width and height, lower left vertex at the origin until moved.
 #pragma once
 #include "og/geo2d/poly2d.h"
 

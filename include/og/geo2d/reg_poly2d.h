@@ -1,4 +1,4 @@
-// RegPoly2d: a regular polygon given by centre, circumradius and number of vertices.
+/// RegPoly2d: a regular polygon given by centre, circumradius and number of vertices.
 #pragma once
 #include "og/geo2d/poly2d.h"
 

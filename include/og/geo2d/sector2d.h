@@ -1,4 +1,4 @@
-// Sector2d: a circular arc with its centre — drawn as an arc, a sector outline or a FILLED sector.
+/// Sector2d: a circular arc with its centre — drawn as an arc, a sector outline or a FILLED sector.
 #pragma once
 #include "og/core/color.h"
 #include "og/core/p2d.h"

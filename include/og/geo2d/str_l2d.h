@@ -1,4 +1,4 @@
-// StrL2d: an oriented straight line in the plane — a point and a unit direction.
+/// StrL2d: an oriented straight line in the plane — a point and a unit direction.
 #pragma once
 #include <optional>
 

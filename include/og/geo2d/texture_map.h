@@ -1,5 +1,5 @@
-// TextureMap: a picture (RGBA pixels, top row first) to lay on a rectangle of a scene — the
-// handbook's textured rectangles (the dog and the cats of "cats_and_dog1.cpp").
+/// TextureMap: a picture (RGBA pixels, top row first) to lay on a rectangle of a scene — the
+/// handbook's textured rectangles (the dog and the cats of "cats_and_dog1.cpp").
 #pragma once
 #include <cstdint>
 #include <memory>

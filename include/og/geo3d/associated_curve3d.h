@@ -1,9 +1,9 @@
-// AssociatedCurve3d: curves derived from a space curve by its moving frame (handbook 5.3) — the
-// spherical indicatrices of tangent, principal normal and binormal, the locus of the centres of
-// curvature, the locus of the centres of the osculating spheres (the edge of regression of the
-// polar developable), the evolutes (the curves whose tangents meet the curve at right angles;
-// geodesics of the polar developable) and Bertrand mates. Each is a ParamCurve3d over the same
-// parameter interval as the curve, which must outlive it.
+/// AssociatedCurve3d: curves derived from a space curve by its moving frame (handbook 5.3) — the
+/// spherical indicatrices of tangent, principal normal and binormal, the locus of the centres of
+/// curvature, the locus of the centres of the osculating spheres (the edge of regression of the
+/// polar developable), the evolutes (the curves whose tangents meet the curve at right angles;
+/// geodesics of the polar developable) and Bertrand mates. Each is a ParamCurve3d over the same
+/// parameter interval as the curve, which must outlive it.
 #pragma once
 #include <vector>
 

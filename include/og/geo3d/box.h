@@ -1,4 +1,4 @@
-// Box: a rectangular box with one corner at the origin until moved; shaded with flat faces.
+/// Box: a rectangular box with one corner at the origin until moved; shaded with flat faces.
 #pragma once
 #include <array>
 

@@ -1,6 +1,6 @@
-// Cad3Data: polyhedral models read from files — OBJ, STL, PLY, OFF through assimp — as the
-// handbook's Cad3Data reads its .llz files (handbook 3.2). Each file becomes a member, an O3d
-// with its vertices welded where they coincide and its faces as triangles.
+/// Cad3Data: polyhedral models read from files — OBJ, STL, PLY, OFF through assimp — as the
+/// handbook's Cad3Data reads its .llz files (handbook 3.2). Each file becomes a member, an O3d
+/// with its vertices welded where they coincide and its faces as triangles.
 #pragma once
 #include <string>
 #include <vector>
@@ -10,7 +10,7 @@
 namespace og {
 
 enum FaceSelection { ALL_FACES };  // the handbook's Shade( ALL_FACES )
-
+/// One model of a Cad3Data: a polyhedron read from a file.
 class Cad3Member : public O3d {
  public:
   // Replaces the geometry; throws og::Error naming `who` for bad indices or coordinates.

@@ -1,5 +1,5 @@
-// Conic3d: a conic in a plane in space — the plane from the first three points, the conic from the
-// handbook's definitions in that plane's coordinates (handbook 2.5, "Conics in 3-space").
+/// Conic3d: a conic in a plane in space — the plane from the first three points, the conic from the
+/// handbook's definitions in that plane's coordinates (handbook 2.5, "Conics in 3-space").
 #pragma once
 #include "og/geo2d/conic.h"
 #include "og/geo3d/plane.h"

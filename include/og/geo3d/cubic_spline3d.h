@@ -1,4 +1,4 @@
-// CubicSpline3d: a smooth curve through given space points (Catmull–Rom), u from 0 to 1.
+/// CubicSpline3d: a smooth curve through given space points (Catmull–Rom), u from 0 to 1.
 #pragma once
 #include <vector>
 

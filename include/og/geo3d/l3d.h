@@ -1,6 +1,6 @@
-// L3d: a chain of space points (the handbook's "3D line"), the twin of L2d: points 1..n, moved by
-// Translate, Rotate about an axis and MatrixMult, drawn as one polyline a little in front of the
-// surfaces it lies on (the handbook's line offset toward the eye, STD_OFFSET by default).
+/// L3d: a chain of space points (the handbook's "3D line"), the twin of L2d: points 1..n, moved by
+/// Translate, Rotate about an axis and MatrixMult, drawn as one polyline a little in front of the
+/// surfaces it lies on (the handbook's line offset toward the eye, STD_OFFSET by default).
 #pragma once
 #include <vector>
 

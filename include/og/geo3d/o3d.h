@@ -1,6 +1,6 @@
-// O3d: a polyhedral object in space — vertices and planar faces — the common ancestor of the
-// solids (RegFrustum, RegPrism, RegDodecahedron) and of the members of Cad3Data. It is shaded
-// flat with smooth normals across edges flatter than its crease angle, and transformed in place.
+/// O3d: a polyhedral object in space — vertices and planar faces — the common ancestor of the
+/// solids (RegFrustum, RegPrism, RegDodecahedron) and of the members of Cad3Data. It is shaded
+/// flat with smooth normals across edges flatter than its crease angle, and transformed in place.
 #pragma once
 #include <cstdint>
 #include <optional>

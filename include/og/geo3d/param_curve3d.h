@@ -1,6 +1,6 @@
-// ParamCurve3d: a parametrised space curve. Derive from it and write CurvePoint( u ); it then has
-// the moving frame (tangent, principal normal, binormal), curvature, torsion, arc length, the
-// osculating plane and circle, and adaptive drawing.
+/// ParamCurve3d: a parametrised space curve. Derive from it and write CurvePoint( u ); it then has
+/// the moving frame (tangent, principal normal, binormal), curvature, torsion, arc length, the
+/// osculating plane and circle, and adaptive drawing.
 #pragma once
 #include <vector>
 

@@ -1,8 +1,8 @@
-// ParamSurface: a parametrised surface. Derive and write SurfacePoint( u, v ); it is then shaded
-// (flat or smooth, optionally reflecting, or coloured by its curvature or a picture), drawn as a
-// wire frame or with its parameter lines, and it has its differential geometry: tangent plane,
-// fundamental forms, Gaussian, mean and principal curvatures, area, volume, plane and line
-// sections, geodesics, curvature and asymptotic lines.
+/// ParamSurface: a parametrised surface. Derive and write SurfacePoint( u, v ); it is then shaded
+/// (flat or smooth, optionally reflecting, or coloured by its curvature or a picture), drawn as a
+/// wire frame or with its parameter lines, and it has its differential geometry: tangent plane,
+/// fundamental forms, Gaussian, mean and principal curvatures, area, volume, plane and line
+/// sections, geodesics, curvature and asymptotic lines.
 #pragma once
 #include <functional>
 #include <optional>
@@ -29,23 +29,23 @@ class TextureMap;
 enum ShadeMode { FLAT, SMOOTH };
 enum Reflection { NOT_REFLECTING = 0, REFLECTING = 1 };
 
-// The point and its partial derivatives up to the second order, of the placed surface.
+/// The point and its partial derivatives up to the second order, of the placed surface.
 struct SurfaceDerivatives {
   P3d point;
   V3d su, sv, suu, suv, svv;
 };
 
-// The first fundamental form E du² + 2F du dv + G dv² and the second L du² + 2M du dv + N dv²
-// (with respect to the unit normal su × sv / |su × sv|).
+/// The first fundamental form E du² + 2F du dv + G dv² and the second L du² + 2M du dv + N dv²
+/// (with respect to the unit normal su × sv / |su × sv|).
 struct FundamentalForms {
   Real E = 0, F = 0, G = 0;
   Real L = 0, M = 0, N = 0;
   Real AreaElement() const;  // sqrt( EG − F² )
 };
 
-// Principal curvatures k1 ≥ k2 with their unit directions in space (d1, d2, with d1 × d2 the
-// normal) and in parameters (du, dv per unit of arc length: p1, p2). At an umbilic k1 = k2 and the
-// directions are those of su and its normal in the tangent plane.
+/// Principal curvatures k1 ≥ k2 with their unit directions in space (d1, d2, with d1 × d2 the
+/// normal) and in parameters (du, dv per unit of arc length: p1, p2). At an umbilic k1 = k2 and the
+/// directions are those of su and its normal in the tangent plane.
 struct PrincipalCurvature {
   Real k1 = 0, k2 = 0;
   V3d d1, d2;
@@ -54,8 +54,8 @@ struct PrincipalCurvature {
   Real Mean() const { return 0.5 * (k1 + k2); }
 };
 
-// A point where a straight line meets the surface: parameters, the line's parameter (signed
-// distance from its point along its direction) and the placed point.
+/// A point where a straight line meets the surface: parameters, the line's parameter (signed
+/// distance from its point along its direction) and the placed point.
 struct LineHit {
   Real u = 0, v = 0, t = 0;
   P3d point;

@@ -1,4 +1,4 @@
-// PathCurve3d: the path of a moving point in space — points added one by one, at most n kept.
+/// PathCurve3d: the path of a moving point in space — points added one by one, at most n kept.
 #pragma once
 #include <vector>
 

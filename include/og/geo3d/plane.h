@@ -1,4 +1,4 @@
-// Plane: a plane in space, n·X = d with a unit normal n.
+/// Plane: a plane in space, n·X = d with a unit normal n.
 #pragma once
 #include <optional>
 

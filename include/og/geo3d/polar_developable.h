@@ -9,7 +9,7 @@
 #include "og/geo3d/param_surface.h"
 
 namespace og {
-
+/// The polar developable of a space curve: the envelope of its normal planes.
 class PolarDevelopable : public ParamSurface {
  public:
   // The curve must outlive the surface; og::Error for an empty v interval or n < 2.
@@ -21,7 +21,7 @@ class PolarDevelopable : public ParamSurface {
  private:
   ParamCurve3d* curve_ = nullptr;
 };
-
+/// The rectifying developable of a space curve: the envelope of its rectifying planes.
 class RectifyingDevelopable : public ParamSurface {
  public:
   void Def(const Color& col, ParamCurve3d& curve, int n1, int n2, Real v1, Real v2);

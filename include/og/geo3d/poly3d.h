@@ -1,4 +1,4 @@
-// Poly3d: a planar polygon in space (vertices from 1), drawn as outline, shaded, or both.
+/// Poly3d: a planar polygon in space (vertices from 1), drawn as outline, shaded, or both.
 #pragma once
 #include <vector>
 
@@ -40,7 +40,7 @@ class Poly3d {
   bool filled_ = true;
   std::vector<P3d> points_;
 };
-
+/// A regular polygon in space.
 class RegPoly3d : public Poly3d {
  public:
   // The regular n-gon through `vertex` about `axis` (vertex rotated through 360°/n steps).
@@ -58,7 +58,7 @@ class RegPoly3d : public Poly3d {
   StrL3d axis_;
   Real radius_ = 1;
 };
-
+/// A circle in space, drawn as a regular polygon of many sides.
 class Circ3d : public RegPoly3d {
  public:
   // Through three points, drawn with n points; throws og::Error when they are collinear.

@@ -1,6 +1,6 @@
-// Polyhedron: a polyhedral object (an O3d) made from any vertices and planar faces, or copied
-// from another O3d, and cut by a plane: the section polygons, and the part on one side with the
-// section as its new face (handbook 5.1, sections of polyhedra).
+/// Polyhedron: a polyhedral object (an O3d) made from any vertices and planar faces, or copied
+/// from another O3d, and cut by a plane: the section polygons, and the part on one side with the
+/// section as its new face (handbook 5.1, sections of polyhedra).
 #pragma once
 #include <vector>
 

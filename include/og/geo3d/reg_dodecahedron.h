@@ -1,4 +1,4 @@
-// RegDodecahedron: the regular dodecahedron centred at the origin (handbook 3.2, "dodecahedron.h").
+/// RegDodecahedron: the regular dodecahedron centred at the origin (handbook 3.2, "dodecahedron.h").
 #pragma once
 #include "og/geo3d/o3d.h"
 

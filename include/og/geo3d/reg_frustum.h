@@ -1,5 +1,5 @@
-// RegFrustum: the frustum of a regular pyramid — two parallel regular n-gons of radii r1 (base)
-// and r2 (top) about an axis — and RegPrism, the frustum with equal radii (handbook 3.1).
+/// RegFrustum: the frustum of a regular pyramid — two parallel regular n-gons of radii r1 (base)
+/// and r2 (top) about an axis — and RegPrism, the frustum with equal radii (handbook 3.1).
 #pragma once
 #include "og/geo3d/o3d.h"
 
@@ -26,7 +26,7 @@ class RegFrustum : public O3d {
   int order_ = 3;
   bool solid_ = true;
 };
-
+/// A regular prism: a frustum with equal radii.
 class RegPrism : public RegFrustum {
  public:
   // Radius r, n sides; with many sides it approximates a cylinder of revolution.

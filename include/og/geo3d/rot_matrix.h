@@ -1,4 +1,4 @@
-// RotMatrix: a 3×3 rotation (or general linear) matrix acting on column vectors.
+/// RotMatrix: a 3×3 rotation (or general linear) matrix acting on column vectors.
 #pragma once
 #include <array>
 

@@ -1,4 +1,4 @@
-// StrL3d: an oriented straight line in space — a point and a unit direction.
+/// StrL3d: an oriented straight line in space — a point and a unit direction.
 #pragma once
 #include <optional>
 

@@ -1,4 +1,4 @@
-// SurfOfRevol: the surface swept by a meridian curve rotating about an axis; Sphere and Torus.
+/// SurfOfRevol: the surface swept by a meridian curve rotating about an axis; Sphere and Torus.
 #pragma once
 #include "og/geo3d/cubic_spline3d.h"
 #include "og/geo3d/param_surface.h"
@@ -19,7 +19,7 @@ class SurfOfRevol : public ParamSurface {
   CubicSpline3d meridian_;
   StrL3d axis_;
 };
-
+/// A sphere as a parametrised surface.
 class Sphere : public ParamSurface {
  public:
   // Throws og::Error for a radius that is not positive.
@@ -36,7 +36,7 @@ class Sphere : public ParamSurface {
   P3d center_;
   Real radius_ = 1;
 };
-
+/// A torus of revolution about the z-direction.
 class Torus : public ParamSurface {
  public:
   // Axis z through `center`, distance R of the tube's centre line, tube radius r.

@@ -1,6 +1,6 @@
-// SurfaceCurve: the curve ( u( t ), v( t ) ) of the parameter plane mapped onto a surface, a
-// ParamCurve3d with everything that has (tangent, curvature, arc length, adaptive drawing), and
-// its geodesic and normal curvature with respect to the surface.
+/// SurfaceCurve: the curve ( u( t ), v( t ) ) of the parameter plane mapped onto a surface, a
+/// ParamCurve3d with everything that has (tangent, curvature, arc length, adaptive drawing), and
+/// its geodesic and normal curvature with respect to the surface.
 #pragma once
 #include <functional>
 

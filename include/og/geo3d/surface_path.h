@@ -1,5 +1,5 @@
-// SurfacePath: a curve traced on a surface by integration (a geodesic, a line of curvature, an
-// asymptotic line): its parameters, its placed points, and why it ended.
+/// SurfacePath: a curve traced on a surface by integration (a geodesic, a line of curvature, an
+/// asymptotic line): its parameters, its placed points, and why it ended.
 #pragma once
 #include <vector>
 

@@ -1,6 +1,6 @@
-// EquiangularSpiral: the logarithmic spiral r(φ) = radius · e^(parameter · φ) as a ParamCurve2d, with
-// its arc length in closed form and the motion that rolls it along a line without slipping
-// (handbook 2.2, Example 2.17, "rolling_snail").
+/// EquiangularSpiral: the logarithmic spiral r(φ) = radius · e^(parameter · φ) as a ParamCurve2d, with
+/// its arc length in closed form and the motion that rolls it along a line without slipping
+/// (handbook 2.2, Example 2.17, "rolling_snail").
 #pragma once
 #include "og/geo2d/param_curve2d.h"
 #include "og/kinematics/motion2d.h"

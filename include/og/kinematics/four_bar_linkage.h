@@ -1,5 +1,5 @@
-// FourBarLinkage: the plane four-bar mechanism — fixed joints L and M, the crank L–A, the rocker
-// M–B and the coupler rod A–B — and the coupler motion it induces (handbook 2.3, [14]).
+/// FourBarLinkage: the plane four-bar mechanism — fixed joints L and M, the crank L–A, the rocker
+/// M–B and the coupler rod A–B — and the coupler motion it induces (handbook 2.3, [14]).
 #pragma once
 #include <string>
 

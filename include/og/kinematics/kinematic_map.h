@@ -1,8 +1,8 @@
-// KinematicMap: the kinematic map of Study, Blaschke and Grünwald (handbook 2.3, Example 2.24) —
-// plane motions of [x, y] ↔ points of space. A line s not parallel to [x, y] meets the planes
-// z = ±D in S+, S−; their normal projections turned through 90° about their midpoint are the left
-// and right image points Sl, Sr of s. Lines whose image pairs correspond in one motion meet in
-// one point K: the kinematic counter image of that motion.
+/// KinematicMap: the kinematic map of Study, Blaschke and Grünwald (handbook 2.3, Example 2.24) —
+/// plane motions of [x, y] ↔ points of space. A line s not parallel to [x, y] meets the planes
+/// z = ±D in S+, S−; their normal projections turned through 90° about their midpoint are the left
+/// and right image points Sl, Sr of s. Lines whose image pairs correspond in one motion meet in
+/// one point K: the kinematic counter image of that motion.
 #pragma once
 #include <optional>
 

@@ -1,6 +1,6 @@
-// MalteseGear: the Maltese-cross (Geneva) mechanism of handbook 2.3, Example 2.23 — a crank with a
-// pin turns a cross with four slots through 90° during one quarter of its turn; the cross stands
-// still, locked by the crank disk, during the other three quarters. Angles in degrees.
+/// MalteseGear: the Maltese-cross (Geneva) mechanism of handbook 2.3, Example 2.23 — a crank with a
+/// pin turns a cross with four slots through 90° during one quarter of its turn; the cross stands
+/// still, locked by the crank disk, during the other three quarters. Angles in degrees.
 #pragma once
 #include "og/core/p2d.h"
 

@@ -1,4 +1,4 @@
-// Motion2d: a direct Euclidean motion of the plane, X ↦ R(angle)·X + t (angles in degrees).
+/// Motion2d: a direct Euclidean motion of the plane, X ↦ R(angle)·X + t (angles in degrees).
 #pragma once
 #include <optional>
 

@@ -1,7 +1,7 @@
-// Collineation2d: a projective map of the plane onto itself (a homography, a regular 3×3 matrix
-// acting on homogeneous coordinates) — from four pairs of points, or as a perspective
-// collineation with centre, axis and one pair. It maps points, lines, polygons, conics, curves
-// and pictures. Points mapped to the line at infinity (the vanishing line's points) have no image.
+/// Collineation2d: a projective map of the plane onto itself (a homography, a regular 3×3 matrix
+/// acting on homogeneous coordinates) — from four pairs of points, or as a perspective
+/// collineation with centre, axis and one pair. It maps points, lines, polygons, conics, curves
+/// and pictures. Points mapped to the line at infinity (the vanishing line's points) have no image.
 #pragma once
 #include <array>
 #include <optional>
@@ -56,8 +56,8 @@ class Collineation2d {
   std::array<std::array<Real, 3>, 3> m_{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
 };
 
-// The image of a parametrised curve under a collineation, itself a ParamCurve2d (drawn
-// adaptively; the points with no image leave a gap). The curve must outlive it.
+/// The image of a parametrised curve under a collineation, itself a ParamCurve2d (drawn
+/// adaptively; the points with no image leave a gap). The curve must outlive it.
 class CollineationCurve2d : public ParamCurve2d {
  public:
   CollineationCurve2d& Def(const Color& col, ParamCurve2d& curve, const Collineation2d& map, int n = 200);

@@ -1,7 +1,7 @@
-// CompleteQuadrangle: four points in general position, their six sides and three diagonal points.
-// On every side, its two vertices, the diagonal point on it and the point where the line of the
-// other two diagonal points meets it are harmonic — the linear construction of the fourth
-// harmonic point. Diagonal points may be at infinity (opposite sides parallel).
+/// CompleteQuadrangle: four points in general position, their six sides and three diagonal points.
+/// On every side, its two vertices, the diagonal point on it and the point where the line of the
+/// other two diagonal points meets it are harmonic — the linear construction of the fourth
+/// harmonic point. Diagonal points may be at infinity (opposite sides parallel).
 #pragma once
 #include <array>
 #include <optional>

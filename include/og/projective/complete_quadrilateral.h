@@ -1,6 +1,6 @@
-// CompleteQuadrilateral: four lines in general position, their six vertices (common points) and
-// three diagonals — the dual of the complete quadrangle. In the pencil through a vertex, the two
-// sides, the diagonal through it and the line to the meet of the other two diagonals are harmonic.
+/// CompleteQuadrilateral: four lines in general position, their six vertices (common points) and
+/// three diagonals — the dual of the complete quadrangle. In the pencil through a vertex, the two
+/// sides, the diagonal through it and the line to the meet of the other two diagonals are harmonic.
 #pragma once
 #include <array>
 #include <optional>

@@ -13,7 +13,7 @@
 #include "og/geo3d/str_l3d.h"
 
 namespace og {
-
+/// Two triangles and Desargues' theorem: their centre and axis of perspective.
 class DesarguesConfiguration {
  public:
   // Triangles ABC and A1B1C1; og::Error when a triangle is degenerate or corresponding vertices

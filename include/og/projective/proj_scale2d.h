@@ -1,6 +1,6 @@
-// ProjScale2d: a projective scale of the plane — a point row on a straight line or a pencil of
-// lines through a point — with three reference elements, the frame of its projective coordinates.
-// Two scales define a Projectivity2d (the reference elements correspond in order).
+/// ProjScale2d: a projective scale of the plane — a point row on a straight line or a pencil of
+/// lines through a point — with three reference elements, the frame of its projective coordinates.
+/// Two scales define a Projectivity2d (the reference elements correspond in order).
 #pragma once
 #include <array>
 

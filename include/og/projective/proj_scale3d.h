@@ -1,5 +1,5 @@
-// ProjScale3d: a projective scale in space — a point row on a straight line or a pencil of planes
-// through an axis — with three reference elements; two scales define a Projectivity3d.
+/// ProjScale3d: a projective scale in space — a point row on a straight line or a pencil of planes
+/// through an axis — with three reference elements; two scales define a Projectivity3d.
 #pragma once
 #include <array>
 

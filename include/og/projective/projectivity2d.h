@@ -1,9 +1,9 @@
-// Projectivity2d: a projective map between two projective scales of the plane (point rows and
-// pencils of lines), fixed by three pairs — the reference elements of the scales in order. It
-// maps elements, finds fixed elements of scales with one carrier, recognises involutions, and
-// generates conics after Steiner: corresponding lines of two projective pencils meet on a conic
-// through both centres; the lines joining corresponding points of two projective point rows
-// envelop a conic touching both carriers.
+/// Projectivity2d: a projective map between two projective scales of the plane (point rows and
+/// pencils of lines), fixed by three pairs — the reference elements of the scales in order. It
+/// maps elements, finds fixed elements of scales with one carrier, recognises involutions, and
+/// generates conics after Steiner: corresponding lines of two projective pencils meet on a conic
+/// through both centres; the lines joining corresponding points of two projective point rows
+/// envelop a conic touching both carriers.
 #pragma once
 #include <array>
 #include <vector>

@@ -1,6 +1,6 @@
-// Projectivity3d: a projective map between two scales in space (point rows, pencils of planes)
-// from three pairs. Two projective point rows on skew lines join corresponding points by the
-// lines of a regulus; two projective pencils of planes meet in them too.
+/// Projectivity3d: a projective map between two scales in space (point rows, pencils of planes)
+/// from three pairs. Two projective point rows on skew lines join corresponding points by the
+/// lines of a regulus; two projective pencils of planes meet in them too.
 #pragma once
 #include <array>
 

@@ -1,7 +1,7 @@
-// QuadricPolarity: a quadric as its equation X^T Q X = 0 in homogeneous coordinates (a symmetric
-// 4×4 matrix) and the polarity it induces: the polar plane of a point, the pole of a plane, the
-// polar line of a line; for points of the quadric the polar plane is the tangent plane, and the
-// polar plane of a point outside cuts the quadric in the contact curve of its tangent cone.
+/// QuadricPolarity: a quadric as its equation X^T Q X = 0 in homogeneous coordinates (a symmetric
+/// 4×4 matrix) and the polarity it induces: the polar plane of a point, the pole of a plane, the
+/// polar line of a line; for points of the quadric the polar plane is the tangent plane, and the
+/// polar plane of a point outside cuts the quadric in the contact curve of its tangent cone.
 #pragma once
 #include <array>
 #include <optional>

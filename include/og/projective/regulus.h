@@ -1,8 +1,8 @@
-// Regulus: the ruled surface of the lines joining corresponding points of two projective point
-// rows on skew lines — one family of generators of a hyperboloid of one sheet, or of a hyperbolic
-// paraboloid when the points at infinity correspond. A ParamSurface: u is the parameter of the
-// first row (signed distance from its first reference point), v runs from the first row (0) to
-// the second (1) along the generator.
+/// Regulus: the ruled surface of the lines joining corresponding points of two projective point
+/// rows on skew lines — one family of generators of a hyperboloid of one sheet, or of a hyperbolic
+/// paraboloid when the points at infinity correspond. A ParamSurface: u is the parameter of the
+/// first row (signed distance from its first reference point), v runs from the first row (0) to
+/// the second (1) along the generator.
 #pragma once
 #include "og/geo3d/param_surface.h"
 #include "og/projective/projectivity3d.h"

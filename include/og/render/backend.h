@@ -1,6 +1,6 @@
-// Backend: one way of turning frames into pictures or files — OpenGL, the CPU rasteriser, the
-// vector writers, the exporters — behind one small interface, and the registry that finds a
-// backend by its name or by the file format it writes.
+/// Backend: one way of turning frames into pictures or files — OpenGL, the CPU rasteriser, the
+/// vector writers, the exporters — behind one small interface, and the registry that finds a
+/// backend by its name or by the file format it writes.
 #pragma once
 #include <memory>
 #include <string>
@@ -30,7 +30,7 @@ class Backend {
   // Releases what the backend holds for the frames; Open may follow.
   virtual void Close() {}
 };
-
+/// What a backend is called and what it writes.
 struct BackendInfo {
   std::string_view name;         // "cpu", "gl", "svg", …: how a user or a test asks for it
   std::string_view format;       // what Finish writes, as `og render --format` names it

@@ -1,9 +1,9 @@
-// CpuRenderer: draws a Frame into an Image without OpenGL. It takes the same batches as GlRenderer
-// (FrameBatcher) and rasterises them with the rules of the GL pipelines: 4 samples a pixel at the
-// standard positions, the shaders' colours and coverage evaluated at pixel centres, a depth value
-// and colour per sample, the same depth tests, blending and drawing order. Pictures agree with
-// HeadlessGl's to a grey level or two at edges; starting it costs nothing, where an OpenGL context
-// on Mesa's llvmpipe costs a quarter of a second, so single pictures are made much faster.
+/// CpuRenderer: draws a Frame into an Image without OpenGL. It takes the same batches as GlRenderer
+/// (FrameBatcher) and rasterises them with the rules of the GL pipelines: 4 samples a pixel at the
+/// standard positions, the shaders' colours and coverage evaluated at pixel centres, a depth value
+/// and colour per sample, the same depth tests, blending and drawing order. Pictures agree with
+/// HeadlessGl's to a grey level or two at edges; starting it costs nothing, where an OpenGL context
+/// on Mesa's llvmpipe costs a quarter of a second, so single pictures are made much faster.
 #pragma once
 #include <memory>
 

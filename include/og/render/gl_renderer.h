@@ -1,12 +1,12 @@
-// GlRenderer: draws a Frame with OpenGL 3.3 core into whatever framebuffer is bound.
-// The same code serves the headless EGL context and the interactive window.
+/// GlRenderer: draws a Frame with OpenGL 3.3 core into whatever framebuffer is bound.
+/// The same code serves the headless EGL context and the interactive window.
 #pragma once
 #include <memory>
 
 #include "og/draw/frame.h"
 
 namespace og {
-
+/// What the last frame cost OpenGL: draw calls and vertices.
 struct GlStats {
   int draw_calls = 0;
   long long vertices = 0;

@@ -1,5 +1,5 @@
-// HeadlessGl: an offscreen OpenGL 3.3 core context (EGL, Mesa surfaceless platform) with a
-// multisampled framebuffer; renders frames to Images without any display.
+/// HeadlessGl: an offscreen OpenGL 3.3 core context (EGL, Mesa surfaceless platform) with a
+/// multisampled framebuffer; renders frames to Images without any display.
 #pragma once
 #include <memory>
 

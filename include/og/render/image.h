@@ -1,4 +1,4 @@
-// Image: 8-bit RGBA pixels, top row first; PNG reading and (atomic) writing with libpng.
+/// Image: 8-bit RGBA pixels, top row first; PNG reading and (atomic) writing with libpng.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -28,7 +28,7 @@ void RequireImageSize(const std::string& prefix, int width, int height);
 void WritePng(const Image& image, const std::string& path);
 Image ReadPng(const std::string& path);
 
-// Per-channel absolute differences of two images of equal size (throws og::Error otherwise).
+/// Per-channel absolute differences of two images of equal size (throws og::Error otherwise).
 struct ImageDifference {
   int max = 0;        // largest channel difference, 0..255
   double mean = 0;    // mean channel difference

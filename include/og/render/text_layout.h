@@ -1,6 +1,6 @@
-// TextLayout: where the glyphs of a frame's text items land in a picture, laid out exactly as the
-// renderers lay them out (the same font, sizes, kerning and pen rounding), for the checks that
-// labels lie inside the picture and do not overlap.
+/// TextLayout: where the glyphs of a frame's text items land in a picture, laid out exactly as the
+/// renderers lay them out (the same font, sizes, kerning and pen rounding), for the checks that
+/// labels lie inside the picture and do not overlap.
 #pragma once
 #include <cstddef>
 #include <memory>
@@ -11,7 +11,7 @@
 
 namespace og {
 
-// The inked rectangle of one glyph in pixels (x right, y down), and the frame item it belongs to.
+/// The inked rectangle of one glyph in pixels (x right, y down), and the frame item it belongs to.
 struct GlyphBox {
   std::size_t item = 0;
   PixelBox box;

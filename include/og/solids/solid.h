@@ -1,10 +1,10 @@
-// Solid: a closed, oriented 2-manifold triangle mesh without self-intersections — the boundary of a
-// volume — with colours (handbook chapter 4). Made from the polyhedra, the members of Cad3Data,
-// closed surfaces, extrusions and revolutions; combined by the Boolean operations + * −, which
-// CGAL's corefinement computes with exact predicates (and exact constructions where rounding would
-// break the result); measured, cut by planes, shaded with contours, read from and written to mesh
-// files. Every result is a valid solid again, possibly empty or of several pieces.
-// Lengths are world units, angles degrees (as the handbook's Rotate).
+/// Solid: a closed, oriented 2-manifold triangle mesh without self-intersections — the boundary of a
+/// volume — with colours (handbook chapter 4). Made from the polyhedra, the members of Cad3Data,
+/// closed surfaces, extrusions and revolutions; combined by the Boolean operations + * −, which
+/// CGAL's corefinement computes with exact predicates (and exact constructions where rounding would
+/// break the result); measured, cut by planes, shaded with contours, read from and written to mesh
+/// files. Every result is a valid solid again, possibly empty or of several pieces.
+/// Lengths are world units, angles degrees (as the handbook's Rotate).
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -29,9 +29,9 @@ class Cad3Data;
 class L2d;
 class ParamCurve2d;
 
-// How finely a curved surface or curve is approximated: the largest distance between it and its
-// triangles (chords), in world units, or in reference pixels (1/720 of the image height) of the
-// current view's camera at the object (the default camera when no 3D view is set yet).
+/// How finely a curved surface or curve is approximated: the largest distance between it and its
+/// triangles (chords), in world units, or in reference pixels (1/720 of the image height) of the
+/// current view's camera at the object (the default camera when no 3D view is set yet).
 struct MeshTolerance {
   Real value = 0.5;
   bool in_pixels = true;

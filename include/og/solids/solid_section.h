@@ -1,5 +1,5 @@
-// SolidSection: where a plane cuts a solid — closed polygons in the plane, drawn as lines or filled
-// as the cut face. Outer boundaries run counter-clockwise about the plane's normal, holes clockwise.
+/// SolidSection: where a plane cuts a solid — closed polygons in the plane, drawn as lines or filled
+/// as the cut face. Outer boundaries run counter-clockwise about the plane's normal, holes clockwise.
 #pragma once
 #include <vector>
 

@@ -1,6 +1,6 @@
-// TriangleMesh: vertices and triangles, the plain form in which a Solid hands out its surface and
-// in which mesh files are read and written. Triangles index the vertices from 0 and run
-// counter-clockwise seen from outside.
+/// TriangleMesh: vertices and triangles, the plain form in which a Solid hands out its surface and
+/// in which mesh files are read and written. Triangles index the vertices from 0 and run
+/// counter-clockwise seen from outside.
 #pragma once
 #include <array>
 #include <cstdint>

@@ -8,9 +8,9 @@
 
 namespace og {
 
-// The centre circle of radius R in z = 0, the generator turning half a time about the circle's
-// tangent in one round: u in [0, 2π], v in [−width/2, width/2]. One-sided: the normal comes
-// back reversed after one round.
+/// The centre circle of radius R in z = 0, the generator turning half a time about the circle's
+/// tangent in one round: u in [0, 2π], v in [−width/2, width/2]. One-sided: the normal comes
+/// back reversed after one round.
 class MoebiusStrip : public RuledSurface {
  public:
   void Def(const Color& col, Real R, Real width, int n1 = 80, int n2 = 10);
@@ -21,9 +21,9 @@ class MoebiusStrip : public RuledSurface {
   Real R_ = 4;
 };
 
-// Plücker's conoid z = c sin( n φ ) in cylinder coordinates: the generators meet the z-axis at
-// right angles, at the height c sin( n u ) for the direction angle u; v in [−radius, radius].
-// n = 2 is the classical cylindroid.
+/// Plücker's conoid z = c sin( n φ ) in cylinder coordinates: the generators meet the z-axis at
+/// right angles, at the height c sin( n u ) for the direction angle u; v in [−radius, radius].
+/// n = 2 is the classical cylindroid.
 class PlueckerConoid : public RuledSurface {
  public:
   void Def(const Color& col, Real c, Real radius, int n = 2, int n1 = 120, int n2 = 20);
@@ -35,8 +35,8 @@ class PlueckerConoid : public RuledSurface {
   int n_ = 2;
 };
 
-// The right helicoid ( v cos u, v sin u, p u ): generators through the z-axis, parameter
-// p = pitch / 2π; u the angle in [u1, u2], v in [−radius, radius].
+/// The right helicoid ( v cos u, v sin u, p u ): generators through the z-axis, parameter
+/// p = pitch / 2π; u the angle in [u1, u2], v in [−radius, radius].
 class Helicoid : public RuledSurface {
  public:
   void Def(const Color& col, Real p, Real radius, Real u1, Real u2, int n1 = 80, int n2 = 16);
@@ -47,8 +47,8 @@ class Helicoid : public RuledSurface {
   Real p_ = 1;
 };
 
-// The tangent developable of a space curve: the surface of its tangents, v the distance along
-// the unit tangent. The curve must outlive it.
+/// The tangent developable of a space curve: the surface of its tangents, v the distance along
+/// the unit tangent. The curve must outlive it.
 class TangentDevelopable : public RuledSurface {
  public:
   void Def(const Color& col, ParamCurve3d& curve, Real v1, Real v2, int n1 = 100, int n2 = 16);

@@ -1,5 +1,5 @@
-// FunctionGraph: the surface z = f( x, y ) over a rectangle — the user writes Function( x, y ) (or
-// gives a function to Def); u = x, v = y.
+/// FunctionGraph: the surface z = f( x, y ) over a rectangle — the user writes Function( x, y ) (or
+/// gives a function to Def); u = x, v = y.
 #pragma once
 #include <functional>
 

@@ -1,6 +1,6 @@
-// HelicalSurface: a profile curve under a helical motion — turned about the axis through v radians
-// and shifted along it by pitch · v / 2π (pitch: the rise a full turn; 0 gives a surface of
-// revolution, a negative pitch a left-handed screw).
+/// HelicalSurface: a profile curve under a helical motion — turned about the axis through v radians
+/// and shifted along it by pitch · v / 2π (pitch: the rise a full turn; 0 gives a surface of
+/// revolution, a negative pitch a left-handed screw).
 #pragma once
 #include <functional>
 

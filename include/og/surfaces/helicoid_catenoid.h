@@ -7,7 +7,7 @@
 
 namespace og {
 
-// The catenoid ( c cosh( v / c ) cos u, c cosh( v / c ) sin u, v ), v in [−h, h].
+/// The catenoid ( c cosh( v / c ) cos u, c cosh( v / c ) sin u, v ), v in [−h, h].
 class Catenoid : public ParamSurface {
  public:
   void Def(const Color& col, Real c, Real h, int n1 = 60, int n2 = 20);
@@ -16,7 +16,7 @@ class Catenoid : public ParamSurface {
  private:
   Real c_ = 1;
 };
-
+/// The isometric deformation of the helicoid into the catenoid.
 class HelicoidCatenoid : public ParamSurface {
  public:
   // θ in degrees: 0 the helicoid, 90 the catenoid; u in [−π, π], v in [−h, h].

@@ -1,8 +1,8 @@
-// Oloid: the convex hull of two circles of radius r in perpendicular planes, each through the
-// other's centre. Its surface (without the two 240° edge arcs) is developable: every generator
-// joins a point P( t ) of the circle k1 in z = 0 (centre O, t in [π/3, 5π/3]) with a point Q( s )
-// of k2 in y = 0 (centre (r, 0, 0)) where (1 − cos t)(1 + cos s) = 1. Its area is 4πr², that of
-// the sphere of radius r, and its volume 3.0524184684 r³.
+/// Oloid: the convex hull of two circles of radius r in perpendicular planes, each through the
+/// other's centre. Its surface (without the two 240° edge arcs) is developable: every generator
+/// joins a point P( t ) of the circle k1 in z = 0 (centre O, t in [π/3, 5π/3]) with a point Q( s )
+/// of k2 in y = 0 (centre (r, 0, 0)) where (1 − cos t)(1 + cos s) = 1. Its area is 4πr², that of
+/// the sphere of radius r, and its volume 3.0524184684 r³.
 #pragma once
 #include "og/geo3d/param_surface.h"
 

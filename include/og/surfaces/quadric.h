@@ -10,7 +10,7 @@
 
 namespace og {
 
-// x²/a² + y²/b² + z²/c² = 1: u the latitude in [−π/2, π/2], v the longitude in [0, 2π].
+/// x²/a² + y²/b² + z²/c² = 1: u the latitude in [−π/2, π/2], v the longitude in [0, 2π].
 class Ellipsoid : public ParamSurface {
  public:
   // og::Error unless a, b, c > 0.
@@ -25,7 +25,7 @@ class Ellipsoid : public ParamSurface {
   Real a_ = 1, b_ = 1, c_ = 1;
 };
 
-// x²/a² + y²/b² − z²/c² = 1: ( a cosh u cos v, b cosh u sin v, c sinh u ), u in [−h, h].
+/// x²/a² + y²/b² − z²/c² = 1: ( a cosh u cos v, b cosh u sin v, c sinh u ), u in [−h, h].
 class HyperboloidOfOneSheet : public ParamSurface {
  public:
   void Def(const Color& col, Real a, Real b, Real c, Real h, int n1 = 30, int n2 = 60);
@@ -36,8 +36,8 @@ class HyperboloidOfOneSheet : public ParamSurface {
   Real a_ = 1, b_ = 1, c_ = 1;
 };
 
-// x²/a² − y²/b² − z²/c² = 1, the sheet x > 0 (sheet = 1) or x < 0 (sheet = −1):
-// ( ±a cosh u, b sinh u cos v, c sinh u sin v ), u in [0, h] from the vertex.
+/// x²/a² − y²/b² − z²/c² = 1, the sheet x > 0 (sheet = 1) or x < 0 (sheet = −1):
+/// ( ±a cosh u, b sinh u cos v, c sinh u sin v ), u in [0, h] from the vertex.
 class HyperboloidOfTwoSheets : public ParamSurface {
  public:
   void Def(const Color& col, Real a, Real b, Real c, Real h, int sheet = 1, int n1 = 30, int n2 = 60);
@@ -49,7 +49,7 @@ class HyperboloidOfTwoSheets : public ParamSurface {
   int sheet_ = 1;
 };
 
-// z = x²/a² + y²/b²: ( a u cos v, b u sin v, u² ), u in [0, h].
+/// z = x²/a² + y²/b²: ( a u cos v, b u sin v, u² ), u in [0, h].
 class EllipticParaboloid : public ParamSurface {
  public:
   void Def(const Color& col, Real a, Real b, Real h, int n1 = 30, int n2 = 60);
@@ -59,7 +59,7 @@ class EllipticParaboloid : public ParamSurface {
   Real a_ = 1, b_ = 1;
 };
 
-// z = x²/a² − y²/b²: ( a u, b v, u² − v² ), u, v in [−h, h].
+/// z = x²/a² − y²/b²: ( a u, b v, u² − v² ), u, v in [−h, h].
 class HyperbolicParaboloid : public ParamSurface {
  public:
   void Def(const Color& col, Real a, Real b, Real h, int n1 = 30, int n2 = 30);
@@ -69,7 +69,7 @@ class HyperbolicParaboloid : public ParamSurface {
   Real a_ = 1, b_ = 1;
 };
 
-// x²/a² + y²/b² = z²/c²: ( a v cos u, b v sin u, c v ), v in [−h, h] through the apex.
+/// x²/a² + y²/b² = z²/c²: ( a v cos u, b v sin u, c v ), v in [−h, h] through the apex.
 class QuadricCone : public ParamSurface {
  public:
   void Def(const Color& col, Real a, Real b, Real c, Real h, int n1 = 60, int n2 = 20);
@@ -79,7 +79,7 @@ class QuadricCone : public ParamSurface {
   Real a_ = 1, b_ = 1, c_ = 1;
 };
 
-// x²/a² + y²/b² = 1: ( a cos u, b sin u, v ), v in [z1, z2].
+/// x²/a² + y²/b² = 1: ( a cos u, b sin u, v ), v in [z1, z2].
 class EllipticCylinder : public ParamSurface {
  public:
   void Def(const Color& col, Real a, Real b, Real z1, Real z2, int n1 = 60, int n2 = 10);
@@ -88,7 +88,7 @@ class EllipticCylinder : public ParamSurface {
  private:
   Real a_ = 1, b_ = 1;
 };
-
+/// The three confocal quadrics through a point: ellipsoid, hyperboloids of one and two sheets.
 class ConfocalQuadrics {
  public:
   // og::Error unless a > b > c > 0.

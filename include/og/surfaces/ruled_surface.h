@@ -1,8 +1,8 @@
-// RuledSurface: a surface swept by a moving straight line — the user writes DirectrixPoint( u )
-// and DirectionVector( u ), and SurfacePoint( u, v ) is DirectrixPoint( u ) + v · DirectionVector( u ).
-// It knows its generators, the central (striction) points and curve, the distribution parameter,
-// its torsal generators and whether it is developable; NormalSurface is the ruled surface of the
-// surface normals along a curve on any surface.
+/// RuledSurface: a surface swept by a moving straight line — the user writes DirectrixPoint( u )
+/// and DirectionVector( u ), and SurfacePoint( u, v ) is DirectrixPoint( u ) + v · DirectionVector( u ).
+/// It knows its generators, the central (striction) points and curve, the distribution parameter,
+/// its torsal generators and whether it is developable; NormalSurface is the ruled surface of the
+/// surface normals along a curve on any surface.
 #pragma once
 #include <functional>
 #include <vector>
@@ -57,7 +57,7 @@ class RuledSurface : public ParamSurface {
   Unit UnitGenerator(Real u, const char* method);
 };
 
-// The striction curve as a ParamCurve3d (the surface must outlive it).
+/// The striction curve as a ParamCurve3d (the surface must outlive it).
 class StrictionCurve : public ParamCurve3d {
  public:
   void Def(const Color& col, RuledSurface& surface, int n = 200);
@@ -67,8 +67,8 @@ class StrictionCurve : public ParamCurve3d {
   RuledSurface* surface_ = nullptr;
 };
 
-// The normal surface along a curve ( u( t ), v( t ) ) on a surface: the ruled surface of the
-// surface's normals; DirectrixPoint( t ) is the curve point, DirectionVector( t ) the unit normal.
+/// The normal surface along a curve ( u( t ), v( t ) ) on a surface: the ruled surface of the
+/// surface's normals; DirectrixPoint( t ) is the curve point, DirectionVector( t ) the unit normal.
 class NormalSurface : public RuledSurface {
  public:
   // n1 × n2 grid over [t1, t2] × [w1, w2] (w: distance along the normal). The surface must

@@ -6,7 +6,7 @@
 
 namespace og {
 
-// The bottle of R. Israel's parametrisation, scaled by `size`: u in [0, π], v in [0, 2π].
+/// The bottle of R. Israel's parametrisation, scaled by `size`: u in [0, π], v in [0, 2π].
 class KleinBottle : public ParamSurface {
  public:
   void Def(const Color& col, Real size = 1, int n1 = 120, int n2 = 40);
@@ -16,8 +16,8 @@ class KleinBottle : public ParamSurface {
   Real size_ = 1;
 };
 
-// The ring cyclide with the parameters a > d > c ≥ 0 (b² = a² − c²): the image of a torus under an
-// inversion; u, v in [0, 2π].
+/// The ring cyclide with the parameters a > d > c ≥ 0 (b² = a² − c²): the image of a torus under an
+/// inversion; u, v in [0, 2π].
 class DupinCyclide : public ParamSurface {
  public:
   void Def(const Color& col, Real a, Real c, Real d, int n1 = 80, int n2 = 40);

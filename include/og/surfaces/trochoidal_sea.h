@@ -1,7 +1,7 @@
-// TrochoidalSea: a sea of summed trochoidal (Gerstner) waves — every water particle runs on a
-// circle, so crests are sharp and troughs flat — animated by its time. u, v are the particles'
-// rest positions x, y. Its derivatives are exact, and GridPoints evaluates a whole grid with the
-// addition theorems (one sine and cosine per row and column and wave), for real-time frames.
+/// TrochoidalSea: a sea of summed trochoidal (Gerstner) waves — every water particle runs on a
+/// circle, so crests are sharp and troughs flat — animated by its time. u, v are the particles'
+/// rest positions x, y. Its derivatives are exact, and GridPoints evaluates a whole grid with the
+/// addition theorems (one sine and cosine per row and column and wave), for real-time frames.
 #pragma once
 #include <span>
 #include <vector>
@@ -10,7 +10,7 @@
 #include "og/geo3d/param_surface.h"
 
 namespace og {
-
+/// One trochoidal (Gerstner) wave: amplitude, wavelength, direction.
 struct TrochoidalWave {
   Real amplitude = 0.3;   // radius of the particles' circles
   Real wavelength = 6;
