@@ -61,4 +61,8 @@ endif()
 add_test(NAME gallery_browser COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-gallery-browser ${PROJECT_BINARY_DIR})
 set_tests_properties(gallery_browser PROPERTIES LABELS browser TIMEOUT 300)
 
+# The class reference: Doxygen finds no public class without its documentation comment.
+add_test(NAME reference COMMAND ${PROJECT_SOURCE_DIR}/scripts/reference --check ${PROJECT_BINARY_DIR}/reference-check)
+set_tests_properties(reference PROPERTIES LABELS docs TIMEOUT 300)
+
 add_subdirectory(fuzz)  # the fuzz harnesses replaying their corpora (libFuzzer runs: scripts/fuzz)

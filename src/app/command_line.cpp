@@ -18,6 +18,8 @@
 #include "og/app/gallery.h"
 #include "og/app/output_format.h"
 #include "og/app/render_job.h"
+#include "og/app/render_watch.h"
+#include "og/app/scene_compiler.h"
 #include "og/app/scene_loader.h"
 #include "og/app/scene_registry.h"
 #include "og/app/scene_host.h"
@@ -146,6 +148,7 @@ struct RenderOptions {
   std::string keys;
   int fps = 30;
   std::string renderer = Settings::Current().renderer;
+  bool watch = false;
   LimitOptions limits;
 };
 
@@ -187,6 +190,8 @@ void AddRenderOptions(CLI::App* command, RenderOptions& o) {
       ->type_name("NAME")
       ->default_str(o.renderer)
       ->check(Checked([](const std::string& text) { ParsePixelRenderer(text); }));
+  command->add_flag("--watch", o.watch,
+                   "a scene of a .cpp file: render again on every save of it or of the files it includes, until Ctrl+C");
   AddLimitOptions(command, o.limits);
 }
 
@@ -207,7 +212,13 @@ int Render(const std::string& scene_name, const RenderOptions& o) {
   job.size = ParseImageSize(o.size);
   job.format = ParseOutputFormat(o.format);
   if (!o.keys.empty()) job.keys = ParseKeys(o.keys);
-  job.scene = LoadScene(scene_name);
+  const bool file = scene_name.size() > 4 && scene_name.ends_with(".cpp");
+  if (o.watch && !file) throw UsageError("--watch needs a scene file (.cpp) to watch, not the gallery scene '" + scene_name + "'");
+  if (o.watch) {
+    job.scene.name = std::filesystem::path(scene_name).stem().string();
+  } else {
+    job.scene = LoadScene(scene_name);
+  }
   job.fps = o.fps;
   job.renderer = ParsePixelRenderer(o.renderer);
   job.limits = o.limits.Limits();
@@ -220,6 +231,7 @@ int Render(const std::string& scene_name, const RenderOptions& o) {
     job.frame_count = std::max(job.scene.frames, 1);
   }
   job.out = o.out.empty() ? DefaultOut(job) : o.out;
+  if (o.watch) return RenderOnSave(job, scene_name);
   for (const auto& path : job.Run()) std::printf("%s\n", path.c_str());
   return 0;
 }
@@ -283,6 +295,12 @@ int OpenWindow(const std::string& scene_name, const std::string& what, const std
   if (!DisplayAvailable()) throw Error(what + ": no display (DISPLAY is not set): " + instead);
   const std::vector<SceneInfo> gallery = SceneRegistry::Instance().Sorted();
   if (scene_name.empty() && gallery.empty()) throw Error(what + ": the gallery has no scenes");
+  if (scene_name.size() > 4 && scene_name.ends_with(".cpp")) {
+    SceneCompiler compiler;
+    Viewer viewer(LoadSceneFile(scene_name, compiler), limits);  // reloads the file on every save
+    viewer.Run();
+    return 0;
+  }
   Viewer viewer(scene_name.empty() ? gallery.front() : LoadScene(scene_name), limits);
   viewer.Run();
   return 0;
@@ -527,6 +545,8 @@ int RunCommandLine(int argc, char** argv) {
   }
   try {
     return command_line.Run();
+  } catch (const UsageError& e) {
+    return PrintError(e.what(), kUsageStatus);
   } catch (const std::exception& e) {
     return PrintError(e.what(), 1);
   }

@@ -2,18 +2,21 @@
 
 #include <imgui.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <vector>
 
 #include "og/app/output_format.h"
 #include "og/app/render_job.h"
 #include "og/app/scene_registry.h"
+#include "og/app/scene_reloader.h"
 #include "og/app/settings.h"
 #include "og/app/viewer_camera.h"
 #include "og/app/viewer_fps_counter.h"
@@ -82,7 +85,7 @@ bool DisplayAvailable() {
 }
 
 struct Viewer::Impl {
-  Impl(const SceneInfo& scene, const SceneLimits& limits);
+  Impl(const SceneInfo& scene, const SceneLimits& limits, const LoadedSceneFile* file = nullptr);
   void Run();
 
  private:
@@ -97,6 +100,8 @@ struct Viewer::Impl {
   bool CanvasPixels(int& width, int& height) const;
   void ShowCanvas();
   void PublishStatus();
+  void TakeReloads();
+  void Reload(const SceneInfo& scene, SceneReloader::Clock::time_point saved);
 
   void Open(const SceneInfo& scene);
   void OpenNeighbour(int step);
@@ -122,6 +127,7 @@ struct Viewer::Impl {
   std::vector<SceneInfo> gallery_;
   int index_ = -1;  // of the scene in gallery_, -1 when it is not there
   std::unique_ptr<ViewerScene> scene_;
+  std::unique_ptr<SceneReloader> reloader_;  // a user's file: reloaded on save
   bool animating_ = false, rotating_ = false;
   bool redraw_ = false;      // the scene must draw its frame again (view or key changed)
   int settle_frames_ = 3;    // frames ImGui still needs after an event before waiting again
@@ -133,12 +139,13 @@ struct Viewer::Impl {
   std::string message_;
 };
 
-Viewer::Impl::Impl(const SceneInfo& scene, const SceneLimits& limits)
+Viewer::Impl::Impl(const SceneInfo& scene, const SceneLimits& limits, const LoadedSceneFile* file)
     : limits_(limits), window_(WindowSize().width, WindowSize().height, Title(scene)),
       gallery_(SceneRegistry::Instance().Sorted()) {
   int x = 0, y = 0;
   if (std::sscanf(Settings::Current().window_position.c_str(), "%d , %d", &x, &y) == 2) window_.SetPosition(x, y);
   Open(scene);
+  if (file) reloader_ = std::make_unique<SceneReloader>(*file, [] { ViewerWindow::Wake(); });
 }
 
 void Viewer::Impl::Run() {
@@ -154,6 +161,7 @@ void Viewer::Impl::Loop() {
   ReadViewerInput(window_.TakeKeyPresses(), requests);
   DrawUi(requests);
   Apply(requests);
+  TakeReloads();
   FollowCanvasSize();
   UpdateScene();
   ShowCanvas();
@@ -313,6 +321,42 @@ void Viewer::Impl::PublishStatus() {
   status_.Publish(f);
 }
 
+// What the reloader saw: the status bar says it; a new scene comes in where the old one was.
+void Viewer::Impl::TakeReloads() {
+  if (!reloader_) return;
+  using Kind = SceneReloader::Event::Kind;
+  while (const std::optional<SceneReloader::Event> e = reloader_->Take()) {
+    settle_frames_ = 3;
+    const std::string file = std::filesystem::path(scene_->Info().source).filename().string();
+    if (e->kind == Kind::Compiling) message_ = "compiling " + file + "\xE2\x80\xA6";  // an ellipsis
+    if (e->kind == Kind::Missing) message_ = file + " is gone: waiting for it to come back";
+    if (e->kind == Kind::Compiled) Reload(e->scene, e->saved);
+    if (e->kind == Kind::Failed) {
+      message_ = "error: " + e->message + " (the last good scene runs on)";
+      std::fprintf(stderr, "og: error: %s\n", e->message.c_str());
+    }
+  }
+}
+
+// The new scene starts where the old one is (frame, camera, light), then takes its place; one
+// that fails at once leaves the old one running.
+void Viewer::Impl::Reload(const SceneInfo& scene, SceneReloader::Clock::time_point saved) {
+  auto next = std::make_unique<ViewerScene>(scene, limits_);
+  next->SetImageSize(image_width_, image_height_);
+  if (!next->Resume(*scene_)) {
+    message_ = "error: " + next->ErrorMessage() + " (the last good scene runs on)";
+    std::fprintf(stderr, "og: error: %s\n", next->ErrorMessage().c_str());
+    return;
+  }
+  scene_ = std::move(next);
+  shown_revision_ = -1;
+  dialogs_.DismissError();
+  char text[80];
+  std::snprintf(text, sizeof text, "reloaded: %.2f s from save to picture",
+                std::chrono::duration<double>(SceneReloader::Clock::now() - saved).count());
+  message_ = text;
+}
+
 void Viewer::Impl::Open(const SceneInfo& scene) {
   scene_.reset();  // the old scene's CleanUp runs before the new one's Init
   scene_ = std::make_unique<ViewerScene>(scene, limits_);
@@ -329,6 +373,7 @@ void Viewer::Impl::OpenNeighbour(int step) {
   if (gallery_.empty()) return;
   const int n = static_cast<int>(gallery_.size());
   const int next = index_ < 0 ? (step > 0 ? 0 : n - 1) : ((index_ + step) % n + n) % n;
+  reloader_.reset();  // the user's file is left
   Open(gallery_[next]);
 }
 
@@ -445,6 +490,8 @@ void Viewer::Impl::ShowSource() {
 }
 
 Viewer::Viewer(const SceneInfo& scene, const SceneLimits& limits) : impl_(std::make_unique<Impl>(scene, limits)) {}
+Viewer::Viewer(const LoadedSceneFile& file, const SceneLimits& limits)
+    : impl_(std::make_unique<Impl>(file.info, limits, &file)) {}
 Viewer::~Viewer() = default;
 void Viewer::Run() { impl_->Run(); }
 

@@ -46,6 +46,25 @@ bool ViewerScene::Restart() {
   });
 }
 
+bool ViewerScene::Resume(const ViewerScene& old) {
+  error_.clear();
+  has_view_ = false;
+  light_ = old.light_;
+  const int frame = old.Failed() ? 1 : old.FrameNum();
+  return Guard([&] {
+    runner_->Start();
+    if (frame > 1) {
+      runner_->DrawFrame(frame - 1);  // every frame on the way, as DrawFrame( frame ) would
+      runner_->Advance();
+    }
+    DrawWithView();  // the scene's own view: which kind it is
+    if (old.has_view_ && old.view_.kind == view_.kind && !(old.view_.window == view_.window && old.view_.camera == view_.camera)) {
+      view_ = old.view_;
+      DrawWithView();
+    }
+  });
+}
+
 bool ViewerScene::Redraw() {
   return Guard([&] { DrawWithView(); });
 }

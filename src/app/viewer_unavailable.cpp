@@ -7,9 +7,10 @@ namespace og {
 
 struct Viewer::Impl {};
 
-Viewer::Viewer(const SceneInfo&) {
+Viewer::Viewer(const SceneInfo&, const SceneLimits&) {
   throw Error("cannot open a window: this opengeom was built without it (OG_WITH_WINDOW=OFF); use --render");
 }
+Viewer::Viewer(const LoadedSceneFile& file, const SceneLimits& limits) : Viewer(file.info, limits) {}
 Viewer::~Viewer() = default;
 void Viewer::Run() {}
 

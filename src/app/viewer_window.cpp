@@ -124,6 +124,7 @@ bool ViewerWindow::ShouldClose() const { return glfwWindowShouldClose(window_); 
 void ViewerWindow::Close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void ViewerWindow::PollEvents() { glfwPollEvents(); }
 void ViewerWindow::WaitEvents(double timeout_seconds) { glfwWaitEventsTimeout(timeout_seconds); }
+void ViewerWindow::Wake() { glfwPostEmptyEvent(); }
 double ViewerWindow::Time() const { return glfwGetTime(); }
 
 void ViewerWindow::BeginFrame() {

@@ -33,6 +33,8 @@ class ViewerWindow {
 
   void PollEvents();
   void WaitEvents(double timeout_seconds);
+  // From any thread: a WaitEvents that blocks returns now.
+  static void Wake();
   double Time() const;  // seconds since GLFW started
 
   // The key presses since the last call. Dear ImGui 1.86 only sees whether a key is down at the

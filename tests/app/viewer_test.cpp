@@ -725,5 +725,66 @@ TEST_F(ViewerXvfb, ACrashingSceneLeavesTheWindowAndItsLastPicture) {
   EXPECT_EQ(og_->WaitExit(5), 0) << Log();
 }
 
+// A disc of radius 2 at (x, 0) in the window -8..8 × -4.5..4.5; `error` breaks line 2.
+std::string DiscScene(double x, bool error = false) {
+  return "#include \"opengeom.h\"\n" + std::string(error ? "Circ2d K = nonsense;\n" : "Circ2d K;\n") +
+         "void Scene::Init( ) { K.Def( Black, P2d( " + std::to_string(x) + ", 0 ), 2, FILLED ); AllowRestart( ); }\n"
+         "void Scene::Draw( ) { K.Draw( THICK ); }\nvoid Scene::Animate( ) { }\nvoid Scene::CleanUp( ) { }\n"
+         "void Projection::Def( ) { if ( VeryFirstTime( ) ) xyCoordinates( -8.0, 8.0, -4.5, 4.5 ); }\n";
+}
+
+// Whether the disc at world x is drawn in the area (the 2D view fits -8..8 × -4.5..4.5 with 5%).
+bool DiscAt(const Pixels& shot, const Area& a, double x) {
+  const double w = a.width, h = a.bottom - a.top, s = std::min(w / 16, h / 9) / 1.1;
+  return shot.DarkestNear(w / 2 + x * s, a.top + h / 2, 0) < 64;
+}
+
+// Saving the scene file swaps the new scene in at the same frame; a compile error shows with its
+// file and line while the old picture stays; a deleted file is waited for.
+TEST_F(ViewerXvfb, ReloadsTheSceneFileOnSave) {
+  const fs::path scene = folder_ / "reload_me.cpp";
+  std::ofstream(scene) << DiscScene(-5);
+  StartOg(scene.string());
+  window_ = FindWindow();
+  ASSERT_FALSE(window_.empty()) << Log();
+  X("xdotool windowfocus --sync " + window_);
+  ASSERT_TRUE(StatusHas("reload_me | 2D | frame 1 |", 60)) << Log();
+  Key("ctrl+n");
+  ASSERT_TRUE(StatusHas("| frame 2 |")) << Log();
+  const bool screenshots = OnPath("import");
+  if (screenshots) {
+    const Pixels before = Screenshot("reload_before");
+    const Area a = FindArea(before);
+    EXPECT_TRUE(DiscAt(before, a, -5));
+    EXPECT_FALSE(DiscAt(before, a, 5));
+  }
+  {  // saved as vim does: a new file renamed over the old one
+    std::ofstream(folder_ / ".reload_me.cpp.swp") << DiscScene(5);
+    fs::rename(folder_ / ".reload_me.cpp.swp", scene);
+  }
+  ASSERT_TRUE(StatusHas("reloaded: ", 60)) << Log();
+  EXPECT_EQ(FrameInStatus(), 2) << "the frame is kept";
+  if (screenshots) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const Pixels after = Screenshot("reload_after");
+    const Area a = FindArea(after);
+    EXPECT_FALSE(DiscAt(after, a, -5));
+    EXPECT_TRUE(DiscAt(after, a, 5));
+  }
+  std::ofstream(scene) << DiscScene(0, true);
+  ASSERT_TRUE(StatusHas("reload_me.cpp:2:", 60)) << Log();
+  EXPECT_TRUE(StatusHas("(the last good scene runs on)")) << Log();
+  if (screenshots) {
+    const Pixels broken = Screenshot("reload_error");
+    EXPECT_TRUE(DiscAt(broken, FindArea(broken), 5)) << "the old picture stays";
+  }
+  fs::remove(scene);
+  EXPECT_TRUE(StatusHas("reload_me.cpp is gone: waiting for it to come back")) << Log();
+  std::ofstream(scene) << DiscScene(0);
+  EXPECT_TRUE(StatusHas("reloaded: ", 60)) << Log();
+  Key("ctrl+q");
+  EXPECT_EQ(og_->WaitExit(10), 0) << Log();
+}
+
 }  // namespace
 }  // namespace og

@@ -5,6 +5,7 @@
 
 #include "og/app/scene_host.h"
 #include "og/app/scene_info.h"
+#include "og/app/scene_loader.h"
 
 namespace og {
 
@@ -15,6 +16,10 @@ class Viewer {
   // scene of a user's file runs in a worker process within `limits`: whatever it does, the
   // window stays and shows the last good frame with the error.
   explicit Viewer(const SceneInfo& scene, const SceneLimits& limits = {});
+  // The scene of a user's file, reloaded on every save of it or of the files it includes
+  // (SceneReloader): the status bar says "compiling…", the new scene comes in with the window's
+  // camera and frame; a compile error is shown with its file and line while the old scene runs on.
+  explicit Viewer(const LoadedSceneFile& file, const SceneLimits& limits = {});
   ~Viewer();
   Viewer(const Viewer&) = delete;
   Viewer& operator=(const Viewer&) = delete;

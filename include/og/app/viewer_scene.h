@@ -23,6 +23,10 @@ class ViewerScene {
   bool Restart();  // Init, then frame 1 with the scene's own view
   bool Redraw();   // Projection::Def + Draw of the current frame with the viewer's view
   bool Step();     // Animate, then Draw of the next frame
+  // Init, then the frame `old` shows (frame 1 when old failed), drawn with old's camera when the
+  // scene draws in the same kind of view (2D or 3D), and old's light: the scene reloaded after
+  // an edit of its file, where the user left the old one.
+  bool Resume(const ViewerScene& old);
 
   // The key TheKeyPressed() returns during the next Redraw or Step (then 0 again).
   void HandKey(int key) { pending_key_ = key; }

@@ -1,0 +1,65 @@
+/// SceneCompiler: compiles a user's scene file (already wrapped for the registry) into a shared
+/// object with this installation's compiler and headers, fast enough to redraw on save:
+/// opengeom.h is precompiled once per installation into the cache folder (gcc's .gch, keyed by
+/// compiler, flags and the headers' contents), and compiled scenes are cached, keyed by the
+/// source and the contents of the user's files it includes (from the compiler's -MD output), so
+/// that an unchanged scene loads without the compiler.
+#pragma once
+#include <sys/types.h>
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "og/core/installation.h"
+
+namespace og {
+
+/// The first error in a compiler's output, e.g. my.cpp:12:5: 'K' was not declared in this scope.
+struct CompilerError {
+  std::string file;  // as the compiler names it
+  int line = 0, column = 0;
+  std::string text;  // after "error: "
+  // "file:line:column: text"; the whole first line of the output when no error line was found.
+  std::string Message() const;
+};
+CompilerError FirstCompilerError(const std::string& output);
+/// A scene file compiled: the shared object and the files it was made from.
+struct CompiledScene {
+  std::string library;                // the shared object
+  std::vector<std::string> includes;  // the scene file and the user's files it includes (not
+                                      // opengeom's headers or the system's), absolute
+  bool cached = false;                // true: found compiled, no compiler was run
+};
+
+class SceneCompiler {
+ public:
+  // The cache folder: $XDG_CACHE_HOME/opengeom, else ~/.cache/opengeom.
+  static std::string DefaultCacheFolder();
+  explicit SceneCompiler(const Installation& installation = Installation::Current(),
+                         std::string cache_folder = DefaultCacheFolder());
+
+  // Compiles `wrapper_text` (the filled scene wrapper, which includes the absolute `scene_file`)
+  // named `name`; og::Error "cannot compile FILE: file:line:column: message" with the first error.
+  CompiledScene Compile(const std::string& scene_file, const std::string& name, const std::string& wrapper_text);
+  // The folder holding opengeom.h.gch, built on the first call (for every process at once under
+  // a lock); empty when it cannot be built, and scenes are compiled without it.
+  std::string PrecompiledHeaderFolder();
+  // Ends a compile running in another thread, and refuses later ones: Compile throws
+  // og::Error("… cancelled").
+  void Cancel();
+
+ private:
+  std::string HeaderKey() const;
+  int Run(const std::vector<std::string>& argv, const std::string& log);
+  std::vector<std::string> CommonFlags() const;
+
+  Installation installation_;
+  std::string cache_folder_;
+  std::string pch_folder_;  // once built
+  bool pch_tried_ = false;
+  std::atomic<pid_t> running_{-1};
+  std::atomic<bool> cancelled_{false};
+};
+
+}  // namespace og

@@ -1,0 +1,64 @@
+/// SceneReloader: live reload of a user's scene file. A thread watches the file and the user's
+/// headers it includes (FileWatcher) and compiles it again on every save (SceneCompiler), while
+/// the window or `og render --watch` goes on; what happened comes out as events: compiling, the
+/// new scene, the compiler's first error (the old scene stays), the file gone.
+#pragma once
+#include <chrono>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "og/app/scene_compiler.h"
+#include "og/app/scene_info.h"
+#include "og/app/scene_loader.h"
+
+namespace og {
+
+class SceneReloader {
+ public:
+  using Clock = std::chrono::steady_clock;
+  /// What the reloader saw: compiling, the new scene, an error, the file gone.
+  struct Event {
+    enum class Kind { Compiling, Compiled, Failed, Missing };
+    Kind kind = Kind::Compiling;
+    SceneInfo scene;      // Compiled: the new scene (its library)
+    std::string message;  // Failed: the error (file:line:column: …); Missing: the file's name
+    Clock::time_point saved;  // when the save was seen
+  };
+
+  // Watches loaded.includes (the scene file first); `wake` is called from the thread whenever an
+  // event waits (the window posts an empty event to its loop).
+  explicit SceneReloader(const LoadedSceneFile& loaded, std::function<void()> wake = {});
+  ~SceneReloader();  // ends the thread and a compile that runs
+  SceneReloader(const SceneReloader&) = delete;
+  SceneReloader& operator=(const SceneReloader&) = delete;
+
+  // Readable (poll) while events wait.
+  int Fd() const { return event_fd_; }
+  // The next event, without blocking.
+  std::optional<Event> Take();
+
+  // How long the reloader waits after a save for the rest of it (an editor's rename, a second
+  // file) before it compiles.
+  static constexpr std::chrono::milliseconds kSettle{20};
+
+ private:
+  void Loop();
+  void OnSave(Clock::time_point saved);
+  void Post(Event event);
+
+  std::string file_;
+  SceneCompiler compiler_;
+  std::vector<std::string> includes_;
+  std::function<void()> wake_;
+  int event_fd_ = -1, stop_fd_ = -1;
+  bool missing_said_ = false;
+  std::mutex mutex_;
+  std::deque<Event> events_;
+  std::thread thread_;  // last: it starts once the rest is there
+};
+
+}  // namespace og

@@ -1,0 +1,101 @@
+#include "og/app/file_watcher.h"
+
+#include <sys/inotify.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "og/core/error.h"
+
+namespace og {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// What makes a file new: written and closed, moved in (a save by rename), made, deleted; and the
+// folder's own end.
+constexpr std::uint32_t kFolderEvents =
+    IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE | IN_DELETE | IN_MOVED_FROM | IN_DELETE_SELF | IN_MOVE_SELF;
+
+}  // namespace
+
+FileWatcher::FileWatcher() : fd_(inotify_init1(IN_NONBLOCK | IN_CLOEXEC)) {
+  if (fd_ < 0) throw Error(std::string("cannot watch files (inotify): ") + std::strerror(errno));
+}
+
+FileWatcher::~FileWatcher() { close(fd_); }
+
+void FileWatcher::Watch(const std::vector<std::string>& files) {
+  for (const auto& [wd, folder] : folders_) inotify_rm_watch(fd_, wd);
+  folders_.clear();
+  lost_.clear();
+  files_.clear();
+  std::set<std::string> folders;
+  for (const std::string& f : files) {
+    files_.insert(f);
+    folders.insert(fs::path(f).parent_path().string());
+  }
+  for (const std::string& folder : folders) AddFolder(folder);
+}
+
+void FileWatcher::AddFolder(const std::string& folder) {
+  const int wd = inotify_add_watch(fd_, folder.c_str(), kFolderEvents | IN_ONLYDIR);
+  if (wd < 0) {
+    lost_.insert(folder);  // not there (yet): tried again at every Changes()
+    return;
+  }
+  folders_[wd] = folder;
+  lost_.erase(folder);
+}
+
+// A folder that comes back is watched again, and its files count as changed.
+void FileWatcher::RewatchLostFolders() {
+  const std::set<std::string> lost = lost_;
+  for (const std::string& folder : lost) AddFolder(folder);
+}
+
+std::set<std::string> FileWatcher::Changes() {
+  std::set<std::string> changed;
+  const std::set<std::string> lost = lost_;
+  RewatchLostFolders();
+  for (const std::string& folder : lost)
+    if (!lost_.count(folder))
+      for (const std::string& f : files_)
+        if (fs::path(f).parent_path() == folder && fs::exists(f)) changed.insert(f);
+  alignas(inotify_event) char buffer[16384];
+  for (;;) {
+    const ssize_t n = read(fd_, buffer, sizeof buffer);
+    if (n <= 0) break;  // EAGAIN: nothing more waits
+    for (char* at = buffer; at < buffer + n;) {
+      const auto* e = reinterpret_cast<const inotify_event*>(at);
+      at += sizeof(inotify_event) + e->len;
+      const auto folder = folders_.find(e->wd);
+      if (folder == folders_.end()) continue;
+      if (e->mask & (IN_DELETE_SELF | IN_MOVE_SELF | IN_IGNORED)) {
+        inotify_rm_watch(fd_, e->wd);
+        lost_.insert(folder->second);
+        folders_.erase(folder);
+        continue;
+      }
+      // A file made empty and written later says so by IN_CLOSE_WRITE; IN_CREATE alone is not
+      // yet a save. A deletion counts: the reader finds the file missing.
+      if (e->len == 0 || !(e->mask & (IN_CLOSE_WRITE | IN_MOVED_TO | IN_DELETE | IN_MOVED_FROM))) continue;
+      const std::string file = (fs::path(folder->second) / e->name).string();
+      if (files_.count(file)) changed.insert(file);
+    }
+  }
+  return changed;
+}
+
+std::vector<std::string> FileWatcher::Missing() const {
+  std::vector<std::string> missing;
+  std::error_code ec;
+  for (const std::string& f : files_)
+    if (!fs::exists(f, ec)) missing.push_back(f);
+  return missing;
+}
+
+}  // namespace og

@@ -1,0 +1,310 @@
+#include "og/app/scene_compiler.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <regex>
+#include <sstream>
+
+#include "og/core/error.h"
+
+extern char** environ;
+
+namespace og {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read " + path.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string Hex(std::size_t value) {
+  char text[24];
+  std::snprintf(text, sizeof text, "%016zx", value);
+  return text;
+}
+
+std::string HashOf(const std::string& text) { return Hex(std::hash<std::string>{}(text)); }
+
+// The contents of a file for a key: empty when it cannot be read (then the key differs from
+// any made while it could).
+std::string ContentsOrNothing(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  if (in) text << in.rdbuf();
+  return text.str();
+}
+
+// Writes `text` under a temporary name, then renames it, so that readers see all of it or none.
+void WriteWhole(const fs::path& path, const std::string& text) {
+  const fs::path temp = path.string() + ".tmp" + std::to_string(getpid());
+  {
+    std::ofstream out(temp, std::ios::binary);
+    out << text;
+    if (!out) throw Error("cannot write " + temp.string());
+  }
+  fs::rename(temp, path);
+}
+
+// The files of gcc's -MD output ("target: a b \ c"), spaces in names escaped by a backslash.
+std::vector<std::string> DependencyFiles(const std::string& text) {
+  std::vector<std::string> files;
+  std::string word;
+  bool target = true;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\\' && i + 1 < text.size() && (text[i + 1] == ' ' || text[i + 1] == '\n')) {
+      if (text[i + 1] == ' ') word += ' ';
+      ++i;
+      if (text[i] == ' ') continue;
+    } else if (!std::isspace(static_cast<unsigned char>(c))) {
+      word += c;
+      continue;
+    }
+    if (word.empty()) continue;
+    if (target) {
+      if (word.back() == ':') target = false;  // the target names the object file
+    } else {
+      files.push_back(word);
+    }
+    word.clear();
+  }
+  if (!word.empty() && !target) files.push_back(word);
+  return files;
+}
+
+bool Under(const fs::path& file, const fs::path& folder) {
+  const std::string f = file.lexically_normal().string(), d = folder.lexically_normal().string();
+  return !d.empty() && f.size() > d.size() && f.compare(0, d.size(), d) == 0 && (d.back() == '/' || f[d.size()] == '/');
+}
+
+// What a file was compiled from, one "hash path" a line: the scene is cached while every hash
+// still matches.
+std::string Manifest(const std::vector<std::string>& files) {
+  std::string text;
+  for (const std::string& f : files) text += HashOf(ContentsOrNothing(f)) + " " + f + "\n";
+  return text;
+}
+
+// The files of a manifest whose contents are unchanged; empty when one changed or is gone.
+std::vector<std::string> Unchanged(const fs::path& manifest) {
+  std::ifstream in(manifest);
+  std::vector<std::string> files;
+  std::string line;
+  while (std::getline(in, line)) {
+    const std::size_t space = line.find(' ');
+    if (space == std::string::npos) return {};
+    const std::string file = line.substr(space + 1);
+    if (line.substr(0, space) != HashOf(ContentsOrNothing(file))) return {};
+    files.push_back(file);
+  }
+  return files;
+}
+
+// The time the running program was built: a rebuilt og recompiles the scenes, whose code calls
+// into it.
+std::string ProgramStamp() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  const auto time = fs::last_write_time(exe, ec);
+  return exe.string() + std::to_string(time.time_since_epoch().count());
+}
+
+// A message's file relative to the scene's folder when it lies there (my.cpp:3:5: …).
+std::string Shorter(const std::string& file, const fs::path& scene_file) {
+  const fs::path folder = scene_file.parent_path();
+  if (Under(file, folder)) return fs::path(file).lexically_normal().lexically_relative(folder).string();
+  return file;
+}
+
+}  // namespace
+
+std::string CompilerError::Message() const {
+  if (line == 0) return text;
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + text;
+}
+
+CompilerError FirstCompilerError(const std::string& output) {
+  static const std::regex error_line(R"(^(.+?):(\d+):(?:(\d+):)? (?:fatal )?error: (.*)$)");
+  std::istringstream lines(output);
+  std::string line;
+  CompilerError first;
+  while (std::getline(lines, line)) {
+    std::smatch m;
+    if (std::regex_match(line, m, error_line)) {
+      first.file = m[1];
+      first.line = std::stoi(m[2]);
+      first.column = m[3].matched ? std::stoi(m[3]) : 0;
+      first.text = m[4];
+      return first;
+    }
+    if (first.text.empty() && line.find("error") != std::string::npos) first.text = line;
+  }
+  if (first.text.empty()) first.text = output.substr(0, output.find('\n'));
+  return first;
+}
+
+std::string SceneCompiler::DefaultCacheFolder() {
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  const char* home = std::getenv("HOME");
+  const fs::path base = xdg && *xdg ? fs::path(xdg) : home && *home ? fs::path(home) / ".cache" : fs::temp_directory_path();
+  return (base / "opengeom").string();
+}
+
+SceneCompiler::SceneCompiler(const Installation& installation, std::string cache_folder)
+    : installation_(installation), cache_folder_(std::move(cache_folder)) {}
+
+// The precompiled header is valid for these flags only: the scenes are compiled with the same.
+std::vector<std::string> SceneCompiler::CommonFlags() const { return {"-std=c++20", "-O1", "-fPIC", "-w"}; }
+
+// The compiler, the flags and every header of the installation: any change makes a new .gch.
+std::string SceneCompiler::HeaderKey() const {
+  std::vector<fs::path> headers;
+  std::error_code ec;
+  for (const auto& entry : fs::recursive_directory_iterator(installation_.include_dir, ec))
+    if (entry.is_regular_file(ec)) headers.push_back(entry.path());
+  std::sort(headers.begin(), headers.end());
+  std::string all = installation_.compiler + std::to_string(fs::last_write_time(installation_.compiler, ec).time_since_epoch().count());
+  for (const std::string& flag : CommonFlags()) all += " " + flag;
+  for (const fs::path& h : headers) all += h.string() + '\0' + ContentsOrNothing(h) + '\0';
+  return HashOf(all);
+}
+
+int SceneCompiler::Run(const std::vector<std::string>& argv, const std::string& log) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = -1;
+  const int failed = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (failed) throw Error("cannot start the compiler " + argv[0] + ": " + std::strerror(failed));
+  running_ = pid;
+  if (cancelled_) kill(pid, SIGTERM);  // Cancel came between the spawn and here
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  running_ = -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+void SceneCompiler::Cancel() {
+  cancelled_ = true;
+  const pid_t pid = running_;
+  if (pid > 0) kill(pid, SIGTERM);
+}
+
+std::string SceneCompiler::PrecompiledHeaderFolder() {
+  if (pch_tried_) return pch_folder_;
+  pch_tried_ = true;
+  const fs::path folder = fs::path(cache_folder_) / "pch" / HeaderKey();
+  const fs::path gch = folder / "opengeom.h.gch";
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) return {};
+  // One process builds it, the others wait for it.
+  const int lock = open((folder / "lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock < 0) return {};
+  flock(lock, LOCK_EX);
+  if (!fs::exists(gch, ec)) {
+    if (isatty(STDERR_FILENO)) std::fprintf(stderr, "og: precompiling opengeom.h for scene files (once) ...\n");
+    const fs::path temp = gch.string() + ".tmp" + std::to_string(getpid());
+    std::vector<std::string> argv{installation_.compiler};
+    for (const std::string& flag : CommonFlags()) argv.push_back(flag);
+    for (const std::string& a : {std::string("-I"), installation_.include_dir, std::string("-x"), std::string("c++-header"),
+                                 (fs::path(installation_.include_dir) / "opengeom.h").string(), std::string("-o"), temp.string()})
+      argv.push_back(a);
+    if (Run(argv, (folder / "build.log").string()) == 0) fs::rename(temp, gch, ec);
+    fs::remove(temp, ec);
+  }
+  // gcc takes PCH/opengeom.h.gch for the wrapper's first #include "opengeom.h"; the scene's own
+  // #include "opengeom.h" then finds the same file (#pragma once) through the link.
+  const fs::path link = folder / "opengeom.h";
+  if (!fs::exists(link, ec)) fs::create_symlink(fs::path(installation_.include_dir) / "opengeom.h", link, ec);
+  flock(lock, LOCK_UN);
+  close(lock);
+  if (fs::exists(gch, ec) && fs::exists(link, ec)) pch_folder_ = folder.string();
+  return pch_folder_;
+}
+
+CompiledScene SceneCompiler::Compile(const std::string& scene_file, const std::string& name, const std::string& wrapper_text) {
+  const std::string source = ReadFile(scene_file);
+  const fs::path folder = fs::path(cache_folder_) / "scenes" /
+                          (name + "-" + HashOf(scene_file + '\0' + source + '\0' + wrapper_text + '\0' + HeaderKey() +
+                                               '\0' + installation_.prefix + '\0' + ProgramStamp()));
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) throw Error("cannot create the scene cache " + folder.string() + ": " + ec.message());
+  CompiledScene result;
+  result.library = (folder / "scene.so").string();
+  const fs::path manifest = folder / "includes.txt";
+  if (fs::exists(result.library, ec)) {
+    result.includes = Unchanged(manifest);
+    result.cached = !result.includes.empty();
+    if (result.cached) return result;
+  }
+  const std::string pch = PrecompiledHeaderFolder();
+  const std::string id = std::to_string(getpid());
+  const fs::path wrapper = folder / ("scene" + id + ".cpp"), deps = folder / ("scene" + id + ".d");
+  const fs::path temp = folder / ("scene.so.tmp" + id), log = folder / ("scene" + id + ".log");
+  WriteWhole(wrapper, wrapper_text);
+  std::vector<std::string> argv{installation_.compiler};
+  for (const std::string& flag : CommonFlags()) argv.push_back(flag);
+  argv.push_back("-shared");
+  if (!pch.empty()) argv.insert(argv.end(), {"-I", pch});
+  argv.insert(argv.end(), {"-I", installation_.include_dir, "-I", fs::path(scene_file).parent_path().string(), "-MD", "-MF",
+                           deps.string(), wrapper.string(), "-o", temp.string()});
+  const int status = Run(argv, log.string());
+  const auto clean = [&] {
+    for (const fs::path& f : {wrapper, deps, temp, log}) fs::remove(f, ec);
+  };
+  if (status != 0 || cancelled_) {
+    const std::string output = ContentsOrNothing(log);
+    clean();
+    if (cancelled_) throw Error("compiling " + scene_file + " was cancelled");
+    CompilerError first = FirstCompilerError(output);
+    if (first.line > 0) first.file = Shorter(first.file, scene_file);
+    throw Error("cannot compile " + scene_file + ": " + first.Message());
+  }
+  for (const std::string& file : DependencyFiles(ContentsOrNothing(deps))) {
+    const fs::path f = fs::absolute(file).lexically_normal();
+    if (f == wrapper || f.string().rfind("/usr/", 0) == 0 || Under(f, installation_.include_dir) || (!pch.empty() && Under(f, pch)))
+      continue;
+    if (std::find(result.includes.begin(), result.includes.end(), f.string()) == result.includes.end())
+      result.includes.push_back(f.string());
+  }
+  if (std::find(result.includes.begin(), result.includes.end(), scene_file) == result.includes.end())
+    result.includes.insert(result.includes.begin(), scene_file);
+  fs::rename(temp, result.library, ec);
+  if (ec) {
+    clean();
+    throw Error("cannot write the compiled scene " + result.library + ": " + ec.message());
+  }
+  WriteWhole(manifest, Manifest(result.includes));
+  clean();
+  return result;
+}
+
+}  // namespace og

@@ -1,0 +1,267 @@
+// Live reload of a user's scene file: the compiler's first error, the file watcher (writes in
+// place, saves by rename, deletion), the compiled-scene cache over the included files, and
+// `og render --watch` rewriting its picture on every save (its pixels), keeping it on a compile
+// error, ending on SIGTERM.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <regex>
+#include <set>
+#include <string>
+#include <thread>
+
+#include "og/app/file_watcher.h"
+#include "og/app/scene_compiler.h"
+#include "og/app/scene_loader.h"
+#include "og/core/error.h"
+#include "og/render/image.h"
+#include "og_command.h"
+
+namespace og {
+namespace {
+
+namespace fs = std::filesystem;
+using og_command::Slurp;
+using og_command::TempFolder;
+using Clock = std::chrono::steady_clock;
+
+bool WaitFor(const std::function<bool()>& condition, double seconds) {
+  const auto end = Clock::now() + std::chrono::duration<double>(seconds);
+  while (Clock::now() < end) {
+    if (condition()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return condition();
+}
+
+// As an editor that saves by rename does (vim, VS Code): a new file moved over the old one.
+void SaveByRename(const fs::path& file, const std::string& text) {
+  const fs::path temp = file.parent_path() / ("." + file.filename().string() + ".swp");
+  std::ofstream(temp) << text;
+  fs::rename(temp, file);
+}
+
+void SaveInPlace(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
+
+// A disc of radius 2 at (x, 0), filled black, in the window -8..8 × -4.5..4.5.
+std::string DiscScene(double x, const std::string& include = "") {
+  return "#include \"opengeom.h\"\n" + include +
+         "Circ2d K;\n"
+         "void Scene::Init( ) { K.Def( Black, P2d( " + std::to_string(x) + ", 0 ), 2, FILLED ); }\n"
+         "void Scene::Draw( ) { K.Draw( THICK ); }\n"
+         "void Scene::Animate( ) { }\nvoid Scene::CleanUp( ) { }\n"
+         "void Projection::Def( ) { if ( VeryFirstTime( ) ) xyCoordinates( -8.0, 8.0, -4.5, 4.5 ); }\n";
+}
+
+// ---------------------------------------------------------------- the compiler's first error
+
+TEST(CompilerError, FirstErrorLineGivesFileLineAndColumn) {
+  const std::string gcc =
+      "In file included from /tmp/x/scene123.cpp:7:\n"
+      "/tmp/x/my.cpp: In function 'void og_scene_user_my::Scene::Init()':\n"
+      "/tmp/x/my.cpp:3:23: error: 'Q' was not declared in this scope\n"
+      "    3 | void Scene::Init( ) { Q.Def( ); }\n"
+      "/tmp/x/my.cpp:5:1: error: expected ';' before '}' token\n";
+  const CompilerError e = FirstCompilerError(gcc);
+  EXPECT_EQ(e.file, "/tmp/x/my.cpp");
+  EXPECT_EQ(e.line, 3);
+  EXPECT_EQ(e.column, 23);
+  EXPECT_EQ(e.text, "'Q' was not declared in this scope");
+  EXPECT_EQ(e.Message(), "/tmp/x/my.cpp:3:23: 'Q' was not declared in this scope");
+  const CompilerError fatal = FirstCompilerError("/a/b.cpp:2:10: fatal error: foo.h: No such file or directory\n");
+  EXPECT_EQ(fatal.line, 2);
+  EXPECT_EQ(fatal.text, "foo.h: No such file or directory");
+  const CompilerError none = FirstCompilerError("c++: internal compiler error: Killed (program cc1plus)\nmore\n");
+  EXPECT_EQ(none.line, 0);
+  EXPECT_EQ(none.Message(), "c++: internal compiler error: Killed (program cc1plus)");
+}
+
+// ---------------------------------------------------------------- the file watcher
+
+class Watcher : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = TempFolder("watcher");
+    file_ = folder_ / "scene.cpp";
+    other_ = folder_ / "other.cpp";
+    SaveInPlace(file_, "1");
+    SaveInPlace(other_, "1");
+    watcher_.Watch({file_.string()});
+  }
+  std::set<std::string> Next(double seconds = 2) {
+    std::set<std::string> changes;
+    WaitFor([&] { return !(changes = watcher_.Changes()).empty(); }, seconds);
+    return changes;
+  }
+  fs::path folder_, file_, other_;
+  FileWatcher watcher_;
+};
+
+TEST_F(Watcher, SeesAWriteInPlaceOnlyOfTheWatchedFile) {
+  SaveInPlace(other_, "2");
+  EXPECT_TRUE(Next(0.2).empty()) << "a file that is not watched";
+  SaveInPlace(file_, "2");
+  EXPECT_EQ(Next(), std::set<std::string>{file_.string()});
+  EXPECT_TRUE(watcher_.Changes().empty()) << "one save, one change";
+}
+
+TEST_F(Watcher, SeesASaveByRenameAgainAndAgain) {
+  for (int i = 0; i < 3; ++i) {
+    SaveByRename(file_, std::to_string(i));
+    EXPECT_EQ(Next(), std::set<std::string>{file_.string()}) << "save " << i;
+  }
+}
+
+TEST_F(Watcher, SeesADeletedFileAndItsReturn) {
+  fs::remove(file_);
+  EXPECT_EQ(Next(), std::set<std::string>{file_.string()});
+  EXPECT_EQ(watcher_.Missing(), std::vector<std::string>{file_.string()});
+  SaveInPlace(file_, "back");
+  EXPECT_EQ(Next(), std::set<std::string>{file_.string()});
+  EXPECT_TRUE(watcher_.Missing().empty());
+}
+
+TEST_F(Watcher, FindsTheFolderAgainWhenItIsMadeAnew) {
+  fs::remove_all(folder_);
+  watcher_.Changes();  // the folder's end is read
+  fs::create_directories(folder_);
+  SaveInPlace(file_, "again");
+  EXPECT_EQ(Next(), std::set<std::string>{file_.string()});
+}
+
+// ---------------------------------------------------------------- the cache of compiled scenes
+
+TEST(SceneCompilerCache, KeysOnTheSceneAndTheFilesItIncludes) {
+  const fs::path folder = TempFolder("compiler_cache");
+  const fs::path scene = folder / "with_header.cpp", header = folder / "radius.h";
+  SaveInPlace(header, "const double kRadius = 2;\n");
+  SaveInPlace(scene, DiscScene(0, "#include \"radius.h\"\n"));
+  SceneCompiler compiler;
+  const LoadedSceneFile first = LoadSceneFile(scene.string(), compiler);
+  EXPECT_EQ(first.includes, (std::vector<std::string>{scene.string(), header.string()}))
+      << "the scene and its own header, not opengeom's or the system's";
+  EXPECT_TRUE(fs::exists(first.info.library));
+  const auto start = Clock::now();
+  const LoadedSceneFile again = LoadSceneFile(scene.string(), compiler);
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  EXPECT_TRUE(again.cached);
+  EXPECT_EQ(again.info.library, first.info.library);
+  std::printf("an unchanged scene loads in %.1f ms\n", seconds * 1000);
+  SaveInPlace(header, "const double kRadius = 3;\n");
+  EXPECT_FALSE(LoadSceneFile(scene.string(), compiler).cached) << "the header changed";
+  EXPECT_TRUE(LoadSceneFile(scene.string(), compiler).cached);
+}
+
+TEST(SceneCompilerCache, ACompileErrorNamesFileAndLine) {
+  const fs::path folder = TempFolder("compiler_error");
+  const fs::path scene = folder / "broken.cpp";
+  SaveInPlace(scene, "#include \"opengeom.h\"\nvoid Scene::Init( ) { Q.Def( ); }\n");
+  SceneCompiler compiler;
+  try {
+    LoadSceneFile(scene.string(), compiler);
+    FAIL() << "a scene that does not compile";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot compile " + scene.string() + ": broken.cpp:2:"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("'Q' was not declared"), std::string::npos) << e.what();
+  }
+}
+
+// ---------------------------------------------------------------- og render --watch
+
+// `og ARGS` in the background, its output into files; ended by SIGTERM when the guard goes.
+class Og {
+ public:
+  Og(const std::string& args, const fs::path& folder) : out_(folder / "out.txt"), err_(folder / "err.txt") {
+    pid_ = fork();
+    if (pid_ != 0) return;
+    if (chdir(folder.c_str()) != 0) _exit(126);
+    const std::string command = std::string("exec '") + OG_EXE + "' " + args + " > '" + out_.string() + "' 2> '" + err_.string() + "'";
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ~Og() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+  }
+  std::string Out() const { return Slurp(out_); }
+  std::string Err() const { return Slurp(err_); }
+  int Lines() const {
+    const std::string out = Out();
+    return static_cast<int>(std::count(out.begin(), out.end(), '\n'));
+  }
+  // The exit status after SIGTERM, -1 when it does not end within `seconds`.
+  int Terminate(double seconds) {
+    kill(pid_, SIGTERM);
+    int raw = 0;
+    if (!WaitFor([&] { return waitpid(pid_, &raw, WNOHANG) == pid_; }, seconds)) return -1;
+    pid_ = -1;
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  }
+
+ private:
+  pid_t pid_ = -1;
+  fs::path out_, err_;
+};
+
+// The picture is 160x90 for the window -8..8 × -4.5..4.5 (10 pixels a unit): the disc at x
+// covers the pixel column 80 + 10 x.
+bool DarkAt(const Image& image, int x) {
+  const auto p = image.Pixel(x, 45);
+  return p[0] < 64 && p[1] < 64 && p[2] < 64;
+}
+
+TEST(RenderWatch, RendersAgainOnEverySaveAndKeepsThePictureOnACompileError) {
+  const fs::path folder = TempFolder("render_watch");
+  const fs::path scene = folder / "watched.cpp", png = folder / "watched.png";
+  SaveInPlace(scene, DiscScene(-5));
+  Og og("render watched.cpp --watch --size 160x90 --out watched.png", folder);
+  const double kTimeout = 90;  // the first compile may build opengeom.h's precompiled header
+  ASSERT_TRUE(WaitFor([&] { return og.Lines() >= 1; }, kTimeout)) << og.Err();
+  EXPECT_TRUE(std::regex_search(og.Out(), std::regex("^watched\\.png \\([0-9.]+ s from start to picture\\)\n")))
+      << og.Out();
+  Image first = ReadPng(png.string());
+  EXPECT_TRUE(DarkAt(first, 30));
+  EXPECT_FALSE(DarkAt(first, 130));
+
+  SaveByRename(scene, DiscScene(5));  // the disc moves to the right
+  ASSERT_TRUE(WaitFor([&] { return og.Lines() >= 2; }, 30)) << og.Out() << og.Err();
+  EXPECT_TRUE(std::regex_search(og.Out(), std::regex("\nwatched\\.png \\([0-9.]+ s from save to picture\\)\n")))
+      << og.Out();
+  Image second = ReadPng(png.string());
+  EXPECT_FALSE(DarkAt(second, 30));
+  EXPECT_TRUE(DarkAt(second, 130));
+
+  SaveInPlace(scene, "#include \"opengeom.h\"\nvoid Scene::Init( ) { nonsense( ); }\n");
+  ASSERT_TRUE(WaitFor([&] { return og.Err().find("og: error: ") != std::string::npos; }, 30)) << og.Err();
+  EXPECT_NE(og.Err().find("og: error: cannot compile " + scene.string() + ": watched.cpp:2:"), std::string::npos)
+      << og.Err();
+  EXPECT_EQ(og.Lines(), 2) << "no new picture";
+  EXPECT_TRUE(DarkAt(ReadPng(png.string()), 130)) << "the last picture stays";
+
+  fs::remove(scene);
+  ASSERT_TRUE(WaitFor([&] { return og.Err().find("watched.cpp is gone: waiting for it to come back") != std::string::npos; }, 10))
+      << og.Err();
+  SaveByRename(scene, DiscScene(0));
+  ASSERT_TRUE(WaitFor([&] { return og.Lines() >= 3; }, 30)) << og.Out() << og.Err();
+  Image third = ReadPng(png.string());
+  EXPECT_TRUE(DarkAt(third, 80));
+  EXPECT_FALSE(DarkAt(third, 130));
+
+  EXPECT_EQ(og.Terminate(10), 0) << og.Err();
+}
+
+TEST(RenderWatch, NeedsASceneFile) {
+  og_command::ExpectOneLineError(og_command::Og("render circumference --watch"), "--watch needs a scene file (.cpp)");
+}
+
+}  // namespace
+}  // namespace og
