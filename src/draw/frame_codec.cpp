@@ -16,8 +16,10 @@ static_assert(sizeof(Color) == 20 && sizeof(Style) == 32, "update frame_codec.cp
 static_assert(sizeof(Window2d) == 32 && sizeof(Camera) == 120 && sizeof(View) == 160,
               "update frame_codec.cpp for the new field of the view");
 static_assert(sizeof(Polyline) == 64 && sizeof(FilledPolygon) == 56 && sizeof(CircleArc) == 80 && sizeof(Text) == 96 &&
-                  sizeof(Mesh) == 112 && sizeof(PixelImage) == 88,
+                  sizeof(Mesh) == 152 && sizeof(PixelImage) == 88,
               "update frame_codec.cpp for the new field of a primitive");
+static_assert(std::variant_size_v<decltype(Shape::form)> == 6 && sizeof(Shape) == 520,
+              "update frame_codec.cpp for the new kind or field of a mesh's shape");
 static_assert(std::variant_size_v<Primitive> == 6, "update frame_codec.cpp for the new kind of primitive");
 static_assert(sizeof(Frame) == 312, "update frame_codec.cpp for the new field of Frame");
 static_assert(std::is_trivially_copyable_v<P3d> && sizeof(P3d) == 3 * sizeof(Real));
@@ -97,6 +99,92 @@ void ReadArray(ByteReader& in, std::vector<T>& items) {
   items.assign(first, first + n);
 }
 
+// A mesh's shape (og/draw/shape.h): a flag, the kind, its numbers, the map to the world.
+void WriteShape(ByteWriter& out, const std::shared_ptr<const Shape>& shape) {
+  out.Put<std::uint8_t>(shape != nullptr);
+  if (!shape) return;
+  out.Put<std::uint8_t>(static_cast<std::uint8_t>(shape->form.index()));
+  std::visit(
+      [&](const auto& f) {
+        using F = std::decay_t<decltype(f)>;
+        if constexpr (std::is_same_v<F, SphereShape>) {
+          WriteP3d(out, f.center);
+          out.Put(f.radius);
+        } else if constexpr (std::is_same_v<F, TorusShape>) {
+          out.Put(f.major);
+          out.Put(f.minor);
+        } else if constexpr (std::is_same_v<F, ConeShape>) {
+          out.Put(f.base_radius);
+          out.Put(f.top_radius);
+          out.Put(f.height);
+          out.Put<std::uint8_t>(f.capped);
+        } else if constexpr (std::is_same_v<F, BoxShape>) {
+          WriteP3d(out, f.min);
+          WriteP3d(out, f.max);
+        } else if constexpr (std::is_same_v<F, RevolutionShape>) {
+          WriteArray(out, f.meridian);
+        } else {
+          for (const P3d& p : f.control) WriteP3d(out, p);
+        }
+      },
+      shape->form);
+  for (const auto& row : shape->to_world.m)
+    for (const Real x : row) out.Put(x);
+}
+
+std::shared_ptr<const Shape> ReadShape(ByteReader& in) {
+  if (!in.GetBool()) return nullptr;
+  auto shape = std::make_shared<Shape>();
+  switch (in.Get<std::uint8_t>()) {
+    case 0: {
+      SphereShape f;
+      f.center = ReadP3d(in);
+      f.radius = in.Get<Real>();
+      shape->form = f;
+      break;
+    }
+    case 1: {
+      TorusShape f;
+      f.major = in.Get<Real>();
+      f.minor = in.Get<Real>();
+      shape->form = f;
+      break;
+    }
+    case 2: {
+      ConeShape f;
+      f.base_radius = in.Get<Real>();
+      f.top_radius = in.Get<Real>();
+      f.height = in.Get<Real>();
+      f.capped = in.GetBool();
+      shape->form = f;
+      break;
+    }
+    case 3: {
+      BoxShape f;
+      f.min = ReadP3d(in);
+      f.max = ReadP3d(in);
+      shape->form = f;
+      break;
+    }
+    case 4: {
+      RevolutionShape f;
+      ReadArray(in, f.meridian);
+      shape->form = std::move(f);
+      break;
+    }
+    case 5: {
+      BezierPatchShape f;
+      for (P3d& p : f.control) p = ReadP3d(in);
+      shape->form = f;
+      break;
+    }
+    default: Malformed("a mesh's shape of an unknown kind");
+  }
+  for (auto& row : shape->to_world.m)
+    for (Real& x : row) x = in.Get<Real>();
+  return shape;
+}
+
 enum class Tag : std::uint8_t { Polyline, FilledPolygon, CircleArc, Text, Mesh, PixelImage };
 
 void WriteItem(ByteWriter& out, const Polyline& p) {
@@ -140,6 +228,8 @@ void WriteItem(ByteWriter& out, const Mesh& m) {
   WriteArray(out, m.vertices);
   WriteArray(out, m.normals);
   WriteArray(out, m.indices);
+  WriteArray(out, m.colors);
+  WriteShape(out, m.shape);
 }
 
 void WriteItem(ByteWriter& out, const PixelImage& image) {
@@ -214,6 +304,9 @@ void ReadItem(ByteReader& in, Frame& frame) {
       ReadArray(in, m.vertices);
       ReadArray(in, m.normals);
       ReadArray(in, m.indices);
+      ReadArray(in, m.colors);
+      m.shape = ReadShape(in);
+      if (!m.colors.empty() && m.colors.size() != m.vertices.size()) Malformed("a mesh with colours not one a vertex");
       if (!m.normals.empty() && m.normals.size() != m.vertices.size()) Malformed("a mesh with normals not one a vertex");
       if (m.indices.size() % 3 != 0) Malformed("a mesh whose indices are not three a triangle");
       for (const std::uint32_t i : m.indices)

@@ -12,6 +12,7 @@
 #include "og/core/error.h"
 #include "og/draw/frame.h"
 #include "og/draw/frame_codec.h"
+#include "og/draw/shape.h"
 
 namespace og {
 namespace {
@@ -53,6 +54,8 @@ Frame Sample() {
   m.vertices = {P3d(0, 0, 0), P3d(1, 0, 0), P3d(0, 1, 0), P3d(0, 0, 1)};
   m.normals = {V3d(0, 0, 1), V3d(0, 0, 1), V3d(0, 0, 1), V3d(1, 0, 0)};
   m.indices = {0, 1, 2, 0, 2, 3};
+  m.colors = {Red, Green, Blue, Yellow};
+  m.shape = std::make_shared<Shape>(Shape{RevolutionShape{{P2d(1, 0), P2d(2, 1), P2d(0, 3)}}, Mat4::Translation(V3d(1, 2, 3))});
   m.reflecting = true;
   m.style = s;
   f.SetEssential(true);
@@ -115,6 +118,12 @@ TEST(FrameCodec, EveryItemComesBackAsItWent) {
   EXPECT_EQ(Item<Mesh>(b, 4).normals, Item<Mesh>(a, 4).normals);
   EXPECT_EQ(Item<Mesh>(b, 4).indices, Item<Mesh>(a, 4).indices);
   EXPECT_TRUE(Item<Mesh>(b, 4).reflecting);
+  EXPECT_EQ(Item<Mesh>(b, 4).colors.size(), 4u);
+  EXPECT_EQ(Item<Mesh>(b, 4).colors[2].b, Blue.b);
+  ASSERT_TRUE(Item<Mesh>(b, 4).shape);
+  EXPECT_EQ(std::get<RevolutionShape>(Item<Mesh>(b, 4).shape->form).meridian,
+            std::get<RevolutionShape>(Item<Mesh>(a, 4).shape->form).meridian);
+  EXPECT_EQ(Item<Mesh>(b, 4).shape->to_world.m, Item<Mesh>(a, 4).shape->to_world.m);
   EXPECT_TRUE(Item<Polyline>(b, 5).style.color.none);
   const PixelImage& image = Item<PixelImage>(b, 6);
   EXPECT_EQ(image.width, 3);
