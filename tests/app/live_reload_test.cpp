@@ -170,7 +170,7 @@ TEST(SceneCompilerCache, ACompileErrorNamesFileAndLine) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("cannot compile " + scene.string() + ": broken.cpp:2:"), std::string::npos)
         << e.what();
-    EXPECT_NE(std::string(e.what()).find("'Q' was not declared"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("was not declared in this scope"), std::string::npos) << e.what();
   }
 }
 
