@@ -7,7 +7,7 @@ _og() {
     COMPREPLY=($(compgen -W "$commands --help" -- "$cur"))
     return
   fi
-  local render_options="--frames --frame --size --format --out --seed --keys --fps --renderer"
+  local render_options="--frames --frame --size --format --out --seed --keys --fps --renderer --watch"
   case $prev in
     --format) COMPREPLY=($(compgen -W "png svg pdf eps mp4 gif" -- "$cur")); return ;;
     --renderer) COMPREPLY=($(compgen -W "auto gl cpu" -- "$cur")); return ;;
