@@ -43,7 +43,7 @@ bool WaitFor(const std::function<bool()>& condition, double seconds) {
 
 // As an editor that saves by rename does (vim, VS Code): a new file moved over the old one.
 void SaveByRename(const fs::path& file, const std::string& text) {
-  const fs::path temp = file.parent_path() / ("." + file.filename().string() + ".swp");
+  const fs::path temp = file.string() + ".swp";
   std::ofstream(temp) << text;
   fs::rename(temp, file);
 }
