@@ -54,10 +54,15 @@ Frame Sample() {
   m.vertices = {P3d(0, 0, 0), P3d(1, 0, 0), P3d(0, 1, 0), P3d(0, 0, 1)};
   m.normals = {V3d(0, 0, 1), V3d(0, 0, 1), V3d(0, 0, 1), V3d(1, 0, 0)};
   m.indices = {0, 1, 2, 0, 2, 3};
-  m.colors = {Red, Green, Blue, Yellow};
-  m.shape = std::make_shared<Shape>(Shape{RevolutionShape{{P2d(1, 0), P2d(2, 1), P2d(0, 3)}}, Mat4::Translation(V3d(1, 2, 3))});
+  m.colors = {Color(1, 0, 0), Color(0, 1, 0), Color(0, 0, 1), Color(0.5f, 0.5f, 0.5f, 0.25f)};
   m.reflecting = true;
   m.style = s;
+  auto patch = std::make_shared<Shape>();
+  BezierPatchShape control;
+  for (int k = 0; k < 16; ++k) control.control[k] = P3d(k % 4, k / 4, 0.125 * k);
+  patch->form = control;
+  patch->to_world = Mat4::Translation(V3d(1, 2, 3));
+  m.shape = patch;
   f.SetEssential(true);
   f.Add(m);
   f.SetEssential(false);
@@ -117,12 +122,11 @@ TEST(FrameCodec, EveryItemComesBackAsItWent) {
   EXPECT_EQ(Item<Mesh>(b, 4).vertices, Item<Mesh>(a, 4).vertices);
   EXPECT_EQ(Item<Mesh>(b, 4).normals, Item<Mesh>(a, 4).normals);
   EXPECT_EQ(Item<Mesh>(b, 4).indices, Item<Mesh>(a, 4).indices);
+  EXPECT_EQ(Item<Mesh>(b, 4).colors, Item<Mesh>(a, 4).colors);
   EXPECT_TRUE(Item<Mesh>(b, 4).reflecting);
-  EXPECT_EQ(Item<Mesh>(b, 4).colors.size(), 4u);
-  EXPECT_EQ(Item<Mesh>(b, 4).colors[2].b, Blue.b);
   ASSERT_TRUE(Item<Mesh>(b, 4).shape);
-  EXPECT_EQ(std::get<RevolutionShape>(Item<Mesh>(b, 4).shape->form).meridian,
-            std::get<RevolutionShape>(Item<Mesh>(a, 4).shape->form).meridian);
+  EXPECT_EQ(std::get<BezierPatchShape>(Item<Mesh>(b, 4).shape->form).control,
+            std::get<BezierPatchShape>(Item<Mesh>(a, 4).shape->form).control);
   EXPECT_EQ(Item<Mesh>(b, 4).shape->to_world.m, Item<Mesh>(a, 4).shape->to_world.m);
   EXPECT_TRUE(Item<Polyline>(b, 5).style.color.none);
   const PixelImage& image = Item<PixelImage>(b, 6);
