@@ -425,6 +425,7 @@ CommandLine::CommandLine() {
   gallery_->add_flag("--window", gallery_window_, "open the window at the first scene instead of writing files");
   gallery_->add_option("--scenes", gallery_options_.scenes, "only these scenes (names or .cpp files, comma-separated)")
       ->type_name("NAMES")
+      ->default_str("every scene")
       ->delimiter(',');
   gallery_->add_option("--loop-frames", gallery_options_.loop_frames, "frames of an animated scene's video loop (0: none)")
       ->type_name("N")
