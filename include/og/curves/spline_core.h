@@ -27,7 +27,7 @@ int KnotSpan(const std::vector<Real>& t, int k, int n, Real u);
 // length); og::Error starting with `name` otherwise.
 void CheckKnots(const std::string& name, int order, const std::vector<Real>& knots, int n_points);
 
-// A Bézier curve of degree n = b.size( ) − 1 over [0, 1]; any real u is allowed (enlarging).
+/// A Bézier curve of degree n = b.size( ) − 1 over [0, 1]; any real u is allowed (enlarging).
 template <int D>
 class BezierCore {
  public:
@@ -48,8 +48,8 @@ class BezierCore {
   void TaylorCoefficients(std::vector<Real>& coef, Real& center) const;
 };
 
-// A B-spline of order k (degree k − 1) with control points d_0 … d_n and knots t_0 … t_{n+k}
-// (the handbook's names). Its domain is [t_{k−1}, t_{n+1}].
+/// A B-spline of order k (degree k − 1) with control points d_0 … d_n and knots t_0 … t_{n+k}
+/// (the handbook's names). Its domain is [t_{k−1}, t_{n+1}].
 template <int D>
 class BSplineCore {
  public:
