@@ -1,9 +1,9 @@
-// Shadow: the cast shadow on a plane (the receiver) under a parallel or central light — the
-// descriptive geometer's construction: the shadow of a point is where its light ray meets the
-// plane, so segments and polygons cast segments and polygons, a convex polyhedron the convex hull
-// of its vertices' shadows, and a sphere a conic (the section of its circumscribed light cylinder
-// or cone). SelfShadowBoundary: the curve on a surface where the light rays touch it
-// (n · l = 0), which parts the lit side from the side in its own shadow.
+/// Shadow: the cast shadow on a plane (the receiver) under a parallel or central light — the
+/// descriptive geometer's construction: the shadow of a point is where its light ray meets the
+/// plane, so segments and polygons cast segments and polygons, a convex polyhedron the convex hull
+/// of its vertices' shadows, and a sphere a conic (the section of its circumscribed light cylinder
+/// or cone). SelfShadowBoundary: the curve on a surface where the light rays touch it
+/// (n · l = 0), which parts the lit side from the side in its own shadow.
 #pragma once
 #include <array>
 #include <vector>

@@ -1,6 +1,6 @@
-// ShadowLight: the light that casts shadows — parallel (from a direction, the sun) or central
-// (from a point, a lamp) — and the shadow of a point on a plane, which is where the light ray
-// through the point meets the plane (a parallel or a central projection onto the receiver).
+/// ShadowLight: the light that casts shadows — parallel (from a direction, the sun) or central
+/// (from a point, a lamp) — and the shadow of a point on a plane, which is where the light ray
+/// through the point meets the plane (a parallel or a central projection onto the receiver).
 #pragma once
 #include <optional>
 

@@ -1,10 +1,10 @@
-// NUBS_Surf and NURBS_Surf: tensor-product B-spline surfaces of orders (k_u, k_v) with non-uniform
-// knots, integral or rational (weights ≥ 0). Defined as the curves NUBS3d / NURBS3d are — knots
-// and points, or points, continuity classes and closedness in u and v — or by global
-// interpolation through a grid of points, by lofting (skinning) through section curves, and,
-// exactly, as extrusions and surfaces of revolution of spline curves (a torus and a sphere among
-// them). de Boor evaluation, exact derivatives, Boehm's knot insertion in u or v, batch grids.
-// Knots and control points are indexed from 0, control point (i, j) with i along u.
+/// NUBS_Surf and NURBS_Surf: tensor-product B-spline surfaces of orders (k_u, k_v) with non-uniform
+/// knots, integral or rational (weights ≥ 0). Defined as the curves NUBS3d / NURBS3d are — knots
+/// and points, or points, continuity classes and closedness in u and v — or by global
+/// interpolation through a grid of points, by lofting (skinning) through section curves, and,
+/// exactly, as extrusions and surfaces of revolution of spline curves (a torus and a sphere among
+/// them). de Boor evaluation, exact derivatives, Boehm's knot insertion in u or v, batch grids.
+/// Knots and control points are indexed from 0, control point (i, j) with i along u.
 #pragma once
 #include <string>
 #include <vector>
@@ -21,6 +21,7 @@ enum ParameterChoice { CHORD_LENGTH, CENTRIPETAL };
 
 namespace freeform {
 
+/// The B-spline surface of NUBS_Surf (integral) and NURBS_Surf (rational).
 template <bool Rational>
 class BSplineSurf : public SplineSurface<Rational> {
  public:

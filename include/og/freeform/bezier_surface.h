@@ -1,9 +1,9 @@
-// BezierSurface and RatBezierSurface: tensor-product Bézier patches of degree (m, n) over
-// [0, 1] × [0, 1] — de Casteljau in both directions, exact partial derivatives and normals,
-// splitting (and enlarging) in u or v, degree elevation, and for the rational kind weights
-// (0 = a control point at infinity). Defined in the handbook's style, the grid size first:
-//   BezierSurface Patch;  P3d P[4][4];  …  Patch.Def( Yellow, 30, 30, P );
-// They are ParamSurfaces: Shade, Contour, WireFrame and the rest come with them.
+/// BezierSurface and RatBezierSurface: tensor-product Bézier patches of degree (m, n) over
+/// [0, 1] × [0, 1] — de Casteljau in both directions, exact partial derivatives and normals,
+/// splitting (and enlarging) in u or v, degree elevation, and for the rational kind weights
+/// (0 = a control point at infinity). Defined in the handbook's style, the grid size first:
+///   BezierSurface Patch;  P3d P[4][4];  …  Patch.Def( Yellow, 30, 30, P );
+/// They are ParamSurfaces: Shade, Contour, WireFrame and the rest come with them.
 #pragma once
 #include <cstddef>
 
@@ -12,6 +12,7 @@
 namespace og {
 namespace freeform {
 
+/// The Bézier patch of BezierSurface (integral) and RatBezierSurface (rational).
 template <bool Rational>
 class BezierSurf : public SplineSurface<Rational> {
  public:

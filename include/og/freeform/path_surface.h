@@ -1,9 +1,9 @@
-// PathSurface: sweeps — a profile curve carried by a moving frame. Along a path curve with the
-// Frenet frame or the rotation-minimizing frame (double reflection, Wang, Jüttler, Zheng, Liu
-// 2008), with optional twist and scale; closed paths get the rotation-minimizing frame's
-// holonomy spread out so that the surface closes. Also the plane motions of a profile:
-// extrusion, revolution and helical sweeps. Exact first derivatives (from the curves'
-// derivatives and the frame's angular velocity) and a batch grid for Shade.
+/// PathSurface: sweeps — a profile curve carried by a moving frame. Along a path curve with the
+/// Frenet frame or the rotation-minimizing frame (double reflection, Wang, Jüttler, Zheng, Liu
+/// 2008), with optional twist and scale; closed paths get the rotation-minimizing frame's
+/// holonomy spread out so that the surface closes. Also the plane motions of a profile:
+/// extrusion, revolution and helical sweeps. Exact first derivatives (from the curves'
+/// derivatives and the frame's angular velocity) and a batch grid for Shade.
 #pragma once
 #include <memory>
 #include <span>
@@ -18,10 +18,10 @@ namespace og {
 
 enum SweepFrame { FRENET_FRAME, ROTATION_MINIMIZING_FRAME };
 
-// Where the profile is at one parameter u: S = origin + scale · (x e1 + y e2 + z e3) for the
-// profile point (x, y, z); e1, e2, e3 orthonormal and right-handed. For path sweeps e3 is the
-// path's unit tangent and e1 the principal normal (Frenet) or the rotation-minimizing normal,
-// both turned by the twist.
+/// Where the profile is at one parameter u: S = origin + scale · (x e1 + y e2 + z e3) for the
+/// profile point (x, y, z); e1, e2, e3 orthonormal and right-handed. For path sweeps e3 is the
+/// path's unit tangent and e1 the principal normal (Frenet) or the rotation-minimizing normal,
+/// both turned by the twist.
 struct MovingFrame {
   P3d origin;
   V3d e1, e2, e3;

@@ -1,7 +1,7 @@
-// SplineSurface: what the Bézier and B-spline surfaces share — a control net (with weights for
-// the rational kinds; 0 puts a control point at infinity in its direction, as the curves do) on a
-// TensorCore, exact partial derivatives and normals, batch grids for Shade, and the control net's
-// drawing. Control points are indexed from 0, (i, j) with i along u and j along v.
+/// SplineSurface: what the Bézier and B-spline surfaces share — a control net (with weights for
+/// the rational kinds; 0 puts a control point at infinity in its direction, as the curves do) on a
+/// TensorCore, exact partial derivatives and normals, batch grids for Shade, and the control net's
+/// drawing. Control points are indexed from 0, (i, j) with i along u and j along v.
 #pragma once
 #include <array>
 #include <span>
@@ -17,6 +17,7 @@ namespace og::freeform {
 using Net = std::vector<std::vector<P3d>>;
 using NetWeights = std::vector<std::vector<Real>>;
 
+/// The control net, its TensorCore and what every spline surface does with them.
 template <bool Rational>
 class SplineSurface : public ParamSurface {
  public:

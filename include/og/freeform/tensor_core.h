@@ -1,10 +1,10 @@
-// The arithmetic under every spline surface: a tensor-product B-spline of orders (k_u, k_v) over a
-// net of rows × cols D-tuples (homogeneous, the weight last, for the rational kinds) — de Boor,
-// partial derivatives from the basis-function derivatives (The NURBS Book, A3.6), Boehm's knot
-// insertion in u or v, and batch evaluation of whole grids patch by patch on vector lanes. The
-// Bézier and B-spline surface classes are thin wrappers over it, as the curves are over
-// og::curves::BSplineCore; the one-dimensional pieces (basis functions, knot spans, the lane
-// kernels) are the curves' own.
+/// The arithmetic under every spline surface: a tensor-product B-spline of orders (k_u, k_v) over a
+/// net of rows × cols D-tuples (homogeneous, the weight last, for the rational kinds) — de Boor,
+/// partial derivatives from the basis-function derivatives (The NURBS Book, A3.6), Boehm's knot
+/// insertion in u or v, and batch evaluation of whole grids patch by patch on vector lanes. The
+/// Bézier and B-spline surface classes are thin wrappers over it, as the curves are over
+/// og::curves::BSplineCore; the one-dimensional pieces (basis functions, knot spans, the lane
+/// kernels) are the curves' own.
 #pragma once
 #include <span>
 #include <string>
@@ -16,6 +16,7 @@ namespace og::freeform {
 
 using curves::HPoint;
 
+/// A tensor-product B-spline of D-tuples: the evaluation under every spline surface.
 template <int D>
 class TensorCore {
  public:

@@ -1,6 +1,6 @@
-// TubeSurface: the pipe of radius r about a space curve — a PathSurface whose profile is the
-// circle of radius r in the normal planes, carried by the rotation-minimizing frame (or the
-// Frenet frame), so that it closes round a closed path.
+/// TubeSurface: the pipe of radius r about a space curve — a PathSurface whose profile is the
+/// circle of radius r in the normal planes, carried by the rotation-minimizing frame (or the
+/// Frenet frame), so that it closes round a closed path.
 #pragma once
 #include "og/freeform/path_surface.h"
 
