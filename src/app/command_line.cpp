@@ -8,7 +8,6 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -279,12 +278,7 @@ void CheckSceneName(const std::string& name) {
 int NewScene(const std::string& name, SceneKind kind, const std::string& folder) {
   const std::filesystem::path path = std::filesystem::path(folder) / (name + ".cpp");
   if (std::filesystem::exists(path)) throw Error(path.string() + " exists already");
-  AtomicFile file(path.string());
-  std::ofstream out(file.TempPath());
-  out << SceneTemplate(name, kind);
-  out.close();
-  if (!out) throw Error("cannot write " + path.string());
-  file.Commit();
+  AtomicFile::WriteText(path.string(), SceneTemplate(name, kind));
   std::printf("%s\n", path.string().c_str());
   return 0;
 }

@@ -4,11 +4,11 @@
 #include <cctype>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "og/core/atomic_file.h"
 #include "og/core/error.h"
+#include "og/core/read_file.h"
 
 namespace og {
 
@@ -203,23 +203,6 @@ std::string Base64(const std::string& bytes) {
   return out;
 }
 
-std::string ReadBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read " + path.string());
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
-
-void WriteText(const fs::path& path, const std::string& text) {
-  AtomicFile file(path.string());  // a reader sees the whole file or the old one
-  std::ofstream out(file.TempPath(), std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw Error("cannot write " + path.string());
-  file.Commit();
-}
-
 std::string CardHtml(const GalleryCard& c) {
   std::ostringstream out;
   const std::string search = Lower(c.name + " " + c.module + " " + c.section + " " + c.description +
@@ -290,16 +273,17 @@ void GalleryPage::Write(const std::string& folder_name) const {
       const fs::path from = fs::path(kThreeFolder) / file;
       if (!fs::is_regular_file(from, ec))
         throw Error("the gallery's 3D views need three.js: " + from.string() + " is missing (apt-get install libjs-three)");
-      WriteText(folder / "three" / from.filename(), ReadBytes(from));
+      AtomicFile::WriteText((folder / "three" / from.filename()).string(), ReadFile(from.string()));
     }
     for (const GalleryCard& c : cards_)
       if (!c.model.empty())
-        WriteText(folder / "models" / (c.name + ".js"), "(window.OG_MODELS = window.OG_MODELS || {})[\"" + c.name +
-                                                            "\"] = \"" + Base64(ReadBytes(folder / c.model)) + "\";\n");
+        AtomicFile::WriteText((folder / "models" / (c.name + ".js")).string(),
+                              "(window.OG_MODELS = window.OG_MODELS || {})[\"" + c.name + "\"] = \"" +
+                                  Base64(ReadFile((folder / c.model).string())) + "\";\n");
   }
-  WriteText(folder / "gallery.css", kStyle);
-  WriteText(folder / "gallery.js", kScript);
-  WriteText(folder / "index.html", Html());
+  AtomicFile::WriteText((folder / "gallery.css").string(), kStyle);
+  AtomicFile::WriteText((folder / "gallery.js").string(), kScript);
+  AtomicFile::WriteText((folder / "index.html").string(), Html());
 }
 
 }  // namespace og

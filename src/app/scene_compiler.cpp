@@ -18,7 +18,9 @@
 #include <regex>
 #include <sstream>
 
+#include "og/core/atomic_file.h"
 #include "og/core/error.h"
+#include "og/core/read_file.h"
 
 extern char** environ;
 
@@ -27,14 +29,6 @@ namespace og {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read " + path.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::string Hex(std::size_t value) {
   char text[24];
@@ -51,17 +45,6 @@ std::string ContentsOrNothing(const fs::path& path) {
   std::ostringstream text;
   if (in) text << in.rdbuf();
   return text.str();
-}
-
-// Writes `text` under a temporary name, then renames it, so that readers see all of it or none.
-void WriteWhole(const fs::path& path, const std::string& text) {
-  const fs::path temp = path.string() + ".tmp" + std::to_string(getpid());
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    if (!out) throw Error("cannot write " + temp.string());
-  }
-  fs::rename(temp, path);
 }
 
 // The files of gcc's -MD output ("target: a b \ c"), spaces in names escaped by a backslash.
@@ -269,7 +252,7 @@ CompiledScene SceneCompiler::Compile(const std::string& scene_file, const std::s
   const std::string id = std::to_string(getpid());
   const fs::path wrapper = folder / ("scene" + id + ".cpp"), deps = folder / ("scene" + id + ".d");
   const fs::path temp = folder / ("scene.so.tmp" + id), log = folder / ("scene" + id + ".log");
-  WriteWhole(wrapper, wrapper_text);
+  AtomicFile::WriteText(wrapper.string(), wrapper_text);
   std::vector<std::string> argv{installation_.compiler};
   for (const std::string& flag : CommonFlags()) argv.push_back(flag);
   argv.push_back("-shared");
@@ -302,7 +285,7 @@ CompiledScene SceneCompiler::Compile(const std::string& scene_file, const std::s
     clean();
     throw Error("cannot write the compiled scene " + result.library + ": " + ec.message());
   }
-  WriteWhole(manifest, Manifest(result.includes));
+  AtomicFile::WriteText(manifest.string(), Manifest(result.includes));
   clean();
   return result;
 }

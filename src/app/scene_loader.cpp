@@ -1,28 +1,19 @@
 #include "og/app/scene_loader.h"
 
 #include <filesystem>
-#include <fstream>
 #include <regex>
-#include <sstream>
 
 #include "og/app/scene_compiler.h"
 #include "og/app/scene_registry.h"
 #include "og/core/error.h"
 #include "og/core/installation.h"
+#include "og/core/read_file.h"
 
 namespace og {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read " + path.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::string Replace(std::string text, const std::string& key, const std::string& value) {
   for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))

@@ -467,12 +467,7 @@ void Viewer::Impl::WriteCamera() {
   const std::string path = OutputPath(kCameraFile);
   dialogs_.ShowCode(code, path);
   try {
-    AtomicFile file(path);  // whoever reads it sees the whole code or none
-    std::ofstream out(file.TempPath());
-    out << code;
-    out.close();
-    if (!out) throw Error("cannot write " + path);
-    file.Commit();
+    AtomicFile::WriteText(path, code);  // whoever reads it sees the whole code or none
     message_ = "wrote " + path;
   } catch (const Error& e) {
     message_ = e.what();

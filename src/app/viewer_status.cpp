@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <utility>
 
 #include "og/core/atomic_file.h"
@@ -35,11 +34,7 @@ void ViewerStatus::Publish(const ViewerStatusFields& fields) {
 void ViewerStatus::WriteFile() const {
   // Readers poll the file: they must see the old line or the new one, never half of it.
   try {
-    AtomicFile file(file_);
-    std::ofstream out(file.TempPath());
-    out << line_ << '\n';
-    out.close();
-    if (out) file.Commit();
+    AtomicFile::WriteText(file_, line_ + '\n');
   } catch (const Error&) {
     // The mirror is a convenience: a folder that cannot be written must not stop the window.
   }

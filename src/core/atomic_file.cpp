@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "og/core/error.h"
 
@@ -33,6 +34,15 @@ void AtomicFile::Commit() {
   fs::rename(temp_, path_, ec);
   if (ec) throw Error("cannot write " + path_ + ": " + ec.message());
   committed_ = true;
+}
+
+void AtomicFile::WriteText(const std::string& path, const std::string& text) {
+  AtomicFile file(path);
+  std::ofstream out(file.TempPath(), std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw Error("cannot write " + path);
+  file.Commit();
 }
 
 }  // namespace og

@@ -4,22 +4,12 @@
 #include "og/core/error.h"
 #include "og/curves/b_spline_curve.h"
 #include "og/curves/bezier_curve.h"
+#include "expect_error.h"
 
 namespace og {
 namespace {
 
-// Runs f, expects og::Error, and checks that its message contains every one of the words.
-template <class F>
-void ExpectError(F f, std::initializer_list<const char*> words) {
-  try {
-    f();
-    ADD_FAILURE() << "no error; expected one containing " << *words.begin();
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    for (const char* w : words) EXPECT_NE(message.find(w), std::string::npos) << "'" << w << "' not in: " << message;
-  }
-}
+using test::ExpectError;
 
 const P2d P[4] = {{0, 0}, {1, 2}, {3, 2}, {4, 0}};
 

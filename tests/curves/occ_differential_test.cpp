@@ -16,6 +16,7 @@
 
 #include "og/curves/b_spline_curve.h"
 #include "og/curves/bezier_curve.h"
+#include "random_knots.h"
 #include "test_helpers.h"
 
 namespace og {
@@ -28,26 +29,7 @@ constexpr Real kRelative = 1e-12;
 std::vector<Real> Knots(std::mt19937_64& rng, int count, int degree) {
   std::uniform_real_distribution<Real> unit(0, 1);
   const bool clamped = unit(rng) < 0.5;
-  for (;;) {
-    std::vector<Real> t;
-    Real x = unit(rng) - 0.5;
-    for (int i = 0; i < count; ++i) {
-      if (t.empty() || unit(rng) > 0.2) x += 0.05 + unit(rng);
-      t.push_back(x);
-    }
-    if (clamped)
-      for (int i = 0; i <= degree; ++i) {
-        t[i] = t[degree];
-        t[count - 1 - i] = t[count - 1 - degree];
-      }
-    bool ok = t[count - 1 - degree] > t[degree];
-    for (int i = 0; i < count && ok; ++i) {
-      const long m = std::count(t.begin(), t.end(), t[i]);
-      const bool end = t[i] == t.front() || t[i] == t.back();
-      ok = m <= (end ? degree + 1 : degree);
-    }
-    if (ok) return t;
-  }
+  return test::RandomKnots(rng, count, degree, clamped);
 }
 
 // Distinct knots and their multiplicities (1-based arrays, as OpenCASCADE wants them).

@@ -6,21 +6,12 @@
 #include "og/freeform/bezier_surface.h"
 #include "og/freeform/path_surface.h"
 #include "og/freeform/tube_surface.h"
+#include "../curves/expect_error.h"
 
 namespace og {
 namespace {
 
-template <class F>
-void ExpectError(F f, std::initializer_list<const char*> words) {
-  try {
-    f();
-    ADD_FAILURE() << "no error; expected one containing " << *words.begin();
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    for (const char* w : words) EXPECT_NE(message.find(w), std::string::npos) << "'" << w << "' not in: " << message;
-  }
-}
+using test::ExpectError;
 
 freeform::Net Grid(int rows, int cols) {
   freeform::Net net(static_cast<std::size_t>(rows));

@@ -17,6 +17,9 @@ class AtomicFile {
   const std::string& Path() const { return path_; }
   void Commit();  // renames the temporary file to the final path
 
+  // The whole of `text` into `path` this way; og::Error "cannot write PATH…" otherwise.
+  static void WriteText(const std::string& path, const std::string& text);
+
  private:
   std::string path_, temp_;
   bool committed_ = false;

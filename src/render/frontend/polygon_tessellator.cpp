@@ -54,11 +54,9 @@ PolygonTessellator::PolygonTessellator() : tess_(gluNewTess()) {
 
 PolygonTessellator::~PolygonTessellator() { gluDeleteTess(tess_); }
 
-void PolygonTessellator::Triangulate(const std::vector<std::vector<P3d>>& loops, const V3d& normal,
-                                     std::vector<P3d>& triangles) {
-  triangles.clear();
+// One polygon of the finite loops of at least three points, through GLU's callbacks.
+void PolygonTessellator::TessellateLoops(const std::vector<std::vector<P3d>>& loops, const V3d& normal) {
   vertices_.clear();
-  out_ = &triangles;
   failed_ = false;
   gluTessNormal(tess_, normal.x, normal.y, normal.z);
   gluTessBeginPolygon(tess_, this);
@@ -72,6 +70,13 @@ void PolygonTessellator::Triangulate(const std::vector<std::vector<P3d>>& loops,
     gluTessEndContour(tess_);
   }
   gluTessEndPolygon(tess_);
+}
+
+void PolygonTessellator::Triangulate(const std::vector<std::vector<P3d>>& loops, const V3d& normal,
+                                     std::vector<P3d>& triangles) {
+  triangles.clear();
+  out_ = &triangles;
+  TessellateLoops(loops, normal);
   if (failed_ || triangles.size() % 3 != 0) triangles.clear();
   out_ = nullptr;
 }
@@ -79,23 +84,10 @@ void PolygonTessellator::Triangulate(const std::vector<std::vector<P3d>>& loops,
 void PolygonTessellator::Outline(const std::vector<std::vector<P3d>>& loops, const V3d& normal, int at_least,
                                  std::vector<std::vector<P3d>>& outline) {
   outline.clear();
-  vertices_.clear();
   outline_ = &outline;
-  failed_ = false;
   gluTessProperty(tess_, GLU_TESS_WINDING_RULE, at_least >= 2 ? GLU_TESS_WINDING_ABS_GEQ_TWO : GLU_TESS_WINDING_POSITIVE);
   gluTessProperty(tess_, GLU_TESS_BOUNDARY_ONLY, GL_TRUE);
-  gluTessNormal(tess_, normal.x, normal.y, normal.z);
-  gluTessBeginPolygon(tess_, this);
-  for (const auto& loop : loops) {
-    if (loop.size() < 3 || !IsFiniteLoop(loop)) continue;
-    gluTessBeginContour(tess_);
-    for (const P3d& p : loop) {
-      vertices_.push_back({p.x, p.y, p.z});
-      gluTessVertex(tess_, vertices_.back().data(), &vertices_.back());
-    }
-    gluTessEndContour(tess_);
-  }
-  gluTessEndPolygon(tess_);
+  TessellateLoops(loops, normal);
   // Back to what Triangulate expects.
   gluTessProperty(tess_, GLU_TESS_BOUNDARY_ONLY, GL_FALSE);
   gluTessProperty(tess_, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ODD);

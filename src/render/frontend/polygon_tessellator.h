@@ -31,6 +31,7 @@ class PolygonTessellator {
 
  private:
   friend struct Callbacks;
+  void TessellateLoops(const std::vector<std::vector<P3d>>& loops, const V3d& normal);
   GLUtesselator* tess_;
   std::deque<std::array<double, 3>> vertices_;  // GLU keeps pointers into it until the polygon ends
   std::vector<P3d>* out_ = nullptr;
