@@ -101,15 +101,9 @@ void BSplineSurf<Rational>::Def(const Color& col, int n1, int n2, const std::vec
 template <bool Rational>
 void BSplineSurf<Rational>::Def(const Color& col, int n1, int n2, int knum1, const Real knots_u[], int knum2,
                                 const Real knots_v[], int pnum1, int pnum2, const P3d points[], const Real weights[]) {
-  if (pnum1 < 0 || pnum2 < 0) pnum1 = pnum2 = 0;
-  Net net(static_cast<std::size_t>(pnum1));
+  Net net;
   NetWeights w;
-  if (weights) w.resize(static_cast<std::size_t>(pnum1));
-  for (int i = 0; i < pnum1; ++i)
-    for (int j = 0; j < pnum2; ++j) {
-      net[i].push_back(points[i * pnum2 + j]);
-      if (weights) w[i].push_back(weights[i * pnum2 + j]);
-    }
+  NetFromArray(pnum1, pnum2, points, weights, net, w);
   Def(col, n1, n2, std::vector<Real>(knots_u, knots_u + std::max(knum1, 0)),
       std::vector<Real>(knots_v, knots_v + std::max(knum2, 0)), net, w);
 }

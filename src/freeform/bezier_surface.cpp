@@ -46,15 +46,9 @@ void BezierSurf<Rational>::Def(const Color& col, int n1, int n2, const Net& net)
 template <bool Rational>
 void BezierSurf<Rational>::Def(const Color& col, int n1, int n2, int pnum1, int pnum2, const P3d points[],
                                const Real weights[]) {
-  if (pnum1 < 0 || pnum2 < 0) pnum1 = pnum2 = 0;
-  Net net(static_cast<std::size_t>(pnum1));
+  Net net;
   NetWeights w;
-  if (weights) w.resize(static_cast<std::size_t>(pnum1));
-  for (int i = 0; i < pnum1; ++i)
-    for (int j = 0; j < pnum2; ++j) {
-      net[i].push_back(points[i * pnum2 + j]);
-      if (weights) w[i].push_back(weights[i * pnum2 + j]);
-    }
+  NetFromArray(pnum1, pnum2, points, weights, net, w);
   Def(col, n1, n2, net, w);
 }
 

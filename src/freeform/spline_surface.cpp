@@ -22,6 +22,17 @@ bool AtEnd(Real x, Real end, Real lo, Real hi) { return std::fabs(x - end) <= 1e
 
 }  // namespace
 
+void NetFromArray(int rows, int cols, const P3d points[], const Real weights[], Net& net, NetWeights& w) {
+  if (rows < 0 || cols < 0) rows = cols = 0;
+  net.assign(static_cast<std::size_t>(rows), {});
+  w.assign(weights ? static_cast<std::size_t>(rows) : 0, {});
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) {
+      net[i].push_back(points[i * cols + j]);
+      if (weights) w[i].push_back(weights[i * cols + j]);
+    }
+}
+
 template <bool Rational>
 typename SplineSurface<Rational>::H SplineSurface<Rational>::ToH(const P3d& p, Real w) {
   // (w·x, w·y, w·z, w); with w = 0 the point at infinity in the direction (x, y, z).

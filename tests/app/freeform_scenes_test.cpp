@@ -21,16 +21,6 @@ std::vector<const Mesh*> Meshes(const Frame& frame, const Color& col) {
   return meshes;
 }
 
-// The centre of a marked point: the middle of its sphere's bounding box.
-P3d MarkCentre(const Mesh& m) {
-  P3d lo = m.vertices[0], hi = m.vertices[0];
-  for (const auto& v : m.vertices) {
-    lo = P3d(std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z));
-    hi = P3d(std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z));
-  }
-  return 0.5 * (lo + hi);
-}
-
 Real TorusDistance(const P3d& p, Real R, Real r) { return std::fabs(std::hypot(std::hypot(p.x, p.y) - R, p.z) - r); }
 
 TEST(FreeformScenes, TheNurbsTorusIsExactAtItsWeightsAndDeformedAtOthersAndAlwaysClosed) {

@@ -10,19 +10,12 @@
 #include "og/core/rand_num.h"
 #include "og/geo3d/plane.h"
 #include "og/render/cpu_renderer.h"
+#include "scene_tools.h"
 
 namespace og {
 namespace {
 
-// The centre of a marked point: the middle of its sphere's bounding box.
-P3d MarkCentre(const Mesh& m) {
-  P3d lo = m.vertices[0], hi = m.vertices[0];
-  for (const auto& v : m.vertices) {
-    lo = P3d(std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z));
-    hi = P3d(std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z));
-  }
-  return 0.5 * (lo + hi);
-}
+using scene_tools::MarkCentre;
 
 Real AngleAt(const P3d& p, const P3d& a, const P3d& b) {
   const V3d u = a - p, v = b - p;

@@ -70,4 +70,14 @@ inline std::vector<std::pair<P2d, P2d>> Segments(const Frame& frame, const Color
   return segments;
 }
 
+// The centre of a marked point: the middle of its sphere's bounding box.
+inline P3d MarkCentre(const Mesh& m) {
+  P3d lo = m.vertices[0], hi = m.vertices[0];
+  for (const auto& v : m.vertices) {
+    lo = P3d(std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z));
+    hi = P3d(std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z));
+  }
+  return 0.5 * (lo + hi);
+}
+
 }  // namespace og::scene_tools

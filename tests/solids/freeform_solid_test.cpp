@@ -16,16 +16,8 @@
 namespace og {
 namespace {
 
+using test::ErrorOf;
 using test::ExpectValid;
-
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 // A mesh inscribed to the tolerance t in a convex or torical surface loses about area · t of
 // volume: it lies within that of the exact volume, below it.

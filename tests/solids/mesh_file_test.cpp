@@ -16,6 +16,8 @@
 namespace og {
 namespace {
 
+using test::ErrorOf;
+
 namespace fs = std::filesystem;
 
 fs::path Folder() {
@@ -26,15 +28,6 @@ fs::path Folder() {
     return f;
   }();
   return folder;
-}
-
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 Solid Sample() {

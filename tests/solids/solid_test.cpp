@@ -20,17 +20,9 @@ namespace {
 
 using test::BoxSolid;
 using test::Cube;
+using test::ErrorOf;
 using test::ExpectValid;
 using test::Prism;
-
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(Solid, FromThePolyhedra) {
   const Solid prism = Prism(2, 3, 6);

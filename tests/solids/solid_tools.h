@@ -3,14 +3,26 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "og/core/error.h"
 #include "og/geo3d/box.h"
 #include "og/geo3d/reg_frustum.h"
 #include "og/solids/solid.h"
 
 namespace og::test {
+
+// The message of the og::Error that f throws; empty when it throws none.
+inline std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
 
 inline std::string Str(const V3d& v) {
   return "(" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.z) + ")";

@@ -17,6 +17,10 @@ namespace og::freeform {
 using Net = std::vector<std::vector<P3d>>;
 using NetWeights = std::vector<std::vector<Real>>;
 
+// The net, and the weights when given, of `rows` × `cols` points in a C array row by row (the
+// array form of Def); negative sizes give an empty net.
+void NetFromArray(int rows, int cols, const P3d points[], const Real weights[], Net& net, NetWeights& w);
+
 /// The control net, its TensorCore and what every spline surface does with them.
 template <bool Rational>
 class SplineSurface : public ParamSurface {
