@@ -63,7 +63,8 @@ endif()
 
 # The interactive gallery page in headless Chromium: no console errors, search, loops, 3D viewers.
 add_test(NAME gallery_browser COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-gallery-browser ${PROJECT_BINARY_DIR})
-set_tests_properties(gallery_browser PROPERTIES LABELS browser TIMEOUT 300)
+# Alone: beside the installation test's builds, Chromium's software WebGL misses its time budget.
+set_tests_properties(gallery_browser PROPERTIES LABELS browser TIMEOUT 300 RUN_SERIAL TRUE)
 
 # The class reference: Doxygen finds no public class without its documentation comment.
 add_test(NAME reference COMMAND ${PROJECT_SOURCE_DIR}/scripts/reference --check ${PROJECT_BINARY_DIR}/reference-check)
