@@ -75,10 +75,17 @@ void Scene::Init( )
 
 void Scene::Draw( )
 {
+  // The target and the test curve are what the picture is about (the test curve converges to
+  // the target, Figure 2.58); the inner control points the search moves lie off the curve, the
+  // farther the higher the degree, and may leave the picture.
+  Essential( true );
   TargetCurve.Draw( THICK );
+  Essential( false );
   TestCurve.DrawControlPolygon( Gray, THIN );
   TestCurve.MarkControlPoints( Gray, 0.08, 0.05 );
+  Essential( true );
   TestCurve.Draw( MEDIUM );
+  Essential( false );
   MaxError = 0;
   for ( int i = 0; i <= 300; i++ )
     MaxError = fmax( MaxError, DistError( &TargetCurve, &TestCurve, i / 300.0 ) );

@@ -10,9 +10,11 @@ PulsingReal A;
 void Scene::Init( )
 {
   // From the handbook's start near the lemniscate (a = e) first down to two ovals, then up to one
-  // oval: between e/2 and 5e/2 a third of the time shows two ovals (below e/2 they shrink into
-  // the foci and all but vanish; the handbook swings between ±5e/2).
-  A.Def( E - 0.059, -0.07, 0.5 * E, 2.5 * E, HARMONIC );
+  // oval: between e/2 and 9e/5 two fifths of the time show two ovals (below e/2 they shrink into
+  // the foci and all but vanish; above sqrt( 2 ) e the one oval is convex and only grows). The
+  // handbook swings between ±5e/2; this range keeps every shape, and the window then frames the
+  // lemniscate as large as the largest oval allows.
+  A.Def( E - 0.059, -0.07, 0.5 * E, 1.8 * E, HARMONIC );
   AllowRestart( );
 }
 
@@ -66,7 +68,7 @@ void Scene::Draw( )
   }
   P2d( -E, 0 ).Mark( Black, 0.2, 0.1 );
   P2d( E, 0 ).Mark( Black, 0.2, 0.1 );
-  PrintString( Black, -11, 9, "a = %.3f, e = %.1f", fabs( a ), E );
+  PrintString( Black, -7.8, 5.9, "a = %.3f, e = %.1f", fabs( a ), E );
 }
 
 void Scene::Animate( )
@@ -81,6 +83,7 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    xyCoordinates( -12.0, 12.0, -10.0, 10.0 );
+    // the largest oval, a = 9e/5, spans ±7.2 × ±5.2
+    xyCoordinates( -8.0, 8.0, -5.8, 5.8 );
   }
 }

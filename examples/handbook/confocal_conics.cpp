@@ -40,9 +40,14 @@ void Scene::Init( )
 void Scene::Draw( )
 {
   int i;
+  // The hyperbolas and the outer ellipses run out of the window as the families go on without
+  // bound; the ellipses the window holds whole (semi-minor axis below its half height 12), the
+  // animated pair's ellipse, their four common points and the foci are what the picture is about.
   for ( i = 0; i < ConicNum; i++ )
   {
+    Essential( Ell[i].DistMC( ) < 12 );
     Ell[i].Draw( THIN );
+    Essential( false );
     Hyp[i].Draw( THIN, 15 );
   }
   Yaxis2d.Draw( LightGreen, -15, 15, THIN );
@@ -56,8 +61,11 @@ void Scene::Draw( )
     x0 = 1e-6;
   GreenConic.Def( Green, 150, P2d( x0, 0 ), F1, F2, HYPERBOLA );
 
+  Essential( true );
   RedConic.Draw( THICK );
+  Essential( false );
   GreenConic.Draw( THICK, 15 );
+  Essential( true );
 
   const Real x = RedConic.DistMA( ) * GreenConic.DistMA( ) / E;
   const Real y = RedConic.DistMC( ) * GreenConic.DistMC( ) / E;
@@ -67,6 +75,7 @@ void Scene::Draw( )
   P2d( -x, -y ).Mark( Black, 0.2, 0.1 );
   F1.Mark( Black, 0.15 );
   F2.Mark( Black, 0.15 );
+  Essential( false );
 }
 
 void Scene::Animate( )

@@ -45,6 +45,8 @@ StrL2d ReflectLine( P2d E, int n, Real t )
     ReflConic.SectionWithStraightLine( s, S1, S2 );
     if ( S2.Distance( C ) < S1.Distance( C ) )  // leave C along s to the conic's other point
       S2 = S1;
+    if ( S2.Distance( C ) < 1e-9 * A )  // a grazing ray touches the conic at C only: it leaves along the tangent
+      break;
     s.Def( C, S2 );
     c = ReflConic.GetPolar( S2 );
     s.Reflect( c );
@@ -98,27 +100,34 @@ void Scene::Draw( )
       DefineConic( 6, 4 );
   }
   const int k = circle ? frame - N + 1 : frame + 1;
+  // The caustics of the circle in parallel light lie inside it (a ray reflected n times keeps its
+  // distance from the centre); those of the ellipse from a pole that is no focus run off to
+  // infinity where neighbouring reflected rays are parallel, and leave the picture.
   for ( int i = DrawAll ? 1 : k; i <= k; i++ )
   {
     Caustic[i].Def( Col[i % 9], i * 200, -PI, PI, i );
+    Essential( circle );
     Caustic[i].Draw( THIN, 20 );
+    Essential( false );
   }
   Xaxis2d.Draw( Gray, -10, 10, THIN );
-  Yaxis2d.Draw( Gray, -8, 8, THIN );
+  Yaxis2d.Draw( Gray, -7, 7, THIN );
+  Essential( true );  // the reflecting conic and the pole, or the rays from the pole at infinity
   ReflConic.Draw( THICK );
   if ( EAtInfinity )
   {
     // the parallel rays coming in from E at infinity
     for ( int j = -2; j <= 2; j++ )
       DrawArrow2d( Black, P2d( -11, 1.6 * j ), P2d( -8, 1.6 * j ), 1, 0.35, FILLED, THIN );
-    PrintString( Black, -11, 9, "caustics up to order %d of a circle, E at infinity", k );
+    PrintString( Black, -11, 7.4, "caustics up to order %d of a circle, E at infinity", k );
   }
   else
   {
     E.Mark( Red, 0.2, 0.1 );
     E.AttachString( Red, 0.3, 0.3, "E" );
-    PrintString( Black, -11, 9, "caustics up to order %d of an ellipse", k );
+    PrintString( Black, -11, 7.4, "caustics up to order %d of an ellipse", k );
   }
+  Essential( false );
 }
 
 void Scene::Animate( )
@@ -133,6 +142,6 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    xyCoordinates( -12.0, 12.0, -10.0, 10.0 );
+    xyCoordinates( -12.0, 12.0, -8.0, 8.0 );
   }
 }

@@ -45,7 +45,7 @@ void Scene::Draw( )
 {
   Silent( );
   Dragon.Draw( Red, THIN );
-  PrintString( Black, -11, 9, "step %d: %d points", Dragon.GetStep( ), Dragon.Size( ) );
+  PrintString( Black, -10.2, 3.0, "step %d: %d points", Dragon.GetStep( ), Dragon.Size( ) );
 }
 
 void Scene::Animate( )
@@ -62,6 +62,9 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    xyCoordinates( -12.0, 12.0, -10.0, 10.0 );
+    // The Dragon over the initiator ( -6, -2 ) ( 6, -2 ) spans x from -10.1 to 8 and y from
+    // -10.1 to 2.2: the window holds it whole and shows the initiator of the first frame (and
+    // the angle of the second) as large as that allows.
+    xyCoordinates( -10.6, 8.6, -10.8, 3.6 );
   }
 }

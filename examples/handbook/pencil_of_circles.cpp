@@ -13,8 +13,10 @@ PulsingReal X, Y;
 void Scene::Init( )
 {
   C0.Def( Black, Origin2d, R );
-  X.Def( 0.3 * R, 0.02, 0.1 * R, 0.9 * R, HARMONIC );
-  Y.Def( 1.2 * R, 0.04, 0.2 * R, 2.5 * R, HARMONIC );
+  // The two moving circles stay in the window: the green one reaches from X to R² / X, the red
+  // one from Y down to −R² / Y (the pencils' members grow without bound as X, Y approach 0).
+  X.Def( 0.3 * R, 0.02, 0.3 * R, 0.9 * R, HARMONIC );
+  Y.Def( 1.2 * R, 0.04, 0.4 * R, 2.5 * R, HARMONIC );
   AllowRestart( );
 }
 
@@ -46,6 +48,9 @@ void Scene::Draw( )
     circ.Draw( THIN );
   }
 
+  // The two pencils run on without bound; the picture is about the two circles that meet at
+  // right angles, their centres and common points, and the base points A and B.
+  Essential( true );
   t = X.Next( );
   C.Def( t, 0 );
   D = C0.InvertPoint( C );
@@ -73,6 +78,7 @@ void Scene::Draw( )
   B.Mark( Red, 0.2, 0.1 );
   RedCircle.GetCenter( ).Mark( Red, 0.15 );
   GreenCircle.GetCenter( ).Mark( Green, 0.15 );
+  Essential( false );
 }
 
 void Scene::Animate( )

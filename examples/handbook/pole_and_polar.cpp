@@ -38,11 +38,18 @@ void Scene::Draw( )
   P2d T;
   T = C.GetPole( t );
 
+  // The conic, P with its tangents and their points of contact, and Q are what the picture is
+  // about; the lines run on without bound, and so does T, the pole of t, when t turns through
+  // the centre of the conic (drawn after the conic, the tangents from T stay outside the brackets).
+  Essential( true );
   C.Draw( THICK );
+  Essential( false );
   p.Draw( Red, -10, 10, MEDIUM );
   t.Draw( Blue, -10, 10, THIN );
+  Essential( true );
   StraightLine2d( Red, P, S1, THIN );  // the tangents from P
   StraightLine2d( Red, P, S2, THIN );
+  Essential( false );
   P2d T1, T2;  // the tangents from T touch the conic on t
   if ( C.SectionWithStraightLine( t, T1, T2 ) == 2 )
   {
@@ -51,10 +58,12 @@ void Scene::Draw( )
     T1.Mark( Blue, 0.12 );
     T2.Mark( Blue, 0.12 );
   }
+  Essential( true );
   S1.Mark( Red, 0.12 );
   S2.Mark( Red, 0.12 );
   P.Mark( Red, 0.2, 0.1 );
   Q.Mark( Green, 0.2, 0.1 );
+  Essential( false );
   T.Mark( Blue, 0.2, 0.1 );
   // the names of the text: points beside their marks, p and q 7 units from their points nearest
   // to the centre of the picture (T only while it is in the picture: it runs off to infinity

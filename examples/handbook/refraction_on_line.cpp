@@ -34,7 +34,9 @@ void DrawLineCongruence( Real t0, Real t1, Color col1, Color col2, int n, Real i
   for ( i = 0, t = t0; i < n; i++, t += delta )
   {
     P = RefrLine.InBetweenPoint( t );
+    Essential( true );  // the pencil up to the refracting line; the refracted rays run on
     StraightLine2d( col1, Eye, P, THIN );
+    Essential( false );
     r.Def( Eye, P );
     int k = r.Refract( RefrLine, ior, r );
     if ( k == 2 )
@@ -70,7 +72,9 @@ void Scene::Draw( )
   Real t0 = -t1;
   DrawLineCongruence( t0 * 0.999, t1 * 0.999, Black, DarkGray, 20, IOR( ) );
 
-  // compute and draw the diacaustic
+  // compute and draw the diacaustic; for IOR < 1 it is the evolute of an ellipse and lies in
+  // the picture with it, for IOR > 1 that of a hyperbola, and both run off to infinity
+  Essential( IOR( ) < 1 );
   Diacaustic.Def( Red, 50, -alpha_max - PI_2 + 0.01, alpha_max - PI_2 - 0.01 );
   Diacaustic.Draw( THICK, 100 );
 
@@ -84,9 +88,12 @@ void Scene::Draw( )
     CharConic.Def( Blue, 100, P, Eye, F, ( IOR( ) > 1 ? HYPERBOLA : ELLIPSE ) );
     CharConic.Draw( MEDIUM );
   }
+  Essential( false );
   RefrLine.Draw( Black, -15, 15, MEDIUM );
+  Essential( true );
   Eye.Mark( Red, 0.2, 0.1 );
-  PrintString( Black, -11.5, 7, "index of refraction %.3f", IOR( ) );
+  Essential( false );
+  PrintString( Black, -9.0, 2.3, "index of refraction %.3f", IOR( ) );
 }
 
 void Scene::Animate( )
@@ -102,6 +109,9 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    xyCoordinates( -12.0, 12.0, -12.0, 8.0 );
+    // The eye and the pencil up to the line fill the window as far as the characteristic
+    // ellipse of the smallest index 0.5 (y from -11 to 1) and the cusp of the diacaustic of the
+    // largest index 2 (y = 1) allow.
+    xyCoordinates( -8.5, 8.5, -10.5, 2.5 );
   }
 }

@@ -72,9 +72,14 @@ void Scene::Draw( )
     if ( t0 + Step * Delta / SpeedFactor > 0 )
       U[i].Draw( THIN );
   }
+  // The reflecting curve with the source and the other focus is what the picture is about; the
+  // fronts spread out of the picture, and the orthonomic, the circle of radius 2A about F, is
+  // larger than it.
+  Essential( true );
   refl_curve.Draw( THICK );
   E.Mark( Red, 0.2, 0.1 );
   F.Mark( Green, 0.15 );
+  Essential( false );
   E.AttachString( Red, -0.3, 0.4, "E" );
   F.AttachString( DarkGreen, 0.2, 0.3, "F" );
   PrintString( Gray, 9.5, -6.5, "orthonomic o" );
