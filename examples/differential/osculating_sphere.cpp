@@ -31,22 +31,31 @@ void Scene::Init( )
 
 void Scene::Draw( )
 {
+  // The curve, its osculating circle and sphere and the centres of the spheres are what the
+  // picture is about; the strip is a piece of the polar developable, which runs on without
+  // bound, and the polar axis a line.
+  Essential( true );
   Curve.Draw( VERY_THICK );
   Centers.Draw( THICK );
+  Essential( false );
   Polar.Shade( SMOOTH );
   const P3d P = Curve.CurvePoint( U );
   const P3d M = Curve.OsculatingSphereCenter( U );
   const Real R = Curve.OsculatingSphereRadius( U );
   Sphere S;
   S.Def( Color( 1, 0.65f, 0.3f, 0.4f ), M, R, 40 );
+  Essential( true );
   S.Shade( SMOOTH, REFLECTING );
   Circ3d osc = Curve.OsculatingCircle( Red, U, 120 );
   osc.Draw( THICK );
+  Essential( false );
   Curve.PolarAxis( U ).Draw( Blue, -4, 4, MEDIUM );
+  Essential( true );
   StraightLine3d( Gray, P, M, MEDIUM );
   P.Mark( Black, 0.18, 0.09 );
   M.Mark( Magenta, 0.18, 0.09 );
   Curve.CurvatureCenter( U ).Mark( Red, 0.15 );
+  Essential( false );
   const Real rho = Curve.RadiusOfCurvature( U ), q = Curve.RadiusOfCurvatureChange( U ) / Curve.Torsion( U );
   PrintString( Black, -13, 9.0, "osculating sphere: R = %.4f,  sqrt( $rho$² + ($rho$' / $tau$)² ) = %.4f", R, sqrt( rho * rho + q * q ) );
   PrintString( Red, -13, 8.0, "osculating circle, $rho$ = %.4f", rho );
@@ -70,6 +79,9 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    DefaultCamera( 19, 14, 9 );
+    // far enough for the sphere of the curve's upper end (radius 3.7 about z = 4.75), looking
+    // above the middle, so that the figure stays below the four lines of text
+    DefaultCamera( 24.7, 18.2, 14.7 );
+    ChangeTarget( 0, 0, 3 );
   }
 }

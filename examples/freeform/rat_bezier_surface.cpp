@@ -85,5 +85,10 @@ void Scene::CleanUp( )
 void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
-    DefaultCamera( 34, 12, 20 );
+  {
+    // looking at the middle of the two octants (x, z from 0 to 5, y from -6.5 to 11.5), so that
+    // they sit in the middle of the picture below the text
+    DefaultCamera( 33.8, 13.5, 20.9 );
+    ChangeTarget( 2.5, 2.5, 2.5 );
+  }
 }

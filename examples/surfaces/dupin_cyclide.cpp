@@ -49,7 +49,10 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    DefaultCamera( 20, 24, 18 );
+    // The cyclide spans x from -12 to 8: the camera turns about its middle, so that it stays in
+    // the picture on every side.
+    DefaultCamera( 19.2, 25.4, 18.5 );
+    ChangeTarget( -2, 0, -0.6 );
     ParallelLight( 1, 2, 3 );
   }
 }

@@ -72,7 +72,7 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    DefaultCamera( 3, -25, 17 );
+    DefaultCamera( 3.75, -31.25, 21.25 );  // far enough for the torus and the ellipsoid side by side
     ParallelLight( 1, -2, 3 );
   }
 }

@@ -45,8 +45,10 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    DefaultCamera( 30, 16, 8 );
-    ChangeTarget( 0, 0, 0 );
+    // The bottle lies along y from 0 to 10.5: the camera looks at its middle from the same
+    // direction as before, near enough that it fills the picture as it turns.
+    DefaultCamera( 17.6, 14.4, 4.6 );
+    ChangeTarget( 0.4, 5.3, 0 );
     ParallelLight( 1, 2, 3 );
   }
 }

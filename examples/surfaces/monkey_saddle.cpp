@@ -34,7 +34,10 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    DefaultCamera( 26, 20, 22 );
+    // far enough for the corners at height ±5.5, and looking a little below the flat point so
+    // that the lower corner in front stays in the picture
+    DefaultCamera( 29.9, 23, 24.3 );
+    ChangeTarget( 0, 0, -1 );
     ParallelLight( 1, 2, 3 );
   }
 }
