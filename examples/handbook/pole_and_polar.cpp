@@ -70,7 +70,7 @@ void Scene::Draw( )
   // when t passes the centre of the conic)
   P.AttachString( Red, 0.3, 0.25, "P" );
   Q.AttachString( Green, 0.3, 0.25, "Q" );
-  if ( fabs( T.x ) < 11 && fabs( T.y ) < 9 )
+  if ( T.x > -9.5 && T.x < 11 && T.y > -6.5 && T.y < 9 )
     T.AttachString( Blue, 0.3, 0.25, "T" );
   P2d Xp = p.NormalProjectionOfPoint( Origin2d ) + 7 * p.GetDir( );
   P2d Xq = q.NormalProjectionOfPoint( Origin2d ) + 7 * q.GetDir( );
@@ -96,6 +96,7 @@ void Projection::Def( )
 {
   if ( VeryFirstTime( ) )
   {
-    xyCoordinates( -12.0, 12.0, -10.0, 10.0 );
+    // the conic (semi-axes 5 and 3) and P = ( 6, 5 ) with its tangents
+    xyCoordinates( -9.5, 11.0, -6.5, 9.0 );
   }
 }

@@ -62,27 +62,14 @@ struct KnownFailure {
 // fixed (the test says so); never add one for a scene that passes.
 const std::vector<KnownFailure> kKnownFailures = {
     {"base_functions", Check::Svg, "a knot line shows in another colour in PNG and SVG (overlapping lines painted in another order)"},
-    {"bezier_approx", Check::Framing, "by the middle frame the curve and two control points reach 33 px above the picture"},
     {"boolean_operations", Check::Svg, "the SVG hides parts of the cubes' silhouette edges, where a face turned away meets one turned toward the eye"},
-    {"cassini", Check::Framing, "the ovals span only a third of the width and a sixth of the height"},
-    {"confocal_conics", Check::Framing, "two of the confocal ellipses reach past the top and bottom (mark the essential conics)"},
-    {"conic_caustic", Check::Framing, "the caustic of frame 2 reaches 363 px right and 131 px above the picture"},
     {"curvature_lines", Check::Svg, "the curvature lines on the ellipsoid: the SVG shows parts of them that the PNG hides behind the surface"},
-    {"dragon_filling_curve", Check::Framing, "frames 1 and 2, a segment and an angle, span less than a third of the 16:9 picture"},
-    {"dupin_cyclide", Check::Framing, "by the middle frame the turned cyclide reaches 8 px below the picture at 4:3"},
-    {"geodesics", Check::Framing, "the torus and its geodesics reach 40 px left of the picture at 4:3"},
+    {"dupin_cyclide", Check::Svg, "where a blue circle of curvature runs along the silhouette the PNG shows it and the SVG hides it behind the surface (73 px)"},
     {"helix", Check::Svg, "the axis is solid black in the PNG and broken grey in the SVG; the turns differ in front of it"},
     {"homography_texture", Check::Svg, "the PNG shows the grid lines through the mapped picture with white seams between its pieces; the SVG hides them under the picture"},
-    {"klein_bottle", Check::Framing, "at 16:9 the bottle spans only a third of the width and of the height"},
     {"monge_views", Check::Svg, "where a hidden (dashed) and a visible edge of the house coincide in a view, the PNG and the SVG paint them in another order"},
-    {"monkey_saddle", Check::Framing, "the saddle's lowest corner reaches 16 px below the picture"},
-    {"osculating_sphere", Check::Framing, "the developable strip along the curve reaches 23 px above the picture"},
-    {"osculating_sphere", Check::Svg, "the lines in front of the translucent strip and sphere differ between the PNG (depth-tested) and the SVG (painter's order)"},
-    {"pencil_of_circles", Check::Framing, "circles of both pencils run out of the picture (mark the essential circles)"},
     {"penetration", Check::Svg, "the red penetration polygon on the prism's front edge: solid in the PNG, partly covered in the SVG"},
     {"pluecker_conoid", Check::Svg, "the generators behind the conoid: the SVG shows parts of them that the PNG hides"},
-    {"pole_and_polar", Check::Framing, "two marked points lie 340 px left of the picture"},
-    {"refraction_on_line", Check::Framing, "the water polygon reaches 65 px below the picture (mark the essential items)"},
     {"regulus", Check::Svg, "the green tangents along the polar plane's conic: the PNG hides more of them behind the surface than the SVG"},
     {"some_objects", Check::Svg, "the rim of the cylinder's top and the tray's lower edge differ between PNG and SVG"},
     {"sweep_frames", Check::Svg, "along the coils' grazing silhouettes the PNG's smooth shading antialiases lighter than the SVG's flat triangles (76 px)"},
@@ -90,7 +77,6 @@ const std::vector<KnownFailure> kKnownFailures = {
     {"torus_shadows", Check::Svg, "the torus's shadow on itself is drawn by the raster renderers only; the SVG has the shadows on the floor"},
     {"tribar", Check::Svg, "edge-on faces show as light lines along two silhouette edges in the PNG"},
     {"tube_knot", Check::Svg, "along the pipe's silhouette the PNG's smooth shading antialiases lighter than the SVG's flat triangles (79 px)"},
-    {"wavefront", Check::Framing, "a wave front reaches 38 px above and below the picture (75 px at 16:9)"},
 };
 
 bool IsKnownFailure(const std::string& scene, Check check) {
