@@ -2,10 +2,12 @@
 // One of the two CGAL translation units (with mesh_repair.cpp).
 //
 // A step is tried first on doubles (the fast kernel: exact predicates; CGAL computes the new
-// intersection points exactly and rounds them). Coplanar faces end that attempt at once — their
-// rounded intersection points are where results go wrong (the Menger sponge) — and so does a result
-// whose triangles near the new points cross: the step is then done with exact constructions. An
-// exact result keeps its exact coordinates only when rounding them would make triangles cross.
+// intersection points exactly, decides everything with the exact points and rounds them at the
+// end). Where every rounded point is still exactly the intersection point — axis-aligned faces on
+// a common grid, as in the Menger sponge, whatever their coplanar faces — the result is the exact
+// one and valid; otherwise the triangles at the rounded points are checked, and when some cross
+// the step is done with exact constructions. An exact result keeps its exact coordinates only
+// when rounding them would make triangles cross.
 // Results CGAL refuses because they are not 2-manifold (solids touching along an edge) are put
 // together from the classified patches of the corefined surfaces and made manifold by splitting
 // the pinched edges and vertices.
@@ -41,21 +43,49 @@ double Seconds() {
 
 struct CoplanarFaces {};  // ends the attempt on doubles
 
+// What an intersection point was constructed from: the line of an edge (p[0], p[1]) and the plane
+// of a face (p[2], p[3], p[4]) or the line of another edge (p[2], p[3]); or it is a vertex of an
+// operand. Enough to tell afterwards, with exact predicates, whether its rounded coordinates are
+// the point itself.
+template <class Point>
+struct NodeSource {
+  enum Kind : std::uint8_t { Vertex, EdgeFace, EdgeEdge } kind = Vertex;
+  Point p[5];
+};
+
+// Whether the rounded point q is the intersection point exactly: it lies on both of the lines or
+// on the line and the plane it was constructed from (which meet in one point only).
+template <class Point>
+bool IsExactNode(const NodeSource<Point>& s, const Point& q) {
+  switch (s.kind) {
+    case NodeSource<Point>::Vertex: return true;
+    case NodeSource<Point>::EdgeFace: return CGAL::collinear(s.p[0], s.p[1], q) && CGAL::coplanar(s.p[2], s.p[3], s.p[4], q);
+    case NodeSource<Point>::EdgeEdge: return CGAL::collinear(s.p[0], s.p[1], q) && CGAL::collinear(s.p[2], s.p[3], q);
+  }
+  return false;
+}
+
 // Carries the parts of the faces through the splits and copies of the corefinement, and marks the
-// vertices it creates (the intersection points).
+// vertices it creates (the intersection points) with their node number + 1.
 template <class Mesh>
 struct Tracker : PMP::Corefinement::Default_visitor<Mesh> {
   using Face = typename Mesh::Face_index;
   using Vertex = typename Mesh::Vertex_index;
+  using Halfedge = typename Mesh::Halfedge_index;
   struct Maps {
     const Mesh* mesh;
     typename Mesh::template Property_map<Face, std::uint16_t> part;
-    typename Mesh::template Property_map<Vertex, bool> node;
+    typename Mesh::template Property_map<Vertex, std::uint32_t> node;
   };
   struct State {
     Maps maps[2];
     std::uint16_t splitting = 0;
-    bool stop_at_coplanar = false;
+    // Where the intersection points come from (recorded on doubles only, where they are rounded).
+    bool record_sources = false;
+    std::vector<NodeSource<typename Mesh::Point>> sources;
+    // Whether some point will not be exact in doubles (by a rounded construction of our own), and
+    // whether there are coplanar faces: both together end the attempt on doubles (see Tracker).
+    bool rounded = false, coplanar = false;
     Maps& Of(const Mesh& m) { return maps[&m == maps[0].mesh ? 0 : 1]; }
   };
   State* state;
@@ -64,17 +94,50 @@ struct Tracker : PMP::Corefinement::Default_visitor<Mesh> {
   void before_subface_creations(Face f, Mesh& tm) { state->splitting = state->Of(tm).part[f]; }
   void after_subface_created(Face f, Mesh& tm) { state->Of(tm).part[f] = state->splitting; }
   void after_face_copy(Face f, const Mesh& from, Face g, Mesh& to) { state->Of(to).part[g] = state->Of(from).part[f]; }
-  void new_vertex_added(std::size_t, Vertex v, const Mesh& tm) { state->Of(tm).node[v] = true; }
+  void new_vertex_added(std::size_t id, Vertex v, const Mesh& tm) { state->Of(tm).node[v] = static_cast<std::uint32_t>(id + 1); }
   void after_vertex_copy(Vertex v, const Mesh& from, Vertex w, Mesh& to) { state->Of(to).node[w] = state->Of(from).node[v]; }
-  void start_handling_intersection_of_coplanar_faces(std::size_t n) const {
-    if (n > 0 && state->stop_at_coplanar) throw CoplanarFaces();
+  void intersection_point_detected(std::size_t id, int type, Halfedge h1, Halfedge h2, const Mesh& tm1, const Mesh& tm2,
+                                   bool target_coplanar, bool source_coplanar) {
+    if (!state->record_sources) return;
+    if (state->sources.size() <= id) state->sources.resize(id + 1);
+    auto& s = state->sources[id];
+    using Source = NodeSource<typename Mesh::Point>;
+    // At a vertex of either operand the point is that vertex.
+    if (target_coplanar || source_coplanar || type == PMP::Corefinement::ON_VERTEX) return;
+    s.p[0] = tm1.point(tm1.source(h1));
+    s.p[1] = tm1.point(tm1.target(h1));
+    s.p[2] = tm2.point(tm2.source(h2));
+    s.p[3] = tm2.point(tm2.target(h2));
+    using K = typename CGAL::Kernel_traits<typename Mesh::Point>::Kernel;
+    const typename K::Line_3 line(s.p[0], s.p[1]);
+    std::optional<typename Mesh::Point> q;
+    if (type == PMP::Corefinement::ON_FACE) {
+      s.kind = Source::EdgeFace;
+      s.p[4] = tm2.point(tm2.target(tm2.next(h2)));
+      if (const auto x = CGAL::intersection(typename K::Plane_3(s.p[2], s.p[3], s.p[4]), line))
+        if (const auto* p = boost::get<typename Mesh::Point>(&*x)) q = *p;
+    } else {
+      s.kind = Source::EdgeEdge;
+      if (const auto x = CGAL::intersection(typename K::Line_3(s.p[2], s.p[3]), line))
+        if (const auto* p = boost::get<typename Mesh::Point>(&*x)) q = *p;
+    }
+    if (!q || !IsExactNode(s, *q)) state->rounded = true;
+    if (state->rounded && state->coplanar) throw CoplanarFaces();
+  }
+  // Coplanar faces with rounded points are where results on doubles go wrong (the Menger sponge,
+  // where the diagonals of the faces cut), and the attempt costs as much as exact constructions
+  // then: it ends at once. Coplanar faces whose points all come out exact stay on doubles.
+  void start_handling_intersection_of_coplanar_faces(std::size_t n) {
+    if (n == 0 || !state->record_sources) return;
+    state->coplanar = true;
+    if (state->rounded) throw CoplanarFaces();
   }
 };
 
 template <class Mesh>
 typename Tracker<Mesh>::Maps MapsOf(Mesh& mesh) {
   return {&mesh, mesh.template add_property_map<typename Mesh::Face_index, std::uint16_t>(kPart, 0).first,
-          mesh.template add_property_map<typename Mesh::Vertex_index, bool>(kNode, false).first};
+          mesh.template add_property_map<typename Mesh::Vertex_index, std::uint32_t>(kNode, 0).first};
 }
 
 PMP::Corefinement::Boolean_operation_type CgalOp(BooleanOp op) {
@@ -86,20 +149,23 @@ PMP::Corefinement::Boolean_operation_type CgalOp(BooleanOp op) {
   return PMP::Corefinement::TM1_MINUS_TM2;
 }
 
-// The result into `a` (in place); false when CGAL refuses a result that is not 2-manifold.
+// The result into `a` (in place); false when CGAL refuses a result that is not 2-manifold. On
+// doubles, `sources` gets where each intersection point comes from.
 template <class Mesh>
-bool Corefine(Mesh& a, Mesh& b, BooleanOp op, bool stop_at_coplanar) {
-  typename Tracker<Mesh>::State state{{MapsOf(a), MapsOf(b)}, 0, stop_at_coplanar};
+bool Corefine(Mesh& a, Mesh& b, BooleanOp op, std::vector<NodeSource<typename Mesh::Point>>* sources = nullptr) {
+  typename Tracker<Mesh>::State state{{MapsOf(a), MapsOf(b)}, 0, false, {}, false, false};
+  state.record_sources = sources != nullptr;
   Tracker<Mesh> tracker(&state);
   std::array<boost::optional<Mesh*>, 4> output;
   output[CgalOp(op)] = &a;
   const auto done = PMP::corefine_and_compute_boolean_operations(a, b, output, PMP::parameters::visitor(tracker));
+  if (sources) *sources = std::move(state.sources);
   return done[CgalOp(op)];
 }
 
-// The faces at the new intersection points: the only ones whose rounded corners can make them cross.
+// The faces at the flagged vertices.
 template <class Mesh>
-std::vector<typename Mesh::Face_index> FacesAtNodes(const Mesh& mesh, const std::vector<bool>& at) {
+std::vector<typename Mesh::Face_index> FacesAt(const Mesh& mesh, const std::vector<bool>& at) {
   std::vector<typename Mesh::Face_index> faces;
   for (const auto f : mesh.faces())
     for (const auto v : vertices_around_face(mesh.halfedge(f), mesh))
@@ -110,16 +176,25 @@ std::vector<typename Mesh::Face_index> FacesAtNodes(const Mesh& mesh, const std:
   return faces;
 }
 
-template <class Mesh>
-std::vector<bool> NodeFlags(const Mesh& mesh) {
+// The vertices of a garbage-free result at intersection points whose coordinates were rounded:
+// the only ones that can make its triangles cross (with every point exact the result is the one
+// exact constructions give, which is valid). Sets `any` when there is one.
+std::vector<bool> RoundedNodes(const FastMesh& mesh, const std::vector<NodeSource<FastMesh::Point>>& sources, bool& any) {
   std::vector<bool> at(mesh.number_of_vertices(), false);
-  const auto node = mesh.template property_map<typename Mesh::Vertex_index, bool>(kNode);
-  if (node.second)
-    for (const auto v : mesh.vertices()) at[v.idx()] = node.first[v];
+  any = false;
+  const auto node = mesh.property_map<FastMesh::Vertex_index, std::uint32_t>(kNode);
+  if (!node.second) return at;
+  for (const auto v : mesh.vertices()) {
+    const std::uint32_t n = node.first[v];
+    if (n == 0 || (n <= sources.size() && IsExactNode(sources[n - 1], mesh.point(v)))) continue;
+    at[v.idx()] = any = true;
+  }
   return at;
 }
 
 std::shared_ptr<SolidData> FromFast(FastMesh&& mesh) {
+  // The next step numbers its intersection points afresh.
+  if (auto node = mesh.property_map<FastMesh::Vertex_index, std::uint32_t>(kNode); node.second) mesh.remove_property_map(node.first);
   auto data = std::make_shared<SolidData>();
   FromMesh(mesh, data->mesh, &data->part);
   auto kernel = std::make_shared<KernelMesh>();
@@ -146,7 +221,7 @@ std::shared_ptr<SolidData> FromExact(ExactMesh&& mesh) {
   FastMesh fast = ToFastMesh(data->mesh);
   auto kernel = std::make_shared<KernelMesh>();
   if (any) {
-    const std::vector<FastMesh::Face_index> faces = FacesAtNodes(fast, rounded);
+    const std::vector<FastMesh::Face_index> faces = FacesAt(fast, rounded);
     if (FindCrossing(fast, &faces, nullptr)) {
       kernel->exact = std::move(mesh);
       last_times.kept_exact = true;
@@ -207,7 +282,7 @@ std::shared_ptr<SolidData> AssembledFromPatches(const SolidData& a_data, const S
   auto ecm_a = a.add_property_map<ExactMesh::Edge_index, bool>("e:og_cut", false).first;
   auto ecm_b = b.add_property_map<ExactMesh::Edge_index, bool>("e:og_cut", false).first;
   {
-    Tracker<ExactMesh>::State state{{MapsOf(a), MapsOf(b)}, 0, false};
+    Tracker<ExactMesh>::State state{{MapsOf(a), MapsOf(b)}, 0, false, {}, false, false};
     Tracker<ExactMesh> tracker(&state);
     PMP::corefine(a, b, PMP::parameters::visitor(tracker).edge_is_constrained_map(ecm_a), PMP::parameters::edge_is_constrained_map(ecm_b));
   }
@@ -322,14 +397,17 @@ std::shared_ptr<const SolidData> Boolean(const std::shared_ptr<const SolidData>&
   }
   double t = Seconds();
   if (!exact_input) {
-    // On doubles, unless coplanar faces or crossing triangles send the step to exact constructions.
+    // On doubles, unless rounded intersection points make triangles cross or meet coplanar
+    // faces: then with exact constructions. Points that come out exact in doubles (axis-aligned
+    // faces on a common grid) need no check at all.
     KernelMesh ka = KernelCopy(*a, false), kb = KernelCopy(*b, false, &b_parts);
     last_times.to_kernel = Seconds() - t;
     t = Seconds();
     FastMesh& fa = *ka.fast;
+    std::vector<NodeSource<FastMesh::Point>> sources;
     bool done = false, coplanar = false;
     try {
-      done = Corefine(fa, *kb.fast, op, true);
+      done = Corefine(fa, *kb.fast, op, &sources);
     } catch (const CoplanarFaces&) {
       coplanar = true;
     }
@@ -338,8 +416,12 @@ std::shared_ptr<const SolidData> Boolean(const std::shared_ptr<const SolidData>&
     if (!coplanar) {
       t = Seconds();
       fa.collect_garbage();
-      const std::vector<FastMesh::Face_index> faces = FacesAtNodes(fa, NodeFlags(fa));
-      const bool crossing = FindCrossing(fa, &faces, nullptr);
+      bool any_rounded = false;
+      const std::vector<bool> rounded = RoundedNodes(fa, sources, any_rounded);
+      const bool crossing = any_rounded && [&] {
+        const std::vector<FastMesh::Face_index> faces = FacesAt(fa, rounded);
+        return FindCrossing(fa, &faces, nullptr);
+      }();
       last_times.check = Seconds() - t;
       if (!crossing) {
         t = Seconds();
@@ -354,7 +436,7 @@ std::shared_ptr<const SolidData> Boolean(const std::shared_ptr<const SolidData>&
   last_times.used_exact = true;
   KernelMesh ka = KernelCopy(*a, true), kb = KernelCopy(*b, true, &b_parts);
   ExactMesh& ea = *ka.exact;
-  if (!Corefine(ea, *kb.exact, op, false)) return AssembledFromPatches(*a, *b, b_parts, op);
+  if (!Corefine(ea, *kb.exact, op)) return AssembledFromPatches(*a, *b, b_parts, op);
   ea.collect_garbage();
   last_times.exact = Seconds() - t;
   t = Seconds();

@@ -14,6 +14,7 @@
 #include <list>
 #include <queue>
 #include <sstream>
+#include <unordered_map>
 
 #include "cgal_types.h"
 #include "mesh_kernel.h"
@@ -95,6 +96,68 @@ bool Cross(const typename K::Point_3 (&a)[3], const typename K::Point_3 (&b)[3])
 
 struct StopSearch {};
 
+// The faces of `some` (few, near the intersection curve) against every face of the mesh, through a
+// uniform grid of cells about the size of their boxes: each face of the mesh costs its box and a
+// few look-ups, where sorting all boxes (CGAL's box intersection) costs most of the check. Calls
+// test(s, g) for s among `some`, g any face whose box meets the box of s. False when the boxes
+// of `some` are too uneven for a grid (some would cover very many cells): the caller sorts then.
+template <class Mesh, class Box, class Test>
+bool GridPairs(const Mesh& mesh, const std::vector<Box>& some, Test test) {
+  if (some.empty()) return true;
+  CGAL::Bbox_3 all_some;
+  double extent = 0;
+  for (const Box& b : some) {
+    all_some += b.bbox();
+    extent += std::max({b.max_coord(0) - b.min_coord(0), b.max_coord(1) - b.min_coord(1), b.max_coord(2) - b.min_coord(2)});
+  }
+  const double cell = 2 * extent / static_cast<double>(some.size());
+  if (!(cell > 0)) return false;
+  const double origin[3] = {all_some.xmin(), all_some.ymin(), all_some.zmin()};
+  auto index = [&](double x, int d) { return static_cast<std::int64_t>(std::floor((x - origin[d]) / cell)); };
+  auto key = [](std::int64_t i, std::int64_t j, std::int64_t k) {
+    return static_cast<std::uint64_t>(i) | (static_cast<std::uint64_t>(j) << 21) | (static_cast<std::uint64_t>(k) << 42);
+  };
+  for (int d = 0; d < 3; ++d)
+    if (index(all_some.max(d), d) >= (1 << 21)) return false;  // a grid too fine to number
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
+  cells.reserve(4 * some.size());
+  std::size_t entries = 0;
+  for (std::size_t s = 0; s < some.size(); ++s) {
+    const Box& b = some[s];
+    const std::int64_t lo[3] = {index(b.min_coord(0), 0), index(b.min_coord(1), 1), index(b.min_coord(2), 2)};
+    const std::int64_t hi[3] = {index(b.max_coord(0), 0), index(b.max_coord(1), 1), index(b.max_coord(2), 2)};
+    entries += static_cast<std::size_t>((hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1));
+    if (entries > 64 * some.size() + 4096) return false;
+    for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+      for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+        for (std::int64_t k = lo[2]; k <= hi[2]; ++k) cells[key(i, j, k)].push_back(static_cast<std::uint32_t>(s));
+  }
+  std::vector<std::uint32_t> met;
+  for (const auto g : mesh.faces()) {
+    CGAL::Bbox_3 box;
+    for (const auto v : vertices_around_face(mesh.halfedge(g), mesh)) box += mesh.point(v).bbox();
+    if (!CGAL::do_overlap(box, all_some)) continue;
+    met.clear();
+    std::int64_t lo[3], hi[3];
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::max<std::int64_t>(0, index(box.min(d), d));
+      hi[d] = index(box.max(d), d);
+    }
+    for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+      for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+        for (std::int64_t k = lo[2]; k <= hi[2]; ++k) {
+          const auto it = cells.find(key(i, j, k));
+          if (it == cells.end()) continue;
+          for (const std::uint32_t s : it->second)
+            if (CGAL::do_overlap(box, some[s].bbox())) met.push_back(s);
+        }
+    std::sort(met.begin(), met.end());
+    met.erase(std::unique(met.begin(), met.end()), met.end());
+    for (const std::uint32_t s : met) test(some[s], Box(box, g));
+  }
+  return true;
+}
+
 // Calls found(f, g) for every pair of crossing faces, f among `faces` (all when null); stops when
 // it returns true.
 template <class Mesh, class Found>
@@ -107,9 +170,6 @@ void ForEachCrossing(const Mesh& mesh, const std::vector<typename Mesh::Face_ind
     for (const auto v : vertices_around_face(mesh.halfedge(f), mesh)) b += mesh.point(v).bbox();
     return Box(b, f);
   };
-  std::vector<Box> all;
-  all.reserve(mesh.number_of_faces());
-  for (const Face f : mesh.faces()) all.push_back(box_of(f));
   auto test = [&](const Box& x, const Box& y) {
     if (x.info() == y.info()) return;
     typename K::Point_3 a[3], b[3];
@@ -120,14 +180,17 @@ void ForEachCrossing(const Mesh& mesh, const std::vector<typename Mesh::Face_ind
     if (Cross<K>(a, b) && found(x.info(), y.info())) throw StopSearch();
   };
   try {
+    std::vector<Box> some;
     if (faces) {
-      std::vector<Box> some;
       some.reserve(faces->size());
       for (const Face f : *faces) some.push_back(box_of(f));
-      CGAL::box_intersection_d(some.begin(), some.end(), all.begin(), all.end(), test);
-    } else {
-      CGAL::box_self_intersection_d(all.begin(), all.end(), test);
+      if (GridPairs(mesh, some, test)) return;
     }
+    std::vector<Box> all;
+    all.reserve(mesh.number_of_faces());
+    for (const Face f : mesh.faces()) all.push_back(box_of(f));
+    if (faces) CGAL::box_intersection_d(some.begin(), some.end(), all.begin(), all.end(), test);
+    else CGAL::box_self_intersection_d(all.begin(), all.end(), test);
   } catch (const StopSearch&) {
   }
 }

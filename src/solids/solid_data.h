@@ -39,7 +39,8 @@ struct SolidData {
   // those of `source` moved by `motions` in turn, computed exactly when a Boolean needs them.
   std::shared_ptr<const SolidData> source;
   std::vector<Affine> motions;
-  // Made by a step that needed exact constructions (coplanar faces): the next step starts with them.
+  // Made by a step that needed exact constructions (rounded intersection points made triangles
+  // cross): the next step starts with them.
   bool exact_prone = false;
 };
 
