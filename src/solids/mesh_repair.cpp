@@ -132,16 +132,25 @@ bool GridPairs(const Mesh& mesh, const std::vector<Box>& some, Test test) {
       for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
         for (std::int64_t k = lo[2]; k <= hi[2]; ++k) cells[key(i, j, k)].push_back(static_cast<std::uint32_t>(s));
   }
+  std::int64_t last[3];
+  for (int d = 0; d < 3; ++d) last[d] = index(all_some.max(d), d);
   std::vector<std::uint32_t> met;
   for (const auto g : mesh.faces()) {
     CGAL::Bbox_3 box;
     for (const auto v : vertices_around_face(mesh.halfedge(g), mesh)) box += mesh.point(v).bbox();
     if (!CGAL::do_overlap(box, all_some)) continue;
     met.clear();
-    std::int64_t lo[3], hi[3];
+    std::int64_t lo[3], hi[3], range = 1;
     for (int d = 0; d < 3; ++d) {
       lo[d] = std::max<std::int64_t>(0, index(box.min(d), d));
-      hi[d] = index(box.max(d), d);
+      hi[d] = std::min(last[d], index(box.max(d), d));
+      range *= hi[d] - lo[d] + 1;
+    }
+    if (range > static_cast<std::int64_t>(some.size())) {
+      // A face far larger than the cells: fewer tests against every box of `some`.
+      for (std::size_t s = 0; s < some.size(); ++s)
+        if (CGAL::do_overlap(box, some[s].bbox())) test(some[s], Box(box, g));
+      continue;
     }
     for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
       for (std::int64_t j = lo[1]; j <= hi[1]; ++j)

@@ -63,7 +63,7 @@ struct KnownFailure {
 const std::vector<KnownFailure> kKnownFailures = {
     {"base_functions", Check::Svg, "a knot line shows in another colour in PNG and SVG (overlapping lines painted in another order)"},
     {"bezier_approx", Check::Framing, "by the middle frame the curve and two control points reach 33 px above the picture"},
-    {"boolean_operations", Check::Svg, "the SVG hides parts of the cubes' silhouette edges, where a face turned away meets one turned toward the eye"},
+    {"boolean_operations", Check::Svg, "where the cubes' contour lines border a face seen at a grazing angle, the PNG's line rims are depth-tested against that face and come out lighter than the SVG's (69 and 115 px)"},
     {"cassini", Check::Framing, "the ovals span only a third of the width and a sixth of the height"},
     {"confocal_conics", Check::Framing, "two of the confocal ellipses reach past the top and bottom (mark the essential conics)"},
     {"conic_caustic", Check::Framing, "the caustic of frame 2 reaches 363 px right and 131 px above the picture"},
