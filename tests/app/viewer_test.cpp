@@ -636,6 +636,70 @@ TEST_F(ViewerXvfb, RunsCircumference) {
   EXPECT_LT(seconds, 60);
 }
 
+// The mean brightness of the cells (`cell` pixels square) of a picture's region from (x0, y0).
+std::vector<int> CellBrightness(const Image& image, int x0, int y0, int width, int height, int cell) {
+  std::vector<int> cells;
+  for (int cy = 0; cy + cell <= height; cy += cell)
+    for (int cx = 0; cx + cell <= width; cx += cell) {
+      long sum = 0;
+      for (int y = cy; y < cy + cell; ++y)
+        for (int x = cx; x < cx + cell; ++x) {
+          const auto p = image.Pixel(x0 + x, y0 + y);
+          sum += (p[0] + p[1] + p[2]) / 3;
+        }
+      cells.push_back(static_cast<int>(sum / (cell * cell)));
+    }
+  return cells;
+}
+
+// The solids' scenes in the window: each shows its first frame, and the drawing area holds the
+// picture `og render` makes at the area's size — compared cell by cell (16 px), as OpenGL in the
+// window and the CPU renderer differ only in antialiasing and shading within a cell.
+TEST_F(ViewerXvfb, RunsTheSolidsScenes) {
+  if (!OnPath("import")) GTEST_SKIP() << "needs ImageMagick's import for the screenshots";
+  for (const std::string scene : {"boolean_operations", "steinmetz_solid", "drilled_block", "moving_boolean", "section_of_solid",
+                                  "menger_sponge", "kardan_cut_open"}) {
+    SCOPED_TRACE(scene);
+    fs::remove(folder_ / "status.txt");
+    StartOg(scene);
+    window_ = FindWindow();
+    ASSERT_FALSE(window_.empty()) << Log();
+    X("xdotool windowfocus --sync " + window_);
+    ASSERT_TRUE(StatusHas(scene + " | ", 60) && StatusHas("| frame 1 |", 60)) << Log();
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // ImGui settles in a few frames
+    const Pixels shot = Screenshot(scene);
+    ASSERT_GT(shot.image.width, 0) << "import wrote no screenshot";
+    Area area = FindArea(shot);
+    // The area's width from the right: the window ends where the screen's black begins (axes
+    // drawn across the area's top rows would end a search for white from the left).
+    area.width = shot.image.width;
+    while (area.width > 0 && shot.Brightness(area.width - 1, area.top + 3) == 0) --area.width;
+    const int height = area.bottom - area.top;
+    ASSERT_GT(height, 400) << "no drawing area found";
+    ASSERT_GT(area.width, 1000);
+    const fs::path reference = folder_ / (scene + "_render.png");
+    int status = 0;
+    Shell("'" OG_EXE "' render " + scene + " --size " + std::to_string(area.width) + "x" + std::to_string(height) + " --out '" +
+              reference.string() + "' 2>&1",
+          &status);
+    ASSERT_EQ(status, 0) << "og render " << scene << " failed";
+    const Image rendered = ReadPng(reference.string());
+    const int cell = 16;
+    const std::vector<int> in_window = CellBrightness(shot.image, 0, area.top, area.width, height, cell);
+    const std::vector<int> in_file = CellBrightness(rendered, 0, 0, area.width, height, cell);
+    int drawn = 0, differ = 0;
+    for (std::size_t i = 0; i < in_window.size(); ++i) {
+      drawn += in_file[i] < 240;
+      differ += std::abs(in_window[i] - in_file[i]) > 24;
+    }
+    std::printf("%s in the window: %d of %zu cells drawn, %d differ from og render\n", scene.c_str(), drawn, in_window.size(), differ);
+    EXPECT_GT(drawn, static_cast<int>(in_window.size()) / 20) << "the scene draws almost nothing";
+    EXPECT_LE(differ, static_cast<int>(in_window.size()) / 50) << "the window does not show what og render draws";
+    Key("ctrl+q");
+    EXPECT_EQ(og_->WaitExit(10), 0) << Log();
+  }
+}
+
 // The Image menu hands the 3D frame to POV-Ray: its scene file, and its picture rendered by
 // povray at the size of the drawing area. The menu's places are ImGui's layout of the bar's
 // font: "Image" is the second menu, its POV-Ray items the fifth and sixth lines.
