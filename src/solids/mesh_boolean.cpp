@@ -84,7 +84,8 @@ struct Tracker : PMP::Corefinement::Default_visitor<Mesh> {
     bool record_sources = false;
     std::vector<NodeSource<typename Mesh::Point>> sources;
     // Whether some point will not be exact in doubles (by a rounded construction of our own), and
-    // whether there are coplanar faces: both together end the attempt on doubles (see Tracker).
+    // whether there are coplanar faces: both together end the attempt on doubles (see
+    // start_handling_intersection_of_coplanar_faces).
     bool rounded = false, coplanar = false;
     Maps& Of(const Mesh& m) { return maps[&m == maps[0].mesh ? 0 : 1]; }
   };
