@@ -27,6 +27,7 @@ void Report(benchmark::State& state, const Solid& result) {
   state.counters["exact_s"] = t.exact;
   state.counters["from_kernel_s"] = t.from_kernel;
   state.counters["kept_exact"] = t.kept_exact;
+  state.counters["rounded_points"] = static_cast<double>(t.rounded_points);
 }
 
 // The octahedron with every face cut into n × n triangles, pushed out onto the unit sphere: 8n²

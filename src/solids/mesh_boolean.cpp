@@ -189,6 +189,7 @@ std::vector<bool> RoundedNodes(const FastMesh& mesh, const std::vector<NodeSourc
     const std::uint32_t n = node.first[v];
     if (n == 0 || (n <= sources.size() && IsExactNode(sources[n - 1], mesh.point(v)))) continue;
     at[v.idx()] = any = true;
+    ++last_times.rounded_points;
   }
   return at;
 }

@@ -62,6 +62,7 @@ struct BooleanTimes {
   double check = 0;      // the validity check of the result
   double exact = 0;      // the step again with exact constructions (0 when not needed)
   double from_kernel = 0;  // the result's triangles
+  std::size_t rounded_points = 0;  // vertices of the result on doubles whose intersection point was rounded
   bool used_exact = false;
   bool kept_exact = false;
 };
