@@ -96,5 +96,44 @@ void BM_TorusSurfacePoints(benchmark::State& state) {
 }
 BENCHMARK(BM_TorusSurfacePoints)->Unit(benchmark::kMillisecond);
 
+// The same points through a ParamSurface& the compiler cannot see through, as the library calls
+// it: no sine or cosine of u hoisted out of the inner loop.
+void BM_TorusSurfacePointsVirtual(benchmark::State& state) {
+  UserTorus torus;
+  torus.Def(Yellow, 40, 20, 0, 2 * PI, 0, 2 * PI);
+  ParamSurface* s = &torus;
+  benchmark::DoNotOptimize(s);
+  for (auto _ : state) {
+    Real sum = 0;
+    for (int i = 0; i < 64; ++i)
+      for (int j = 0; j < 64; ++j) sum += s->SurfacePoint(2 * PI * (i + 0.5) / 64, 2 * PI * (j + 0.5) / 64).z;
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["points/s"] = benchmark::Counter(64.0 * 64 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_TorusSurfacePointsVirtual)->Unit(benchmark::kMillisecond);
+
+// The curvature grid ShadeByCurvature colours by: 64 × 64 vertices, the user's torus (the compact
+// stencil) and Torus (its exact derivatives).
+template <class Surface>
+void CurvatureGrid(benchmark::State& state, Surface& s) {
+  for (auto _ : state) benchmark::DoNotOptimize(s.CurvatureGrid(CurvatureKind::Gaussian));
+  state.counters["points/s"] = benchmark::Counter(64.0 * 64 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_CurvatureGridNumeric(benchmark::State& state) {
+  UserTorus torus;
+  torus.Def(Yellow, 64, 64, 0, 2 * PI, 0, 2 * PI);
+  CurvatureGrid(state, torus);
+}
+BENCHMARK(BM_CurvatureGridNumeric)->Unit(benchmark::kMillisecond);
+
+void BM_CurvatureGridExact(benchmark::State& state) {
+  Torus torus;
+  torus.Def(Yellow, Origin, 3, 1, 64, 64);
+  CurvatureGrid(state, torus);
+}
+BENCHMARK(BM_CurvatureGridExact)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace og

@@ -14,8 +14,6 @@ namespace og {
 
 namespace {
 
-constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
-
 Color Mix(const Color& a, const Color& b, Real t) {
   const float s = static_cast<float>(t);
   return Color(a.r + s * (b.r - a.r), a.g + s * (b.g - a.g), a.b + s * (b.b - a.b));
@@ -99,31 +97,6 @@ void ParamSurface::ShadeColored(const std::vector<Color>& colors, int m1, int m2
       mesh.indices.insert(mesh.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
     }
   CurrentFrame().items.push_back(std::move(mesh));
-}
-
-std::vector<Real> ParamSurface::CurvatureGrid(CurvatureKind kind) {
-  std::vector<Real> values(static_cast<std::size_t>(n1_) * static_cast<std::size_t>(n2_));
-  const Real du = 1e-6 * (u2 - u1), dv = 1e-6 * (v2 - v1);
-  for (int i = 0; i < n1_; ++i)
-    for (int j = 0; j < n2_; ++j) {
-      const Real u = u1 + (u2 - u1) * i / (n1_ - 1), v = v1 + (v2 - v1) * j / (n2_ - 1);
-      Real value = kNaN;
-      // At a singular point (a pole) the value is its limit: taken a hair's breadth inside.
-      for (const Real shift : {0.0, 1.0, 100.0}) {
-        try {
-          const Real a = std::clamp(u + shift * du * (u < 0.5 * (u1 + u2) ? 1 : -1), u1, u2);
-          const Real b = std::clamp(v + shift * dv * (v < 0.5 * (v1 + v2) ? 1 : -1), v1, v2);
-          const FundamentalForms f = Forms(a, b);
-          const Real det = f.E * f.G - f.F * f.F;
-          value = kind == CurvatureKind::Gaussian ? (f.L * f.N - f.M * f.M) / det
-                                                  : (f.E * f.N - 2 * f.F * f.M + f.G * f.L) / (2 * det);
-          if (std::isfinite(value)) break;
-        } catch (const Error&) {
-        }
-      }
-      values[static_cast<std::size_t>(i * n2_ + j)] = value;
-    }
-  return values;
 }
 
 void ParamSurface::ShadeByCurvature(CurvatureKind kind, ColorMap map, Real limit, ShadeMode mode, bool legend) {

@@ -1,46 +1,56 @@
 // ParamSurface: the fundamental forms and the curvatures of the placed surface.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "og/core/error.h"
 #include "og/geo3d/param_surface.h"
+#include "surface_stencil.h"
 
 namespace og {
 
 namespace {
 
+constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
+
 std::string At(Real u, Real v) { return "(u, v) = (" + std::to_string(u) + ", " + std::to_string(v) + ")"; }
+
+// The forms from the derivatives; false where the surface is singular (su × sv = 0) or not finite.
+bool FormsOf(const SurfaceDerivatives& d, FundamentalForms& f) {
+  f.E = d.su * d.su;
+  f.F = d.su * d.sv;
+  f.G = d.sv * d.sv;
+  const V3d cross = d.su ^ d.sv;
+  const Real length = cross.Length();
+  if (!(length > 1e-14 * std::sqrt(f.E * f.G)) || !std::isfinite(length)) return false;
+  const V3d n = cross / length;
+  f.L = d.suu * n;
+  f.M = d.suv * n;
+  f.N = d.svv * n;
+  return true;
+}
+
+Real CurvatureOf(const FundamentalForms& f, CurvatureKind kind) {
+  const Real det = f.E * f.G - f.F * f.F;
+  return kind == CurvatureKind::Gaussian ? (f.L * f.N - f.M * f.M) / det : (f.E * f.N - 2 * f.F * f.M + f.G * f.L) / (2 * det);
+}
 
 }  // namespace
 
 Real FundamentalForms::AreaElement() const { return std::sqrt(std::max(E * G - F * F, Real(0))); }
 
 FundamentalForms ParamSurface::Forms(Real u, Real v) {
-  const SurfaceDerivatives d = Derivatives(u, v);
   FundamentalForms f;
-  f.E = d.su * d.su;
-  f.F = d.su * d.sv;
-  f.G = d.sv * d.sv;
-  const V3d cross = d.su ^ d.sv;
-  const Real length = cross.Length();
-  if (!(length > 1e-14 * std::sqrt(f.E * f.G)) || !std::isfinite(length))
+  if (!FormsOf(Derivatives(u, v), f))
     throw Error(Name() + "::Forms: the surface is singular (su × sv = 0) or not finite at " + At(u, v));
-  const V3d n = cross / length;
-  f.L = d.suu * n;
-  f.M = d.suv * n;
-  f.N = d.svv * n;
   return f;
 }
 
-Real ParamSurface::GaussianCurvature(Real u, Real v) {
-  const FundamentalForms f = Forms(u, v);
-  return (f.L * f.N - f.M * f.M) / (f.E * f.G - f.F * f.F);
-}
+Real ParamSurface::GaussianCurvature(Real u, Real v) { return CurvatureOf(Forms(u, v), CurvatureKind::Gaussian); }
 
-Real ParamSurface::MeanCurvature(Real u, Real v) {
-  const FundamentalForms f = Forms(u, v);
-  return (f.E * f.N - 2 * f.F * f.M + f.G * f.L) / (2 * (f.E * f.G - f.F * f.F));
-}
+Real ParamSurface::MeanCurvature(Real u, Real v) { return CurvatureOf(Forms(u, v), CurvatureKind::Mean); }
 
 PrincipalCurvature ParamSurface::Principal(Real u, Real v) {
   const SurfaceDerivatives d = Derivatives(u, v);
@@ -78,6 +88,35 @@ void ParamSurface::PrincipalCurvatures(Real u, Real v, Real& k1, Real& k2, V3d& 
   k2 = k.k2;
   d1 = k.d1;
   d2 = k.d2;
+}
+
+// A surface that writes only SurfacePoint gets its vertices' derivatives from the compact stencil
+// (surface_stencil.h), less than half the single-point path's surface points; a vertex where the
+// stencil declines, and every vertex of a surface with its own derivatives, goes through Forms.
+std::vector<Real> ParamSurface::CurvatureGrid(CurvatureKind kind) {
+  std::vector<Real> values(static_cast<std::size_t>(n1_) * static_cast<std::size_t>(n2_));
+  const bool stencil = UsesNumericDerivatives(*this, 0.5 * (u1 + u2), 0.5 * (v1 + v2));
+  const Real du = 1e-6 * (u2 - u1), dv = 1e-6 * (v2 - v1);
+  for (int i = 0; i < n1_; ++i)
+    for (int j = 0; j < n2_; ++j) {
+      const Real u = u1 + (u2 - u1) * i / (n1_ - 1), v = v1 + (v2 - v1) * j / (n2_ - 1);
+      Real value = kNaN;
+      SurfaceDerivatives d;
+      FundamentalForms f;
+      if (stencil && StencilDerivatives(*this, u, v, d) && FormsOf(d, f)) value = CurvatureOf(f, kind);
+      // At a singular point (a pole) the value is its limit: taken a hair's breadth inside.
+      for (const Real shift : {0.0, 1.0, 100.0}) {
+        if (std::isfinite(value)) break;
+        try {
+          const Real a = std::clamp(u + shift * du * (u < 0.5 * (u1 + u2) ? 1 : -1), u1, u2);
+          const Real b = std::clamp(v + shift * dv * (v < 0.5 * (v1 + v2) ? 1 : -1), v1, v2);
+          value = CurvatureOf(Forms(a, b), kind);
+        } catch (const Error&) {
+        }
+      }
+      values[static_cast<std::size_t>(i * n2_ + j)] = value;
+    }
+  return values;
 }
 
 }  // namespace og

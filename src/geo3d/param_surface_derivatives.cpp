@@ -10,6 +10,7 @@
 #include "og/core/ridders.h"
 #include "og/geo3d/param_surface.h"
 #include "og/geo3d/regular_unit_normal.h"
+#include "surface_stencil.h"
 
 namespace og {
 
@@ -138,6 +139,7 @@ void ParamSurface::NumericSecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, 
 void ParamSurface::FirstDerivatives(Real u, Real v, V3d& su, V3d& sv) { NumericFirstDerivatives(u, v, su, sv); }
 
 void ParamSurface::SecondDerivatives(Real u, Real v, V3d& suu, V3d& suv, V3d& svv) {
+  NumericSecondDerivativesRan() = true;  // the surface writes only SurfacePoint (surface_stencil.h)
   NumericSecondDerivatives(u, v, suu, suv, svv);
 }
 

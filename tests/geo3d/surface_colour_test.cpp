@@ -2,11 +2,14 @@
 // and the legend drawn on top.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "og/core/error.h"
 #include "og/draw/frame.h"
 #include "og/geo2d/texture_map.h"
+#include "og/geo3d/rot_matrix.h"
 #include "og/geo3d/surf_of_revol.h"
 
 namespace og {
@@ -51,6 +54,56 @@ TEST(ShadeByCurvature, ColoursFollowTheCurvatureAndTheLegendIsOnTop) {
   }
   EXPECT_EQ(on_top, frame.items.size() - 1);
   EXPECT_EQ(texts, 6u);  // five numbers and the title
+}
+
+class UserTorus : public ParamSurface {  // R = 3, r = 1, SurfacePoint only
+ public:
+  P3d SurfacePoint(Real u, Real v) override {
+    const Real d = 3 + std::cos(v);
+    return P3d(d * std::cos(u), d * std::sin(u), std::sin(v));
+  }
+};
+
+// A surface that varies a thousand times faster than its parameter interval suggests: the compact
+// stencil declines and the single-point path's adaptive differences take over.
+class FastWaves : public ParamSurface {
+ public:
+  P3d SurfacePoint(Real u, Real v) override { return P3d(u, v, 1e-3 * std::sin(1e3 * u) * std::cos(1e3 * v)); }
+};
+
+TEST(CurvatureGrid, EveryVertexOfASurfaceThatWritesOnlySurfacePointHasItsExactCurvature) {
+  UserTorus torus;
+  torus.Def(Yellow, 37, 23, 0, 2 * PI, 0, 2 * PI);
+  const std::vector<Real> k = torus.CurvatureGrid(CurvatureKind::Gaussian);
+  const std::vector<Real> h = torus.CurvatureGrid(CurvatureKind::Mean);
+  ASSERT_EQ(k.size(), 37u * 23u);
+  Real worst_k = 0, worst_h = 0;
+  for (int i = 0; i < 37; ++i)
+    for (int j = 0; j < 23; ++j) {
+      const Real v = 2 * PI * j / 22, d = 3 + std::cos(v);
+      // K = cos v / (r (R + r cos v)), H = −(R + 2 r cos v) / (2 r (R + r cos v)) for su × sv
+      worst_k = std::max(worst_k, std::fabs(k[i * 23 + j] - std::cos(v) / d));
+      worst_h = std::max(worst_h, std::fabs(std::fabs(h[i * 23 + j]) - (3 + 2 * std::cos(v)) / (2 * d)));
+    }
+  EXPECT_LT(worst_k, 1e-9);
+  EXPECT_LT(worst_h, 1e-9);
+  // Turned and moved, the same curvatures, through the placed stencil.
+  RotMatrix turn;
+  turn.Def(0.7, V3d(1, 2, 3));
+  torus.MatrixMult(turn).Translate(1, -2, 5);
+  const std::vector<Real> k2 = torus.CurvatureGrid(CurvatureKind::Gaussian);
+  for (std::size_t n = 0; n < k.size(); ++n) EXPECT_NEAR(k2[n], k[n], 1e-9) << n;
+}
+
+TEST(CurvatureGrid, ABadlyScaledSurfaceStillGetsItsCurvature) {
+  FastWaves waves;
+  waves.Def(Yellow, 5, 5, 0.1, 0.2, 0.1, 0.2);
+  const std::vector<Real> k = waves.CurvatureGrid(CurvatureKind::Gaussian);
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) {
+      const Real u = 0.1 + 0.1 * i / 4, v = 0.1 + 0.1 * j / 4;
+      EXPECT_NEAR(k[i * 5 + j], waves.GaussianCurvature(u, v), 1e-6 * (1 + std::fabs(k[i * 5 + j]))) << i << " " << j;
+    }
 }
 
 TEST(ShadeWithTexture, VertexColoursSampleThePicture) {
