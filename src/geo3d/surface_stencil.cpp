@@ -7,10 +7,11 @@ namespace og {
 
 namespace {
 
-// The step as a fraction of the parameter interval: for fourth-order second differences
-// truncation h⁴ / 90 and rounding 64 ε / (12 h²) balance near 7e-3 of a surface that varies on
-// the scale of its interval.
-constexpr Real kStep = 7e-3;
+// The step as a fraction of the parameter interval. Fourth-order second differences have
+// truncation h⁴ f⁽⁶⁾ / 90 and rounding 64 ε |f| / (12 h²): for a surface that varies on the scale of
+// its interval they balance near 2e-3, for one that varies six times faster (a torus over 2π) near
+// 3e-4; 1.5e-3 keeps both near 1e-10 of the surface's size.
+constexpr Real kStep = 1.5e-3;
 
 bool Finite(const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 

@@ -14,8 +14,8 @@ namespace og {
 bool UsesNumericDerivatives(ParamSurface& surface, Real u, Real v);
 
 // The placed point and derivatives at (u, v) by fourth-order central differences with steps h and
-// 2h along u, v and both diagonals, the step fitted to the parameter interval so that truncation
-// (h⁴) and rounding (ε / h²) balance: second derivatives to about 1e-10 of the surface's size.
+// 2h along u, v and both diagonals, the step a fixed fraction of the parameter interval (as the
+// single-point path's): second derivatives to about 1e-10 of the surface's size.
 // False where a sample is not finite or the fourth- and second-order estimates disagree by more
 // than a millionth (a surface badly scaled to its interval): then ask the single-point path.
 bool StencilDerivatives(ParamSurface& surface, Real u, Real v, SurfaceDerivatives& d);
