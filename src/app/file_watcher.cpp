@@ -28,16 +28,22 @@ FileWatcher::FileWatcher() : fd_(inotify_init1(IN_NONBLOCK | IN_CLOEXEC)) {
 
 FileWatcher::~FileWatcher() { close(fd_); }
 
+// A folder still needed keeps its watch: the events already queued for it (a save while the
+// scene compiled) are still read by the next Changes(). A folder lost stays lost until Changes()
+// finds it again, which then counts its files as changed.
 void FileWatcher::Watch(const std::vector<std::string>& files) {
-  for (const auto& [wd, folder] : folders_) inotify_rm_watch(fd_, wd);
-  folders_.clear();
-  lost_.clear();
-  files_.clear();
+  files_ = std::set<std::string>(files.begin(), files.end());
   std::set<std::string> folders;
-  for (const std::string& f : files) {
-    files_.insert(f);
-    folders.insert(fs::path(f).parent_path().string());
+  for (const std::string& f : files_) folders.insert(fs::path(f).parent_path().string());
+  for (auto at = folders_.begin(); at != folders_.end();) {
+    if (folders.erase(at->second)) {
+      ++at;
+      continue;
+    }
+    inotify_rm_watch(fd_, at->first);
+    at = folders_.erase(at);
   }
+  for (auto at = lost_.begin(); at != lost_.end();) at = folders.erase(*at) ? std::next(at) : lost_.erase(at);
   for (const std::string& folder : folders) AddFolder(folder);
 }
 

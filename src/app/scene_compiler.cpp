@@ -81,15 +81,14 @@ bool Under(const fs::path& file, const fs::path& folder) {
 
 // What a file was compiled from, one "hash path" a line: the scene is cached while every hash
 // still matches.
-std::string Manifest(const std::vector<std::string>& files) {
-  std::string text;
-  for (const std::string& f : files) text += HashOf(ContentsOrNothing(f)) + " " + f + "\n";
-  return text;
-}
+std::string ManifestLine(const std::string& hash, const std::string& file) { return hash + " " + file + "\n"; }
+
+// The hash of a file that changed while it compiled: no contents give it (HashOf gives 16 digits).
+const char kChangedHash[] = "changed";
 
 // The files of a manifest whose contents are unchanged; empty when one changed or is gone.
-std::vector<std::string> Unchanged(const fs::path& manifest) {
-  std::ifstream in(manifest);
+std::vector<std::string> Unchanged(const std::string& manifest) {
+  std::istringstream in(manifest);
   std::vector<std::string> files;
   std::string line;
   while (std::getline(in, line)) {
@@ -124,6 +123,16 @@ std::string CompilerError::Message() const {
   if (line == 0) return text;
   return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + text;
 }
+
+std::string CompilerError::Brief() const {
+  if (line == 0) return text;
+  return file + ":" + std::to_string(line) + ": " + text;
+}
+
+CompileFailure::CompileFailure(const std::string& scene_file, CompilerError first)
+    : Error("cannot compile " + scene_file + ": " + first.Message()), first_(std::move(first)) {}
+
+bool SourcesChanged(const std::string& manifest) { return !manifest.empty() && Unchanged(manifest).empty(); }
 
 CompilerError FirstCompilerError(const std::string& output) {
   static const std::regex error_line(R"(^(.+?):(\d+):(?:(\d+):)? (?:fatal )?error: (.*)$)");
@@ -244,15 +253,27 @@ CompiledScene SceneCompiler::Compile(const std::string& scene_file, const std::s
   result.library = (folder / "scene.so").string();
   const fs::path manifest = folder / "includes.txt";
   if (fs::exists(result.library, ec)) {
-    result.includes = Unchanged(manifest);
+    const std::string last = ContentsOrNothing(manifest);
+    result.includes = Unchanged(last);
     result.cached = !result.includes.empty();
-    if (result.cached) return result;
+    if (result.cached) {
+      result.manifest = last;
+      includes_[scene_file] = result.includes;
+      return result;
+    }
+    result.includes.clear();
   }
   const std::string pch = PrecompiledHeaderFolder();
+  // The files this compile will read, as far as known (the scene, the headers of its last
+  // compile), hashed before it: the manifest must give what gcc read, not what is there after.
+  std::map<std::string, std::string> before{{scene_file, HashOf(source)}};
+  for (const std::string& f : includes_[scene_file])
+    if (!before.count(f)) before[f] = HashOf(ContentsOrNothing(f));
   const std::string id = std::to_string(getpid());
   const fs::path wrapper = folder / ("scene" + id + ".cpp"), deps = folder / ("scene" + id + ".d");
   const fs::path temp = folder / ("scene.so.tmp" + id), log = folder / ("scene" + id + ".log");
   AtomicFile::WriteText(wrapper.string(), wrapper_text);
+  const auto started = fs::last_write_time(wrapper, ec);  // on the clock the files' times are on
   std::vector<std::string> argv{installation_.compiler};
   for (const std::string& flag : CommonFlags()) argv.push_back(flag);
   argv.push_back("-shared");
@@ -269,7 +290,7 @@ CompiledScene SceneCompiler::Compile(const std::string& scene_file, const std::s
     if (cancelled_) throw Error("compiling " + scene_file + " was cancelled");
     CompilerError first = FirstCompilerError(output);
     if (first.line > 0) first.file = Shorter(first.file, scene_file);
-    throw Error("cannot compile " + scene_file + ": " + first.Message());
+    throw CompileFailure(scene_file, std::move(first));
   }
   for (const std::string& file : DependencyFiles(ContentsOrNothing(deps))) {
     const fs::path f = fs::absolute(file).lexically_normal();
@@ -285,7 +306,23 @@ CompiledScene SceneCompiler::Compile(const std::string& scene_file, const std::s
     clean();
     throw Error("cannot write the compiled scene " + result.library + ": " + ec.message());
   }
-  AtomicFile::WriteText(manifest.string(), Manifest(result.includes));
+  // A file hashed before must hash the same now; one first seen must be older than the compile.
+  bool current = true;
+  for (const std::string& f : result.includes) {
+    std::string hash = HashOf(ContentsOrNothing(f));
+    const auto known = before.find(f);
+    const auto written = fs::last_write_time(f, ec);
+    if (known != before.end() ? known->second != hash : ec || !(written < started)) {
+      hash = kChangedHash;
+      current = false;
+    }
+    result.manifest += ManifestLine(hash, f);
+  }
+  includes_[scene_file] = result.includes;
+  if (current)
+    AtomicFile::WriteText(manifest.string(), result.manifest);
+  else
+    fs::remove(manifest, ec);  // not cached: the library may be of the older contents
   clean();
   return result;
 }

@@ -52,6 +52,7 @@ LoadedSceneFile LoadSceneFile(const std::string& path, SceneCompiler& compiler) 
   loaded.info.library = compiled.library;
   loaded.includes = compiled.includes;
   loaded.cached = compiled.cached;
+  loaded.manifest = compiled.manifest;
   return loaded;
 }
 

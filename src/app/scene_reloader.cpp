@@ -9,7 +9,6 @@
 #include <cstring>
 #include <filesystem>
 
-#include "og/app/file_watcher.h"
 #include "og/core/error.h"
 
 namespace og {
@@ -40,13 +39,22 @@ void Drain(int fd) {
 SceneReloader::SceneReloader(const LoadedSceneFile& loaded, std::function<void()> wake)
     : file_(loaded.info.source), includes_(loaded.includes), wake_(std::move(wake)), event_fd_(EventFd()), stop_fd_(EventFd()) {
   if (includes_.empty()) includes_.push_back(file_);
-  thread_ = std::thread([this] { Loop(); });
+  try {
+    watcher_.emplace();
+    watcher_->Watch(includes_);
+  } catch (const Error& e) {
+    const std::string message = std::string("live reload stopped: ") + e.what();
+    Post({Event::Kind::Failed, {}, message, message, Clock::now()});
+    return;
+  }
+  const bool changed = SourcesChanged(loaded.manifest);  // saved while it compiled, or since
+  thread_ = std::thread([this, changed] { Loop(changed); });
 }
 
 SceneReloader::~SceneReloader() {
   Signal(stop_fd_);
   compiler_.Cancel();
-  thread_.join();
+  if (thread_.joinable()) thread_.join();
   close(event_fd_);
   close(stop_fd_);
 }
@@ -72,41 +80,47 @@ void SceneReloader::Post(Event event) {
   if (wake_) wake_();
 }
 
-void SceneReloader::Loop() {
+// `changed`: a save came before the watch began, compiled without waiting for the next.
+void SceneReloader::Loop(bool changed) {
   try {
-    FileWatcher watcher;
-    watcher.Watch(includes_);
-    for (;;) {
-      pollfd fds[2] = {{watcher.Fd(), POLLIN, 0}, {stop_fd_, POLLIN, 0}};
-      if (poll(fds, 2, kRetryMilliseconds) < 0 && errno != EINTR) return;
-      if (fds[1].revents) return;
-      if (watcher.Changes().empty()) continue;
+    for (;; changed = false) {
+      if (!changed) {
+        pollfd fds[2] = {{watcher_->Fd(), POLLIN, 0}, {stop_fd_, POLLIN, 0}};
+        if (poll(fds, 2, kRetryMilliseconds) < 0 && errno != EINTR) return;
+        if (fds[1].revents) return;
+        if (watcher_->Changes().empty()) continue;
+      }
       const Clock::time_point saved = Clock::now();
       // The rest of the save (an editor writes a backup, then renames) comes within moments.
       std::this_thread::sleep_for(kSettle);
-      watcher.Changes();
+      watcher_->Changes();
       if (!std::filesystem::exists(file_)) {
-        if (!missing_said_) Post({Event::Kind::Missing, {}, file_, saved});
+        if (!missing_said_) Post({Event::Kind::Missing, {}, file_, file_, saved});
         missing_said_ = true;
         continue;
       }
       missing_said_ = false;
       OnSave(saved);
-      watcher.Watch(includes_);  // the includes may have changed; a rename made new files
+      // The includes may have changed; the watches of folders still needed stay, so a save made
+      // while the scene compiled is read by the next Changes() and compiled in turn.
+      watcher_->Watch(includes_);
     }
   } catch (const std::exception& e) {
-    Post({Event::Kind::Failed, {}, std::string("live reload stopped: ") + e.what(), Clock::now()});
+    const std::string message = std::string("live reload stopped: ") + e.what();
+    Post({Event::Kind::Failed, {}, message, message, Clock::now()});
   }
 }
 
 void SceneReloader::OnSave(Clock::time_point saved) {
-  Post({Event::Kind::Compiling, {}, file_, saved});
+  Post({Event::Kind::Compiling, {}, file_, file_, saved});
   try {
     const LoadedSceneFile loaded = LoadSceneFile(file_, compiler_);
     includes_ = loaded.includes;
-    Post({Event::Kind::Compiled, loaded.info, file_, saved});
+    Post({Event::Kind::Compiled, loaded.info, file_, file_, saved});
+  } catch (const CompileFailure& e) {
+    Post({Event::Kind::Failed, {}, e.what(), e.First().Brief(), saved});
   } catch (const Error& e) {
-    Post({Event::Kind::Failed, {}, e.what(), saved});
+    Post({Event::Kind::Failed, {}, e.what(), e.what(), saved});
   }
 }
 

@@ -332,7 +332,7 @@ void Viewer::Impl::TakeReloads() {
     if (e->kind == Kind::Missing) message_ = file + " is gone: waiting for it to come back";
     if (e->kind == Kind::Compiled) Reload(e->scene, e->saved);
     if (e->kind == Kind::Failed) {
-      message_ = "error: " + e->message + " (the last good scene runs on)";
+      message_ = "error: " + e->brief + " (the last good scene runs on)";  // the file named once
       std::fprintf(stderr, "og: error: %s\n", e->message.c_str());
     }
   }

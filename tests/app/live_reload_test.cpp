@@ -21,6 +21,8 @@
 #include "og/app/scene_compiler.h"
 #include "og/app/scene_loader.h"
 #include "og/core/error.h"
+#include "og/core/installation.h"
+#include "og/core/read_file.h"
 #include "og/render/image.h"
 #include "og_command.h"
 
@@ -83,6 +85,12 @@ TEST(CompilerError, FirstErrorLineGivesFileLineAndColumn) {
   EXPECT_EQ(none.Message(), "c++: internal compiler error: Killed (program cc1plus)");
 }
 
+TEST(CompilerError, BriefNamesTheFileOnceWithItsLine) {
+  const CompilerError e = FirstCompilerError("my.cpp:3:23: error: 'Q' was not declared in this scope\n");
+  EXPECT_EQ(e.Brief(), "my.cpp:3: 'Q' was not declared in this scope");
+  EXPECT_EQ(FirstCompilerError("c++: fatal error: Killed\n").Brief(), "c++: fatal error: Killed");
+}
+
 // ---------------------------------------------------------------- the file watcher
 
 class Watcher : public ::testing::Test {
@@ -128,6 +136,20 @@ TEST_F(Watcher, SeesADeletedFileAndItsReturn) {
   EXPECT_TRUE(watcher_.Missing().empty());
 }
 
+// The reloader watches the files again after every compile: a save made during the compile must
+// still come out of the next Changes().
+TEST_F(Watcher, KeepsASaveMadeBeforeTheFilesAreWatchedAgain) {
+  SaveInPlace(file_, "2");
+  watcher_.Watch({file_.string()});
+  EXPECT_EQ(Next(), std::set<std::string>{file_.string()}) << "the same files";
+  fs::remove(file_);
+  watcher_.Watch({file_.string(), other_.string()});
+  EXPECT_EQ(Next(), std::set<std::string>{file_.string()}) << "a file more in the same folder";
+  SaveInPlace(other_, "3");
+  watcher_.Watch({file_.string()});
+  EXPECT_TRUE(Next(0.2).empty()) << "a file no longer watched";
+}
+
 TEST_F(Watcher, FindsTheFolderAgainWhenItIsMadeAnew) {
   fs::remove_all(folder_);
   watcher_.Changes();  // the folder's end is read
@@ -167,11 +189,79 @@ TEST(SceneCompilerCache, ACompileErrorNamesFileAndLine) {
   try {
     LoadSceneFile(scene.string(), compiler);
     FAIL() << "a scene that does not compile";
-  } catch (const Error& e) {
+  } catch (const CompileFailure& e) {
     EXPECT_NE(std::string(e.what()).find("cannot compile " + scene.string() + ": broken.cpp:2:"), std::string::npos)
         << e.what();
     EXPECT_NE(std::string(e.what()).find("was not declared in this scope"), std::string::npos) << e.what();
+    // gcc quotes the name with ' or with ‘ ’, after the locale
+    EXPECT_TRUE(std::regex_match(e.First().Brief(), std::regex("broken\\.cpp:2: \\S+Q\\S+ was not declared in this scope")))
+        << "the window's message: " << e.First().Brief();
   }
+}
+
+// A compiler that reads the scene's header and, when a flag file says so, has the header saved
+// anew before it ends (as an editor would while gcc runs): "change" with a new time, "keep-time"
+// with the time it had. It makes no precompiled header and no real library (none is loaded).
+void WriteHeaderEditingCompiler(const fs::path& script, const fs::path& scene, const fs::path& header) {
+  const std::string folder = script.parent_path().string(), h = header.string();
+  std::ofstream(script) << "#!/bin/sh\n"
+                           "case \" $* \" in *' c++-header '*) exit 1;; esac\n"
+                           "prev=; for a; do case $prev in -MF) deps=$a;; -o) out=$a;; esac; prev=$a; done\n"
+                           "cat '" + h + "' > /dev/null\n"
+                           "printf 'scene.o: %s %s\\n' '" + scene.string() + "' '" + h + "' > \"$deps\"\n"
+                           "echo library > \"$out\"\n"
+                           "cd '" + folder + "'\n"
+                           "if [ -e change ]; then rm change; echo 'const double kRadius = 5;' > '" + h + "'; fi\n"
+                           "if [ -e keep-time ]; then rm keep-time; touch -r '" + h + "' time;\n"
+                           "  echo 'const double kRadius = 6;' > '" + h + "'; touch -r time '" + h + "'; fi\n";
+  fs::permissions(script, fs::perms::owner_all);
+}
+
+void Touch(const fs::path& file) { std::ofstream{file}; }
+
+TEST(SceneCompilerCache, LeavesOutASceneWhoseHeaderChangedWhileItCompiled) {
+  const fs::path folder = TempFolder("compiler_mid_edit");
+  const fs::path scene = folder / "mid_edit.cpp", header = folder / "radius.h", script = folder / "slow-c++";
+  const auto an_hour_ago = fs::file_time_type::clock::now() - std::chrono::hours(1);
+  SaveInPlace(header, "const double kRadius = 2;\n");
+  fs::last_write_time(header, an_hour_ago);  // saved well before any compile
+  SaveInPlace(scene, DiscScene(0, "#include \"radius.h\"\n"));
+  WriteHeaderEditingCompiler(script, scene, header);
+  Installation installation = Installation::Current();
+  installation.compiler = script.string();
+  const std::string cache = (folder / "cache").string();
+  {
+    SceneCompiler compiler(installation, cache);
+    const LoadedSceneFile first = LoadSceneFile(scene.string(), compiler);
+    EXPECT_FALSE(first.cached);
+    EXPECT_EQ(first.includes, (std::vector<std::string>{scene.string(), header.string()}));
+    EXPECT_FALSE(SourcesChanged(first.manifest)) << first.manifest;
+    EXPECT_TRUE(LoadSceneFile(scene.string(), compiler).cached) << "nothing changed";
+  }
+  // A header the compiler has not seen before: it must be older than the compile.
+  SaveInPlace(scene, DiscScene(1, "#include \"radius.h\"\n"));
+  Touch(folder / "change");
+  {
+    SceneCompiler compiler(installation, cache);
+    const LoadedSceneFile edited = LoadSceneFile(scene.string(), compiler);
+    EXPECT_FALSE(fs::exists(folder / "change")) << "the compiler ran";
+    EXPECT_NE(ReadFile(header.string()).find("= 5"), std::string::npos);
+    EXPECT_TRUE(SourcesChanged(edited.manifest)) << edited.manifest;
+    EXPECT_FALSE(LoadSceneFile(scene.string(), compiler).cached) << "the library may be of the older header";
+    EXPECT_TRUE(LoadSceneFile(scene.string(), compiler).cached) << "compiled again from the header as it is";
+  }
+  // A header seen in the last compile, saved anew with its old time: its hash tells.
+  fs::last_write_time(header, an_hour_ago);
+  SceneCompiler compiler(installation, cache);
+  LoadSceneFile(scene.string(), compiler);
+  SaveInPlace(scene, DiscScene(2, "#include \"radius.h\"\n"));
+  Touch(folder / "keep-time");
+  const LoadedSceneFile edited = LoadSceneFile(scene.string(), compiler);
+  EXPECT_FALSE(fs::exists(folder / "keep-time")) << "the compiler ran";
+  EXPECT_EQ(fs::last_write_time(header), an_hour_ago);
+  EXPECT_TRUE(SourcesChanged(edited.manifest)) << edited.manifest;
+  EXPECT_FALSE(LoadSceneFile(scene.string(), compiler).cached);
+  EXPECT_TRUE(LoadSceneFile(scene.string(), compiler).cached);
 }
 
 // ---------------------------------------------------------------- og render --watch

@@ -19,7 +19,8 @@ class FileWatcher {
   FileWatcher(const FileWatcher&) = delete;
   FileWatcher& operator=(const FileWatcher&) = delete;
 
-  // The files to watch from now on (absolute paths), in place of those before.
+  // The files to watch from now on (absolute paths), in place of those before. Changes made
+  // before the call to files still watched are not lost: the next Changes() gives them.
   void Watch(const std::vector<std::string>& files);
   // Readable when events are waiting (for poll); Changes() reads them.
   int Fd() const { return fd_; }

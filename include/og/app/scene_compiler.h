@@ -3,14 +3,18 @@
 /// opengeom.h is precompiled once per installation into the cache folder (gcc's .gch, keyed by
 /// compiler, flags and the headers' contents), and compiled scenes are cached, keyed by the
 /// source and the contents of the user's files it includes (from the compiler's -MD output), so
-/// that an unchanged scene loads without the compiler.
+/// that an unchanged scene loads without the compiler. The contents are those the compile read:
+/// hashed before it for the files known, compared after it, and a file changed in between (a
+/// header saved while gcc ran) leaves the scene out of the cache.
 #pragma once
 #include <sys/types.h>
 
 #include <atomic>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "og/core/error.h"
 #include "og/core/installation.h"
 
 namespace og {
@@ -22,15 +26,33 @@ struct CompilerError {
   std::string text;  // after "error: "
   // "file:line:column: text"; the whole first line of the output when no error line was found.
   std::string Message() const;
+  // "file:line: text", shorter for a status line; the whole first line when no error was found.
+  std::string Brief() const;
 };
 CompilerError FirstCompilerError(const std::string& output);
+/// The og::Error of a scene file that does not compile: "cannot compile FILE: " and the first
+/// error, its file relative to the scene's folder when it lies there.
+class CompileFailure : public Error {
+ public:
+  CompileFailure(const std::string& scene_file, CompilerError first);
+  const CompilerError& First() const { return first_; }
+
+ private:
+  CompilerError first_;
+};
+
 /// A scene file compiled: the shared object and the files it was made from.
 struct CompiledScene {
   std::string library;                // the shared object
   std::vector<std::string> includes;  // the scene file and the user's files it includes (not
                                       // opengeom's headers or the system's), absolute
   bool cached = false;                // true: found compiled, no compiler was run
+  // What the library was made from, one "hash path" a line over `includes`; a file that changed
+  // while it compiled has a hash no contents give, so SourcesChanged says so.
+  std::string manifest;
 };
+// Whether a file of `manifest` (CompiledScene::manifest) differs now or is gone.
+bool SourcesChanged(const std::string& manifest);
 
 class SceneCompiler {
  public:
@@ -40,7 +62,8 @@ class SceneCompiler {
                          std::string cache_folder = DefaultCacheFolder());
 
   // Compiles `wrapper_text` (the filled scene wrapper, which includes the absolute `scene_file`)
-  // named `name`; og::Error "cannot compile FILE: file:line:column: message" with the first error.
+  // named `name`; CompileFailure "cannot compile FILE: file:line:column: message" with the first
+  // error.
   CompiledScene Compile(const std::string& scene_file, const std::string& name, const std::string& wrapper_text);
   // The folder holding opengeom.h.gch, built on the first call (for every process at once under
   // a lock); empty when it cannot be built, and scenes are compiled without it.
@@ -58,6 +81,7 @@ class SceneCompiler {
   std::string cache_folder_;
   std::string pch_folder_;  // once built
   bool pch_tried_ = false;
+  std::map<std::string, std::vector<std::string>> includes_;  // scene file → its files, last compile
   std::atomic<pid_t> running_{-1};
   std::atomic<bool> cancelled_{false};
 };

@@ -22,6 +22,7 @@ struct LoadedSceneFile {
   SceneInfo info;
   std::vector<std::string> includes;
   bool cached = false;  // found compiled: no compiler ran
+  std::string manifest;  // what it was compiled from (CompiledScene::manifest)
 };
 LoadedSceneFile LoadSceneFile(const std::string& path, SceneCompiler& compiler);
 

@@ -1,7 +1,9 @@
 /// SceneReloader: live reload of a user's scene file. A thread watches the file and the user's
 /// headers it includes (FileWatcher) and compiles it again on every save (SceneCompiler), while
 /// the window or `og render --watch` goes on; what happened comes out as events: compiling, the
-/// new scene, the compiler's first error (the old scene stays), the file gone.
+/// new scene, the compiler's first error (the old scene stays), the file gone. The files are
+/// watched from the constructor on, and a save made before (while the scene first compiled) is
+/// compiled at once: no save is missed.
 #pragma once
 #include <chrono>
 #include <deque>
@@ -11,6 +13,7 @@
 #include <string>
 #include <thread>
 
+#include "og/app/file_watcher.h"
 #include "og/app/scene_compiler.h"
 #include "og/app/scene_info.h"
 #include "og/app/scene_loader.h"
@@ -25,12 +28,15 @@ class SceneReloader {
     enum class Kind { Compiling, Compiled, Failed, Missing };
     Kind kind = Kind::Compiling;
     SceneInfo scene;      // Compiled: the new scene (its library)
-    std::string message;  // Failed: the error (file:line:column: …); Missing: the file's name
+    std::string message;  // Failed: the error (cannot compile FILE: file:line:column: …);
+                          // Missing: the file's name
+    std::string brief;    // Failed: a compile error as file:line: message, else the message
     Clock::time_point saved;  // when the save was seen
   };
 
-  // Watches loaded.includes (the scene file first); `wake` is called from the thread whenever an
-  // event waits (the window posts an empty event to its loop).
+  // Watches loaded.includes (the scene file first), and compiles at once when one changed since
+  // loaded.manifest; `wake` is called whenever an event waits (the window posts an empty event
+  // to its loop).
   explicit SceneReloader(const LoadedSceneFile& loaded, std::function<void()> wake = {});
   ~SceneReloader();  // ends the thread and a compile that runs
   SceneReloader(const SceneReloader&) = delete;
@@ -46,7 +52,7 @@ class SceneReloader {
   static constexpr std::chrono::milliseconds kSettle{20};
 
  private:
-  void Loop();
+  void Loop(bool changed);
   void OnSave(Clock::time_point saved);
   void Post(Event event);
 
@@ -54,6 +60,7 @@ class SceneReloader {
   SceneCompiler compiler_;
   std::vector<std::string> includes_;
   std::function<void()> wake_;
+  std::optional<FileWatcher> watcher_;  // none when inotify is not there
   int event_fd_ = -1, stop_fd_ = -1;
   bool missing_said_ = false;
   std::mutex mutex_;
