@@ -84,7 +84,8 @@ struct Tracker : PMP::Corefinement::Default_visitor<Mesh> {
     bool record_sources = false;
     std::vector<NodeSource<typename Mesh::Point>> sources;
     // Whether some point will not be exact in doubles (by a rounded construction of our own), and
-    // whether there are coplanar faces: both together end the attempt on doubles (see Tracker).
+    // whether there are coplanar faces: both together end the attempt on doubles (see
+    // start_handling_intersection_of_coplanar_faces).
     bool rounded = false, coplanar = false;
     Maps& Of(const Mesh& m) { return maps[&m == maps[0].mesh ? 0 : 1]; }
   };
@@ -188,6 +189,7 @@ std::vector<bool> RoundedNodes(const FastMesh& mesh, const std::vector<NodeSourc
     const std::uint32_t n = node.first[v];
     if (n == 0 || (n <= sources.size() && IsExactNode(sources[n - 1], mesh.point(v)))) continue;
     at[v.idx()] = any = true;
+    ++last_times.rounded_points;
   }
   return at;
 }
