@@ -40,6 +40,7 @@ constexpr Real kZoomStep = 1.25;
 constexpr Real kMoveFraction = 0.05;  // arrow keys in 2D
 constexpr Real kTurnDegrees = 5;      // arrow keys and Camera menu in 3D
 constexpr Real kLightDegrees = 15;
+constexpr Real kLampStep = 1.25;  // Lamp nearer / farther: the distance from the target
 constexpr Real kRotationPerFrame = 1;  // <Ctrl+R>
 constexpr const char* kCameraFile = "og_camera.txt";
 
@@ -114,6 +115,8 @@ struct Viewer::Impl {
   void ChangeView(F&& change);
   void Move(Real dx, Real dy);
   void TurnLight(Real horizontal, Real vertical);
+  void MoveLamp(const P3d& lamp);
+  void ScaleLampDistance(Real factor);
   void Export(OutputFormat format);
   void WriteCamera();
   void ShowSource();
@@ -196,6 +199,7 @@ ViewerUiState Viewer::Impl::UiState() const {
   s.can_restart = scene_->AllowsRestart() || scene_->Failed();
   s.animating = animating_;
   s.rotating = rotating_;
+  s.lamp = scene_->LastFrame().central_light;
   return s;
 }
 
@@ -244,6 +248,8 @@ void Viewer::Impl::Execute(ViewerCommand command) {
     case C::LightRight: TurnLight(+kLightDegrees, 0); break;
     case C::LightUp: TurnLight(0, +kLightDegrees); break;
     case C::LightDown: TurnLight(0, -kLightDegrees); break;
+    case C::LampNearer: ScaleLampDistance(1 / kLampStep); break;
+    case C::LampFarther: ScaleLampDistance(kLampStep); break;
     case C::LightReset: scene_->ResetLight(); break;
     case C::ToggleAnimation: ToggleAnimation(false); break;
     case C::ToggleRotation: ToggleAnimation(true); break;
@@ -442,7 +448,27 @@ void Viewer::Impl::Move(Real dx, Real dy) {
 }
 
 void Viewer::Impl::TurnLight(Real horizontal, Real vertical) {
-  scene_->SetLight(TurnDirection(scene_->LastFrame().light, horizontal, vertical));
+  const Frame& frame = scene_->LastFrame();
+  if (!frame.central_light) {
+    scene_->SetLight(TurnDirection(frame.light, horizontal, vertical));
+    return;
+  }
+  const P3d& target = frame.view.camera.target;
+  MoveLamp(target + TurnDirection(frame.light_point - target, horizontal, vertical));
+}
+
+void Viewer::Impl::ScaleLampDistance(Real factor) {
+  const Frame& frame = scene_->LastFrame();
+  if (!frame.central_light) return;
+  const P3d& target = frame.view.camera.target;
+  MoveLamp(target + factor * (frame.light_point - target));
+}
+
+void Viewer::Impl::MoveLamp(const P3d& lamp) {
+  scene_->SetLamp(lamp);
+  char where[96];
+  std::snprintf(where, sizeof where, "lamp at (%.2f, %.2f, %.2f)", lamp.x, lamp.y, lamp.z);
+  message_ = where;
 }
 
 void Viewer::Impl::Export(OutputFormat format) {

@@ -70,10 +70,13 @@ void CameraMenu(const ViewerUiState& s, ViewerRequests& r) {
 
 void LightMenu(const ViewerUiState& s, ViewerRequests& r) {
   if (!ImGui::BeginMenu("Light", s.is3d)) return;
-  Item("Turn light left 15 deg", nullptr, ViewerCommand::LightLeft, r);
-  Item("Turn light right 15 deg", nullptr, ViewerCommand::LightRight, r);
-  Item("Turn light up 15 deg", nullptr, ViewerCommand::LightUp, r);
-  Item("Turn light down 15 deg", nullptr, ViewerCommand::LightDown, r);
+  // A lamp turns about the camera's target, keeping its distance; a parallel light turns its rays.
+  Item(s.lamp ? "Turn lamp left 15 deg" : "Turn light left 15 deg", nullptr, ViewerCommand::LightLeft, r);
+  Item(s.lamp ? "Turn lamp right 15 deg" : "Turn light right 15 deg", nullptr, ViewerCommand::LightRight, r);
+  Item(s.lamp ? "Turn lamp up 15 deg" : "Turn light up 15 deg", nullptr, ViewerCommand::LightUp, r);
+  Item(s.lamp ? "Turn lamp down 15 deg" : "Turn light down 15 deg", nullptr, ViewerCommand::LightDown, r);
+  Item("Lamp nearer", nullptr, ViewerCommand::LampNearer, r, s.lamp);
+  Item("Lamp farther", nullptr, ViewerCommand::LampFarther, r, s.lamp);
   ImGui::Separator();
   Item("Scene's light", nullptr, ViewerCommand::LightReset, r);
   ImGui::EndMenu();

@@ -13,6 +13,7 @@ struct ViewerUiState {
   bool can_restart = false;
   bool animating = false;
   bool rotating = false;
+  bool lamp = false;  // the frame's light is central: the Light menu moves the lamp
 };
 
 // The drawing area in window coordinates (as ImGui counts them).

@@ -11,7 +11,7 @@ enum class ViewerCommand {
   TopView, FrontView, RightSideView,
   ZoomIn, ZoomOut,
   MoveLeft, MoveRight, MoveUp, MoveDown,  // arrow keys: move the 2D image, turn the 3D camera by 5°
-  LightLeft, LightRight, LightUp, LightDown, LightReset,
+  LightLeft, LightRight, LightUp, LightDown, LampNearer, LampFarther, LightReset,
   ToggleAnimation, ToggleRotation, NextFrame, WriteCamera, Help,
 };
 

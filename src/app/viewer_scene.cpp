@@ -1,5 +1,6 @@
 #include "og/app/viewer_scene.h"
 
+#include <algorithm>
 #include <exception>
 
 #include "og/app/settings.h"
@@ -30,7 +31,9 @@ void ViewerScene::DrawWithView() {
   runner_->Draw();
   runner_->SwapFrame(frame_);
   scene_light_ = frame_.light;
-  if (light_) frame_.light = *light_;
+  scene_lamp_ = frame_.light_point;
+  scene_items_ = frame_.items.size();
+  ApplyLight();
   view_ = runner_->SceneView();  // a scene that sets its view in every frame still wins
   has_view_ = true;
   ++revision_;
@@ -40,6 +43,7 @@ bool ViewerScene::Restart() {
   error_.clear();
   has_view_ = false;
   light_.reset();
+  lamp_.reset();
   return Guard([&] {
     runner_->Start();
     DrawWithView();
@@ -50,6 +54,7 @@ bool ViewerScene::Resume(const ViewerScene& old) {
   error_.clear();
   has_view_ = false;
   light_ = old.light_;
+  lamp_ = old.lamp_;
   const int frame = old.Failed() ? 1 : old.FrameNum();
   return Guard([&] {
     runner_->Start();
@@ -91,15 +96,41 @@ bool ViewerScene::SetImageSize(int width, int height) {
   return frame_.uses_size && (frame_.width != width || frame_.height != height);
 }
 
+void ViewerScene::ApplyLight() {
+  frame_.items.erase(frame_.items.begin() + static_cast<std::ptrdiff_t>(scene_items_), frame_.items.end());
+  frame_.light = scene_light_;
+  frame_.light_point = scene_lamp_;
+  if (!frame_.central_light) {
+    if (light_) frame_.light = *light_;
+    return;
+  }
+  if (!lamp_) return;
+  frame_.light_point = *lamp_;
+  // As PointLight sets it: the direction from the target toward the lamp.
+  const V3d toward = *lamp_ - frame_.view.camera.target;
+  if (toward.Length() > 0) frame_.light = toward;
+  // The mark: three axis-parallel arms of a fortieth of the lamp's distance from the target.
+  const Real arm = std::max<Real>(0.025 * toward.Length(), 1e-3);
+  for (const V3d& d : {V3d(arm, 0, 0), V3d(0, arm, 0), V3d(0, 0, arm)})
+    frame_.AddSegment(*lamp_ - d, *lamp_ + d, Style{Orange, static_cast<float>(THICK)});
+}
+
 void ViewerScene::SetLight(const V3d& light) {
   light_ = light;
-  frame_.light = light;
+  ApplyLight();
+  ++revision_;
+}
+
+void ViewerScene::SetLamp(const P3d& lamp) {
+  lamp_ = lamp;
+  ApplyLight();
   ++revision_;
 }
 
 void ViewerScene::ResetLight() {
   light_.reset();
-  frame_.light = scene_light_;
+  lamp_.reset();
+  ApplyLight();
   ++revision_;
 }
 

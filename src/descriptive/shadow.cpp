@@ -57,14 +57,6 @@ std::vector<P3d> ConvexHull(const std::vector<P3d>& points, const V3d& n) {
   return outline;
 }
 
-// The signed solid angle of the triangle a b c seen from the origin (Van Oosterom–Strackee).
-Real SolidAngle(const V3d& a, const V3d& b, const V3d& c) {
-  const Real la = a.Length(), lb = b.Length(), lc = c.Length();
-  const Real numerator = a * (b ^ c);
-  const Real denominator = la * lb * lc + (a * b) * lc + (a * c) * lb + (b * c) * la;
-  return 2 * std::atan2(numerator, denominator);
-}
-
 }  // namespace
 
 Shadow::Shadow(const ShadowLight& light, const Plane& receiver) : light_(light), receiver_(receiver) {

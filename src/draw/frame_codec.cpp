@@ -28,7 +28,7 @@ static_assert(std::is_trivially_copyable_v<P3d> && sizeof(P3d) == 3 * sizeof(Rea
 namespace {
 
 constexpr std::uint32_t kMagic = 0x4f474652;  // "OGFR"
-constexpr std::uint32_t kVersion = 3;
+constexpr std::uint32_t kVersion = 4;  // 4: a patch shape holds a list of patches
 
 [[noreturn]] void Malformed(const std::string& why) { throw Error("malformed frame: " + why); }
 
@@ -168,9 +168,7 @@ void WriteShapeForm(ByteWriter& out, const BoxShape& f) {
   WriteP3d(out, f.max);
 }
 void WriteShapeForm(ByteWriter& out, const RevolutionShape& f) { WriteArray(out, f.meridian); }
-void WriteShapeForm(ByteWriter& out, const BezierPatchShape& f) {
-  for (const P3d& b : f.control) WriteP3d(out, b);
-}
+void WriteShapeForm(ByteWriter& out, const BezierPatchShape& f) { WriteArray(out, f.patches); }
 
 // A mesh's shape: 0 for none, else 1 + the kind, its numbers and the matrix to the world.
 void WriteShape(ByteWriter& out, const std::shared_ptr<const Shape>& shape) {
@@ -216,9 +214,9 @@ std::shared_ptr<const Shape> ReadShape(ByteReader& in) {
       break;
     }
     case 5: {
-      BezierPatchShape patch;
-      for (P3d& b : patch.control) b = ReadP3d(in);
-      shape->form = patch;
+      BezierPatchShape patches;
+      ReadArray(in, patches.patches);
+      shape->form = std::move(patches);
       break;
     }
     default: Malformed("a shape of kind " + std::to_string(kind));

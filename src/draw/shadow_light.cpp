@@ -1,8 +1,10 @@
 #include "og/draw/shadow_light.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "og/core/error.h"
+#include "og/draw/frame.h"
 
 namespace og {
 
@@ -51,6 +53,31 @@ std::optional<P3d> ShadowLight::OnPlane(const P3d& p, const V3d& n, Real d) cons
   const Real s = light_height / denominator;
   if (!(s >= 1 - 1e-9)) return std::nullopt;  // p beyond the plane, or the plane behind the light
   return position + s * (p - position);
+}
+
+Real SolidAngle(const V3d& a, const V3d& b, const V3d& c) {
+  const Real la = a.Length(), lb = b.Length(), lc = c.Length();
+  const Real numerator = a * (b ^ c);
+  const Real denominator = la * lb * lc + (a * b) * lc + (a * c) * lb + (b * c) * la;
+  return 2 * std::atan2(numerator, denominator);
+}
+
+void CheckLampOutside(const Frame& frame, std::span<const Mesh> closed, const std::string& who) {
+  if (!frame.shadows || !frame.central_light) return;
+  // The winding number of the closed surface about the lamp: ±1 inside, 0 outside.
+  const P3d& lamp = frame.light_point;
+  Real total = 0;
+  for (const Mesh& mesh : closed) {
+    const auto& v = mesh.vertices;
+    const auto& i = mesh.indices;
+    for (std::size_t k = 0; k + 2 < i.size(); k += 3) total += SolidAngle(v[i[k]] - lamp, v[i[k + 1]] - lamp, v[i[k + 2]] - lamp);
+  }
+  if (!(std::fabs(total) > 2 * PI)) return;
+  char at[96];
+  std::snprintf(at, sizeof at, "(%.6g, %.6g, %.6g)", lamp.x, lamp.y, lamp.z);
+  throw Error(who + ": the lamp (PointLight at " + at +
+              ") lies inside this closed surface, which casts shadows: its light cannot leave it, so a lamp must "
+              "lie outside every opaque closed object while CastShadows is on");
 }
 
 }  // namespace og

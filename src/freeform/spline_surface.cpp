@@ -20,6 +20,23 @@ Real Binomial(int n, int k) {
 // Within a billionth of the interval: the grid parameters Shade computes for the ends.
 bool AtEnd(Real x, Real end, Real lo, Real hi) { return std::fabs(x - end) <= 1e-12 * (hi - lo); }
 
+// How many spans of the knots t lie in [lo, hi].
+std::size_t SpansIn(const std::vector<Real>& t, Real lo, Real hi) {
+  std::size_t spans = 1;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] > lo && t[i] < hi && (i == 0 || t[i] != t[i - 1])) ++spans;
+  return spans;
+}
+
+// A Bézier curve's points raised to degree 3 (exactly: each new point a convex combination).
+template <int D>
+std::array<HPoint<D>, 4> Cubic(std::vector<HPoint<D>> points) {
+  curves::BezierCore<D> line;
+  line.b = std::move(points);
+  if (line.Degree() < 3) line.ElevateDegree(3 - line.Degree());
+  return {line.b[0], line.b[1], line.b[2], line.b[3]};
+}
+
 }  // namespace
 
 void NetFromArray(int rows, int cols, const P3d points[], const Real weights[], Net& net, NetWeights& w) {
@@ -106,6 +123,33 @@ void SplineSurface<Rational>::CheckIndex(int i, int j, const char* what) const {
   if (i < 0 || i >= core_.Rows() || j < 0 || j >= core_.Cols())
     throw Error(Name() + "::" + what + ": index (" + std::to_string(i) + ", " + std::to_string(j) + ") is not in (0 … " +
                 std::to_string(core_.Rows() - 1) + ", 0 … " + std::to_string(core_.Cols() - 1) + ")");
+}
+
+template <bool Rational>
+std::optional<Shape> SplineSurface<Rational>::NativeShape() const {
+  if constexpr (Rational) {
+    return std::nullopt;  // POV-Ray's bicubic_patch has no weights
+  } else {
+    const int ku = core_.OrderU(), kv = core_.OrderV();
+    if (core_.Empty() || std::min(ku, kv) < 2 || std::max(ku, kv) > 4) return std::nullopt;
+    if (!(u1 >= core_.LoU() && u1 < u2 && u2 <= core_.HiU() && v1 >= core_.LoV() && v1 < v2 && v2 <= core_.HiV()))
+      return std::nullopt;
+    if (SpansIn(core_.KnotsU(), u1, u2) * SpansIn(core_.KnotsV(), v1, v2) > kMaxPatches) return std::nullopt;
+    BezierPatchShape shape;
+    for (const std::vector<H>& net : core_.BezierNets(u1, u2, v1, v2)) {
+      // Every row (along v) cubic, then every column of those (along u).
+      std::vector<std::array<H, 4>> rows;
+      for (int i = 0; i < ku; ++i) rows.push_back(Cubic<kH>({net.begin() + i * kv, net.begin() + (i + 1) * kv}));
+      BezierPatchShape::Patch& patch = shape.patches.emplace_back();
+      for (std::size_t j = 0; j < 4; ++j) {
+        std::vector<H> column;
+        for (const auto& row : rows) column.push_back(row[j]);
+        const std::array<H, 4> cubic = Cubic<kH>(std::move(column));
+        for (std::size_t i = 0; i < 4; ++i) patch[4 * i + j] = FromH(cubic[i], true);
+      }
+    }
+    return Shape{std::move(shape), Mat4::Identity()};
+  }
 }
 
 template <bool Rational>

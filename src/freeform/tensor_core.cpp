@@ -222,6 +222,46 @@ void TensorCore<D>::InsertKnotV(Real v) {
   cache_valid_ = false;
 }
 
+namespace {
+
+// The ends of the spans of knots t in [lo, hi]: lo, the distinct knots in between, hi.
+std::vector<Real> Breaks(const std::vector<Real>& t, Real lo, Real hi) {
+  std::vector<Real> breaks{lo};
+  for (const Real x : t)
+    if (x > breaks.back() && x < hi) breaks.push_back(x);
+  breaks.push_back(hi);
+  return breaks;
+}
+
+// The index r of the span [a, t_{r+1}) that starts at the break a.
+int SpanAt(const std::vector<Real>& t, Real a) {
+  return static_cast<int>(std::upper_bound(t.begin(), t.end(), a) - t.begin()) - 1;
+}
+
+}  // namespace
+
+template <int D>
+std::vector<std::vector<HPoint<D>>> TensorCore<D>::BezierNets(Real u1, Real u2, Real v1, Real v2) const {
+  TensorCore c = *this;
+  const std::vector<Real> bu = Breaks(tu_, u1, u2), bv = Breaks(tv_, v1, v2);
+  const int p = ku_ - 1, q = kv_ - 1;
+  for (const Real u : bu)
+    while (std::count(c.tu_.begin(), c.tu_.end(), u) < p) c.InsertKnotU(u);
+  for (const Real v : bv)
+    while (std::count(c.tv_.begin(), c.tv_.end(), v) < q) c.InsertKnotV(v);
+  // With t_{r−p+1} … t_r = a and t_{r+1} … t_{r+p} = b, the points r − p … r of the span
+  // [a, b] are its Bézier points (The NURBS Book 5.3).
+  std::vector<std::vector<H>> nets;
+  for (std::size_t s = 0; s + 1 < bu.size(); ++s)
+    for (std::size_t t = 0; t + 1 < bv.size(); ++t) {
+      const int r = SpanAt(c.tu_, bu[s]) - p, w = SpanAt(c.tv_, bv[t]) - q;
+      std::vector<H>& net = nets.emplace_back();
+      for (int i = 0; i <= p; ++i)
+        for (int j = 0; j <= q; ++j) net.push_back(c.Point(r + i, w + j));
+    }
+  return nets;
+}
+
 template <int D>
 void TensorCore<D>::BuildCache() const {
   const int p = ku_ - 1, q = kv_ - 1;

@@ -67,7 +67,9 @@ void Box::Shade() const {
   shape.to_world.m[1] = {ex.y, ey.y, ez.y, o.y};
   shape.to_world.m[2] = {ex.z, ey.z, ez.z, o.z};
   mesh.shape = std::make_shared<const Shape>(std::move(shape));
-  CurrentFrame().items.push_back(std::move(mesh));
+  Frame& frame = CurrentFrame();
+  if (color_.a >= 1) CheckLampOutside(frame, {&mesh, 1}, "Box::Shade");
+  frame.items.push_back(std::move(mesh));
 }
 
 void Box::WireFrame(const Color& col, ThinOrThick weight) const {

@@ -14,6 +14,17 @@ namespace og {
 
 namespace {
 
+// Whether the faces close up: every edge is shared by exactly two of them.
+bool IsClosed(const std::vector<O3d::Face>& faces) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+  for (const O3d::Face& face : faces)
+    for (std::size_t k = 0; k < face.size(); ++k) {
+      const std::uint32_t a = face[k], b = face[(k + 1) % face.size()];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  return !uses.empty() && std::all_of(uses.begin(), uses.end(), [](const auto& use) { return use.second == 2; });
+}
+
 Real Determinant(const RotMatrix& m) {
   const V3d c0(m(0, 0), m(1, 0), m(2, 0)), c1(m(0, 1), m(1, 1), m(2, 1)), c2(m(0, 2), m(1, 2), m(2, 2));
   return c0 * (c1 ^ c2);
@@ -147,7 +158,10 @@ void O3d::Shade(ShadeMode mode, Reflection reflection) const {
     }
   }
   if (std::optional<Shape> shape = NativeShape(mode)) mesh.shape = std::make_shared<const Shape>(std::move(*shape));
-  CurrentFrame().items.push_back(std::move(mesh));
+  Frame& frame = CurrentFrame();
+  if (frame.shadows && frame.central_light && color_.a >= 1 && IsClosed(faces_))
+    CheckLampOutside(frame, {&mesh, 1}, "O3d::Shade");
+  frame.items.push_back(std::move(mesh));
 }
 
 void O3d::Contour(const Color& col, ThinOrThick weight, Real offset) const {

@@ -120,7 +120,10 @@ void ParamSurface::Shade(ShadeMode mode, Reflection reflection) {
       shape->to_world = Placement() * shape->to_world;
       mesh.shape = std::make_shared<const Shape>(std::move(*shape));
     }
-  CurrentFrame().items.push_back(std::move(mesh));
+  Frame& frame = CurrentFrame();
+  if (frame.shadows && frame.central_light && color_.a >= 1 && IsClosed())
+    CheckLampOutside(frame, {&mesh, 1}, Name() + "::Shade");
+  frame.items.push_back(std::move(mesh));
 }
 
 void ParamSurface::ULine(const Color& col, Real u, ThinOrThick weight) {

@@ -273,6 +273,8 @@ const DrawCache& Solid::Cache() const {
 void Solid::Shade(ShadeMode mode, Reflection reflection) const {
   if (IsEmpty()) return;
   const DrawCache& cache = Cache();
+  if (std::any_of(colors_.begin(), colors_.end(), [](const Color& c) { return !c.none && c.a >= 1; }))
+    CheckLampOutside(CurrentFrame(), cache.smooth, "Solid::Shade");
   for (std::size_t k = 0; k < cache.parts.size(); ++k) {
     const Color& col = colors_[std::min<std::size_t>(cache.parts[k], colors_.size() - 1)];
     if (col.none) continue;

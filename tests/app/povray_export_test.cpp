@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -15,6 +17,8 @@
 #include "../render/vector_tools.h"
 #include "og/app/output_format.h"
 #include "og/app/scene_registry.h"
+#include "og/freeform/b_spline_surface.h"
+#include "og/freeform/bezier_surface.h"
 #include "og/render/cpu_renderer.h"
 #include "og/render/image.h"
 #include "scene_tools.h"
@@ -120,6 +124,120 @@ std::vector<std::string> Scenes3d() {
 
 INSTANTIATE_TEST_SUITE_P(Gallery3d, PovSilhouette, ::testing::ValuesIn(Scenes3d()),
                          [](const auto& info) { return scene_tools::TestName(info.param); });
+
+// ---- the spline surfaces as POV-Ray's bicubic_patch ----
+
+// The frame with every mesh's shape dropped: what POV-Ray drew before the patches (mesh2).
+Frame AsTriangles(Frame frame) {
+  for (Primitive& item : frame.items)
+    if (auto* m = std::get_if<Mesh>(&item)) m->shape.reset();
+  return frame;
+}
+
+std::size_t PatchCount(const Frame& frame) {
+  std::size_t n = 0;
+  for (const Primitive& item : frame.items)
+    if (const auto* m = std::get_if<Mesh>(&item))
+      if (m->shape)
+        if (const auto* b = std::get_if<BezierPatchShape>(&m->shape->form)) n += b->patches.size();
+  return n;
+}
+
+// Colour differences of two pictures: the mean over all pixels (of 255 a channel) and the share
+// of pixels where a channel differs by more than 24.
+struct Difference {
+  double mean = 0, far = 0;
+};
+Difference Compare(const Image& a, const Image& b) {
+  Difference d;
+  const std::size_t pixels = static_cast<std::size_t>(a.width) * a.height;
+  for (std::size_t i = 0; i < pixels; ++i) {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) {
+      const int delta = std::abs(int(a.rgba[4 * i + c]) - int(b.rgba[4 * i + c]));
+      d.mean += delta / 3.0;
+      worst = std::max(worst, delta);
+    }
+    d.far += worst > 24;
+  }
+  d.mean /= static_cast<double>(pixels);
+  d.far /= static_cast<double>(pixels);
+  return d;
+}
+
+class PovPatches : public ::testing::TestWithParam<std::string> {};
+
+// POV-Ray draws the surface from its exact patches where it drew the mesh's triangles: the same
+// picture, shaded (within what a finer surface changes at the silhouette and in the highlight),
+// and the CPU renderer's triangles agree with both as well.
+TEST_P(PovPatches, ThePatchesPictureIsTheTrianglesPicture) {
+  if (!HasPovray()) GTEST_SKIP() << "povray is not installed (Debian package povray; scripts/install-deps)";
+  SceneRunner runner = scene_tools::Runner(GetParam());
+  runner.Start();
+  Frame frame = runner.DrawFrame(1);
+  std::erase_if(frame.items, [](const Primitive& item) { return std::holds_alternative<Text>(item); });
+  ASSERT_GE(PatchCount(frame), 1u) << GetParam() << " records no bicubic patches";
+  const std::filesystem::path folder = vector_tools::Folder();
+  const std::string patches_png = (folder / (GetParam() + "_patches.png")).string();
+  const std::string triangles_png = (folder / (GetParam() + "_triangles.png")).string();
+  WriteFrame(frame, OutputFormat{"pov-png"}, kWidth, kHeight, patches_png);
+  WriteFrame(AsTriangles(frame), OutputFormat{"pov-png"}, kWidth, kHeight, triangles_png);
+  const Image patches = ReadPng(patches_png), triangles = ReadPng(triangles_png);
+  CpuRenderer cpu;
+  const Image ours = cpu.Render(frame, kWidth, kHeight);
+  if (const char* dir = std::getenv("OG_RENDER_PNG_DIR")) {
+    WritePng(patches, std::string(dir) + "/" + GetParam() + "_povray_patches.png");
+    WritePng(triangles, std::string(dir) + "/" + GetParam() + "_povray_triangles.png");
+    WritePng(ours, std::string(dir) + "/" + GetParam() + "_cpu.png");
+  }
+  const Difference same_renderer = Compare(patches, triangles), cpu_renderer = Compare(patches, ours);
+  std::printf("%s: %zu patches; povray patches vs triangles mean %.2f, %.2f%% of pixels beyond 24; vs the CPU "
+              "renderer mean %.2f, %.2f%%\n",
+              GetParam().c_str(), PatchCount(frame), same_renderer.mean, 100 * same_renderer.far, cpu_renderer.mean,
+              100 * cpu_renderer.far);
+  EXPECT_LT(same_renderer.mean, 1.0) << GetParam();
+  EXPECT_LT(same_renderer.far, 0.01) << GetParam();
+  EXPECT_LT(cpu_renderer.mean, 4.0) << GetParam();
+  EXPECT_LT(cpu_renderer.far, 0.05) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(SplineSurfaces, PovPatches, ::testing::Values("bezier_surface", "nubs_surf"),
+                         [](const auto& info) { return scene_tools::TestName(info.param); });
+
+// The numbers in the bicubic_patch are the surface's control points (to the 7 digits written),
+// in POV-Ray's axes; for a B-spline surface those of its Bézier patches, which evaluate to it.
+TEST(PovPatches, TheWrittenControlPointsAreTheNet) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<Real> x(-5, 5);
+  freeform::Net net(4);
+  for (auto& row : net)
+    for (int j = 0; j < 4; ++j) row.emplace_back(x(rng), x(rng), x(rng));
+  BezierSurface patch;
+  patch.Def(Yellow, 12, 12, net);
+  Frame frame;
+  frame.view.kind = View::ThreeD;
+  frame.view.camera.eye = P3d(20, 10, 10);
+  {
+    ScopedFrame scope(frame);
+    patch.Shade(SMOOTH);
+  }
+  const std::string pov = (vector_tools::Folder() / "bezier_net.pov").string();
+  WriteFrame(frame, OutputFormat{"pov"}, kWidth, kHeight, pov);
+  std::ifstream in(pov);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::size_t at = text.find("bicubic_patch{type 1 flatness 0.001 u_steps 4 v_steps 4");
+  ASSERT_NE(at, std::string::npos) << text;
+  const std::string body = text.substr(at, text.find(" texture{", at) - at);
+  const std::regex point("<([-0-9.e+]+),([-0-9.e+]+),([-0-9.e+]+)>");
+  std::vector<P3d> written;
+  for (auto m = std::sregex_iterator(body.begin(), body.end(), point); m != std::sregex_iterator(); ++m)
+    written.emplace_back(std::stod((*m)[1]), std::stod((*m)[3]), std::stod((*m)[2]));  // POV-Ray's <x, z, y>
+  ASSERT_EQ(written.size(), 16u) << body;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      EXPECT_LE(written[static_cast<std::size_t>(4 * i + j)].Distance(net[i][j]), 1e-6 * 5) << i << ", " << j << "\n"
+                                                                                             << body;
+}
 
 }  // namespace
 }  // namespace og

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "og/core/error.h"
+#include "og/draw/frame.h"
 #include "og/geo3d/box.h"
 #include "og/geo3d/polyhedron.h"
 #include "og/geo3d/surf_of_revol.h"
@@ -153,6 +154,61 @@ TEST(Shadow, BadLightsAreRefusedInOneLine) {
   EXPECT_NE(behind.find("does not lie between the light and the receiving plane"), std::string::npos) << behind;
   for (const std::string& message : {parallel, on_plane, inside, sphere, behind})
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
+// A frame that casts shadows from a lamp at `lamp`, current while the test shades into it.
+Frame LampFrame(const P3d& lamp) {
+  Frame frame;
+  frame.view.kind = View::ThreeD;
+  frame.shadows = true;
+  frame.central_light = true;
+  frame.light_point = lamp;
+  return frame;
+}
+
+TEST(Shadow, ALampInsideAClosedShadowCasterIsRefusedInOneLine) {
+  Box box;
+  box.Def(Red, P3d(-1, -1, -1), P3d(1, 1, 1));
+  Polyhedron cube;
+  cube.Def(Green, box);
+  Sphere ball;
+  ball.Def(Blue, P3d(5, 0, 0), 2, 20);
+  Frame frame = LampFrame(P3d(0.25, -0.5, 0.5));
+  {
+    ScopedFrame scope(frame);
+    const std::string in_box = ErrorOf([&] { box.Shade(); });
+    EXPECT_NE(in_box.find("Box::Shade: the lamp (PointLight at (0.25, -0.5, 0.5)) lies inside this closed surface"),
+              std::string::npos) << in_box;
+    const std::string in_cube = ErrorOf([&] { cube.Shade(); });
+    EXPECT_NE(in_cube.find("O3d::Shade: the lamp"), std::string::npos) << in_cube;
+    EXPECT_EQ(frame.items.size(), 0u);  // refused, not recorded
+    for (const std::string& message : {in_box, in_cube}) {
+      EXPECT_NE(message.find("CastShadows"), std::string::npos) << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+    ball.Shade();  // the lamp is outside the ball
+    EXPECT_EQ(frame.items.size(), 1u);
+  }
+  frame = LampFrame(P3d(5.5, 0.5, -1));
+  {
+    ScopedFrame scope(frame);
+    const std::string in_ball = ErrorOf([&] { ball.Shade(); });
+    EXPECT_NE(in_ball.find("Sphere::Shade: the lamp (PointLight at (5.5, 0.5, -1)) lies inside"), std::string::npos)
+        << in_ball;
+    box.Shade();
+    cube.Shade();
+    EXPECT_EQ(frame.items.size(), 2u);
+  }
+  // Without shadows, under parallel light, and for translucent or open surfaces the lamp may be anywhere.
+  for (int variant = 0; variant < 4; ++variant) {
+    frame = LampFrame(P3d(5, 0, 0));
+    if (variant == 0) frame.shadows = false;
+    if (variant == 1) frame.central_light = false;
+    ball.SetColor(variant == 2 ? Color(0, 0, 1, 0.5f) : Blue);
+    if (variant == 3) ball.Def(Blue, P3d(5, 0, 0), 2, 20), ball.v2 = PI;  // half a sphere: open
+    ScopedFrame scope(frame);
+    EXPECT_EQ(ErrorOf([&] { ball.Shade(); }), "no error") << "variant " << variant;
+  }
 }
 
 }  // namespace

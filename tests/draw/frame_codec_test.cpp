@@ -62,7 +62,9 @@ Frame Sample() {
   m.style = s;
   auto patch = std::make_shared<Shape>();
   BezierPatchShape control;
-  for (int k = 0; k < 16; ++k) control.control[k] = P3d(k % 4, k / 4, 0.125 * k);
+  control.patches.resize(2);
+  for (int k = 0; k < 16; ++k) control.patches[0][k] = P3d(k % 4, k / 4, 0.125 * k);
+  for (int k = 0; k < 16; ++k) control.patches[1][k] = P3d(3 + k % 4, k / 4, -0.25 * k);
   patch->form = control;
   patch->to_world = Mat4::Translation(V3d(1, 2, 3));
   m.shape = patch;
@@ -131,8 +133,8 @@ TEST(FrameCodec, EveryItemComesBackAsItWent) {
   EXPECT_EQ(Item<Mesh>(b, 4).colors, Item<Mesh>(a, 4).colors);
   EXPECT_TRUE(Item<Mesh>(b, 4).reflecting);
   ASSERT_TRUE(Item<Mesh>(b, 4).shape);
-  EXPECT_EQ(std::get<BezierPatchShape>(Item<Mesh>(b, 4).shape->form).control,
-            std::get<BezierPatchShape>(Item<Mesh>(a, 4).shape->form).control);
+  EXPECT_EQ(std::get<BezierPatchShape>(Item<Mesh>(b, 4).shape->form).patches,
+            std::get<BezierPatchShape>(Item<Mesh>(a, 4).shape->form).patches);
   EXPECT_EQ(Item<Mesh>(b, 4).shape->to_world.m, Item<Mesh>(a, 4).shape->to_world.m);
   EXPECT_TRUE(Item<Polyline>(b, 5).style.color.none);
   const PixelImage& image = Item<PixelImage>(b, 6);

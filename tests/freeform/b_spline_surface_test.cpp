@@ -344,5 +344,71 @@ TEST(NURBS_Surf, ALoftPassesThroughItsSectionsOfDifferentKnots) {
   }
 }
 
+std::vector<Real> KnotsU(const NUBS_Surf& s) {
+  std::vector<Real> t;
+  for (int i = 0; i < s.GetKnotNumU(); ++i) t.push_back(s.GetKnotU(i));
+  return t;
+}
+std::vector<Real> KnotsV(const NUBS_Surf& s) {
+  std::vector<Real> t;
+  for (int j = 0; j < s.GetKnotNumV(); ++j) t.push_back(s.GetKnotV(j));
+  return t;
+}
+
+// The patches of a NUBS_Surf of degrees ≤ 3 (POV-Ray's bicubic_patch): one for each pair of knot
+// spans of the shaded range, u-span by u-span, each evaluating to the surface over its spans.
+void ExpectPatchesAreTheSurface(NUBS_Surf& s, Real scale, std::mt19937_64& rng, const std::string& what) {
+  std::uniform_real_distribution<Real> unit(0, 1);
+  const std::optional<Shape> shape = s.NativeShape();
+  ASSERT_TRUE(shape) << what;
+  const auto& patches = std::get<BezierPatchShape>(shape->form).patches;
+  const auto eu = test::SpanEnds(KnotsU(s), s.u1, s.u2), ev = test::SpanEnds(KnotsV(s), s.v1, s.v2);
+  ASSERT_EQ(patches.size(), (eu.size() - 1) * (ev.size() - 1)) << what;
+  for (std::size_t k = 0; k < patches.size(); ++k) {
+    const std::size_t a = k / (ev.size() - 1), b = k % (ev.size() - 1);
+    for (int n = 0; n < 6; ++n) {
+      const Real x = n == 0 ? 0 : unit(rng), y = n == 0 ? 1 : unit(rng);
+      const P3d expected = s.SurfacePoint(eu[a] + x * (eu[a + 1] - eu[a]), ev[b] + y * (ev[b + 1] - ev[b]));
+      EXPECT_LE(test::BicubicPoint(patches[k], x, y).Distance(expected), 1e-12 * scale)
+          << what << ", patch " << k << " at (" << x << ", " << y << ")";
+    }
+  }
+}
+
+TEST(NUBS_Surf, SplitsExactlyIntoBicubicPatchesAtItsKnots) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<Real> unit(0, 1);
+  int checked = 0;
+  for (int trial = 0; trial < 64; ++trial) {
+    const auto r = MakeRandom(rng, trial);
+    NUBS_Surf s;
+    s.Def(Yellow, 10, 10, r.tu, r.tv, r.net);
+    if (trial % 3 == 2) {  // a part of the domain shaded: the patches end where it does
+      const Real du = s.u2 - s.u1, dv = s.v2 - s.v1;
+      s.u1 += 0.3 * unit(rng) * du;
+      s.v2 -= 0.3 * unit(rng) * dv;
+    }
+    if (s.GetOrderU() > 4 || s.GetOrderV() > 4) {
+      EXPECT_FALSE(s.NativeShape()) << "trial " << trial;  // degree 4: triangles
+      continue;
+    }
+    ExpectPatchesAreTheSurface(s, test::NetScale(r.net), rng, "trial " + std::to_string(trial));
+    ++checked;
+  }
+  EXPECT_GE(checked, 30);
+  // Closed definitions (periodic knots, the ends of the domain single knots) split the same way.
+  for (int trial = 0; trial < 6; ++trial) {
+    const auto net = test::RandomNet(rng, 6 + trial, 5 + trial);
+    NUBS_Surf s;
+    s.Def(Yellow, 10, 10, net, trial % 3, 1 + trial % 2, trial % 2 == 0, true);
+    ExpectPatchesAreTheSurface(s, test::NetScale(net), rng, "closed trial " + std::to_string(trial));
+  }
+  // Rational surfaces have no bicubic_patch.
+  const auto r = MakeRandom(rng, 0);
+  NURBS_Surf rational;
+  rational.Def(Yellow, 10, 10, r.tu, r.tv, r.net, r.w);
+  EXPECT_FALSE(rational.NativeShape());
+}
+
 }  // namespace
 }  // namespace og

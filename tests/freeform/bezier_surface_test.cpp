@@ -5,6 +5,7 @@
 #include "../curves/test_helpers.h"
 #include "og/core/error.h"
 #include "og/draw/frame.h"
+#include "og/geo3d/str_l3d.h"
 #include "og/freeform/bezier_surface.h"
 #include "surface_test_helpers.h"
 
@@ -248,6 +249,59 @@ TEST(BezierSurface, ControlPointsAreReadAndWrittenAndTheNetIsDrawn) {
   }
   EXPECT_EQ(polylines, 3 + 4);
   EXPECT_EQ(meshes, 1);
+}
+
+// Shaded smoothly, a patch of degrees ≤ 3 records itself as POV-Ray's bicubic_patch: its own net
+// (lower degrees raised exactly), placed as the mesh is; other kinds stay triangles.
+TEST(BezierSurface, ShadeRecordsTheBicubicPatchPlacedAsTheMesh) {
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 12; ++trial) {
+    const int m = 1 + trial % 3, n = 1 + (trial / 3) % 3;  // degrees 1 … 3, then (3, 3) again
+    const auto net = test::RandomNet(rng, m + 1, n + 1);
+    BezierSurface s;
+    s.Def(Yellow, 9, 7, net);
+    s.Rotate(StrL3d(P3d(1, 2, 3), V3d(1, -1, 2)), 35 * trial);
+    s.Translate(3, -1, 2);
+    Frame frame;
+    frame.view.kind = View::ThreeD;
+    ScopedFrame scope(frame);
+    s.Shade(SMOOTH);
+    const Mesh& mesh = std::get<Mesh>(frame.items.at(0));
+    ASSERT_TRUE(mesh.shape) << "trial " << trial;
+    const auto& patches = std::get<BezierPatchShape>(mesh.shape->form).patches;
+    ASSERT_EQ(patches.size(), 1u);
+    const BezierPatchShape::Patch& b = patches[0];
+    if (m == 3 && n == 3)
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) EXPECT_EQ(b[static_cast<std::size_t>(4 * i + j)], net[i][j]) << i << ", " << j;
+    for (const auto [i, j] : {std::pair{0, 0}, std::pair{3, 0}, std::pair{0, 3}, std::pair{3, 3}})  // the corners stay
+      EXPECT_EQ(b[static_cast<std::size_t>(4 * i + j)], net[i / 3 * m][j / 3 * n]);
+    // Every vertex of the mesh is the patch's point at its grid parameters, moved by to_world.
+    const Real tolerance = 1e-12 * (test::NetScale(net) + 10);
+    for (int i = 0; i < 9; ++i)
+      for (int j = 0; j < 7; ++j) {
+        const P3d own = test::BicubicPoint(b, i / 8.0, j / 6.0);
+        const auto w = mesh.shape->to_world.Apply(own);
+        const P3d placed(w.x, w.y, w.z);
+        EXPECT_LE(placed.Distance(mesh.vertices[static_cast<std::size_t>(7 * i + j)]), tolerance)
+            << "trial " << trial << " at grid point (" << i << ", " << j << ")";
+      }
+  }
+  // Flat shading shows facets on purpose; weights and degree 4 have no bicubic_patch.
+  const auto net = test::RandomNet(rng, 4, 5);
+  BezierSurface quartic;
+  quartic.Def(Yellow, 5, 5, net);
+  RatBezierSurface rational;
+  rational.Def(Yellow, 5, 5, test::RandomNet(rng, 4, 4), test::RandomWeights(rng, 4, 4));
+  EXPECT_FALSE(quartic.NativeShape());
+  EXPECT_FALSE(rational.NativeShape());
+  Frame frame;
+  frame.view.kind = View::ThreeD;
+  ScopedFrame scope(frame);
+  BezierSurface cubic;
+  cubic.Def(Yellow, 5, 5, test::RandomNet(rng, 4, 4));
+  cubic.Shade(FLAT);
+  EXPECT_FALSE(std::get<Mesh>(frame.items.at(0)).shape);
 }
 
 }  // namespace

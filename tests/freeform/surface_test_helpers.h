@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "og/core/ridders.h"
+#include "og/draw/shape.h"
 #include "og/freeform/spline_surface.h"
 #include "../curves/random_knots.h"
 
@@ -57,6 +58,27 @@ inline void NumericalSecond(ParamSurface& s, Real u, Real v, V3d& suu, V3d& suv,
   suu = RiddersLimit<V3d>([&](Real d) { return (first(u + d, v, true) - first(u - d, v, true)) / (2 * d); }, h);
   suv = RiddersLimit<V3d>([&](Real d) { return (first(u + d, v, false) - first(u - d, v, false)) / (2 * d); }, h);
   svv = RiddersLimit<V3d>([&](Real d) { return (first(u, v + d, false) - first(u, v - d, false)) / (2 * d); }, h);
+}
+
+// The point of a bicubic patch (a POV-Ray bicubic_patch) at (s, t) in [0, 1]²: the Bernstein sum.
+inline P3d BicubicPoint(const BezierPatchShape::Patch& b, Real s, Real t) {
+  const auto bernstein = [](int i, Real x) {
+    const Real c[4] = {1, 3, 3, 1};
+    return c[i] * std::pow(x, i) * std::pow(1 - x, 3 - i);
+  };
+  V3d sum(0, 0, 0);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) sum += bernstein(i, s) * bernstein(j, t) * b[static_cast<std::size_t>(4 * i + j)].ToVector();
+  return P3d(sum);
+}
+
+// The ends of the spans of the knots t in [lo, hi]: the parameters where the patches meet.
+inline std::vector<Real> SpanEnds(const std::vector<Real>& t, Real lo, Real hi) {
+  std::vector<Real> ends{lo};
+  for (const Real x : t)
+    if (x > ends.back() && x < hi) ends.push_back(x);
+  ends.push_back(hi);
+  return ends;
 }
 
 }  // namespace og::test

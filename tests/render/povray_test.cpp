@@ -134,6 +134,39 @@ TEST(PovScene, NativeShapesMeshesDeclaredOnceAndFinishes) {
   EXPECT_EQ(stats.meshes, 4u);
 }
 
+// A spline surface's patches: one is a bicubic_patch, several a union taking the mesh's matrix
+// and texture once; the control points in POV-Ray's axes (y and z swapped).
+TEST(PovScene, BezierPatchesAreBicubicPatchesInOneUnion) {
+  Frame frame = Frame3d();
+  BezierPatchShape two;
+  two.patches.resize(2);
+  for (std::size_t k = 0; k < 16; ++k) {
+    two.patches[0][k] = P3d(static_cast<Real>(k / 4), static_cast<Real>(k % 4), 0.5 * static_cast<Real>(k));
+    two.patches[1][k] = two.patches[0][k] + V3d(3, 0, 0);
+  }
+  Mesh surface = TorusMesh(8, 8);
+  surface.shape = std::make_shared<const Shape>(Shape{two, Mat4::Translation(V3d(0, 0, 1))});
+  frame.Add(surface);
+  Mesh single = TorusMesh(8, 8);
+  single.style.color = Blue;
+  BezierPatchShape one;
+  one.patches = {two.patches[1]};
+  single.shape = std::make_shared<const Shape>(Shape{one, Mat4::Identity()});
+  frame.Add(single);
+  povray::PovStats stats;
+  const std::string pov = Scene(frame, &stats);
+  EXPECT_EQ(stats.native_objects, 2u);
+  EXPECT_EQ(Count(pov, "bicubic_patch{type 1 flatness 0.001 u_steps 4 v_steps 4,"), 3u);
+  EXPECT_NE(pov.find("union{bicubic_patch{type 1 flatness 0.001 u_steps 4 v_steps 4,<0,0,0>,<0,0.5,1>,<0,1,2>,<0,1.5,3>,"
+                     "<1,2,0>"),
+            std::string::npos)
+      << pov;
+  EXPECT_NE(pov.find(",<6,7.5,3>}\n matrix<1,0,0,0,1,0,0,0,1,0,1,0> texture{pigment{rgb<"), std::string::npos) << pov;
+  EXPECT_NE(pov.find("\nbicubic_patch{type 1 flatness 0.001 u_steps 4 v_steps 4,<3,0,0>,"), std::string::npos) << pov;
+  EXPECT_EQ(Count(pov, "union{bicubic_patch"), 1u);
+  EXPECT_EQ(Count(pov, "OgMesh"), 0u);  // no triangles for either
+}
+
 TEST(PovScene, LinesAreConesOfTheDrawnWidthWithSpheresAtTheJoints) {
   Frame frame = Frame3d();
   frame.view.camera.ortho = true;

@@ -271,5 +271,23 @@ TEST(Solid, BadInputGivesOneLineNamingTheSolid) {
   EXPECT_FALSE(e.empty());
 }
 
+// A lamp inside a solid that casts shadows would leave everything else in its shadow.
+TEST(Solid, ALampInsideTheSolidIsRefusedWhileItCastsShadows) {
+  const Solid block = BoxSolid(P3d(0, 0, 0), P3d(2, 3, 4), Red) - Cube(P3d(1, 1, 3), 2);  // not convex
+  Frame frame;
+  frame.view.kind = View::ThreeD;
+  frame.shadows = true;
+  frame.central_light = true;
+  frame.light_point = P3d(0.5, 2, 1);
+  ScopedFrame scope(frame);
+  const std::string inside = ErrorOf([&] { block.Shade(); });
+  EXPECT_EQ(inside.rfind("Solid::Shade: the lamp (PointLight at (0.5, 2, 1)) lies inside this closed surface", 0), 0u)
+      << inside;
+  EXPECT_EQ(inside.find('\n'), std::string::npos);
+  frame.light_point = P3d(1.5, 1.5, 3.5);  // in the notch: outside
+  EXPECT_EQ(ErrorOf([&] { block.Shade(); }), "");
+  EXPECT_FALSE(frame.items.empty());
+}
+
 }  // namespace
 }  // namespace og

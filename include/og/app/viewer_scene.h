@@ -36,8 +36,11 @@ class ViewerScene {
   // The size of the picture the frames are drawn for (the canvas's pixels). True when the last
   // frame depends on the size (Frame::uses_size) and was drawn for another: Redraw it.
   bool SetImageSize(int width, int height);
-  // The light direction the user turned, put on every frame until the next Restart.
+  // The light the user moved, put on every frame until the next Restart: the direction of a
+  // parallel light, or where the lamp is in frames with a central light (marked there by a small
+  // orange star of lines, which cast no shadows). ResetLight gives the scene's own back.
   void SetLight(const V3d& light);
+  void SetLamp(const P3d& lamp);
   void ResetLight();
 
   const Frame& LastFrame() const { return frame_; }   // the last frame drawn without an error
@@ -52,13 +55,17 @@ class ViewerScene {
   template <class F>
   bool Guard(F&& f);
   void DrawWithView();
+  void ApplyLight();  // the user's light on the scene's frame
 
   std::unique_ptr<SceneHost> runner_;
   Frame frame_;
   View view_;
   bool has_view_ = false;  // false until the scene's Projection::Def has set the view
   std::optional<V3d> light_;
+  std::optional<P3d> lamp_;
   V3d scene_light_;        // the light the scene's last frame came with
+  P3d scene_lamp_;
+  std::size_t scene_items_ = 0;  // the scene's items in frame_; the lamp's mark follows them
   int pending_key_ = 0;
   long revision_ = 0;
   std::string error_;

@@ -3,6 +3,8 @@
 /// through the point meets the plane (a parallel or a central projection onto the receiver).
 #pragma once
 #include <optional>
+#include <span>
+#include <string>
 
 #include "og/core/p3d.h"
 #include "og/core/v3d.h"
@@ -26,5 +28,18 @@ struct ShadowLight {
   // light and the plane (its shadow falls elsewhere: behind the light, or p is under the plane).
   std::optional<P3d> OnPlane(const P3d& p, const V3d& n, Real d) const;
 };
+
+class Frame;
+struct Mesh;
+
+// The signed solid angle of the triangle a b c seen from the origin (Van Oosterom–Strackee).
+Real SolidAngle(const V3d& a, const V3d& b, const V3d& c);
+
+// A lamp inside a closed surface that casts shadows lights only its inside: everything else
+// would lie in that surface's shadow. og::Error "<who>: the lamp … lies inside …" when the frame
+// casts shadows from a central light that the triangles of `closed` wind around (the meshes
+// together one closed surface, as their recorder knows: a solid's parts of different colours).
+// The callers pass opaque surfaces only (translucent ones cast no shadows).
+void CheckLampOutside(const Frame& frame, std::span<const Mesh> closed, const std::string& who);
 
 }  // namespace og

@@ -1,5 +1,5 @@
 /// Shape: what a mesh of the frame approximates, where the object that recorded it knows — a
-/// sphere, a cone or cylinder, a torus, a box, a surface of revolution, a bicubic Bézier patch —
+/// sphere, a cone or cylinder, a torus, a box, a surface of revolution, bicubic Bézier patches —
 /// so that a backend with native objects (POV-Ray) can draw the object itself. The mesh stays what
 /// every other backend draws. A shape is given in its own coordinates and placed in the world by an
 /// affine map (which may stretch it: a sphere under a scaling matrix is an ellipsoid).
@@ -43,9 +43,11 @@ struct RevolutionShape {
   std::vector<P2d> meridian;
 };
 
-/// A bicubic Bézier patch: control[4 · i + j] is b_ij, i along u.
+/// Bicubic Bézier patches, together one surface (a spline surface split at its knots):
+/// patches[k][4 · i + j] is b_ij of patch k, i along u.
 struct BezierPatchShape {
-  std::array<P3d, 16> control;
+  using Patch = std::array<P3d, 16>;
+  std::vector<Patch> patches;
 };
 
 struct Shape {

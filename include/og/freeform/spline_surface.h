@@ -38,6 +38,14 @@ class SplineSurface : public ParamSurface {
   // closed in u (or v) gives bit-equal first and last rows (columns) when the grid spans its domain.
   void GridPoints(std::span<const Real> us, std::span<const Real> vs, P3d* points, V3d* normals) override;
 
+  // The shaded range [u1, u2] × [v1, v2] as bicubic Bézier patches in the surface's own
+  // coordinates, for POV-Ray's bicubic_patch: an integral surface of degrees ≤ 3 in both
+  // directions split at its knots (TensorCore::BezierNets), lower degrees raised exactly to 3.
+  // None for the rational kinds, higher degrees, a range beyond the domain (an enlarged Bézier
+  // patch) or more than kMaxPatches patches: those stay triangles.
+  std::optional<Shape> NativeShape() const override;
+  static constexpr std::size_t kMaxPatches = 4096;
+
   // The control net (in the surface's own coordinates): rows along u, columns along v.
   int GetPointNumU() const { return core_.Rows(); }
   int GetPointNumV() const { return core_.Cols(); }

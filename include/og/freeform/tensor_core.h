@@ -60,6 +60,13 @@ class TensorCore {
   void InsertKnotU(Real u);
   void InsertKnotV(Real v);
 
+  // The surface over [u1, u2] × [v1, v2] (within the domain) as Bézier patches of degrees
+  // (k_u − 1, k_v − 1): on a copy, Boehm's insertion raises the knots in between and both ends to
+  // multiplicity k − 1, after which each span's k_u × k_v control points are its Bézier net
+  // (k_u · k_v points, [i · k_v + j], i along u). The patches come u-span by u-span, the v-spans
+  // within each; exact up to rounding.
+  std::vector<std::vector<H>> BezierNets(Real u1, Real u2, Real v1, Real v2) const;
+
   // Batch evaluation of the grid us × vs: 3 reals a point (divided by the weight when rational)
   // at points[3 (i · vs.size( ) + j)], and, where `normals` is not null, the unit normals
   // S_u × S_v there (zero where they vanish). Every patch is converted once to Taylor

@@ -134,14 +134,21 @@ struct NativeText {
     point(after.x, after.y);
     return s;
   }
+  // One patch is a bicubic_patch; several (a spline surface split at its knots) are the union
+  // of theirs, so that the surface takes its matrix and texture once. The caller closes the brace.
   std::string operator()(const BezierPatchShape& b) const {
-    std::string s = "bicubic_patch{type 1 flatness 0.001 u_steps 4 v_steps 4";
-    for (const P3d& p : b.control) {
-      if (!Finite(p)) return "";
-      s += ',';
-      s += Vec(p.x, p.z, p.y);
+    std::string patches;
+    for (const BezierPatchShape::Patch& patch : b.patches) {
+      std::string s = "bicubic_patch{type 1 flatness 0.001 u_steps 4 v_steps 4";
+      for (const P3d& p : patch) {
+        if (!Finite(p)) return "";
+        s += ',';
+        s += Vec(p.x, p.z, p.y);
+      }
+      if (b.patches.size() == 1) return s;
+      patches += s + "}\n";
     }
-    return s;
+    return patches.empty() ? "" : Cat({"union{", patches});
   }
 };
 
