@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <regex>
+#include <set>
 #include <string>
 
 #include "../../src/render/frontend/shadow_polygons.h"
@@ -155,6 +156,32 @@ TEST(Shadows, ShadowPolygonsAreCutToTheirReceiver) {
       EXPECT_LE(p.x, 0 + 1e-9);
       EXPECT_NEAR(p.z, 0, 1e-12);
     }
+}
+
+// Under a lamp, a flat face takes one shade in the vector files: each triangle lit from its own
+// centroid would give the floor's two triangles two shades and a seam along their diagonal.
+TEST(Shadows, UnderALampAFlatFaceOfTwoTrianglesHasOneShadeInSvg) {
+  Frame frame;
+  frame.view.kind = View::ThreeD;
+  frame.view.camera.eye = {6, -22, 16};
+  frame.view.camera.target = {0, 0, 0};
+  frame.background = PureWhite;
+  frame.central_light = true;
+  frame.light_point = P3d(7, 5, 4);  // near one corner: its two triangles' centroids see it at different angles
+  frame.light = frame.light_point - P3d(0, 0, 0);
+  frame.Add(Quad({{-8, -6, 0}, {8, -6, 0}, {8, 6, 0}, {-8, 6, 0}}, kFloor));
+  for (const bool normals : {true, false}) {  // smooth normals (Poly3d, O3d) and face normals only
+    if (!normals) std::get<Mesh>(frame.items[0]).normals.clear();
+    const auto path = vector_tools::Folder() / "lamp_floor.svg";
+    WriteVector(frame, kWidth, kHeight, VectorFormat::Svg, path.string());
+    const std::string svg = vector_tools::Slurp(path);
+    const std::regex fill("<path [^>]*fill=\"(#[0-9a-f]{6})\"");
+    std::set<std::string> fills;
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), fill); it != std::sregex_iterator(); ++it)
+      fills.insert((*it)[1]);
+    ASSERT_FALSE(fills.empty()) << svg;
+    EXPECT_EQ(fills.size(), 1u) << "normals " << normals << ": " << svg.substr(0, 2000);
+  }
 }
 
 }  // namespace

@@ -1,7 +1,10 @@
 #include "depth_list.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <type_traits>
 #include <variant>
 
@@ -29,6 +32,63 @@ void Reserve(std::vector<T>& v, std::size_t more) {
   if (needed > v.capacity()) v.reserve(std::max(needed, 2 * v.capacity()));
 }
 
+// The normal a triangle is shaded by: the mean of its vertex normals where the mesh has them
+// (flat shading of a smooth mesh), else its face's; zero for a degenerate triangle.
+V3d ShadingNormal(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
+  const P3d &a = mesh.vertices[i0], &b = mesh.vertices[i1], &c = mesh.vertices[i2];
+  const V3d face = (b - a) ^ (c - a);
+  if (!(face.Length() > 0)) return V3d(0, 0, 0);
+  V3d normal = face;
+  if (mesh.normals.size() == mesh.vertices.size()) {
+    const V3d mean = mesh.normals[i0] + mesh.normals[i1] + mesh.normals[i2];
+    if (mean.Length() > 0) normal = mean;
+  }
+  return normal / normal.Length();
+}
+
+// Under a lamp a triangle is lit by the direction from a point of it; were that its own centroid,
+// the triangles of one flat face (a floor of two) would take different shades and show the seam
+// between them. For every triangle, the area-weighted centroid of all the triangles of the mesh
+// in its plane with its shading normal (normals and offsets equal to 2⁻²⁴ of the mesh's size).
+std::vector<P3d> FaceCentroids(const Mesh& mesh) {
+  const std::size_t n = mesh.vertices.size(), triangles = mesh.indices.size() / 3;
+  P3d low(HUGE_VAL, HUGE_VAL, HUGE_VAL), high(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL);
+  for (const P3d& p : mesh.vertices) {
+    low = P3d(std::min(low.x, p.x), std::min(low.y, p.y), std::min(low.z, p.z));
+    high = P3d(std::max(high.x, p.x), std::max(high.y, p.y), std::max(high.z, p.z));
+  }
+  const Real size = std::max<Real>((high - low).Length(), 1e-300);
+  constexpr Real kGrid = 16777216;  // 2^24
+  using Key = std::array<std::int64_t, 4>;
+  struct Sum {
+    V3d moment;
+    Real area = 0;
+  };
+  std::map<Key, Sum> faces;
+  std::vector<const Key*> key_of(triangles, nullptr);
+  std::vector<P3d> centroid(triangles);
+  for (std::size_t t = 0; t < triangles; ++t) {
+    const std::uint32_t i0 = mesh.indices[3 * t], i1 = mesh.indices[3 * t + 1], i2 = mesh.indices[3 * t + 2];
+    if (i0 >= n || i1 >= n || i2 >= n) continue;
+    const P3d &a = mesh.vertices[i0], &b = mesh.vertices[i1], &c = mesh.vertices[i2];
+    centroid[t] = (1.0 / 3) * (a + b + c);
+    const V3d normal = ShadingNormal(mesh, i0, i1, i2);
+    if (!(normal.Length() > 0) || !std::isfinite(centroid[t].x + centroid[t].y + centroid[t].z)) continue;
+    const Key key{std::llround(normal.x * kGrid), std::llround(normal.y * kGrid), std::llround(normal.z * kGrid),
+                  std::llround(normal * centroid[t].ToVector() / size * kGrid)};
+    auto [it, added] = faces.try_emplace(key);
+    const Real area = ((b - a) ^ (c - a)).Length();
+    it->second.moment += area * centroid[t].ToVector();
+    it->second.area += area;
+    key_of[t] = &it->first;
+  }
+  for (std::size_t t = 0; t < triangles; ++t)
+    if (key_of[t]) {
+      const Sum& sum = faces.at(*key_of[t]);
+      centroid[t] = P3d(sum.moment / sum.area);
+    }
+  return centroid;
+}
 
 }  // namespace
 
@@ -170,23 +230,19 @@ void DepthList::AddMesh(const Mesh& mesh) {
   Reserve(loops_, triangles);
   Reserve(paints_, triangles);
   Reserve(points_, 3 * triangles);
+  const std::vector<P3d> lit_at = light_point_ ? FaceCentroids(mesh) : std::vector<P3d>{};
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     const std::uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
-    if (i0 < n && i1 < n && i2 < n) AddTriangle(mesh, i0, i1, i2);
+    if (i0 < n && i1 < n && i2 < n) AddTriangle(mesh, i0, i1, i2, lit_at.empty() ? nullptr : &lit_at[t / 3]);
   }
 }
 
-void DepthList::AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
+void DepthList::AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2,
+                            const P3d* lit_at) {
   const P3d &a = mesh.vertices[i0], &b = mesh.vertices[i1], &c = mesh.vertices[i2];
-  const V3d face = (b - a) ^ (c - a);
-  if (!(face.Length() > 0)) return;  // degenerate: invisible
-  V3d normal = face;
-  if (mesh.normals.size() == mesh.vertices.size()) {
-    // Flat shading of a smooth mesh: the mean of the vertex normals.
-    const V3d mean = mesh.normals[i0] + mesh.normals[i1] + mesh.normals[i2];
-    if (mean.Length() > 0) normal = mean;
-  }
-  normal /= normal.Length();
+  // Flat shading of a smooth mesh: the mean of the vertex normals.
+  const V3d normal = ShadingNormal(mesh, i0, i1, i2);
+  if (!(normal.Length() > 0)) return;  // degenerate: invisible
   const P3d centroid = (1.0 / 3) * (a + b + c);
   const V3d eye = mapper_.TowardEye(centroid);
   Color base = mesh.style.color;
@@ -198,7 +254,8 @@ void DepthList::AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1
     base.b = (ca.b + cb.b + cc.b) / 3;
   }
   V3d light = has_light_ ? light_ : eye;
-  if (light_point_ && (*light_point_ - centroid).Length() > 0) light = (*light_point_ - centroid).Normalized();
+  const P3d& lit = lit_at ? *lit_at : centroid;
+  if (light_point_ && (*light_point_ - lit).Length() > 0) light = (*light_point_ - lit).Normalized();
   const Color color = FlatShade(base, normal, eye, light, mesh.reflecting);
   StartShape({PathPaint::FillNonZero, color, 0, color.a >= 1 ? kSeamPx : 0});
   clip_.assign({ToClip(a, offset_), ToClip(b, offset_), ToClip(c, offset_)});

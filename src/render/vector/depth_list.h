@@ -60,7 +60,8 @@ class DepthList {
   void AddPolygon(const FilledPolygon& polygon);
   void AddArc(const CircleArc& arc);
   void AddMesh(const Mesh& mesh);
-  void AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2);
+  // `lit_at`: where the lamp's direction is taken (the triangle's face's centroid), when there is one.
+  void AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, const P3d* lit_at);
   void AddChain(const std::vector<P3d>& points, bool closed, const Style& style);
   void AddSegment(const P3d& a, const P3d& b, const PathPaint& paint);
 
