@@ -786,5 +786,68 @@ TEST_F(ViewerXvfb, ReloadsTheSceneFileOnSave) {
   EXPECT_EQ(og_->WaitExit(10), 0) << Log();
 }
 
+constexpr int kLightMenuX = 300, kLightRow0 = 40, kLightRowHeight = 19;  // TO MEASURE
+
+// A box on a floor under a lamp at (6, 0, 8), casting its shadow; nothing marks the lamp.
+const char* kLampScene =
+    "#include \"opengeom.h\"\n"
+    "Poly3d Floor;\nBox Block;\n"
+    "void Scene::Init( ) { Floor.Def( Gray, { P3d( -10, -10, 0 ), P3d( 10, -10, 0 ), P3d( 10, 10, 0 ), P3d( -10, 10, 0 ) } );\n"
+    "  Block.Def( Red, P3d( -1.5, -1.5, 0 ), P3d( 1.5, 1.5, 3 ) ); CastShadows( ); PointLight( 6, 0, 8 ); }\n"
+    "void Scene::Draw( ) { Floor.Shade( ); Block.Shade( ); }\nvoid Scene::Animate( ) { }\nvoid Scene::CleanUp( ) { }\n"
+    "void Projection::Def( ) { if ( VeryFirstTime( ) ) DefaultCamera( 25, -20, 18 ); }\n";
+
+// The pixels of the lamp's orange mark (0.95, 0.5, 0.1) in the drawing area.
+int OrangePixels(const Pixels& shot, const Area& a) {
+  int n = 0;
+  for (int y = a.top; y < a.bottom; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const auto p = shot.image.Pixel(x, y);
+      n += std::abs(p[0] - 242) < 24 && std::abs(p[1] - 128) < 24 && std::abs(p[2] - 26) < 24;
+    }
+  return n;
+}
+
+// Under a point light the Light menu moves the lamp: turned about the camera's target and brought
+// nearer, marked where it is, the shadow following it; "Scene's light" puts it back.
+TEST_F(ViewerXvfb, TheLightMenuMovesALampAndMarksIt) {
+  if (!OnPath("import")) GTEST_SKIP() << "needs ImageMagick's import for the screenshots";
+  const fs::path scene = folder_ / "lamp_scene.cpp";
+  std::ofstream(scene) << kLampScene;
+  StartOg(scene.string());
+  window_ = FindWindow();
+  ASSERT_FALSE(window_.empty()) << Log();
+  X("xdotool windowfocus --sync " + window_);
+  ASSERT_TRUE(StatusHas("lamp_scene | Perspective | frame 1 |", 90)) << Log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const Pixels before = Screenshot("lamp_before");
+  const Area area = FindArea(before);
+  EXPECT_EQ(OrangePixels(before, area), 0);
+  // The Light menu's items, as ImGui lays out the bar (the 5th menu) and the menu's rows.
+  const auto choose = [&](int row) {
+    X("xdotool mousemove --window " + window_ + " " + std::to_string(kLightMenuX) + " 9 click 1");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    X("xdotool mousemove --window " + window_ + " " + std::to_string(kLightMenuX + 60) + " " +
+      std::to_string(kLightRow0 + kLightRowHeight * row) + " click 1");
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  };
+  choose(0);  // Turn lamp left 15 deg: (6, 0, 8) about the target (the origin), 15° clockwise seen from above
+  ASSERT_TRUE(StatusHas("lamp at (5.80, -1.55, 8.00)")) << Log();
+  const Pixels turned = Screenshot("lamp_turned");
+  EXPECT_GT(OrangePixels(turned, area), 20) << "the lamp is not marked";
+  EXPECT_GT(ChangedPixels(before, turned, area), 500) << "the shadow did not follow the lamp";
+  choose(4);  // Lamp nearer: four fifths of the distance
+  ASSERT_TRUE(StatusHas("lamp at (4.64, -1.24, 6.40)")) << Log();
+  const Pixels nearer = Screenshot("lamp_nearer");
+  EXPECT_GT(ChangedPixels(turned, nearer, area), 200) << "the shadow did not grow";
+  choose(7);  // Scene's light
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const Pixels back = Screenshot("lamp_back");
+  EXPECT_EQ(OrangePixels(back, area), 0);
+  EXPECT_LT(ChangedPixels(before, back, area), 20) << "not the scene's own lamp again";
+  Key("ctrl+q");
+  EXPECT_EQ(og_->WaitExit(10), 0) << Log();
+}
+
 }  // namespace
 }  // namespace og

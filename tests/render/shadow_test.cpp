@@ -10,6 +10,7 @@
 #include <string>
 
 #include "../../src/render/frontend/shadow_polygons.h"
+#include "../../src/render/frontend/surface_shadows.h"
 #include "og/render/cpu_renderer.h"
 #include "og/render/headless_gl.h"
 #include "og/render/image.h"
@@ -182,6 +183,113 @@ TEST(Shadows, UnderALampAFlatFaceOfTwoTrianglesHasOneShadeInSvg) {
     ASSERT_FALSE(fills.empty()) << svg;
     EXPECT_EQ(fills.size(), 1u) << "normals " << normals << ": " << svg.substr(0, 2000);
   }
+}
+
+// A grid mesh of z = f( x, y ) over [−a, a]², n × n points, with its exact normals.
+template <class F, class G>
+Mesh Graph(int n, Real a, F f, G gradient, const Color& c) {
+  Mesh m;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const Real x = -a + 2 * a * i / (n - 1), y = -a + 2 * a * j / (n - 1);
+      m.vertices.emplace_back(x, y, f(x, y));
+      const P2d g = gradient(x, y);
+      m.normals.push_back(V3d(-g.x, -g.y, 1).Normalized());
+    }
+  for (int i = 0; i + 1 < n; ++i)
+    for (int j = 0; j + 1 < n; ++j) {
+      const auto k = static_cast<std::uint32_t>(i * n + j), up = k + static_cast<std::uint32_t>(n);
+      m.indices.insert(m.indices.end(), {k, up, k + 1, k + 1, up, up + 1});
+    }
+  m.style.color = c;
+  return m;
+}
+
+Real PolygonAreaXY(const std::vector<P3d>& p) {
+  Real twice = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) twice += p[i].x * p[(i + 1) % p.size()].y - p[(i + 1) % p.size()].x * p[i].y;
+  return 0.5 * std::fabs(twice);
+}
+
+// The cube over a shallow bowl in light from straight above: the bowl's triangles are cut along
+// the cube's footprint, [−1, 1]², exactly — its pieces in shade fill it (area 4), those in light
+// lie outside it.
+TEST(SurfaceShadows, TheCubesShadowOnACurvedReceiverIsItsExactFootprint) {
+  Frame frame;
+  frame.view.kind = View::ThreeD;
+  frame.view.camera.eye = {6, -22, 16};
+  frame.view.camera.target = {0, 0, 0};
+  frame.light = V3d(0, 0, 1);
+  frame.shadows = true;
+  frame.Add(Graph(17, 4, [](Real x, Real y) { return 0.02 * (x * x + y * y); },
+                  [](Real x, Real y) { return P2d(0.04 * x, 0.04 * y); }, kFloor));
+  AddCube(frame);
+  const frontend::SurfaceShadowMap shadows = frontend::SurfaceShadows(frame);
+  ASSERT_EQ(shadows.count(0), 1u);
+  EXPECT_EQ(shadows.size(), 1u);  // the cube's faces are planes: ShadowPolygons' receivers
+  Real dark = 0;
+  int lit_pieces = 0;
+  for (const auto& pieces : shadows.at(0))
+    for (const frontend::ShadowPiece& piece : pieces) {
+      if (!piece.lit) dark += PolygonAreaXY(piece.polygon);
+      lit_pieces += piece.lit;
+      for (const P3d& p : piece.polygon) {
+        const Real inside = std::max(std::fabs(p.x), std::fabs(p.y)) - 1;  // < 0 in the footprint
+        if (piece.lit) EXPECT_GE(inside, -1e-9) << "a lit piece in the shadow at " << p.x << ", " << p.y;
+        else EXPECT_LE(inside, 1e-9) << "a piece in shade outside it at " << p.x << ", " << p.y;
+      }
+    }
+  EXPECT_NEAR(dark, 4, 1e-9);
+  EXPECT_GT(lit_pieces, 0);
+}
+
+// A sphere in parallel light: its mesh is cut where the interpolated n · l vanishes — for a
+// sphere's normals, on the plane through the centre perpendicular to the light — and a convex
+// surface casts no shadow on itself.
+TEST(SurfaceShadows, TheAttachedShadowOfASphereEndsOnItsTerminatorPlane) {
+  Frame frame;
+  frame.view.kind = View::ThreeD;
+  frame.view.camera.eye = {10, -30, 12};
+  frame.view.camera.target = {0, 0, 0};
+  const V3d l = V3d(1, 0.5, 0.8).Normalized();
+  frame.light = l;
+  frame.shadows = true;
+  Mesh sphere;
+  const int n = 24;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= 2 * n; ++j) {
+      const Real u = -PI / 2 + PI * i / n, v = 2 * PI * j / (2 * n);
+      const V3d p(std::cos(u) * std::cos(v), std::cos(u) * std::sin(v), std::sin(u));
+      sphere.vertices.push_back(P3d(2 * p));
+      sphere.normals.push_back(p);
+    }
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < 2 * n; ++j) {
+      const auto k = static_cast<std::uint32_t>(i * (2 * n + 1) + j), up = k + static_cast<std::uint32_t>(2 * n + 1);
+      sphere.indices.insert(sphere.indices.end(), {k, k + 1, up, k + 1, up + 1, up});
+    }
+  sphere.style.color = Blue;
+  frame.Add(sphere);
+  const frontend::SurfaceShadowMap shadows = frontend::SurfaceShadows(frame);
+  ASSERT_EQ(shadows.count(0), 1u);
+  const P3d eye = frame.view.camera.eye;
+  int cut = 0;
+  for (const auto& pieces : shadows.at(0)) {
+    bool lit = false, dark = false, seen = !pieces.empty();
+    for (const frontend::ShadowPiece& piece : pieces)
+      for (const P3d& p : piece.polygon) seen = seen && p.ToVector() * (eye - p) > 0.1;  // its outer side
+    if (!seen) continue;  // the back half is lit from inside, as the renderers light the side seen
+    for (const frontend::ShadowPiece& piece : pieces) {
+      (piece.lit ? lit : dark) = true;
+      for (const P3d& p : piece.polygon) {
+        const Real height = p.ToVector() * l;  // n · l times the radius
+        if (piece.lit) EXPECT_GE(height, -1e-9) << "lit beyond the terminator";
+        else EXPECT_LE(height, 1e-9) << "in shade before the terminator";
+      }
+    }
+    cut += lit && dark;
+  }
+  EXPECT_GE(cut, n / 2);  // the terminator crosses the grid's rows on the seen side
 }
 
 }  // namespace

@@ -128,6 +128,8 @@ std::vector<std::vector<P3d>> OutlineOf(const Mesh& receiver, const MeshPlane& p
 
 }  // namespace
 
+bool IsPlaneMesh(const Mesh& mesh) { return PlaneOf(mesh).has_value(); }
+
 Color InTheShade(const Color& base) {
   return {base.r * kAmbient, base.g * kAmbient, base.b * kAmbient, base.a};
 }

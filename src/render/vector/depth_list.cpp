@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "../frontend/arc_tessellation.h"
+#include "../frontend/shadow_polygons.h"
 #include "bsp_order.h"
 #include "flat_shading.h"
 #include "near_clip.h"
@@ -97,15 +98,15 @@ DepthList::DepthList(const PixelMapper& mapper, const V3d& light)
   if (has_light_) light_ = light / light.Length();
 }
 
-void DepthList::Add(const Primitive& item) {
+void DepthList::Add(const Primitive& item, const frontend::SplitTriangles* split) {
   std::visit(
-      [this](const auto& p) {
+      [this, split](const auto& p) {
         using T = std::decay_t<decltype(p)>;
         offset_ = p.style.offset;
         if constexpr (std::is_same_v<T, Polyline>) AddPolyline(p);
         if constexpr (std::is_same_v<T, FilledPolygon>) AddPolygon(p);
         if constexpr (std::is_same_v<T, CircleArc>) AddArc(p);
-        if constexpr (std::is_same_v<T, Mesh>) AddMesh(p);
+        if constexpr (std::is_same_v<T, Mesh>) AddMesh(p, split);
       },
       item);
 }
@@ -221,7 +222,7 @@ void DepthList::AddArc(const CircleArc& arc) {
   FinishShape();
 }
 
-void DepthList::AddMesh(const Mesh& mesh) {
+void DepthList::AddMesh(const Mesh& mesh, const frontend::SplitTriangles* split) {
   if (!Visible(mesh.style.color)) return;
   const std::size_t n = mesh.vertices.size();
   // One shape, loop and paint (its shade) a triangle, three points: grown once, not by doubling.
@@ -233,12 +234,13 @@ void DepthList::AddMesh(const Mesh& mesh) {
   const std::vector<P3d> lit_at = light_point_ ? FaceCentroids(mesh) : std::vector<P3d>{};
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     const std::uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
-    if (i0 < n && i1 < n && i2 < n) AddTriangle(mesh, i0, i1, i2, lit_at.empty() ? nullptr : &lit_at[t / 3]);
+    const std::vector<frontend::ShadowPiece>* pieces = split && t / 3 < split->size() ? &(*split)[t / 3] : nullptr;
+    if (i0 < n && i1 < n && i2 < n) AddTriangle(mesh, i0, i1, i2, lit_at.empty() ? nullptr : &lit_at[t / 3], pieces);
   }
 }
 
 void DepthList::AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2,
-                            const P3d* lit_at) {
+                            const P3d* lit_at, const std::vector<frontend::ShadowPiece>* pieces) {
   const P3d &a = mesh.vertices[i0], &b = mesh.vertices[i1], &c = mesh.vertices[i2];
   // Flat shading of a smooth mesh: the mean of the vertex normals.
   const V3d normal = ShadingNormal(mesh, i0, i1, i2);
@@ -257,6 +259,19 @@ void DepthList::AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1
   const P3d& lit = lit_at ? *lit_at : centroid;
   if (light_point_ && (*light_point_ - lit).Length() > 0) light = (*light_point_ - lit).Normalized();
   const Color color = FlatShade(base, normal, eye, light, mesh.reflecting);
+  if (pieces && !pieces->empty()) {
+    // In shade a surface has its ambient light only, as in the raster renderers.
+    const Color shade = frontend::InTheShade(base);
+    for (const frontend::ShadowPiece& piece : *pieces) {
+      const Color& c = piece.lit ? color : shade;
+      StartShape({PathPaint::FillNonZero, c, 0, c.a >= 1 ? kSeamPx : 0});
+      clip_.clear();
+      for (const P3d& p : piece.polygon) clip_.push_back(ToClip(p, offset_));
+      AddLoop(true);
+      FinishShape();
+    }
+    return;
+  }
   StartShape({PathPaint::FillNonZero, color, 0, color.a >= 1 ? kSeamPx : 0});
   clip_.assign({ToClip(a, offset_), ToClip(b, offset_), ToClip(c, offset_)});
   AddLoop(true);

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "../frontend/surface_shadows.h"
 #include "og/draw/frame.h"
 #include "path_paint.h"
 #include "pixel_mapper.h"
@@ -40,7 +41,8 @@ class DepthList {
   void SetMaxSegmentPixels(Real length) { max_segment_px_ = length; }
 
   // Projects an item and appends its shapes in drawing order. Text is not a shape and is ignored.
-  void Add(const Primitive& item);
+  // A mesh's triangles that `split` (SurfaceShadows) splits become its pieces, lit or in shade.
+  void Add(const Primitive& item, const frontend::SplitTriangles* split = nullptr);
   // Drops the shapes that opaque areas hide wholly (OcclusionCull) and puts the others in visibility
   // order, back to front (BspOrder): exact among filled shapes, which are split where no order is
   // right; coplanar shapes keep their drawing order.
@@ -59,9 +61,11 @@ class DepthList {
   void AddPolyline(const Polyline& line);
   void AddPolygon(const FilledPolygon& polygon);
   void AddArc(const CircleArc& arc);
-  void AddMesh(const Mesh& mesh);
+  void AddMesh(const Mesh& mesh, const frontend::SplitTriangles* split);
   // `lit_at`: where the lamp's direction is taken (the triangle's face's centroid), when there is one.
-  void AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, const P3d* lit_at);
+  // `pieces`: what the triangle is split into by the shadows (none: it is painted whole).
+  void AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, const P3d* lit_at,
+                   const std::vector<frontend::ShadowPiece>* pieces);
   void AddChain(const std::vector<P3d>& points, bool closed, const Style& style);
   void AddSegment(const P3d& a, const P3d& b, const PathPaint& paint);
 

@@ -90,11 +90,14 @@ void FramePainter::Paint3d() {
   // Cast shadows on planes: polygons on their receiver, right after it, so that the order of
   // coplanar shapes paints them over it and the objects in front over them.
   const std::vector<frontend::ShadowPolygon> shadows = frontend::ShadowPolygons(frame_);
+  // On curved receivers: their triangles split into the parts in light and in shade.
+  const frontend::SurfaceShadowMap surface_shadows = frontend::SurfaceShadows(frame_);
   std::size_t next_shadow = 0;
   for (std::size_t i = 0; i < frame_.items.size(); ++i) {
     const Primitive& item = frame_.items[i];
     if (std::holds_alternative<Text>(item) || std::holds_alternative<PixelImage>(item)) continue;
-    (StyleOf(item).zbuffer ? sorted : on_top).Add(item);
+    const auto split = surface_shadows.find(i);
+    (StyleOf(item).zbuffer ? sorted : on_top).Add(item, split == surface_shadows.end() ? nullptr : &split->second);
     for (; next_shadow < shadows.size() && shadows[next_shadow].receiver == i; ++next_shadow)
       sorted.Add(Primitive(shadows[next_shadow].polygon));
   }
