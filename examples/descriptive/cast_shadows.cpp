@@ -1,8 +1,7 @@
 // cast_shadows: solids on a floor cast their shadows — for the first half of the animation in the
 // sun (a parallel light turning about the vertical), then under a lamp (a central light circling
 // above them, marked by a small orange star). The renderers draw the shadows on the floor and on the
-// other solids (a shadow map in the window and the PNG, exact polygons on the floor in SVG, PDF
-// and EPS). On top, two constructions of descriptive geometry: the light ray through the top
+// other solids (a shadow map in the window and the PNG, exact polygons in SVG, PDF and EPS). On top, two constructions of descriptive geometry: the light ray through the top
 // corner of the cube to its shadow on the floor, and the outline of the ball's shadow — an exact
 // conic, an ellipse in the sun (handbook 5.1, descriptive geometry: shadows).
 #include "opengeom.h"

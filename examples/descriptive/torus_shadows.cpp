@@ -3,8 +3,9 @@
 // itself; the black curve on it is the self-shadow boundary, where the light rays touch the
 // surface (normal ⟂ ray), which parts its lit side from the side turned away. The handbook made
 // this picture with POV-Ray; here the renderers cast the shadows (a shadow map in the window and
-// the PNG; in SVG, PDF and EPS the shadow on the floor is an exact polygon, the torus's shadow on
-// itself is left to the raster renderers). The sun turns slowly; C runs on the torus' edge.
+// the PNG; in SVG, PDF and EPS exact polygons: the shadow on the floor, and the torus cut into
+// its lit part, its side turned away and its shadow on itself). The sun turns slowly; C runs on
+// the torus' edge.
 #include "opengeom.h"
 
 P3d A, B, C, M;

@@ -271,11 +271,12 @@ TEST(BezierSurface, ShadeRecordsTheBicubicPatchPlacedAsTheMesh) {
     const auto& patches = std::get<BezierPatchShape>(mesh.shape->form).patches;
     ASSERT_EQ(patches.size(), 1u);
     const BezierPatchShape::Patch& b = patches[0];
-    if (m == 3 && n == 3)
+    if (m == 3 && n == 3) {
       for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) EXPECT_EQ(b[static_cast<std::size_t>(4 * i + j)], net[i][j]) << i << ", " << j;
-    for (const auto [i, j] : {std::pair{0, 0}, std::pair{3, 0}, std::pair{0, 3}, std::pair{3, 3}})  // the corners stay
-      EXPECT_EQ(b[static_cast<std::size_t>(4 * i + j)], net[i / 3 * m][j / 3 * n]);
+    }
+    for (const int i : {0, 3})  // the corners stay
+      for (const int j : {0, 3}) EXPECT_EQ(b[static_cast<std::size_t>(4 * i + j)], net[i / 3 * m][j / 3 * n]);
     // Every vertex of the mesh is the patch's point at its grid parameters, moved by to_world.
     const Real tolerance = 1e-12 * (test::NetScale(net) + 10);
     for (int i = 0; i < 9; ++i)
