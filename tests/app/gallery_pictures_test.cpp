@@ -87,7 +87,6 @@ const std::vector<KnownFailure> kKnownFailures = {
     {"some_objects", Check::Svg, "the rim of the cylinder's top and the tray's lower edge differ between PNG and SVG"},
     {"sweep_frames", Check::Svg, "along the coils' grazing silhouettes the PNG's smooth shading antialiases lighter than the SVG's flat triangles (76 px)"},
     {"three_planes", Check::Svg, "the PNG loses the three THICK intersection segments that the SVG shows"},
-    {"torus_shadows", Check::Svg, "the torus's shadow on itself is drawn by the raster renderers only; the SVG has the shadows on the floor"},
     {"tribar", Check::Svg, "edge-on faces show as light lines along two silhouette edges in the PNG"},
     {"tube_knot", Check::Svg, "along the pipe's silhouette the PNG's smooth shading antialiases lighter than the SVG's flat triangles (79 px)"},
     {"wavefront", Check::Framing, "a wave front reaches 38 px above and below the picture (75 px at 16:9)"},

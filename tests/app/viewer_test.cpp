@@ -224,6 +224,54 @@ TEST(ViewerScene, TheUsersLightStaysOnEveryFrame) {
   EXPECT_EQ(scene.LastFrame().light, scene_light);
 }
 
+// A scene under a lamp at (3, 0, 4): the user's lamp replaces it on every frame, marked by three
+// orange lines through it after the scene's items, until ResetLight.
+struct LampProbe {
+  static void Init() { PointLight(3, 0, 4); CastShadows(); }
+  static void Draw() { CurrentFrame().AddSegment({0, 0, 0}, {1, 1, 0}, Style()); }
+  static void Projection() {
+    if (VeryFirstTime()) DefaultCamera(10, -8, 6);
+  }
+  static SceneInfo Info() {
+    SceneInfo s;
+    s.name = "lamp_probe";
+    s.init = Init;
+    s.draw = Draw;
+    s.projection = Projection;
+    return s;
+  }
+};
+
+TEST(ViewerScene, TheUsersLampStaysOnEveryFrameAndIsMarked) {
+  ViewerScene scene(LampProbe::Info());
+  ASSERT_TRUE(scene.Restart());
+  ASSERT_TRUE(scene.LastFrame().central_light);
+  EXPECT_EQ(scene.LastFrame().light_point, P3d(3, 0, 4));
+  EXPECT_EQ(scene.LastFrame().items.size(), 1u);
+  const auto expect_mark = [&](const P3d& lamp) {
+    const Frame& f = scene.LastFrame();
+    ASSERT_EQ(f.items.size(), 4u);  // the scene's segment, then the mark
+    for (std::size_t k = 1; k < 4; ++k) {
+      const Polyline& arm = std::get<Polyline>(f.items[k]);
+      EXPECT_EQ(arm.style.color, Orange);
+      ASSERT_EQ(arm.points.size(), 2u);
+      EXPECT_LT((0.5 * (arm.points[0] + arm.points[1]) - lamp).Length(), 1e-12);  // centred on the lamp
+    }
+  };
+  scene.SetLamp(P3d(-2, 1, 5));
+  EXPECT_EQ(scene.LastFrame().light_point, P3d(-2, 1, 5));
+  EXPECT_EQ(scene.LastFrame().light, P3d(-2, 1, 5) - scene.LastFrame().view.camera.target);
+  expect_mark(P3d(-2, 1, 5));
+  scene.SetLamp(P3d(0, -3, 6));  // moved again: one mark, at the new place
+  expect_mark(P3d(0, -3, 6));
+  ASSERT_TRUE(scene.Step());
+  EXPECT_EQ(scene.LastFrame().light_point, P3d(0, -3, 6));
+  expect_mark(P3d(0, -3, 6));
+  scene.ResetLight();
+  EXPECT_EQ(scene.LastFrame().light_point, P3d(3, 0, 4));
+  EXPECT_EQ(scene.LastFrame().items.size(), 1u);
+}
+
 TEST(ViewerScene, RunsAGalleryScene) {
   const SceneInfo* info = SceneRegistry::Instance().Find("circumference");
   ASSERT_NE(info, nullptr);
@@ -786,7 +834,6 @@ TEST_F(ViewerXvfb, ReloadsTheSceneFileOnSave) {
   EXPECT_EQ(og_->WaitExit(10), 0) << Log();
 }
 
-constexpr int kLightMenuX = 300, kLightRow0 = 40, kLightRowHeight = 19;  // TO MEASURE
 
 // A box on a floor under a lamp at (6, 0, 8), casting its shadow; nothing marks the lamp.
 const char* kLampScene =
@@ -823,24 +870,23 @@ TEST_F(ViewerXvfb, TheLightMenuMovesALampAndMarksIt) {
   const Pixels before = Screenshot("lamp_before");
   const Area area = FindArea(before);
   EXPECT_EQ(OrangePixels(before, area), 0);
-  // The Light menu's items, as ImGui lays out the bar (the 5th menu) and the menu's rows.
-  const auto choose = [&](int row) {
-    X("xdotool mousemove --window " + window_ + " " + std::to_string(kLightMenuX) + " 9 click 1");
+  // The Light menu (ImGui's layout of the bar: the fifth menu) and the row of an item in it.
+  const auto choose = [&](int y) {
+    X("xdotool mousemove --window " + window_ + " 326 9 click 1");
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    X("xdotool mousemove --window " + window_ + " " + std::to_string(kLightMenuX + 60) + " " +
-      std::to_string(kLightRow0 + kLightRowHeight * row) + " click 1");
+    X("xdotool mousemove --window " + window_ + " 360 " + std::to_string(y) + " click 1");
     std::this_thread::sleep_for(std::chrono::milliseconds(400));
   };
-  choose(0);  // Turn lamp left 15 deg: (6, 0, 8) about the target (the origin), 15° clockwise seen from above
+  choose(36);  // Turn lamp left 15 deg: (6, 0, 8) about the target (the origin), 15° clockwise seen from above
   ASSERT_TRUE(StatusHas("lamp at (5.80, -1.55, 8.00)")) << Log();
   const Pixels turned = Screenshot("lamp_turned");
   EXPECT_GT(OrangePixels(turned, area), 20) << "the lamp is not marked";
   EXPECT_GT(ChangedPixels(before, turned, area), 500) << "the shadow did not follow the lamp";
-  choose(4);  // Lamp nearer: four fifths of the distance
+  choose(112);  // Lamp nearer: four fifths of the distance
   ASSERT_TRUE(StatusHas("lamp at (4.64, -1.24, 6.40)")) << Log();
   const Pixels nearer = Screenshot("lamp_nearer");
   EXPECT_GT(ChangedPixels(turned, nearer, area), 200) << "the shadow did not grow";
-  choose(7);  // Scene's light
+  choose(155);  // Scene's light
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const Pixels back = Screenshot("lamp_back");
   EXPECT_EQ(OrangePixels(back, area), 0);

@@ -221,7 +221,7 @@ TEST(SurfaceShadows, TheCubesShadowOnACurvedReceiverIsItsExactFootprint) {
   frame.view.camera.target = {0, 0, 0};
   frame.light = V3d(0, 0, 1);
   frame.shadows = true;
-  frame.Add(Graph(17, 4, [](Real x, Real y) { return 0.02 * (x * x + y * y); },
+  frame.Add(Graph(16, 4, [](Real x, Real y) { return 0.02 * (x * x + y * y); },  // grid lines off the footprint
                   [](Real x, Real y) { return P2d(0.04 * x, 0.04 * y); }, kFloor));
   AddCube(frame);
   const frontend::SurfaceShadowMap shadows = frontend::SurfaceShadows(frame);
