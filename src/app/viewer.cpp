@@ -250,7 +250,10 @@ void Viewer::Impl::Execute(ViewerCommand command) {
     case C::LightDown: TurnLight(0, -kLightDegrees); break;
     case C::LampNearer: ScaleLampDistance(1 / kLampStep); break;
     case C::LampFarther: ScaleLampDistance(kLampStep); break;
-    case C::LightReset: scene_->ResetLight(); break;
+    case C::LightReset:
+      scene_->ResetLight();
+      message_ = "the scene's light";
+      break;
     case C::ToggleAnimation: ToggleAnimation(false); break;
     case C::ToggleRotation: ToggleAnimation(true); break;
     case C::NextFrame: NextFrame(); break;
