@@ -32,7 +32,8 @@ class DepthList {
  public:
   // `light` points toward the frame's parallel light.
   DepthList(const PixelMapper& mapper, const V3d& light);
-  // A central light: each triangle is shaded for the direction from its centroid to the point.
+  // A central light: each triangle is shaded for the direction to the point from its centroid, or
+  // from the common centroid of the coplanar triangles of its mesh (one shade a flat face).
   void SetLightPoint(const P3d& light_point) { light_point_ = light_point; }
 
   // Cuts segments into pieces at most this long on screen (0: never). The order cuts segments
