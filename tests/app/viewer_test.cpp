@@ -224,6 +224,54 @@ TEST(ViewerScene, TheUsersLightStaysOnEveryFrame) {
   EXPECT_EQ(scene.LastFrame().light, scene_light);
 }
 
+// A scene under a lamp at (3, 0, 4): the user's lamp replaces it on every frame, marked by three
+// orange lines through it after the scene's items, until ResetLight.
+struct LampProbe {
+  static void Init() { PointLight(3, 0, 4); CastShadows(); }
+  static void Draw() { CurrentFrame().AddSegment({0, 0, 0}, {1, 1, 0}, Style()); }
+  static void Projection() {
+    if (VeryFirstTime()) DefaultCamera(10, -8, 6);
+  }
+  static SceneInfo Info() {
+    SceneInfo s;
+    s.name = "lamp_probe";
+    s.init = Init;
+    s.draw = Draw;
+    s.projection = Projection;
+    return s;
+  }
+};
+
+TEST(ViewerScene, TheUsersLampStaysOnEveryFrameAndIsMarked) {
+  ViewerScene scene(LampProbe::Info());
+  ASSERT_TRUE(scene.Restart());
+  ASSERT_TRUE(scene.LastFrame().central_light);
+  EXPECT_EQ(scene.LastFrame().light_point, P3d(3, 0, 4));
+  EXPECT_EQ(scene.LastFrame().items.size(), 1u);
+  const auto expect_mark = [&](const P3d& lamp) {
+    const Frame& f = scene.LastFrame();
+    ASSERT_EQ(f.items.size(), 4u);  // the scene's segment, then the mark
+    for (std::size_t k = 1; k < 4; ++k) {
+      const Polyline& arm = std::get<Polyline>(f.items[k]);
+      EXPECT_EQ(arm.style.color, Orange);
+      ASSERT_EQ(arm.points.size(), 2u);
+      EXPECT_LT((0.5 * (arm.points[0] + arm.points[1]) - lamp).Length(), 1e-12);  // centred on the lamp
+    }
+  };
+  scene.SetLamp(P3d(-2, 1, 5));
+  EXPECT_EQ(scene.LastFrame().light_point, P3d(-2, 1, 5));
+  EXPECT_EQ(scene.LastFrame().light, P3d(-2, 1, 5) - scene.LastFrame().view.camera.target);
+  expect_mark(P3d(-2, 1, 5));
+  scene.SetLamp(P3d(0, -3, 6));  // moved again: one mark, at the new place
+  expect_mark(P3d(0, -3, 6));
+  ASSERT_TRUE(scene.Step());
+  EXPECT_EQ(scene.LastFrame().light_point, P3d(0, -3, 6));
+  expect_mark(P3d(0, -3, 6));
+  scene.ResetLight();
+  EXPECT_EQ(scene.LastFrame().light_point, P3d(3, 0, 4));
+  EXPECT_EQ(scene.LastFrame().items.size(), 1u);
+}
+
 TEST(ViewerScene, RunsAGalleryScene) {
   const SceneInfo* info = SceneRegistry::Instance().Find("circumference");
   ASSERT_NE(info, nullptr);
@@ -849,6 +897,67 @@ TEST_F(ViewerXvfb, ReloadsTheSceneFileOnSave) {
   EXPECT_TRUE(StatusHas("reload_me.cpp is gone: waiting for it to come back")) << Log();
   std::ofstream(scene) << DiscScene(0);
   EXPECT_TRUE(StatusHas("reloaded: ", 60)) << Log();
+  Key("ctrl+q");
+  EXPECT_EQ(og_->WaitExit(10), 0) << Log();
+}
+
+
+// A box on a floor under a lamp at (6, 0, 8), casting its shadow; nothing marks the lamp.
+const char* kLampScene =
+    "#include \"opengeom.h\"\n"
+    "Poly3d Floor;\nBox Block;\n"
+    "void Scene::Init( ) { Floor.Def( Gray, { P3d( -10, -10, 0 ), P3d( 10, -10, 0 ), P3d( 10, 10, 0 ), P3d( -10, 10, 0 ) } );\n"
+    "  Block.Def( Red, P3d( -1.5, -1.5, 0 ), P3d( 1.5, 1.5, 3 ) ); CastShadows( ); PointLight( 6, 0, 8 ); }\n"
+    "void Scene::Draw( ) { Floor.Shade( ); Block.Shade( ); }\nvoid Scene::Animate( ) { }\nvoid Scene::CleanUp( ) { }\n"
+    "void Projection::Def( ) { if ( VeryFirstTime( ) ) DefaultCamera( 25, -20, 18 ); }\n";
+
+// The pixels of the lamp's orange mark (0.95, 0.5, 0.1) in the drawing area.
+int OrangePixels(const Pixels& shot, const Area& a) {
+  int n = 0;
+  for (int y = a.top; y < a.bottom; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const auto p = shot.image.Pixel(x, y);
+      n += std::abs(p[0] - 242) < 24 && std::abs(p[1] - 128) < 24 && std::abs(p[2] - 26) < 24;
+    }
+  return n;
+}
+
+// Under a point light the Light menu moves the lamp: turned about the camera's target and brought
+// nearer, marked where it is, the shadow following it; "Scene's light" puts it back.
+TEST_F(ViewerXvfb, TheLightMenuMovesALampAndMarksIt) {
+  if (!OnPath("import")) GTEST_SKIP() << "needs ImageMagick's import for the screenshots";
+  const fs::path scene = folder_ / "lamp_scene.cpp";
+  std::ofstream(scene) << kLampScene;
+  StartOg(scene.string());
+  window_ = FindWindow();
+  ASSERT_FALSE(window_.empty()) << Log();
+  X("xdotool windowfocus --sync " + window_);
+  ASSERT_TRUE(StatusHas("lamp_scene | Perspective | frame 1 |", 90)) << Log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const Pixels before = Screenshot("lamp_before");
+  const Area area = FindArea(before);
+  EXPECT_EQ(OrangePixels(before, area), 0);
+  // The Light menu (ImGui's layout of the bar: the fifth menu) and the row of an item in it.
+  const auto choose = [&](int y) {
+    X("xdotool mousemove --window " + window_ + " 326 9 click 1");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    X("xdotool mousemove --window " + window_ + " 360 " + std::to_string(y) + " click 1");
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  };
+  choose(36);  // Turn lamp left 15 deg: (6, 0, 8) about the target (the origin), 15° clockwise seen from above
+  ASSERT_TRUE(StatusHas("lamp at (5.80, -1.55, 8.00)")) << Log();
+  const Pixels turned = Screenshot("lamp_turned");
+  EXPECT_GT(OrangePixels(turned, area), 20) << "the lamp is not marked";
+  EXPECT_GT(ChangedPixels(before, turned, area), 500) << "the shadow did not follow the lamp";
+  choose(112);  // Lamp nearer: four fifths of the distance
+  ASSERT_TRUE(StatusHas("lamp at (4.64, -1.24, 6.40)")) << Log();
+  const Pixels nearer = Screenshot("lamp_nearer");
+  EXPECT_GT(ChangedPixels(turned, nearer, area), 200) << "the shadow did not grow";
+  choose(155);  // Scene's light
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const Pixels back = Screenshot("lamp_back");
+  EXPECT_EQ(OrangePixels(back, area), 0);
+  EXPECT_LT(ChangedPixels(before, back, area), 20) << "not the scene's own lamp again";
   Key("ctrl+q");
   EXPECT_EQ(og_->WaitExit(10), 0) << Log();
 }

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "../frontend/surface_shadows.h"
 #include "og/draw/frame.h"
 #include "path_paint.h"
 #include "pixel_mapper.h"
@@ -31,7 +32,8 @@ class DepthList {
  public:
   // `light` points toward the frame's parallel light.
   DepthList(const PixelMapper& mapper, const V3d& light);
-  // A central light: each triangle is shaded for the direction from its centroid to the point.
+  // A central light: each triangle is shaded for the direction to the point from its centroid, or
+  // from the common centroid of the coplanar triangles of its mesh (one shade a flat face).
   void SetLightPoint(const P3d& light_point) { light_point_ = light_point; }
 
   // Cuts segments into pieces at most this long on screen (0: never). The order cuts segments
@@ -40,7 +42,8 @@ class DepthList {
   void SetMaxSegmentPixels(Real length) { max_segment_px_ = length; }
 
   // Projects an item and appends its shapes in drawing order. Text is not a shape and is ignored.
-  void Add(const Primitive& item);
+  // A mesh's triangles that `split` (SurfaceShadows) splits become its pieces, lit or in shade.
+  void Add(const Primitive& item, const frontend::SplitTriangles* split = nullptr);
   // Drops the shapes that opaque areas hide wholly (OcclusionCull) and puts the others in visibility
   // order, back to front (BspOrder): exact among filled shapes, which are split where no order is
   // right; coplanar shapes keep their drawing order.
@@ -59,8 +62,11 @@ class DepthList {
   void AddPolyline(const Polyline& line);
   void AddPolygon(const FilledPolygon& polygon);
   void AddArc(const CircleArc& arc);
-  void AddMesh(const Mesh& mesh);
-  void AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2);
+  void AddMesh(const Mesh& mesh, const frontend::SplitTriangles* split);
+  // `lit_at`: where the lamp's direction is taken (the triangle's face's centroid), when there is one.
+  // `pieces`: what the triangle is split into by the shadows (none: it is painted whole).
+  void AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, const P3d* lit_at,
+                   const std::vector<frontend::ShadowPiece>* pieces);
   void AddChain(const std::vector<P3d>& points, bool closed, const Style& style);
   void AddSegment(const P3d& a, const P3d& b, const PathPaint& paint);
 
