@@ -101,6 +101,20 @@ std::vector<std::string> Unchanged(const std::string& manifest) {
   return files;
 }
 
+// gold links a scene's shared object in about half the time of ld.bfd (bench/README.md); it is
+// used when the system has it (binutils ships it beside ld on Debian), else gcc's default.
+bool HaveGold() {
+  static const bool found = [] {
+    const char* path = std::getenv("PATH");
+    std::istringstream folders(path ? path : "");
+    std::error_code ec;
+    for (std::string folder; std::getline(folders, folder, ':');)
+      if (!folder.empty() && fs::exists(fs::path(folder) / "ld.gold", ec)) return true;
+    return false;
+  }();
+  return found;
+}
+
 // The time the running program was built: a rebuilt og recompiles the scenes, whose code calls
 // into it.
 std::string ProgramStamp() {
@@ -277,6 +291,7 @@ CompiledScene SceneCompiler::Compile(const std::string& scene_file, const std::s
   std::vector<std::string> argv{installation_.compiler};
   for (const std::string& flag : CommonFlags()) argv.push_back(flag);
   argv.push_back("-shared");
+  if (HaveGold()) argv.push_back("-fuse-ld=gold");
   if (!pch.empty()) argv.insert(argv.end(), {"-I", pch});
   argv.insert(argv.end(), {"-I", installation_.include_dir, "-I", fs::path(scene_file).parent_path().string(), "-MD", "-MF",
                            deps.string(), wrapper.string(), "-o", temp.string()});
