@@ -374,7 +374,9 @@ void BSplineSurf<Rational>::DefRevolution(const Color& col, int n1, int n2, cons
                                           const StrL3d& axis, Real angle)
   requires Rational
 {
-  Revolve(col, n1, n2, FromCurve(meridian), axis, angle);
+  if constexpr (Rational) {
+    Revolve(col, n1, n2, FromCurve(meridian), axis, angle);
+  }
 }
 
 template <bool Rational>
@@ -382,7 +384,9 @@ void BSplineSurf<Rational>::DefRevolution(const Color& col, int n1, int n2, cons
                                           const StrL3d& axis, Real angle)
   requires Rational
 {
-  Revolve(col, n1, n2, FromCurve(meridian), axis, angle);
+  if constexpr (Rational) {
+    Revolve(col, n1, n2, FromCurve(meridian), axis, angle);
+  }
 }
 
 template <bool Rational>
@@ -390,90 +394,98 @@ void BSplineSurf<Rational>::Revolve(const Color& col, int n1, int n2, const Sect
                                     Real angle)
   requires Rational
 {
-  const std::string name = this->Name() + "::DefRevolution";
-  if (meridian.points.empty()) throw Error(name + ": the meridian curve is not defined");
-  if (!(angle > 0 && angle <= 360))
-    throw Error(name + ": the angle of revolution must lie in (0°, 360°], got " + std::to_string(angle));
-  constexpr int kH = SplineSurface<Rational>::kH;
-  // Arcs of at most 90°, each a quadratic rational Bézier arc with middle weight cos(θ/2).
-  const int arcs = angle <= 90 + 1e-9 ? 1 : angle <= 180 + 1e-9 ? 2 : angle <= 270 + 1e-9 ? 3 : 4;
-  const Real step = Arc(angle) / arcs, middle = std::cos(step / 2);
-  const bool full = angle == 360;
-  const int rows = 2 * arcs + 1, cols = static_cast<int>(meridian.points.size());
-  std::vector<H> net(static_cast<std::size_t>(rows * cols));
-  const P3d s = axis.GetPoint();
-  const V3d t = axis.GetDir();
-  for (int j = 0; j < cols; ++j) {
-    const H& h = meridian.points[j];
-    const Real w = h[kH - 1];
-    if (!(w > 0)) throw Error(name + ": meridian control point " + std::to_string(j) + " lies at infinity (weight 0)");
-    const P3d p(h[0] / w, h[1] / w, h[2] / w);
-    const P3d o = s + ((p - s) * t) * t;
-    const V3d x = p - o;
-    const Real r = x.Length();
-    const V3d ex = r > 0 ? x / r : V3d(0, 0, 0), ey = t ^ ex;
-    for (int i = 0; i < rows; ++i) {
-      const bool corner = i % 2 == 0;
-      const Real a = corner ? i / 2 * step : (i / 2 + 0.5) * step;
-      const Real radius = corner ? r : r / middle;
-      // Row 0 is the meridian itself; the last row of a full turn is row 0 again, bit for bit.
-      P3d q = i == 0 || (full && i == rows - 1) ? p : o + radius * (std::cos(a) * ex + std::sin(a) * ey);
-      const Real weight = corner ? w : w * middle;
-      net[i * cols + j] = {q.x * weight, q.y * weight, q.z * weight, weight};
+  // Clang 14 instantiates constrained members with the class (a bug); only the rational
+  // surface has a body.
+  if constexpr (Rational) {
+    const std::string name = this->Name() + "::DefRevolution";
+    if (meridian.points.empty()) throw Error(name + ": the meridian curve is not defined");
+    if (!(angle > 0 && angle <= 360))
+      throw Error(name + ": the angle of revolution must lie in (0°, 360°], got " + std::to_string(angle));
+    constexpr int kH = SplineSurface<Rational>::kH;
+    // Arcs of at most 90°, each a quadratic rational Bézier arc with middle weight cos(θ/2).
+    const int arcs = angle <= 90 + 1e-9 ? 1 : angle <= 180 + 1e-9 ? 2 : angle <= 270 + 1e-9 ? 3 : 4;
+    const Real step = Arc(angle) / arcs, middle = std::cos(step / 2);
+    const bool full = angle == 360;
+    const int rows = 2 * arcs + 1, cols = static_cast<int>(meridian.points.size());
+    std::vector<H> net(static_cast<std::size_t>(rows * cols));
+    const P3d s = axis.GetPoint();
+    const V3d t = axis.GetDir();
+    for (int j = 0; j < cols; ++j) {
+      const H& h = meridian.points[j];
+      const Real w = h[kH - 1];
+      if (!(w > 0)) throw Error(name + ": meridian control point " + std::to_string(j) + " lies at infinity (weight 0)");
+      const P3d p(h[0] / w, h[1] / w, h[2] / w);
+      const P3d o = s + ((p - s) * t) * t;
+      const V3d x = p - o;
+      const Real r = x.Length();
+      const V3d ex = r > 0 ? x / r : V3d(0, 0, 0), ey = t ^ ex;
+      for (int i = 0; i < rows; ++i) {
+        const bool corner = i % 2 == 0;
+        const Real a = corner ? i / 2 * step : (i / 2 + 0.5) * step;
+        const Real radius = corner ? r : r / middle;
+        // Row 0 is the meridian itself; the last row of a full turn is row 0 again, bit for bit.
+        P3d q = i == 0 || (full && i == rows - 1) ? p : o + radius * (std::cos(a) * ex + std::sin(a) * ey);
+        const Real weight = corner ? w : w * middle;
+        net[i * cols + j] = {q.x * weight, q.y * weight, q.z * weight, weight};
+      }
     }
+    std::vector<Real> tu = {0, 0, 0};
+    for (int k = 1; k < arcs; ++k) tu.insert(tu.end(), {Real(k) / arcs, Real(k) / arcs});
+    tu.insert(tu.end(), {1, 1, 1});
+    this->periodic_u_ = false;
+    this->period_u_ = 0;
+    this->periodic_v_ = meridian.closed;
+    this->period_v_ = meridian.closed ? cols - (meridian.order - 1) : 0;
+    params_u_.clear();
+    params_v_.clear();
+    Finish(name, col, n1, n2, 3, meridian.order, std::move(tu), meridian.knots, rows, cols, std::move(net));
   }
-  std::vector<Real> tu = {0, 0, 0};
-  for (int k = 1; k < arcs; ++k) tu.insert(tu.end(), {Real(k) / arcs, Real(k) / arcs});
-  tu.insert(tu.end(), {1, 1, 1});
-  this->periodic_u_ = false;
-  this->period_u_ = 0;
-  this->periodic_v_ = meridian.closed;
-  this->period_v_ = meridian.closed ? cols - (meridian.order - 1) : 0;
-  params_u_.clear();
-  params_v_.clear();
-  Finish(name, col, n1, n2, 3, meridian.order, std::move(tu), meridian.knots, rows, cols, std::move(net));
 }
 
 template <bool Rational>
 void BSplineSurf<Rational>::DefTorus(const Color& col, int n1, int n2, const P3d& center, Real R, Real r)
   requires Rational
 {
-  if (!(r > 0) || !(R > r) || !std::isfinite(R))
-    throw Error(this->Name() + "::DefTorus: the radii need 0 < r < R, got R = " + std::to_string(R) + ", r = " +
-                std::to_string(r));
-  // The meridian circle about (R, 0, 0) in the xz-plane, counter-clockwise from its outer point:
-  // nine points, the corners of its square with weight √2/2, knots in quarters.
-  const Real s = std::sqrt(0.5);
-  const Real x[9] = {1, 1, 0, -1, -1, -1, 0, 1, 1}, z[9] = {0, 1, 1, 1, 0, -1, -1, -1, 0};
-  Section m;
-  m.order = 3;
-  m.knots = {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1};
-  for (int k = 0; k < 9; ++k) {
-    const Real w = k % 2 ? s : 1;
-    const P3d p = center + V3d(R + r * x[k], 0, r * z[k]);
-    m.points.push_back({w * p.x, w * p.y, w * p.z, w});
+  if constexpr (Rational) {
+    if (!(r > 0) || !(R > r) || !std::isfinite(R))
+      throw Error(this->Name() + "::DefTorus: the radii need 0 < r < R, got R = " + std::to_string(R) + ", r = " +
+                  std::to_string(r));
+    // The meridian circle about (R, 0, 0) in the xz-plane, counter-clockwise from its outer point:
+    // nine points, the corners of its square with weight √2/2, knots in quarters.
+    const Real s = std::sqrt(0.5);
+    const Real x[9] = {1, 1, 0, -1, -1, -1, 0, 1, 1}, z[9] = {0, 1, 1, 1, 0, -1, -1, -1, 0};
+    Section m;
+    m.order = 3;
+    m.knots = {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1};
+    for (int k = 0; k < 9; ++k) {
+      const Real w = k % 2 ? s : 1;
+      const P3d p = center + V3d(R + r * x[k], 0, r * z[k]);
+      m.points.push_back({w * p.x, w * p.y, w * p.z, w});
+    }
+    Revolve(col, n1, n2, m, StrL3d(center, Zdir), 360);
   }
-  Revolve(col, n1, n2, m, StrL3d(center, Zdir), 360);
 }
 
 template <bool Rational>
 void BSplineSurf<Rational>::DefSphere(const Color& col, int n1, int n2, const P3d& center, Real radius)
   requires Rational
 {
-  if (!(radius > 0) || !std::isfinite(radius))
-    throw Error(this->Name() + "::DefSphere: the radius must be positive, got " + std::to_string(radius));
-  // The meridian half circle from the south pole through (r, 0, 0) to the north pole.
-  const Real s = std::sqrt(0.5);
-  const Real x[5] = {0, 1, 1, 1, 0}, z[5] = {-1, -1, 0, 1, 1};
-  Section m;
-  m.order = 3;
-  m.knots = {0, 0, 0, 0.5, 0.5, 1, 1, 1};
-  for (int k = 0; k < 5; ++k) {
-    const Real w = k % 2 ? s : 1;
-    const P3d p = center + V3d(radius * x[k], 0, radius * z[k]);
-    m.points.push_back({w * p.x, w * p.y, w * p.z, w});
+  if constexpr (Rational) {
+    if (!(radius > 0) || !std::isfinite(radius))
+      throw Error(this->Name() + "::DefSphere: the radius must be positive, got " + std::to_string(radius));
+    // The meridian half circle from the south pole through (r, 0, 0) to the north pole.
+    const Real s = std::sqrt(0.5);
+    const Real x[5] = {0, 1, 1, 1, 0}, z[5] = {-1, -1, 0, 1, 1};
+    Section m;
+    m.order = 3;
+    m.knots = {0, 0, 0, 0.5, 0.5, 1, 1, 1};
+    for (int k = 0; k < 5; ++k) {
+      const Real w = k % 2 ? s : 1;
+      const P3d p = center + V3d(radius * x[k], 0, radius * z[k]);
+      m.points.push_back({w * p.x, w * p.y, w * p.z, w});
+    }
+    Revolve(col, n1, n2, m, StrL3d(center, Zdir), 360);
   }
-  Revolve(col, n1, n2, m, StrL3d(center, Zdir), 360);
 }
 
 template <bool Rational>
