@@ -42,8 +42,10 @@ int IntervalsFor(std::span<const Real> coarse, int dim, Real tolerance) {
     worst = std::max(worst, std::sqrt(s));
   }
   if (!std::isfinite(worst)) return 4096;  // a point at infinity: sample densely, gaps break the chain
-  const Real needed = (n - 1) * std::sqrt(worst / (8 * std::max(tolerance, 1e-12)));
-  return std::clamp(static_cast<int>(std::ceil(needed)), n - 1, 20000);
+  const Real needed = std::ceil((n - 1) * std::sqrt(worst / (8 * std::max(tolerance, 1e-12))));
+  // Compared before the conversion: a huge or NaN count (a NaN tolerance) is no int.
+  if (!(needed < 20000)) return std::max(n - 1, 20000);
+  return std::max(static_cast<int>(needed), n - 1);
 }
 
 }  // namespace og::curves

@@ -2,8 +2,12 @@
 // pixel, with gaps instead of NaN at points at infinity; the inherited samples follow changes.
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <vector>
+
 #include "og/curves/b_spline_curve.h"
 #include "og/curves/bezier_curve.h"
+#include "og/curves/curve_space.h"
 #include "og/draw/frame.h"
 #include "test_helpers.h"
 
@@ -15,6 +19,16 @@ std::vector<P3d> AllPoints(const Frame& frame) {
   for (const auto& item : frame.items)
     for (const P3d& p : std::get<Polyline>(item).points) points.push_back(p);
   return points;
+}
+
+// Coarse samples 1e29 apart (the constructions fuzzer's control points) or a NaN tolerance once
+// made a count beyond int, converted before it was limited.
+TEST(SplineDraw, AHugeSecondDifferenceOrANaNToleranceGivesTheLargestCount) {
+  const std::vector<Real> coarse = {0, 0, 2.7e29, 0, 0, 0, 1, 1};
+  EXPECT_EQ(curves::IntervalsFor(coarse, 2, 1e-3), 20000);
+  EXPECT_EQ(curves::IntervalsFor(coarse, 2, std::numeric_limits<Real>::quiet_NaN()), 20000);
+  const std::vector<Real> straight = {0, 0, 1, 1, 2, 2, 3, 3};
+  EXPECT_EQ(curves::IntervalsFor(straight, 2, 1e-3), 3);  // a line: one interval a span
 }
 
 TEST(SplineDraw, TheNurbsCircleIsDrawnWithinATenthOfAPixel) {
