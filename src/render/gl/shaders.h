@@ -154,8 +154,11 @@ void main() {
     vec3 v = TowardEye(v_world);
     if (dot(n, v) < 0.0) n = -n;  // surfaces are two-sided: light the side that is seen
     vec3 l = u_central_light ? normalize(u_light_point - v_world) : u_light;
-    float lit = u_shadows ? LitFraction(v_world, n, l) : 1.0;
-    color.rgb *= kAmbient + (1.0 - kAmbient) * max(dot(n, l), 0.0) * lit;
+    float diffuse = max(dot(n, l), 0.0);
+    // A fragment turned away from the light has no diffuse light to shadow: without a highlight
+    // its colour does not depend on the map, and llvmpipe skips the nine look-ups.
+    float lit = u_shadows && (diffuse > 0.0 || v_shading > 1.5) ? LitFraction(v_world, n, l) : 1.0;
+    color.rgb *= kAmbient + (1.0 - kAmbient) * diffuse * lit;
     if (v_shading > 1.5) {
       vec3 h = normalize(l + v);
       color.rgb += vec3(0.45 * pow(max(dot(n, h), 0.0), 40.0) * lit);
@@ -191,6 +194,12 @@ float LitFraction(vec3 p, vec3 n, vec3 l) {
   float reference = depth - texel * (1.0 + 2.0 * slope) * u_light_depth.x;
   ivec2 centre = ivec2(floor(t));
   float lit = 0.0;
+  if (all(greaterThanEqual(centre, ivec2(1))) && all(lessThan(centre, ivec2(u_shadow_size - 1)))) {
+    // The whole 3 × 3 block inside the map, as for nearly every fragment: no test a texel.
+    for (int j = -1; j <= 1; ++j)
+      for (int i = -1; i <= 1; ++i) lit += step(reference, texelFetch(u_shadow_map, centre + ivec2(i, j), 0).r);
+    return lit / 9.0;
+  }
   for (int j = -1; j <= 1; ++j)
     for (int i = -1; i <= 1; ++i) {
       ivec2 q = centre + ivec2(i, j);
