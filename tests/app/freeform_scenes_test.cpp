@@ -103,12 +103,7 @@ TEST(FreeformScenes, TheFrenetFrameFacesTheHelixAxisAndTheRotationMinimizingOneD
 TEST(FreeformScenes, TheManipulatorMovesTheActiveControlPointWithTheKeys) {
   SceneRunner runner = Runner("bezier_manip3d");
   runner.Start();
-  auto draw_with = [&](int key) {
-    CurrentSceneState().key_pressed = key;
-    runner.Draw();
-    CurrentSceneState().key_pressed = 0;
-    return runner.Draw();
-  };
+  auto draw_with = [&](int key) { return DrawWithKey(runner, key); };
   auto active = [&](const Frame& f) {
     const auto red = Meshes(f, Red);
     return red.size() == 1 ? MarkCentre(*red[0]) : P3d(NAN, NAN, NAN);

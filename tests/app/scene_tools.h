@@ -11,6 +11,7 @@
 
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
+#include "og/app/scene_state.h"
 
 namespace og::scene_tools {
 
@@ -33,6 +34,15 @@ inline SceneRunner Runner(const std::string& name) {
   const SceneInfo* info = SceneRegistry::Instance().Find(name);
   if (!info) throw std::runtime_error("no scene " + name);
   return SceneRunner(*info);
+}
+
+// The frame after the key is pressed for one Draw, as the window hands a key to the scene: the
+// scene acts on it in that Draw, and the next Draw (without the key) shows the result.
+inline Frame DrawWithKey(SceneRunner& runner, int key) {
+  CurrentSceneState().key_pressed = key;
+  runner.Draw();
+  CurrentSceneState().key_pressed = 0;
+  return runner.Draw();
 }
 
 // Filled discs of a colour and radius: the points a scene marked.

@@ -52,12 +52,7 @@ TEST(SplineScenes, BezierApproxScoreNeverIncreases) { ExpectScoresNeverIncrease(
 TEST(SplineScenes, BezierManipulatorFollowsTheHandbooksKeys) {
   SceneRunner runner = Runner("bezier_manip");
   runner.Start();
-  auto draw_with = [&](int key) {
-    CurrentSceneState().key_pressed = key;
-    runner.Draw();
-    CurrentSceneState().key_pressed = 0;
-    return runner.Draw();
-  };
+  auto draw_with = [&](int key) { return DrawWithKey(runner, key); };
   auto active = [&](const Frame& f) { return Marks(f, Red, 0.3).at(0); };
   EXPECT_TRUE(active(runner.Draw()).IsNear(P2d(-10, -7), 1e-12));
   EXPECT_TRUE(active(draw_with('u')).IsNear(P2d(-10, -6.9), 1e-12));
