@@ -58,7 +58,9 @@
     }
     for (const viewer of gallery ? gallery.viewers : []) {
       viewer.element.scrollIntoView();
-      if (!await until(function () { return viewer.ready; }, 8000)) {
+      // Chromium's virtual time runs ahead of the model's real-time load from file://: allow it
+      // most of the fixture page's 30 s budget.
+      if (!await until(function () { return viewer.ready; }, 20000)) {
         result.viewers.push({ name: viewer.name, ready: false });
         continue;
       }
