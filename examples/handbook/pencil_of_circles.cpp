@@ -13,8 +13,10 @@ PulsingReal X, Y;
 void Scene::Init( )
 {
   C0.Def( Black, Origin2d, R );
-  X.Def( 0.3 * R, 0.02, 0.1 * R, 0.9 * R, HARMONIC );
-  Y.Def( 1.2 * R, 0.04, 0.2 * R, 2.5 * R, HARMONIC );
+  // The two moving circles stay in the window: the green one reaches from X to R² / X, the red
+  // one from Y down to −R² / Y (the pencils' members grow without bound as X, Y approach 0).
+  X.Def( 0.3 * R, 0.02, 0.3 * R, 0.9 * R, HARMONIC );
+  Y.Def( 1.2 * R, 0.04, 0.4 * R, 2.5 * R, HARMONIC );
   AllowRestart( );
 }
 
@@ -25,11 +27,14 @@ void Scene::Draw( )
   int i;
   Real t;
 
-  // the half steps keep C off the line AB (loop 1) and off the centre and the circle C0 (loop 2)
+  // t runs over [−R, R) in steps of Delta = 2R / CircNum, as in the handbook: the circle through
+  // A, B and (0, t) also passes through (0, −R²/t), which lies outside that range, and the circle
+  // with diameter (t, 0), (R²/t, 0) likewise, so that no circle is drawn twice. The half step
+  // keeps C off the line AB (loop 1) and off the centre, whose circle would be a line (loop 2).
   t = -0.5 * Delta * CircNum + 0.5 * Delta;
   for ( i = 0; i < CircNum; i++, t += Delta )
   {
-    C.Def( 0, 3 * t );
+    C.Def( 0, t );
     circ.Def( LightRed, A, B, C );
     circ.Draw( THIN );
   }
@@ -43,6 +48,9 @@ void Scene::Draw( )
     circ.Draw( THIN );
   }
 
+  // The two pencils run on without bound; the picture is about the two circles that meet at
+  // right angles, their centres and common points, and the base points A and B.
+  Essential( true );
   t = X.Next( );
   C.Def( t, 0 );
   D = C0.InvertPoint( C );
@@ -70,6 +78,7 @@ void Scene::Draw( )
   B.Mark( Red, 0.2, 0.1 );
   RedCircle.GetCenter( ).Mark( Red, 0.15 );
   GreenCircle.GetCenter( ).Mark( Green, 0.15 );
+  Essential( false );
 }
 
 void Scene::Animate( )

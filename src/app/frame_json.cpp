@@ -76,7 +76,13 @@ std::string FrameToJson(const Frame& frame, int indent) {
   }
   json j = {{"frame", frame.number}, {"view", ViewJson(frame.view)}, {"background", frame.background.Hex()},
             {"size", json::array({frame.width, frame.height})}, {"items", items}};
-  return j.dump(indent);
+  if (frame.shadows) {  // CastShadows: the light that casts them
+    const ShadowLight light = frame.Light();
+    j["shadows"] = light.central ? json{{"light", "central"}, {"point", {light.position.x, light.position.y, light.position.z}}}
+                                 : json{{"light", "parallel"}, {"direction", {light.direction.x, light.direction.y, light.direction.z}}};
+  }
+  // Text of a scene may hold any bytes: invalid UTF-8 becomes U+FFFD, as the renderers draw it.
+  return j.dump(indent, ' ', false, json::error_handler_t::replace);
 }
 
 }  // namespace og

@@ -2,22 +2,29 @@
 
 #include <imgui.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <vector>
 
 #include "og/app/output_format.h"
+#include "og/app/render_job.h"
 #include "og/app/scene_registry.h"
+#include "og/app/scene_reloader.h"
+#include "og/app/settings.h"
 #include "og/app/viewer_camera.h"
 #include "og/app/viewer_fps_counter.h"
 #include "og/app/viewer_scene.h"
 #include "og/app/viewer_status.h"
 #include "og/core/atomic_file.h"
 #include "og/core/error.h"
+#include "og/core/installation.h"
 #include "og/render/image.h"
 #include "viewer_bars.h"
 #include "viewer_canvas.h"
@@ -29,13 +36,24 @@ namespace og {
 
 namespace {
 
-constexpr int kWidth = 1200, kHeight = 760;  // fits a 1280 × 800 screen with its frame
 constexpr Real kZoomStep = 1.25;
 constexpr Real kMoveFraction = 0.05;  // arrow keys in 2D
 constexpr Real kTurnDegrees = 5;      // arrow keys and Camera menu in 3D
 constexpr Real kLightDegrees = 15;
+constexpr Real kLampStep = 1.25;  // Lamp nearer / farther: the distance from the target
 constexpr Real kRotationPerFrame = 1;  // <Ctrl+R>
 constexpr const char* kCameraFile = "og_camera.txt";
+
+// A file the window writes: in og.ini's output folder.
+std::string OutputPath(const std::string& name) {
+  const std::string& folder = Settings::Current().output_folder;
+  if (folder == ".") return name;
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  return (std::filesystem::path(folder) / name).string();
+}
+
+ImageSize WindowSize() { return ParseImageSize(Settings::Current().window_size); }
 
 std::string Title(const SceneInfo& scene) { return "opengeom \xE2\x80\x94 " + scene.name; }  // an em dash
 
@@ -68,7 +86,7 @@ bool DisplayAvailable() {
 }
 
 struct Viewer::Impl {
-  explicit Impl(const SceneInfo& scene);
+  Impl(const SceneInfo& scene, const SceneLimits& limits, const LoadedSceneFile* file = nullptr);
   void Run();
 
  private:
@@ -83,6 +101,8 @@ struct Viewer::Impl {
   bool CanvasPixels(int& width, int& height) const;
   void ShowCanvas();
   void PublishStatus();
+  void TakeReloads();
+  void Reload(const SceneInfo& scene, SceneReloader::Clock::time_point saved);
 
   void Open(const SceneInfo& scene);
   void OpenNeighbour(int step);
@@ -95,11 +115,14 @@ struct Viewer::Impl {
   void ChangeView(F&& change);
   void Move(Real dx, Real dy);
   void TurnLight(Real horizontal, Real vertical);
+  void MoveLamp(const P3d& lamp);
+  void ScaleLampDistance(Real factor);
   void Export(OutputFormat format);
   void WriteCamera();
   void ShowSource();
   ViewerUiState UiState() const;
 
+  SceneLimits limits_;
   ViewerWindow window_;
   ViewerCanvas canvas_;  // after the window: its GL objects need the context
   ViewerBars bars_;
@@ -107,20 +130,25 @@ struct Viewer::Impl {
   std::vector<SceneInfo> gallery_;
   int index_ = -1;  // of the scene in gallery_, -1 when it is not there
   std::unique_ptr<ViewerScene> scene_;
+  std::unique_ptr<SceneReloader> reloader_;  // a user's file: reloaded on save
   bool animating_ = false, rotating_ = false;
   bool redraw_ = false;      // the scene must draw its frame again (view or key changed)
   int settle_frames_ = 3;    // frames ImGui still needs after an event before waiting again
   long shown_revision_ = -1;  // of the frame in the canvas
-  int image_width_ = kWidth, image_height_ = kHeight;  // the canvas's pixels, for the scene's frames
+  int image_width_ = WindowSize().width, image_height_ = WindowSize().height;  // the canvas's pixels, for the scene's frames
   ViewerArea area_;
   ViewerFpsCounter fps_;
   ViewerStatus status_ = ViewerStatus::FromEnvironment();
   std::string message_;
 };
 
-Viewer::Impl::Impl(const SceneInfo& scene)
-    : window_(kWidth, kHeight, Title(scene)), gallery_(SceneRegistry::Instance().Sorted()) {
+Viewer::Impl::Impl(const SceneInfo& scene, const SceneLimits& limits, const LoadedSceneFile* file)
+    : limits_(limits), window_(WindowSize().width, WindowSize().height, Title(scene)),
+      gallery_(SceneRegistry::Instance().Sorted()) {
+  int x = 0, y = 0;
+  if (std::sscanf(Settings::Current().window_position.c_str(), "%d , %d", &x, &y) == 2) window_.SetPosition(x, y);
   Open(scene);
+  if (file) reloader_ = std::make_unique<SceneReloader>(*file, [] { ViewerWindow::Wake(); });
 }
 
 void Viewer::Impl::Run() {
@@ -136,6 +164,7 @@ void Viewer::Impl::Loop() {
   ReadViewerInput(window_.TakeKeyPresses(), requests);
   DrawUi(requests);
   Apply(requests);
+  TakeReloads();
   FollowCanvasSize();
   UpdateScene();
   ShowCanvas();
@@ -170,6 +199,7 @@ ViewerUiState Viewer::Impl::UiState() const {
   s.can_restart = scene_->AllowsRestart() || scene_->Failed();
   s.animating = animating_;
   s.rotating = rotating_;
+  s.lamp = scene_->LastFrame().central_light;
   return s;
 }
 
@@ -197,6 +227,8 @@ void Viewer::Impl::Execute(ViewerCommand command) {
     case C::ExportSvg: Export(OutputFormat::Svg); break;
     case C::ExportPdf: Export(OutputFormat::Pdf); break;
     case C::ExportEps: Export(OutputFormat::Eps); break;
+    case C::ExportPov: Export(OutputFormat{"pov"}); break;
+    case C::ExportPovPng: Export(OutputFormat{"pov-png"}); break;
     case C::WindowDimensions: {
       int w = 0, h = 0;
       window_.Size(w, h);
@@ -216,7 +248,12 @@ void Viewer::Impl::Execute(ViewerCommand command) {
     case C::LightRight: TurnLight(+kLightDegrees, 0); break;
     case C::LightUp: TurnLight(0, +kLightDegrees); break;
     case C::LightDown: TurnLight(0, -kLightDegrees); break;
-    case C::LightReset: scene_->ResetLight(); break;
+    case C::LampNearer: ScaleLampDistance(1 / kLampStep); break;
+    case C::LampFarther: ScaleLampDistance(kLampStep); break;
+    case C::LightReset:
+      scene_->ResetLight();
+      message_ = "the scene's light";
+      break;
     case C::ToggleAnimation: ToggleAnimation(false); break;
     case C::ToggleRotation: ToggleAnimation(true); break;
     case C::NextFrame: NextFrame(); break;
@@ -293,9 +330,45 @@ void Viewer::Impl::PublishStatus() {
   status_.Publish(f);
 }
 
+// What the reloader saw: the status bar says it; a new scene comes in where the old one was.
+void Viewer::Impl::TakeReloads() {
+  if (!reloader_) return;
+  using Kind = SceneReloader::Event::Kind;
+  while (const std::optional<SceneReloader::Event> e = reloader_->Take()) {
+    settle_frames_ = 3;
+    const std::string file = std::filesystem::path(scene_->Info().source).filename().string();
+    if (e->kind == Kind::Compiling) message_ = "compiling " + file + "\xE2\x80\xA6";  // an ellipsis
+    if (e->kind == Kind::Missing) message_ = file + " is gone: waiting for it to come back";
+    if (e->kind == Kind::Compiled) Reload(e->scene, e->saved);
+    if (e->kind == Kind::Failed) {
+      message_ = "error: " + e->brief + " (the last good scene runs on)";  // the file named once
+      std::fprintf(stderr, "og: error: %s\n", e->message.c_str());
+    }
+  }
+}
+
+// The new scene starts where the old one is (frame, camera, light), then takes its place; one
+// that fails at once leaves the old one running.
+void Viewer::Impl::Reload(const SceneInfo& scene, SceneReloader::Clock::time_point saved) {
+  auto next = std::make_unique<ViewerScene>(scene, limits_);
+  next->SetImageSize(image_width_, image_height_);
+  if (!next->Resume(*scene_)) {
+    message_ = "error: " + next->ErrorMessage() + " (the last good scene runs on)";
+    std::fprintf(stderr, "og: error: %s\n", next->ErrorMessage().c_str());
+    return;
+  }
+  scene_ = std::move(next);
+  shown_revision_ = -1;
+  dialogs_.DismissError();
+  char text[80];
+  std::snprintf(text, sizeof text, "reloaded: %.2f s from save to picture",
+                std::chrono::duration<double>(SceneReloader::Clock::now() - saved).count());
+  message_ = text;
+}
+
 void Viewer::Impl::Open(const SceneInfo& scene) {
   scene_.reset();  // the old scene's CleanUp runs before the new one's Init
-  scene_ = std::make_unique<ViewerScene>(scene);
+  scene_ = std::make_unique<ViewerScene>(scene, limits_);
   scene_->SetImageSize(image_width_, image_height_);
   index_ = IndexOf(gallery_, scene.name);
   animating_ = rotating_ = false;
@@ -309,6 +382,7 @@ void Viewer::Impl::OpenNeighbour(int step) {
   if (gallery_.empty()) return;
   const int n = static_cast<int>(gallery_.size());
   const int next = index_ < 0 ? (step > 0 ? 0 : n - 1) : ((index_ + step) % n + n) % n;
+  reloader_.reset();  // the user's file is left
   Open(gallery_[next]);
 }
 
@@ -377,11 +451,34 @@ void Viewer::Impl::Move(Real dx, Real dy) {
 }
 
 void Viewer::Impl::TurnLight(Real horizontal, Real vertical) {
-  scene_->SetLight(TurnDirection(scene_->LastFrame().light, horizontal, vertical));
+  const Frame& frame = scene_->LastFrame();
+  if (!frame.central_light) {
+    scene_->SetLight(TurnDirection(frame.light, horizontal, vertical));
+    return;
+  }
+  const P3d& target = frame.view.camera.target;
+  MoveLamp(target + TurnDirection(frame.light_point - target, horizontal, vertical));
+}
+
+void Viewer::Impl::ScaleLampDistance(Real factor) {
+  const Frame& frame = scene_->LastFrame();
+  if (!frame.central_light) return;
+  const P3d& target = frame.view.camera.target;
+  MoveLamp(target + factor * (frame.light_point - target));
+}
+
+void Viewer::Impl::MoveLamp(const P3d& lamp) {
+  scene_->SetLamp(lamp);
+  char where[96];
+  std::snprintf(where, sizeof where, "lamp at (%.2f, %.2f, %.2f)", lamp.x, lamp.y, lamp.z);
+  message_ = where;
 }
 
 void Viewer::Impl::Export(OutputFormat format) {
-  const std::string path = scene_->Info().name + "_" + std::to_string(scene_->LastFrame().number) + "." + Extension(format);
+  // POV-Ray's picture is a PNG file beside the window's own.
+  const std::string suffix = format.name == "pov-png" ? "_povray" : "";
+  const std::string path = OutputPath(
+      scene_->Info().name + "_" + std::to_string(scene_->LastFrame().number) + suffix + "." + Extension(format));
   try {
     if (format == OutputFormat::Png) {
       WritePng(canvas_.Read(), path);  // exactly the pixels in the window
@@ -396,15 +493,11 @@ void Viewer::Impl::Export(OutputFormat format) {
 
 void Viewer::Impl::WriteCamera() {
   const std::string code = ProjectionCode(scene_->GetView());
-  dialogs_.ShowCode(code, kCameraFile);
+  const std::string path = OutputPath(kCameraFile);
+  dialogs_.ShowCode(code, path);
   try {
-    AtomicFile file(kCameraFile);  // whoever reads it sees the whole code or none
-    std::ofstream out(file.TempPath());
-    out << code;
-    out.close();
-    if (!out) throw Error(std::string("cannot write ") + kCameraFile);
-    file.Commit();
-    message_ = std::string("wrote ") + kCameraFile;
+    AtomicFile::WriteText(path, code);  // whoever reads it sees the whole code or none
+    message_ = "wrote " + path;
   } catch (const Error& e) {
     message_ = e.what();
   }
@@ -416,10 +509,13 @@ void Viewer::Impl::ShowSource() {
     message_ = info.name + ": no source file known";
     return;
   }
-  dialogs_.ShowSource(info.source, ReadText(info.source));
+  const std::string file = Installation::Current().SceneFile(info.source);
+  dialogs_.ShowSource(file, ReadText(file));
 }
 
-Viewer::Viewer(const SceneInfo& scene) : impl_(std::make_unique<Impl>(scene)) {}
+Viewer::Viewer(const SceneInfo& scene, const SceneLimits& limits) : impl_(std::make_unique<Impl>(scene, limits)) {}
+Viewer::Viewer(const LoadedSceneFile& file, const SceneLimits& limits)
+    : impl_(std::make_unique<Impl>(file.info, limits, &file)) {}
 Viewer::~Viewer() = default;
 void Viewer::Run() { impl_->Run(); }
 

@@ -31,12 +31,16 @@ void ProgramMenu(const ViewerUiState& s, ViewerRequests& r) {
   ImGui::EndMenu();
 }
 
-void ImageMenu(ViewerRequests& r) {
+void ImageMenu(const ViewerUiState& s, ViewerRequests& r) {
   if (!ImGui::BeginMenu("Image")) return;
   Item("Export PNG", nullptr, ViewerCommand::ExportPng, r);
   Item("Export SVG", nullptr, ViewerCommand::ExportSvg, r);
   Item("Export PDF", nullptr, ViewerCommand::ExportPdf, r);
   Item("Export EPS", nullptr, ViewerCommand::ExportEps, r);
+  ImGui::Separator();
+  // The exports to other programs need a 3D frame.
+  Item("Export POV-Ray scene", nullptr, ViewerCommand::ExportPov, r, s.is3d);
+  Item("Render with POV-Ray (PNG)", nullptr, ViewerCommand::ExportPovPng, r, s.is3d);
   ImGui::Separator();
   Item("Window dimensions...", "Ctrl+W", ViewerCommand::WindowDimensions, r);
   ImGui::EndMenu();
@@ -66,10 +70,13 @@ void CameraMenu(const ViewerUiState& s, ViewerRequests& r) {
 
 void LightMenu(const ViewerUiState& s, ViewerRequests& r) {
   if (!ImGui::BeginMenu("Light", s.is3d)) return;
-  Item("Turn light left 15 deg", nullptr, ViewerCommand::LightLeft, r);
-  Item("Turn light right 15 deg", nullptr, ViewerCommand::LightRight, r);
-  Item("Turn light up 15 deg", nullptr, ViewerCommand::LightUp, r);
-  Item("Turn light down 15 deg", nullptr, ViewerCommand::LightDown, r);
+  // A lamp turns about the camera's target, keeping its distance; a parallel light turns its rays.
+  Item(s.lamp ? "Turn lamp left 15 deg" : "Turn light left 15 deg", nullptr, ViewerCommand::LightLeft, r);
+  Item(s.lamp ? "Turn lamp right 15 deg" : "Turn light right 15 deg", nullptr, ViewerCommand::LightRight, r);
+  Item(s.lamp ? "Turn lamp up 15 deg" : "Turn light up 15 deg", nullptr, ViewerCommand::LightUp, r);
+  Item(s.lamp ? "Turn lamp down 15 deg" : "Turn light down 15 deg", nullptr, ViewerCommand::LightDown, r);
+  Item("Lamp nearer", nullptr, ViewerCommand::LampNearer, r, s.lamp);
+  Item("Lamp farther", nullptr, ViewerCommand::LampFarther, r, s.lamp);
   ImGui::Separator();
   Item("Scene's light", nullptr, ViewerCommand::LightReset, r);
   ImGui::EndMenu();
@@ -113,7 +120,7 @@ ViewerArea ViewerBars::Area(float window_width, float window_height) {
 void ViewerBars::DrawMenuBar(const ViewerUiState& s, ViewerRequests& r) const {
   if (!ImGui::BeginMainMenuBar()) return;
   ProgramMenu(s, r);
-  ImageMenu(r);
+  ImageMenu(s, r);
   SpecialViewsMenu(s, r);
   CameraMenu(s, r);
   LightMenu(s, r);

@@ -118,11 +118,13 @@ void ViewerWindow::Shutdown() {
 
 void ViewerWindow::SetTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
 void ViewerWindow::SetSize(int width, int height) { glfwSetWindowSize(window_, width, height); }
+void ViewerWindow::SetPosition(int x, int y) { glfwSetWindowPos(window_, x, y); }
 void ViewerWindow::Size(int& width, int& height) const { glfwGetWindowSize(window_, &width, &height); }
 bool ViewerWindow::ShouldClose() const { return glfwWindowShouldClose(window_); }
 void ViewerWindow::Close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void ViewerWindow::PollEvents() { glfwPollEvents(); }
 void ViewerWindow::WaitEvents(double timeout_seconds) { glfwWaitEventsTimeout(timeout_seconds); }
+void ViewerWindow::Wake() { glfwPostEmptyEvent(); }
 double ViewerWindow::Time() const { return glfwGetTime(); }
 
 void ViewerWindow::BeginFrame() {

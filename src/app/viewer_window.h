@@ -26,12 +26,15 @@ class ViewerWindow {
 
   void SetTitle(const std::string& title);
   void SetSize(int width, int height);  // of the whole window, in screen coordinates
+  void SetPosition(int x, int y);       // of its upper left corner on the screen
   void Size(int& width, int& height) const;
   bool ShouldClose() const;
   void Close();
 
   void PollEvents();
   void WaitEvents(double timeout_seconds);
+  // From any thread: a WaitEvents that blocks returns now.
+  static void Wake();
   double Time() const;  // seconds since GLFW started
 
   // The key presses since the last call. Dear ImGui 1.86 only sees whether a key is down at the

@@ -7,8 +7,12 @@
 
 #include "og/core/real.h"
 
+#if defined(__clang__)  // clang ignores GCC's target pragma; its own applies to every function
+#pragma clang attribute push(__attribute__((target("avx2,fma"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx2,fma")
+#endif
 #define OG_SPAN_KERNEL_LANES
 #include "span_kernel.h"
 
@@ -26,6 +30,8 @@ struct Avx2 {
   static V Mul(V a, V b) { return _mm256_mul_pd(a, b); }
   static V Div(V a, V b) { return _mm256_div_pd(a, b); }
   static V Fma(V a, V b, V c) { return _mm256_fmadd_pd(a, b, c); }
+  static V Sqrt(V a) { return _mm256_sqrt_pd(a); }
+  static V Max(V a, V b) { return _mm256_max_pd(a, b); }
   static void Store(V v, Real* p) { _mm256_store_pd(p, v); }
 };
 }  // namespace
@@ -36,7 +42,11 @@ const KernelTable& Avx2Kernels() {
 }
 
 }  // namespace og::curves::detail
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 #else
 #include "span_kernel.h"
 namespace og::curves::detail {

@@ -7,8 +7,12 @@
 
 #include "og/core/real.h"
 
+#if defined(__clang__)  // clang ignores GCC's target pragma; its own applies to every function
+#pragma clang attribute push(__attribute__((target("avx512f,avx2,fma"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx2,fma")
+#endif
 #define OG_SPAN_KERNEL_LANES
 #include "span_kernel.h"
 
@@ -26,6 +30,10 @@ struct Avx512 {
   static V Mul(V a, V b) { return _mm512_mul_pd(a, b); }
   static V Div(V a, V b) { return _mm512_div_pd(a, b); }
   static V Fma(V a, V b, V c) { return _mm512_fmadd_pd(a, b, c); }
+  // The masked forms: GCC 12's plain _mm512_sqrt_pd and _mm512_max_pd start from an undefined
+  // vector and warn that it may be used uninitialized.
+  static V Sqrt(V a) { return _mm512_mask_sqrt_pd(a, 0xFF, a); }
+  static V Max(V a, V b) { return _mm512_mask_max_pd(a, 0xFF, a, b); }
   static void Store(V v, Real* p) { _mm512_store_pd(p, v); }
 };
 }  // namespace
@@ -36,7 +44,11 @@ const KernelTable& Avx512Kernels() {
 }
 
 }  // namespace og::curves::detail
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 #else
 #include "span_kernel.h"
 namespace og::curves::detail {

@@ -35,6 +35,8 @@
 #include "og/render/text_layout.h"
 #include "og/render/vector_writer.h"
 
+#include "scene_tools.h"
+
 namespace og {
 namespace {
 
@@ -61,31 +63,20 @@ struct KnownFailure {
 // fixed (the test says so); never add one for a scene that passes.
 const std::vector<KnownFailure> kKnownFailures = {
     {"base_functions", Check::Svg, "a knot line shows in another colour in PNG and SVG (overlapping lines painted in another order)"},
-    {"bezier_approx", Check::Framing, "by the middle frame the curve and two control points reach 33 px above the picture"},
-    {"bezier_manip", Check::Text, "the first two lines of the instructions overlap"},
-    {"cassini", Check::Framing, "the ovals span only a third of the width and a sixth of the height"},
-    {"class_curve2", Check::Framing, "the lower cusp of the class curve reaches 87 px below the picture"},
-    {"confocal_conics", Check::Framing, "two of the confocal ellipses reach past the top and bottom (mark the essential conics)"},
-    {"conic_caustic", Check::Framing, "the caustic of frame 2 reaches 363 px right and 131 px above the picture"},
-    {"dragon_filling_curve", Check::Framing, "frames 1 and 2, a segment and an angle, span less than a third of the 16:9 picture"},
-    {"edge_orthogonal", Check::Text, "\"vector length = …\" runs 26 px past the right edge at 4:3"},
-    {"get_involute", Check::Framing, "the involute and the thread end reach 78 px below the picture"},
+    {"boolean_operations", Check::Svg, "where the cubes' contour lines border a face seen at a grazing angle, the PNG's line rims are depth-tested against that face and come out lighter than the SVG's (69 and 115 px)"},
+    {"curvature_lines", Check::Svg, "the curvature lines on the ellipsoid: the SVG shows parts of them that the PNG hides behind the surface"},
+    {"dupin_cyclide", Check::Svg, "where a blue circle of curvature runs along the silhouette the PNG shows it and the SVG hides it behind the surface (73 px)"},
     {"helix", Check::Svg, "the axis is solid black in the PNG and broken grey in the SVG; the turns differ in front of it"},
-    {"kinematic_map2", Check::Framing, "frames 1 and 2 are almost empty: axes and five points in a third of the picture"},
-    {"manipulate_camera1", Check::Framing, "the board and the compass are cut at the left and the bottom"},
-    {"manipulate_camera2", Check::Framing, "the board and the compass are cut at the left and the bottom"},
-    {"nurbs2d", Check::Framing, "the curve pulled by its weight reaches 140 px above the picture"},
-    {"pascal_brianchon", Check::Framing, "Brianchon's point and three other marked points lie outside the picture"},
-    {"pencil_of_circles", Check::Framing, "circles of both pencils run out of the picture (mark the essential circles)"},
-    {"pole_and_polar", Check::Framing, "two marked points lie 340 px left of the picture"},
-    {"rainbow", Check::Text, "the two angles 39.7 and 43.3 are printed on top of each other"},
-    {"refraction_on_circle", Check::Text, "the two angles 39.7 and 43.3 are printed on top of each other"},
-    {"refraction_on_line", Check::Framing, "the water polygon reaches 65 px below the picture (mark the essential items)"},
-    {"reconstruction", Check::Svg, "the red square's left edge is half as wide in the SVG: the square is painted over it"},
-    {"refraction_on_line", Check::Text, "the index of refraction is printed above the picture"},
-    {"torus_as_locus1", Check::Framing, "by the middle frame three meridians reach below the picture"},
-    {"tribar", Check::Framing, "by frame 180 the turned tribar reaches 61 px below the picture"},
-    {"wavefront", Check::Framing, "a wave front reaches 38 px above and below the picture (75 px at 16:9)"},
+    {"homography_texture", Check::Svg, "the PNG shows the grid lines through the mapped picture with white seams between its pieces; the SVG hides them under the picture"},
+    {"monge_views", Check::Svg, "where a hidden (dashed) and a visible edge of the house coincide in a view, the PNG and the SVG paint them in another order"},
+    {"penetration", Check::Svg, "the red penetration polygon on the prism's front edge: solid in the PNG, partly covered in the SVG"},
+    {"pluecker_conoid", Check::Svg, "the generators behind the conoid: the SVG shows parts of them that the PNG hides"},
+    {"regulus", Check::Svg, "the green tangents along the polar plane's conic: the PNG hides more of them behind the surface than the SVG"},
+    {"some_objects", Check::Svg, "the rim of the cylinder's top and the tray's lower edge differ between PNG and SVG"},
+    {"sweep_frames", Check::Svg, "along the coils' grazing silhouettes the PNG's smooth shading antialiases lighter than the SVG's flat triangles (76 px)"},
+    {"three_planes", Check::Svg, "the PNG loses the three THICK intersection segments that the SVG shows"},
+    {"tribar", Check::Svg, "edge-on faces show as light lines along two silhouette edges in the PNG"},
+    {"tube_knot", Check::Svg, "along the pipe's silhouette the PNG's smooth shading antialiases lighter than the SVG's flat triangles (79 px)"},
 };
 
 bool IsKnownFailure(const std::string& scene, Check check) {
@@ -501,19 +492,8 @@ TEST_P(GalleryPictures, ShowWhatTheSceneIsAbout) {
   }
 }
 
-std::vector<std::string> SceneNames() {
-  std::vector<std::string> names;
-  for (const auto& s : SceneRegistry::Instance().Sorted()) names.push_back(s.name);
-  return names;
-}
-
-INSTANTIATE_TEST_SUITE_P(All, GalleryPictures, ::testing::ValuesIn(SceneNames()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(All, GalleryPictures, ::testing::ValuesIn(scene_tools::SceneNames()),
+                         [](const auto& info) { return scene_tools::TestName(info.param); });
 
 // Every listed scene exists and is listed once for each check.
 TEST(GalleryPicturesKnownFailures, NameGalleryScenesOnce) {

@@ -52,12 +52,7 @@ TEST(SplineScenes, BezierApproxScoreNeverIncreases) { ExpectScoresNeverIncrease(
 TEST(SplineScenes, BezierManipulatorFollowsTheHandbooksKeys) {
   SceneRunner runner = Runner("bezier_manip");
   runner.Start();
-  auto draw_with = [&](int key) {
-    CurrentSceneState().key_pressed = key;
-    runner.Draw();
-    CurrentSceneState().key_pressed = 0;
-    return runner.Draw();
-  };
+  auto draw_with = [&](int key) { return DrawWithKey(runner, key); };
   auto active = [&](const Frame& f) { return Marks(f, Red, 0.3).at(0); };
   EXPECT_TRUE(active(runner.Draw()).IsNear(P2d(-10, -7), 1e-12));
   EXPECT_TRUE(active(draw_with('u')).IsNear(P2d(-10, -6.9), 1e-12));
@@ -121,7 +116,7 @@ void Scene::Draw( ) { Spline.Draw( THIN ); }
   const fs::path png = folder / "bad_knots.png";
   og_command::ExpectOneLineError(
       og_command::Og("run '" + (folder / "bad_knots.cpp").string() + "' --render --out '" + png.string() + "'"),
-      "og: error: bad_knots: NUBS2d::Def: the knots must not decrease");
+      "og: error: bad_knots.cpp: Scene::Init in frame 1: NUBS2d::Def: the knots must not decrease");
   EXPECT_FALSE(fs::exists(png));
   fs::remove_all(folder);
 }

@@ -224,6 +224,54 @@ TEST(ViewerScene, TheUsersLightStaysOnEveryFrame) {
   EXPECT_EQ(scene.LastFrame().light, scene_light);
 }
 
+// A scene under a lamp at (3, 0, 4): the user's lamp replaces it on every frame, marked by three
+// orange lines through it after the scene's items, until ResetLight.
+struct LampProbe {
+  static void Init() { PointLight(3, 0, 4); CastShadows(); }
+  static void Draw() { CurrentFrame().AddSegment({0, 0, 0}, {1, 1, 0}, Style()); }
+  static void Projection() {
+    if (VeryFirstTime()) DefaultCamera(10, -8, 6);
+  }
+  static SceneInfo Info() {
+    SceneInfo s;
+    s.name = "lamp_probe";
+    s.init = Init;
+    s.draw = Draw;
+    s.projection = Projection;
+    return s;
+  }
+};
+
+TEST(ViewerScene, TheUsersLampStaysOnEveryFrameAndIsMarked) {
+  ViewerScene scene(LampProbe::Info());
+  ASSERT_TRUE(scene.Restart());
+  ASSERT_TRUE(scene.LastFrame().central_light);
+  EXPECT_EQ(scene.LastFrame().light_point, P3d(3, 0, 4));
+  EXPECT_EQ(scene.LastFrame().items.size(), 1u);
+  const auto expect_mark = [&](const P3d& lamp) {
+    const Frame& f = scene.LastFrame();
+    ASSERT_EQ(f.items.size(), 4u);  // the scene's segment, then the mark
+    for (std::size_t k = 1; k < 4; ++k) {
+      const Polyline& arm = std::get<Polyline>(f.items[k]);
+      EXPECT_EQ(arm.style.color, Orange);
+      ASSERT_EQ(arm.points.size(), 2u);
+      EXPECT_LT((0.5 * (arm.points[0] + arm.points[1]) - lamp).Length(), 1e-12);  // centred on the lamp
+    }
+  };
+  scene.SetLamp(P3d(-2, 1, 5));
+  EXPECT_EQ(scene.LastFrame().light_point, P3d(-2, 1, 5));
+  EXPECT_EQ(scene.LastFrame().light, P3d(-2, 1, 5) - scene.LastFrame().view.camera.target);
+  expect_mark(P3d(-2, 1, 5));
+  scene.SetLamp(P3d(0, -3, 6));  // moved again: one mark, at the new place
+  expect_mark(P3d(0, -3, 6));
+  ASSERT_TRUE(scene.Step());
+  EXPECT_EQ(scene.LastFrame().light_point, P3d(0, -3, 6));
+  expect_mark(P3d(0, -3, 6));
+  scene.ResetLight();
+  EXPECT_EQ(scene.LastFrame().light_point, P3d(3, 0, 4));
+  EXPECT_EQ(scene.LastFrame().items.size(), 1u);
+}
+
 TEST(ViewerScene, RunsAGalleryScene) {
   const SceneInfo* info = SceneRegistry::Instance().Find("circumference");
   ASSERT_NE(info, nullptr);
@@ -465,7 +513,15 @@ class ViewerXvfb : public ::testing::Test {
                                       {"OG_VIEWER_STATUS_FILE", (folder_ / "status.txt").string()}},
                                   folder_, folder_ / "og.log");
   }
-  std::string X(const std::string& command) { return Shell("timeout 15 env " + screen_.Env() + " " + command + " 2>&1"); }
+  std::string X(const std::string& command, int seconds = 15) {
+    return Shell("timeout " + std::to_string(seconds) + " env " + screen_.Env() + " " + command + " 2>&1");
+  }
+  // The window's id once it shows: a user's scene is compiled first, which takes a while on a
+  // busy machine.
+  std::string FindWindow() {
+    const std::string found = X("xdotool search --sync --name 'opengeom'", 90);
+    return found.substr(0, found.find('\n'));
+  }
   void Key(const std::string& keys) { X("xdotool key --window " + window_ + " " + keys); }
   std::string Status() { return Slurp(folder_ / "status.txt"); }
   int FrameInStatus() {
@@ -533,11 +589,34 @@ int ChangedPixels(const Pixels& a, const Pixels& b, const Area& area) {
   return changed;
 }
 
+// og.ini in the working folder: the window's size and position, the folder the window writes
+// into, and restart for a scene that does not call AllowRestart( ).
+TEST_F(ViewerXvfb, OgIniSetsTheWindowTheOutputFolderAndRestart) {
+  std::ofstream(folder_ / "og.ini") << "window_size = 800x600\nwindow_position = 40, 30\n"
+                                       "output_folder = shots\nallow_restart = yes\n";
+  StartOg("circumcircle");
+  window_ = X("xdotool search --sync --name 'opengeom'");
+  window_ = window_.substr(0, window_.find('\n'));
+  ASSERT_FALSE(window_.empty()) << Log();
+  ASSERT_TRUE(StatusHas("circumcircle | 2D | frame 1 |")) << Log();
+  const std::string geometry = X("xdotool getwindowgeometry " + window_);
+  EXPECT_NE(geometry.find("Position: 40,30"), std::string::npos) << geometry;
+  EXPECT_NE(geometry.find("Geometry: 800x600"), std::string::npos) << geometry;
+  X("xdotool windowfocus --sync " + window_);
+  Key("ctrl+1");
+  ASSERT_TRUE(StatusHas("wrote shots/og_camera.txt")) << Log();
+  EXPECT_EQ(Slurp(folder_ / "shots" / "og_camera.txt").rfind("xyCoordinates( ", 0), 0u);
+  Key("ctrl+n");
+  ASSERT_TRUE(StatusHas("| frame 2 |")) << Log();
+  Key("ctrl+shift+r");
+  EXPECT_TRUE(StatusHas("| frame 1 |")) << Log();
+  EXPECT_EQ(Status().find("does not call AllowRestart"), std::string::npos) << Log();
+}
+
 TEST_F(ViewerXvfb, RunsCircumference) {
   const auto start = Clock::now();
   StartOg("circumference");
-  window_ = X("xdotool search --sync --name 'opengeom'");
-  window_ = window_.substr(0, window_.find('\n'));
+  window_ = FindWindow();
   ASSERT_FALSE(window_.empty()) << Log();
   ASSERT_TRUE(std::all_of(window_.begin(), window_.end(), ::isdigit)) << window_ << Log();
   EXPECT_NE(X("xdotool getwindowname " + window_).find("opengeom \xE2\x80\x94 circumference"), std::string::npos);
@@ -605,6 +684,99 @@ TEST_F(ViewerXvfb, RunsCircumference) {
   EXPECT_LT(seconds, 60);
 }
 
+// The mean brightness of the cells (`cell` pixels square) of a picture's region from (x0, y0).
+std::vector<int> CellBrightness(const Image& image, int x0, int y0, int width, int height, int cell) {
+  std::vector<int> cells;
+  for (int cy = 0; cy + cell <= height; cy += cell)
+    for (int cx = 0; cx + cell <= width; cx += cell) {
+      long sum = 0;
+      for (int y = cy; y < cy + cell; ++y)
+        for (int x = cx; x < cx + cell; ++x) {
+          const auto p = image.Pixel(x0 + x, y0 + y);
+          sum += (p[0] + p[1] + p[2]) / 3;
+        }
+      cells.push_back(static_cast<int>(sum / (cell * cell)));
+    }
+  return cells;
+}
+
+// The solids' scenes in the window: each shows its first frame, and the drawing area holds the
+// picture `og render` makes at the area's size — compared cell by cell (16 px), as OpenGL in the
+// window and the CPU renderer differ only in antialiasing and shading within a cell.
+TEST_F(ViewerXvfb, RunsTheSolidsScenes) {
+  if (!OnPath("import")) GTEST_SKIP() << "needs ImageMagick's import for the screenshots";
+  for (const std::string scene : {"boolean_operations", "steinmetz_solid", "drilled_block", "moving_boolean", "section_of_solid",
+                                  "menger_sponge", "kardan_cut_open"}) {
+    SCOPED_TRACE(scene);
+    fs::remove(folder_ / "status.txt");
+    StartOg(scene);
+    window_ = FindWindow();
+    ASSERT_FALSE(window_.empty()) << Log();
+    X("xdotool windowfocus --sync " + window_);
+    ASSERT_TRUE(StatusHas(scene + " | ", 60) && StatusHas("| frame 1 |", 60)) << Log();
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // ImGui settles in a few frames
+    const Pixels shot = Screenshot(scene);
+    ASSERT_GT(shot.image.width, 0) << "import wrote no screenshot";
+    Area area = FindArea(shot);
+    // The area's width from the right: the window ends where the screen's black begins (axes
+    // drawn across the area's top rows would end a search for white from the left).
+    area.width = shot.image.width;
+    while (area.width > 0 && shot.Brightness(area.width - 1, area.top + 3) == 0) --area.width;
+    const int height = area.bottom - area.top;
+    ASSERT_GT(height, 400) << "no drawing area found";
+    ASSERT_GT(area.width, 1000);
+    const fs::path reference = folder_ / (scene + "_render.png");
+    int status = 0;
+    Shell("'" OG_EXE "' render " + scene + " --size " + std::to_string(area.width) + "x" + std::to_string(height) + " --out '" +
+              reference.string() + "' 2>&1",
+          &status);
+    ASSERT_EQ(status, 0) << "og render " << scene << " failed";
+    const Image rendered = ReadPng(reference.string());
+    const int cell = 16;
+    const std::vector<int> in_window = CellBrightness(shot.image, 0, area.top, area.width, height, cell);
+    const std::vector<int> in_file = CellBrightness(rendered, 0, 0, area.width, height, cell);
+    int drawn = 0, differ = 0;
+    for (std::size_t i = 0; i < in_window.size(); ++i) {
+      drawn += in_file[i] < 240;
+      differ += std::abs(in_window[i] - in_file[i]) > 24;
+    }
+    std::printf("%s in the window: %d of %zu cells drawn, %d differ from og render\n", scene.c_str(), drawn, in_window.size(), differ);
+    EXPECT_GT(drawn, static_cast<int>(in_window.size()) / 20) << "the scene draws almost nothing";
+    EXPECT_LE(differ, static_cast<int>(in_window.size()) / 50) << "the window does not show what og render draws";
+    Key("ctrl+q");
+    EXPECT_EQ(og_->WaitExit(10), 0) << Log();
+  }
+}
+
+// The Image menu hands the 3D frame to POV-Ray: its scene file, and its picture rendered by
+// povray at the size of the drawing area. The menu's places are ImGui's layout of the bar's
+// font: "Image" is the second menu, its POV-Ray items the fifth and sixth lines.
+TEST_F(ViewerXvfb, ImageMenuExportsToPovray) {
+  if (!OnPath("povray")) GTEST_SKIP() << "povray is not installed (Debian package povray)";
+  StartOg("some_objects");
+  window_ = X("xdotool search --sync --name 'opengeom'");
+  window_ = window_.substr(0, window_.find('\n'));
+  ASSERT_FALSE(window_.empty()) << Log();
+  X("xdotool windowfocus --sync " + window_);
+  ASSERT_TRUE(StatusHas("some_objects | Perspective | frame 1 |", 30)) << Log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto choose = [&](int y) {
+    X("xdotool mousemove --window " + window_ + " 80 9 click 1");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    X("xdotool mousemove --window " + window_ + " 150 " + std::to_string(y) + " click 1");
+  };
+  choose(116);  // Export POV-Ray scene
+  ASSERT_TRUE(StatusHas("wrote some_objects_1.pov")) << Log();
+  EXPECT_EQ(Slurp(folder_ / "some_objects_1.pov").substr(0, 22), "// A frame of opengeom");
+  choose(135);  // Render with POV-Ray (PNG)
+  ASSERT_TRUE(StatusHas("wrote some_objects_1_povray.png", 60)) << Log();
+  const Image picture = ReadPng((folder_ / "some_objects_1_povray.png").string());
+  EXPECT_GT(picture.width, 1000);
+  EXPECT_GT(picture.height, 500);
+  Key("ctrl+q");
+  EXPECT_EQ(og_->WaitExit(5), 0) << Log();
+}
+
 // A missing model file: the error shows (status line and message box), the window keeps
 // answering — the animation refuses to start with a hint, Escape closes the box, Ctrl+Q quits.
 TEST_F(ViewerXvfb, MissingModelIsShownAndTheWindowStaysUsable) {
@@ -613,11 +785,10 @@ TEST_F(ViewerXvfb, MissingModelIsShownAndTheWindowStaysUsable) {
                           "void Scene::Init( ) { D.ReadNewMember( \"no_such_model.obj\" ); }\n"
                           "void Scene::Draw( ) { D.Shade( ); }\n";
   StartOg(scene.string());
-  window_ = X("xdotool search --sync --name 'opengeom'");
-  window_ = window_.substr(0, window_.find('\n'));
+  window_ = FindWindow();
   ASSERT_FALSE(window_.empty()) << Log();
   X("xdotool windowfocus --sync " + window_);
-  ASSERT_TRUE(StatusHas("error: missing_model: Cad3Data::ReadNewMember: cannot find the model file 'no_such_model.obj'", 30))
+  ASSERT_TRUE(StatusHas("error: missing_model.cpp: Scene::Init in frame 1: Cad3Data::ReadNewMember: cannot find the model file 'no_such_model.obj'", 30))
       << Log();
   if (OnPath("import")) {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -628,6 +799,167 @@ TEST_F(ViewerXvfb, MissingModelIsShownAndTheWindowStaysUsable) {
   EXPECT_TRUE(StatusHas("the scene is stopped by its error")) << Log();
   Key("ctrl+q");
   EXPECT_EQ(og_->WaitExit(5), 0) << Log();
+}
+
+// A user's scene that crashes in frame 3: the worker it ran in is gone, the window stays with the
+// last good picture (frame 2's circle) and says what happened; a restart begins a new worker.
+TEST_F(ViewerXvfb, ACrashingSceneLeavesTheWindowAndItsLastPicture) {
+  const fs::path scene = folder_ / "late_crash.cpp";
+  std::ofstream(scene) << "#include \"opengeom.h\"\nCirc2d K;\n"
+                          "void Scene::Init( ) { K.Def( Black, P2d( 0, 1.8 ), std::sqrt( 16 + 1.8 * 1.8 ) ); }\n"
+                          "void Scene::Draw( ) { K.Draw( THICK ); if ( FrameNum( ) == 3 ) { volatile int* p = nullptr; *p = 1; } }\n"
+                          "void Scene::Animate( ) { }\nvoid Scene::CleanUp( ) { }\n"
+                          "void Projection::Def( ) { if ( VeryFirstTime( ) ) xyCoordinates( -12.0, 12.0, -8.0, 8.0 ); }\n";
+  StartOg(scene.string());
+  window_ = FindWindow();
+  ASSERT_FALSE(window_.empty()) << Log();
+  X("xdotool windowfocus --sync " + window_);
+  ASSERT_TRUE(StatusHas("late_crash | 2D | frame 1 |", 30)) << Log();
+  Key("ctrl+n");
+  ASSERT_TRUE(StatusHas("| frame 2 |")) << Log();
+  Key("ctrl+n");
+  ASSERT_TRUE(StatusHas("error: late_crash.cpp: Scene::Draw in frame 3: crashed (segmentation fault, SIGSEGV)")) << Log();
+  EXPECT_NE(Slurp(folder_ / "og.log").find("og: error: late_crash.cpp: Scene::Draw in frame 3: crashed"), std::string::npos)
+      << Log();
+  if (OnPath("import")) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    Key("Escape");  // the message box
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const Pixels shot = Screenshot("after_crash");
+    ASSERT_GT(shot.image.width, 0);
+    ExpectTheCircumcircle(shot, FindArea(shot));  // the circle of frame 2 is still there
+  }
+  Key("ctrl+shift+r");
+  ASSERT_TRUE(StatusHas("late_crash | 2D | frame 1 |")) << Log();
+  Key("ctrl+n");
+  EXPECT_TRUE(StatusHas("| frame 2 |")) << Log();
+  Key("ctrl+q");
+  EXPECT_EQ(og_->WaitExit(5), 0) << Log();
+}
+
+// A disc of radius 2 at (x, 0) in the window -8..8 × -4.5..4.5; `error` breaks line 2.
+std::string DiscScene(double x, bool error = false) {
+  return "#include \"opengeom.h\"\n" + std::string(error ? "Circ2d K = nonsense;\n" : "Circ2d K;\n") +
+         "void Scene::Init( ) { K.Def( Black, P2d( " + std::to_string(x) + ", 0 ), 2, FILLED ); AllowRestart( ); }\n"
+         "void Scene::Draw( ) { K.Draw( THICK ); }\nvoid Scene::Animate( ) { }\nvoid Scene::CleanUp( ) { }\n"
+         "void Projection::Def( ) { if ( VeryFirstTime( ) ) xyCoordinates( -8.0, 8.0, -4.5, 4.5 ); }\n";
+}
+
+// Whether the disc at world x is drawn in the area (the 2D view fits -8..8 × -4.5..4.5 with 5%).
+bool DiscAt(const Pixels& shot, const Area& a, double x) {
+  const double w = a.width, h = a.bottom - a.top, s = std::min(w / 16, h / 9) / 1.1;
+  return shot.DarkestNear(w / 2 + x * s, a.top + h / 2, 0) < 64;
+}
+
+// Saving the scene file swaps the new scene in at the same frame; a compile error shows with its
+// file and line while the old picture stays; a deleted file is waited for.
+TEST_F(ViewerXvfb, ReloadsTheSceneFileOnSave) {
+  const fs::path scene = folder_ / "reload_me.cpp";
+  std::ofstream(scene) << DiscScene(-5);
+  StartOg(scene.string());
+  window_ = FindWindow();
+  ASSERT_FALSE(window_.empty()) << Log();
+  X("xdotool windowfocus --sync " + window_);
+  ASSERT_TRUE(StatusHas("reload_me | 2D | frame 1 |", 60)) << Log();
+  Key("ctrl+n");
+  ASSERT_TRUE(StatusHas("| frame 2 |")) << Log();
+  const bool screenshots = OnPath("import");
+  if (screenshots) {
+    const Pixels before = Screenshot("reload_before");
+    const Area a = FindArea(before);
+    EXPECT_TRUE(DiscAt(before, a, -5));
+    EXPECT_FALSE(DiscAt(before, a, 5));
+  }
+  {  // saved as vim does: a new file renamed over the old one
+    std::ofstream(folder_ / ".reload_me.cpp.swp") << DiscScene(5);
+    fs::rename(folder_ / ".reload_me.cpp.swp", scene);
+  }
+  ASSERT_TRUE(StatusHas("reloaded: ", 60)) << Log();
+  EXPECT_EQ(FrameInStatus(), 2) << "the frame is kept";
+  if (screenshots) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const Pixels after = Screenshot("reload_after");
+    const Area a = FindArea(after);
+    EXPECT_FALSE(DiscAt(after, a, -5));
+    EXPECT_TRUE(DiscAt(after, a, 5));
+  }
+  std::ofstream(scene) << DiscScene(0, true);
+  ASSERT_TRUE(StatusHas("reload_me.cpp:2:", 60)) << Log();
+  EXPECT_TRUE(std::regex_search(Status(), std::regex("error: reload_me\\.cpp:2: \\S+nonsense\\S+ was not declared in this "
+                                                    "scope \\(the last good scene runs on\\)")))
+      << Log();
+  EXPECT_EQ(Status().find(scene.string()), std::string::npos) << "the file is named once, as file:line: " << Log();
+  if (screenshots) {
+    const Pixels broken = Screenshot("reload_error");
+    EXPECT_TRUE(DiscAt(broken, FindArea(broken), 5)) << "the old picture stays";
+  }
+  fs::remove(scene);
+  EXPECT_TRUE(StatusHas("reload_me.cpp is gone: waiting for it to come back")) << Log();
+  std::ofstream(scene) << DiscScene(0);
+  EXPECT_TRUE(StatusHas("reloaded: ", 60)) << Log();
+  Key("ctrl+q");
+  EXPECT_EQ(og_->WaitExit(10), 0) << Log();
+}
+
+
+// A box on a floor under a lamp at (6, 0, 8), casting its shadow; nothing marks the lamp.
+const char* kLampScene =
+    "#include \"opengeom.h\"\n"
+    "Poly3d Floor;\nBox Block;\n"
+    "void Scene::Init( ) { Floor.Def( Gray, { P3d( -10, -10, 0 ), P3d( 10, -10, 0 ), P3d( 10, 10, 0 ), P3d( -10, 10, 0 ) } );\n"
+    "  Block.Def( Red, P3d( -1.5, -1.5, 0 ), P3d( 1.5, 1.5, 3 ) ); CastShadows( ); PointLight( 6, 0, 8 ); }\n"
+    "void Scene::Draw( ) { Floor.Shade( ); Block.Shade( ); }\nvoid Scene::Animate( ) { }\nvoid Scene::CleanUp( ) { }\n"
+    "void Projection::Def( ) { if ( VeryFirstTime( ) ) DefaultCamera( 25, -20, 18 ); }\n";
+
+// The pixels of the lamp's orange mark (0.95, 0.5, 0.1) in the drawing area.
+int OrangePixels(const Pixels& shot, const Area& a) {
+  int n = 0;
+  for (int y = a.top; y < a.bottom; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const auto p = shot.image.Pixel(x, y);
+      n += std::abs(p[0] - 242) < 24 && std::abs(p[1] - 128) < 24 && std::abs(p[2] - 26) < 24;
+    }
+  return n;
+}
+
+// Under a point light the Light menu moves the lamp: turned about the camera's target and brought
+// nearer, marked where it is, the shadow following it; "Scene's light" puts it back.
+TEST_F(ViewerXvfb, TheLightMenuMovesALampAndMarksIt) {
+  if (!OnPath("import")) GTEST_SKIP() << "needs ImageMagick's import for the screenshots";
+  const fs::path scene = folder_ / "lamp_scene.cpp";
+  std::ofstream(scene) << kLampScene;
+  StartOg(scene.string());
+  window_ = FindWindow();
+  ASSERT_FALSE(window_.empty()) << Log();
+  X("xdotool windowfocus --sync " + window_);
+  ASSERT_TRUE(StatusHas("lamp_scene | Perspective | frame 1 |", 90)) << Log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const Pixels before = Screenshot("lamp_before");
+  const Area area = FindArea(before);
+  EXPECT_EQ(OrangePixels(before, area), 0);
+  // The Light menu (ImGui's layout of the bar: the fifth menu) and the row of an item in it.
+  const auto choose = [&](int y) {
+    X("xdotool mousemove --window " + window_ + " 326 9 click 1");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    X("xdotool mousemove --window " + window_ + " 360 " + std::to_string(y) + " click 1");
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  };
+  choose(36);  // Turn lamp left 15 deg: (6, 0, 8) about the target (the origin), 15° clockwise seen from above
+  ASSERT_TRUE(StatusHas("lamp at (5.80, -1.55, 8.00)")) << Log();
+  const Pixels turned = Screenshot("lamp_turned");
+  EXPECT_GT(OrangePixels(turned, area), 20) << "the lamp is not marked";
+  EXPECT_GT(ChangedPixels(before, turned, area), 500) << "the shadow did not follow the lamp";
+  choose(112);  // Lamp nearer: four fifths of the distance
+  ASSERT_TRUE(StatusHas("lamp at (4.64, -1.24, 6.40)")) << Log();
+  const Pixels nearer = Screenshot("lamp_nearer");
+  EXPECT_GT(ChangedPixels(turned, nearer, area), 200) << "the shadow did not grow";
+  choose(155);  // Scene's light
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const Pixels back = Screenshot("lamp_back");
+  EXPECT_EQ(OrangePixels(back, area), 0);
+  EXPECT_LT(ChangedPixels(before, back, area), 20) << "not the scene's own lamp again";
+  Key("ctrl+q");
+  EXPECT_EQ(og_->WaitExit(10), 0) << Log();
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// SceneInfo: what the gallery knows of one scene — its name, where it comes from, its entry points.
+/// SceneInfo: what the gallery knows of one scene — its name, where it comes from, its entry points.
 #pragma once
 #include <string>
 
@@ -16,6 +16,10 @@ struct SceneInfo {
   void (*animate)() = nullptr;
   void (*cleanup)() = nullptr;
   void (*projection)() = nullptr;
+  std::string description;  // one line from the registry, e.g. "the angle at the periphery stays constant"
+  // A user's scene file compiled into a shared object: it runs in a worker process, which loads
+  // it (the functions above stay null in og itself).
+  std::string library;
 };
 
 }  // namespace og

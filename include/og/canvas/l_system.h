@@ -1,5 +1,5 @@
-// LSystem: an atom, production rules and a turn angle; the produced string drives a turtle on a
-// Canvas: F forward drawing, f forward moving, + turn right, - turn left, [ push, ] pop.
+/// LSystem: an atom, production rules and a turn angle; the produced string drives a turtle on a
+/// Canvas: F forward drawing, f forward moving, + turn right, - turn left, [ push, ] pop.
 #pragma once
 #include <map>
 #include <string>
@@ -9,7 +9,7 @@
 #include "og/core/rand_num.h"
 
 namespace og {
-
+/// How the turtle draws an L-system: step, jitter of turns and lengths.
 struct TurtleOptions {
   Real step = 1;            // length of F
   Real angle_jitter = 0;    // each turn varies by up to ± this many degrees (random trees)
@@ -29,10 +29,20 @@ class LSystem {
   std::string Produce(int generations) const;
   // Draws the produced string with the canvas's turtle from its CP and CD.
   void Draw(Canvas& canvas, int generations, const TurtleOptions& options = {}, RandNum* random = nullptr) const;
+  // The end points of the lines Draw would draw from `start` in the direction `angle` (degrees),
+  // in world coordinates and unclipped: with Extent( ) the window that holds the whole plant (the
+  // lecture's automatic window). A random plant gives the same points as its Draw when `random`
+  // restarts from the same seed.
+  std::vector<P2d> Points(const P2d& start, Real angle, int generations, const TurtleOptions& options = {},
+                          RandNum* random = nullptr) const;
   Real Angle() const { return angle_; }
 
  private:
   void Check(const std::string& text, const char* what) const;
+  // Walks the turtle over the produced string: step(from, to, visible, width) for every F and f,
+  // and once more where it stops; returns its direction there.
+  template <class Step>
+  Real Walk(P2d cp, Real cd, int generations, const TurtleOptions& o, RandNum* random, Step&& step) const;
   std::string atom_;
   Real angle_;
   std::map<char, std::string> rules_;

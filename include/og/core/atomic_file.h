@@ -1,5 +1,5 @@
-// AtomicFile: write a file under a temporary name and rename it into place, so a failed or
-// interrupted write never leaves a partial output file behind.
+/// AtomicFile: write a file under a temporary name and rename it into place, so a failed or
+/// interrupted write never leaves a partial output file behind.
 #pragma once
 #include <string>
 
@@ -16,6 +16,9 @@ class AtomicFile {
   const std::string& TempPath() const { return temp_; }
   const std::string& Path() const { return path_; }
   void Commit();  // renames the temporary file to the final path
+
+  // The whole of `text` into `path` this way; og::Error "cannot write PATH…" otherwise.
+  static void WriteText(const std::string& path, const std::string& text);
 
  private:
   std::string path_, temp_;

@@ -1,5 +1,5 @@
-// Frame: the backend-neutral record of what a scene drew, in world coordinates and drawing order.
-// Every renderer (OpenGL, Cairo, JSON) reads the same frame; geometry never calls a renderer.
+/// Frame: the backend-neutral record of what a scene drew, in world coordinates and drawing order.
+/// Every renderer (OpenGL, Cairo, JSON) reads the same frame; geometry never calls a renderer.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -11,26 +11,28 @@
 #include "og/core/p2d.h"
 #include "og/core/p3d.h"
 #include "og/draw/point_buffers.h"
+#include "og/draw/shadow_light.h"
+#include "og/draw/shape.h"
 #include "og/draw/style.h"
 #include "og/draw/view.h"
 
 namespace og {
 
-// An open or closed chain of segments.
+/// An open or closed chain of segments.
 struct Polyline {
   std::vector<P3d> points;
   bool closed = false;
   Style style;
 };
 
-// A filled area bounded by one or more loops (even-odd rule, so inner loops are holes).
+/// A filled area bounded by one or more loops (even-odd rule, so inner loops are holes).
 struct FilledPolygon {
   std::vector<std::vector<P3d>> loops;
   Style style;
 };
 
-// A circle, arc, disc or sector in the plane z = 0, kept exact so that each backend
-// tessellates it to its own device tolerance (SVG and PDF write true arcs).
+/// A circle, arc, disc or sector in the plane z = 0, kept exact so that each backend
+/// tessellates it to its own device tolerance (SVG and PDF write true arcs).
 struct CircleArc {
   P2d center;
   Real radius = 1;
@@ -43,7 +45,7 @@ struct CircleArc {
 
 enum class TextAlign { Left, Center, Right };
 
-// UTF-8 text at a world position (its left end of the baseline unless aligned otherwise).
+/// UTF-8 text at a world position (its left end of the baseline unless aligned otherwise).
 struct Text {
   P3d position;
   std::string text;
@@ -52,21 +54,27 @@ struct Text {
   Style style;
 };
 
-// A triangle mesh in space; one normal a vertex (smooth) or empty (flat, computed by the renderer).
+/// A triangle mesh in space; one normal a vertex (smooth) or empty (flat, computed by the renderer).
+/// Colours: one a vertex (their red, green and blue; the style's alpha is the opacity), or empty
+/// for the style's colour everywhere.
 struct Mesh {
   std::vector<P3d> vertices;
   std::vector<V3d> normals;
+  std::vector<Color> colors;
   std::vector<std::uint32_t> indices;  // three a triangle
   bool reflecting = false;             // specular highlight
   Style style;
+  // What the triangles approximate, where the object that recorded them knows (a sphere, a
+  // cylinder, …): backends with native objects draw that instead. Shared, so frames copy cheaply.
+  std::shared_ptr<const Shape> shape;
 };
 
-// An RGBA8 picture on the world rectangle [x1, x2] × [y1, y2] of the plane z = 0 (in 3D frames
-// too): pixel column 0 starts at x = x1 and row 0, the top row, at y = y2, so pixel (i, j) covers
-// [x1 + i·dx, x1 + (i+1)·dx] × [y2 − (j+1)·dy, y2 − j·dy] with dx = (x2 − x1)/width and
-// dy = (y2 − y1)/height (x1 > x2 or y1 > y2 mirror it). The pixels are shared and must not change
-// once the image is in a frame that was drawn: frames copy it cheaply, and a renderer may keep
-// its texture for as long as the same pixels come back.
+/// An RGBA8 picture on the world rectangle [x1, x2] × [y1, y2] of the plane z = 0 (in 3D frames
+/// too): pixel column 0 starts at x = x1 and row 0, the top row, at y = y2, so pixel (i, j) covers
+/// [x1 + i·dx, x1 + (i+1)·dx] × [y2 − (j+1)·dy, y2 − j·dy] with dx = (x2 − x1)/width and
+/// dy = (y2 − y1)/height (x1 > x2 or y1 > y2 mirror it). The pixels are shared and must not change
+/// once the image is in a frame that was drawn: frames copy it cheaply, and a renderer may keep
+/// its texture for as long as the same pixels come back.
 struct PixelImage {
   int width = 0, height = 0;
   std::shared_ptr<const std::vector<std::uint8_t>> rgba;  // 4·width·height bytes, not premultiplied
@@ -97,10 +105,20 @@ class Frame {
   // Set when Draw read that size (PixelCanvas::Fit), so that a new size needs a new Draw.
   bool uses_size = false;
   V3d light{1, 1, 1};  // direction toward the parallel light
+  // CastShadows( true ): the renderers darken what the light does not reach (raster: a shadow
+  // map; vector files: the shadows on planes as polygons). PointLight( P ) makes the light
+  // central, from `light_point`, for the shading as well.
+  bool shadows = false;
+  bool central_light = false;
+  P3d light_point;
+  // The light as the shadows see it: parallel from `light`, or central from `light_point`.
+  ShadowLight Light() const;
   PointBuffers buffers;
 
   void Add(Primitive p) { items.push_back(std::move(p)); }
-  // Convenience recorders; a NoColor style records nothing.
+  // Convenience recorders; a NoColor style records nothing, and neither does a segment, arc or
+  // text at a point that is not finite (a point at infinity is not drawn, as curves have gaps
+  // where their points are not finite).
   void AddSegment(const P3d& a, const P3d& b, const Style& style);
   void AddPolyline(std::vector<P3d> points, bool closed, const Style& style);
   void AddPolygon(std::vector<P3d> loop, const Style& style);
@@ -151,7 +169,7 @@ class Frame {
 Frame& CurrentFrame();
 void SetCurrentFrame(Frame* frame);  // nullptr restores the default frame
 
-// Sets a frame as current for the lifetime of this object.
+/// Sets a frame as current for the lifetime of this object.
 class ScopedFrame {
  public:
   explicit ScopedFrame(Frame& frame);

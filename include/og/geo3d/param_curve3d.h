@@ -1,6 +1,6 @@
-// ParamCurve3d: a parametrised space curve. Derive from it and write CurvePoint( u ); it then has
-// the moving frame (tangent, principal normal, binormal), curvature, torsion, arc length, the
-// osculating plane and circle, and adaptive drawing.
+/// ParamCurve3d: a parametrised space curve. Derive from it and write CurvePoint( u ); it then has
+/// the moving frame (tangent, principal normal, binormal), curvature, torsion, arc length, the
+/// osculating plane and circle, and adaptive drawing.
 #pragma once
 #include <vector>
 
@@ -11,6 +11,8 @@
 #include "og/geo3d/str_l3d.h"
 
 namespace og {
+
+class Circ3d;
 
 class ParamCurve3d {
  public:
@@ -43,6 +45,32 @@ class ParamCurve3d {
   Real Torsion(Real u);    // og::Error where the curvature vanishes
   P3d CurvatureCenter(Real u);
   Real ArcLength(Real a, Real b, int accuracy = 300);
+
+  // The differential geometry of space curves (handbook 5.3; defined in param_curve3d_frenet.cpp).
+  // The moving (Frenet) frame: unit tangent, principal normal and binormal; og::Error where the
+  // curve has no osculating plane.
+  void FrenetFrame(Real u, V3d& tangent, V3d& normal, V3d& binormal);
+  Real RadiusOfCurvature(Real u);    // ρ = 1 / κ; og::Error where the curvature vanishes
+  // dρ/ds, the change of the radius of curvature per arc length (from the third derivative).
+  Real RadiusOfCurvatureChange(Real u);
+  // The Darboux vector τ T + κ B: the angular velocity of the moving frame per arc length, the
+  // direction of the rectifying developable's generators.
+  V3d DarbouxVector(Real u);
+  Plane NormalPlane(Real u);      // through the curve point, normal to the tangent
+  Plane RectifyingPlane(Real u);  // spanned by tangent and binormal
+  // The polar axis: through the centre of curvature in the direction of the binormal (the
+  // generator of the polar developable, the envelope of the normal planes).
+  StrL3d PolarAxis(Real u);
+  // The osculating circle, in the osculating plane about the centre of curvature (n points).
+  Circ3d OsculatingCircle(const Color& col, Real u, int n = 100);
+  // The osculating sphere (four-point contact): centre P + ρ N + (ρ' / τ) B and radius
+  // sqrt( ρ² + ( ρ' / τ )² ), ρ' = dρ/ds; og::Error where the torsion vanishes (the sphere
+  // degenerates to a plane).
+  P3d OsculatingSphereCenter(Real u);
+  Real OsculatingSphereRadius(Real u);
+  // The moving frame drawn at CurvePoint( u ): tangent red, principal normal green, binormal
+  // blue, each `length` long with an arrow head.
+  void DrawFrenetFrame(Real u, Real length, ThinOrThick weight);
 
  protected:
   Real Step() const { return 1e-3 * (u2 - u1 > 0 ? u2 - u1 : 1); }

@@ -1,5 +1,5 @@
-// RegFrustum: the frustum of a regular pyramid — two parallel regular n-gons of radii r1 (base)
-// and r2 (top) about an axis — and RegPrism, the frustum with equal radii (handbook 3.1).
+/// RegFrustum: the frustum of a regular pyramid — two parallel regular n-gons of radii r1 (base)
+/// and r2 (top) about an axis — and RegPrism, the frustum with equal radii (handbook 3.1).
 #pragma once
 #include "og/geo3d/o3d.h"
 
@@ -17,12 +17,16 @@ class RegFrustum : public O3d {
                   const StrL3d& axis = Zaxis);
   Real GetHeight() const { return height_; }
   int GetOrder() const { return order_; }
+  // The cone (or cylinder) of revolution that a smooth-shaded frustum of at least 24 sides, each
+  // within the crease angle of the next, stands for: within 1% of its radius everywhere.
+  std::optional<Shape> NativeShape(ShadeMode mode) const override;
 
  private:
-  Real height_ = 1;
+  Real height_ = 1, r1_ = 1, r2_ = 1;
   int order_ = 3;
+  bool solid_ = true;
 };
-
+/// A regular prism: a frustum with equal radii.
 class RegPrism : public RegFrustum {
  public:
   // Radius r, n sides; with many sides it approximates a cylinder of revolution.

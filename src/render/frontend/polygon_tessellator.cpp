@@ -22,7 +22,12 @@ bool IsFiniteLoop(const std::vector<P3d>& loop) {
 struct PolygonTessellator::Callbacks {
   static PolygonTessellator& Self(void* data) { return *static_cast<PolygonTessellator*>(data); }
 
-  static void Begin(GLenum, void*) {}
+  static void Begin(GLenum, void* data) {
+    if (auto* outline = Self(data).outline_) {
+      outline->emplace_back();
+      Self(data).out_ = &outline->back();
+    }
+  }
   static void EdgeFlag(GLboolean, void*) {}
   static void Vertex(void* vertex, void* data) {
     const auto& v = *static_cast<const std::array<double, 3>*>(vertex);
@@ -49,11 +54,9 @@ PolygonTessellator::PolygonTessellator() : tess_(gluNewTess()) {
 
 PolygonTessellator::~PolygonTessellator() { gluDeleteTess(tess_); }
 
-void PolygonTessellator::Triangulate(const std::vector<std::vector<P3d>>& loops, const V3d& normal,
-                                     std::vector<P3d>& triangles) {
-  triangles.clear();
+// One polygon of the finite loops of at least three points, through GLU's callbacks.
+void PolygonTessellator::TessellateLoops(const std::vector<std::vector<P3d>>& loops, const V3d& normal) {
   vertices_.clear();
-  out_ = &triangles;
   failed_ = false;
   gluTessNormal(tess_, normal.x, normal.y, normal.z);
   gluTessBeginPolygon(tess_, this);
@@ -67,7 +70,29 @@ void PolygonTessellator::Triangulate(const std::vector<std::vector<P3d>>& loops,
     gluTessEndContour(tess_);
   }
   gluTessEndPolygon(tess_);
+}
+
+void PolygonTessellator::Triangulate(const std::vector<std::vector<P3d>>& loops, const V3d& normal,
+                                     std::vector<P3d>& triangles) {
+  triangles.clear();
+  out_ = &triangles;
+  TessellateLoops(loops, normal);
   if (failed_ || triangles.size() % 3 != 0) triangles.clear();
+  out_ = nullptr;
+}
+
+void PolygonTessellator::Outline(const std::vector<std::vector<P3d>>& loops, const V3d& normal, int at_least,
+                                 std::vector<std::vector<P3d>>& outline) {
+  outline.clear();
+  outline_ = &outline;
+  gluTessProperty(tess_, GLU_TESS_WINDING_RULE, at_least >= 2 ? GLU_TESS_WINDING_ABS_GEQ_TWO : GLU_TESS_WINDING_POSITIVE);
+  gluTessProperty(tess_, GLU_TESS_BOUNDARY_ONLY, GL_TRUE);
+  TessellateLoops(loops, normal);
+  // Back to what Triangulate expects.
+  gluTessProperty(tess_, GLU_TESS_BOUNDARY_ONLY, GL_FALSE);
+  gluTessProperty(tess_, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ODD);
+  if (failed_) outline.clear();
+  outline_ = nullptr;
   out_ = nullptr;
 }
 

@@ -1,9 +1,11 @@
 // DepthList: the projected segments and filled areas of a frame, in painting order.
 #pragma once
+#include <optional>
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include "../frontend/surface_shadows.h"
 #include "og/draw/frame.h"
 #include "path_paint.h"
 #include "pixel_mapper.h"
@@ -30,6 +32,9 @@ class DepthList {
  public:
   // `light` points toward the frame's parallel light.
   DepthList(const PixelMapper& mapper, const V3d& light);
+  // A central light: each triangle is shaded for the direction to the point from its centroid, or
+  // from the common centroid of the coplanar triangles of its mesh (one shade a flat face).
+  void SetLightPoint(const P3d& light_point) { light_point_ = light_point; }
 
   // Cuts segments into pieces at most this long on screen (0: never). The order cuts segments
   // where they cross a surface's plane anyway; short pieces still help two lines that cross,
@@ -37,9 +42,11 @@ class DepthList {
   void SetMaxSegmentPixels(Real length) { max_segment_px_ = length; }
 
   // Projects an item and appends its shapes in drawing order. Text is not a shape and is ignored.
-  void Add(const Primitive& item);
-  // Puts the shapes in visibility order, back to front (BspOrder): exact among filled shapes, which
-  // are split where no order is right; coplanar shapes keep their drawing order.
+  // A mesh's triangles that `split` (SurfaceShadows) splits become its pieces, lit or in shade.
+  void Add(const Primitive& item, const frontend::SplitTriangles* split = nullptr);
+  // Drops the shapes that opaque areas hide wholly (OcclusionCull) and puts the others in visibility
+  // order, back to front (BspOrder): exact among filled shapes, which are split where no order is
+  // right; coplanar shapes keep their drawing order.
   void OrderBackToFront();
 
   const std::vector<DepthShape>& Shapes() const { return shapes_; }
@@ -55,28 +62,37 @@ class DepthList {
   void AddPolyline(const Polyline& line);
   void AddPolygon(const FilledPolygon& polygon);
   void AddArc(const CircleArc& arc);
-  void AddMesh(const Mesh& mesh);
-  void AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2);
+  void AddMesh(const Mesh& mesh, const frontend::SplitTriangles* split);
+  // `lit_at`: where the lamp's direction is taken (the triangle's face's centroid), when there is one.
+  // `pieces`: what the triangle is split into by the shadows (none: it is painted whole).
+  void AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, const P3d* lit_at,
+                   const std::vector<frontend::ShadowPiece>* pieces);
   void AddChain(const std::vector<P3d>& points, bool closed, const Style& style);
   void AddSegment(const P3d& a, const P3d& b, const PathPaint& paint);
 
-  // Building a shape: StartShape, one or more AddLoop, FinishShape (which computes the depth).
+  // Building a shape: StartShape, one or more AddLoop (of the points in clip_), FinishShape
+  // (which computes the depth).
   void StartShape(const PathPaint& paint);
-  void AddLoop(std::vector<Vec4> clip_loop, bool orient);
+  void AddLoop(bool orient);
   void FinishShape();
 
+  void Compact();
   Vec4 ToClip(const P3d& world, Real offset) const;
   Real RadiusInPixels(const CircleArc& arc) const;
 
   const PixelMapper& mapper_;
   V3d light_;
   bool has_light_;
+  std::optional<P3d> light_point_;
   Real offset_ = 0;  // Style::offset of the item being added
   Real max_segment_px_ = 0;
   std::vector<DepthShape> shapes_;
   std::vector<PathPaint> paints_;
   std::vector<PointRange> loops_;
   std::vector<PixelPoint> points_;
+  // A loop being added, in clip space and in pixels (kept to allocate once, not once a triangle).
+  std::vector<Vec4> clip_;
+  std::vector<PixelPoint> loop_;
 };
 
 }  // namespace og::vector
