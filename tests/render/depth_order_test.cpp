@@ -155,6 +155,27 @@ TEST_P(DepthOrder, SegmentPassingThroughATriangle) {
                 Name("segment_through"));
 }
 
+// A thick line lying in a plane that recedes steeply (z = 3 y), drawn before it: where the plane
+// comes nearer across the line's width it would cover half of the line (in OpenGL) or all of it
+// (in the vector path, which paints coplanar shapes in drawing order), but the faces are placed
+// behind lines moved back by the widest line's reach times their depth slope, so the line shows
+// whole in every picture; a line a clear distance behind the plane stays hidden.
+TEST_P(DepthOrder, ThickLineInASteepPlaneShowsItsWholeWidth) {
+  const auto on_plane = [](Real x, Real y) { return P3d(x, y, 3 * y); };
+  Polyline on = Line(on_plane(-5, 0), on_plane(5, 0), Blue);
+  on.style.weight = 12;  // 4 pixels wide; 1.5 units of depth across it
+  frame_.Add(on);
+  Polyline behind = Line({-5, 2, 3}, {5, 2, 3}, Blue);  // 3 units behind the plane
+  behind.style.weight = 12;
+  frame_.Add(behind);
+  frame_.Add(Triangles({on_plane(-8, -5), on_plane(8, -5), on_plane(8, 5), on_plane(-8, -5), on_plane(8, 5), on_plane(-8, 5)},
+                       Red));
+  ExpectInFront(frame_,
+                {{on_plane(2, -0.07), Hue::Blue}, {on_plane(2, 0), Hue::Blue}, {on_plane(2, 0.07), Hue::Blue},
+                 {on_plane(2, 2), Hue::Red}},
+                Name("line_in_steep_plane"));
+}
+
 // Translucent triangles: the far one is painted first, so the near one's colour dominates.
 // (OpenGL blends translucent items in frame order, so it is no reference here.)
 TEST_P(DepthOrder, TranslucentShapesBackToFront) {

@@ -378,10 +378,13 @@ BspOrder::Relation BspOrder::Relate(std::uint32_t a, std::uint32_t b, const Box&
     return s.depth > t.depth || (s.depth == t.depth && s.order < t.order) ? FirstBehind : SecondBehind;
   }
   // Apart in depth: the farther first, whether or not they overlap on screen (a needless
-  // constraint of this kind agrees with every order by depth, and is cheaper than the test).
+  // constraint of this kind agrees with every order by depth, and is cheaper than the test). An
+  // area meets a segment with its depths moved back (ForSegments).
   const Real tolerance = epsilon_ / depth_scale_;
-  if (box_a.z0 >= box_b.z1 - tolerance && box_a.z1 > box_b.z0) return FirstBehind;
-  if (box_b.z0 >= box_a.z1 - tolerance && box_b.z1 > box_a.z0) return SecondBehind;
+  const Real shift_a = area_a && !area_b ? SegmentShift(a) : 0, shift_b = area_b && !area_a ? SegmentShift(b) : 0;
+  const Real a0 = box_a.z0 + shift_a, a1 = box_a.z1 + shift_a, b0 = box_b.z0 + shift_b, b1 = box_b.z1 + shift_b;
+  if (a0 >= b1 - tolerance && a1 > b0) return FirstBehind;
+  if (b0 >= a1 - tolerance && b1 > a0) return SecondBehind;
   if (box_a.convex && box_b.convex) {
     const Real margin = !area_a ? 0.5 * paints_[s.paint].width + 1 : !area_b ? 0.5 * paints_[t.paint].width + 1 : 0;
     if (!Overlap(a, b, margin)) return Unrelated;
@@ -568,9 +571,28 @@ Real BspOrder::Score(const std::vector<std::uint32_t>& sample, const Plane& plan
   return kCutCost * cuts + (balance ? std::abs(positive - negative) : 0);
 }
 
-BspOrder::Side BspOrder::Classify(std::uint32_t id, const Plane& plane, std::uint32_t plane_id) {
+// The far side is where c points; z − Δz on the moved plane is z on the plane, so d changes by
+// −c Δz with Δz = reach · max( |dz/dx|, |dz/dy| ) = reach · max( |a|, |b| ) / |c|, and at most
+// the whole depth range (the renderers clamp the moved depth to the far plane).
+BspOrder::Plane BspOrder::ForSegments(const Plane& plane) const {
+  if (!(line_reach_ > 0) || plane.c == 0) return plane;
+  const Real shift = std::min(line_reach_ * std::max(std::abs(plane.a), std::abs(plane.b)), 2 * std::abs(plane.c));
+  return {plane.a, plane.b, plane.c, plane.d - std::copysign(shift, plane.c)};
+}
+
+Real BspOrder::SegmentShift(std::uint32_t id) const {
+  const std::uint32_t plane_id = pieces_[id].plane;
+  if (!(line_reach_ > 0) || plane_id == kNoPlane) return 0;
+  const Plane& plane = planes_[plane_id];
+  const Real slope = std::max(std::abs(plane.a), std::abs(plane.b));
+  return plane.c == 0 ? 2 : std::min(line_reach_ * slope / std::abs(plane.c), Real{2});
+}
+
+BspOrder::Side BspOrder::Classify(std::uint32_t id, const Plane& splitter, std::uint32_t plane_id) {
   const Piece& piece = pieces_[id];
   if (plane_id != kNoPlane && piece.plane == plane_id) return Coplanar;
+  // A segment meets a filled shape's plane moved back; a plane along the view rays stays.
+  const Plane plane = plane_id != kNoPlane && !IsArea(piece.shape) ? ForSegments(splitter) : splitter;
   Real high = 0, low = 0;  // the farthest points on either side
   dist_.clear();
   for (std::uint32_t l = 0; l < piece.shape.loop_count; ++l) {

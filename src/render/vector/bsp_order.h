@@ -62,7 +62,10 @@ struct Adjacency {
 // Segments are moved toward the eye by a small depth (about a step of a 16-bit depth buffer) before
 // they are placed, as a depth buffer's finite resolution does: a curve drawn on a surface without an
 // offset (its chords and the surface's triangles each a little inside the true surface) then
-// shows whole, as in OpenGL, instead of in dashes.
+// shows whole, as in OpenGL, instead of in dashes. And as the renderers push their triangles back
+// by glPolygonOffset( reach, 0 ) (FrameBatches::polygon_offset), a segment is placed against a
+// filled shape's plane moved back by `reach` pixels' worth of that plane's depth slope: a thick
+// line on a steep face, or a contour on the faces beside a silhouette, is in front of them.
 class BspOrder {
  public:
   // `loops` and `points` are the DepthList's: the pieces of split shapes are appended to them.
@@ -70,6 +73,10 @@ class BspOrder {
   // the scale of the tolerances.
   BspOrder(std::vector<PointRange>& loops, std::vector<PixelPoint>& points, std::span<const PathPaint> paints,
            Real image_size);
+  // Segments are placed against the planes of the filled shapes moved back by this many pixels'
+  // worth of their depth slope (LineReach), as the renderers' glPolygonOffset( reach, 0 ) moves
+  // their triangles: a line on a steep face is in front of it over its whole width.
+  void SetLineReach(Real pixels) { line_reach_ = pixels; }
 
   // The shapes (in drawing order) back to front, those that straddle a splitting plane replaced
   // by their pieces.
@@ -99,6 +106,10 @@ class BspOrder {
   void MoveSegmentsForward(const std::vector<DepthShape>& shapes);
   std::uint32_t MakePlane(const DepthShape& shape);
   bool IsArea(const DepthShape& s) const { return paints_[s.paint].op != PathPaint::Stroke; }
+  // A filled shape's plane as segments see it: moved back by the line reach times its depth slope.
+  Plane ForSegments(const Plane& plane) const;
+  // How far (in raw depth) that moves the plane of `id`; 0 for shapes without a plane.
+  Real SegmentShift(std::uint32_t id) const;
 
   // Paints the shapes: those that overlap on screen get "the one behind first", the strongly
   // connected components of these constraints are painted in topological order, each cycle
@@ -142,6 +153,7 @@ class BspOrder {
   std::vector<PixelPoint>& points_;
   std::span<const PathPaint> paints_;
   Real image_size_;
+  Real line_reach_ = 0;
   Real depth_scale_ = 1;
   Real epsilon_ = 0, graze_ = 0;
   std::size_t max_pieces_ = 0;

@@ -112,11 +112,23 @@ void DepthList::Add(const Primitive& item, const frontend::SplitTriangles* split
 }
 
 void DepthList::OrderBackToFront() {
+  const Real reach = LineReach();
   // What opaque areas hide wholly is dropped first: it would only be painted over.
-  shapes_ = OcclusionCull(loops_, points_, paints_, mapper_.Width(), mapper_.Height()).Visible(shapes_);
+  shapes_ = OcclusionCull(loops_, points_, paints_, mapper_.Width(), mapper_.Height(), reach).Visible(shapes_);
   Compact();
   BspOrder order(loops_, points_, paints_, std::max(mapper_.Width(), mapper_.Height()));
+  order.SetLineReach(reach);
   shapes_ = order.Order(shapes_);
+}
+
+// As FrameBatcher::AddSegment finds FrameBatches::polygon_offset: how far the widest line's
+// fragments reach from its centre (its half width, at least half a pixel) and half a pixel more.
+Real DepthList::LineReach() const {
+  Real reach = 0;
+  for (const DepthShape& s : shapes_)
+    if (const PathPaint& paint = paints_[s.paint]; paint.op == PathPaint::Stroke)
+      reach = std::max(reach, std::max<Real>(0.5 * paint.width, 0.5) + 1);
+  return reach;
 }
 
 // The loops and points of the hidden shapes go, and the arrays get room for the pieces that the

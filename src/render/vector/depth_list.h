@@ -77,6 +77,8 @@ class DepthList {
   void FinishShape();
 
   void Compact();
+  // The slope-scaled offset of surfaces behind lines, in pixels (FrameBatches::polygon_offset).
+  Real LineReach() const;
   Vec4 ToClip(const P3d& world, Real offset) const;
   Real RadiusInPixels(const CircleArc& arc) const;
 

@@ -23,8 +23,13 @@ Real Edge(const PixelPoint& a, const PixelPoint& b, Real px, Real py) {
 }  // namespace
 
 OcclusionCull::OcclusionCull(std::span<const PointRange> loops, std::span<const PixelPoint> points,
-                             std::span<const PathPaint> paints, int width, int height)
-    : loops_(loops), points_(points), paints_(paints), width_(std::max(width, 1)), height_(std::max(height, 1)) {}
+                             std::span<const PathPaint> paints, int width, int height, Real line_reach)
+    : loops_(loops),
+      points_(points),
+      paints_(paints),
+      width_(std::max(width, 1)),
+      height_(std::max(height, 1)),
+      line_reach_(std::max<Real>(line_reach, 0)) {}
 
 std::vector<DepthShape> OcclusionCull::Visible(const std::vector<DepthShape>& shapes) {
   Real low = INFINITY, high = -INFINITY;
@@ -36,6 +41,11 @@ std::vector<DepthShape> OcclusionCull::Visible(const std::vector<DepthShape>& sh
   margin_ = static_cast<float>(kDepthMargin * (high - low));
   depth_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_),
                 std::numeric_limits<float>::infinity());
+  const bool strokes = std::any_of(shapes.begin(), shapes.end(), [this](const DepthShape& s) {
+    return paints_[s.paint].op == PathPaint::Stroke;
+  });
+  if (line_reach_ > 0 && strokes) line_depth_.assign(depth_.size(), std::numeric_limits<float>::infinity());
+  else line_depth_.clear();
   for (const DepthShape& s : shapes) {
     if (!IsOccluder(s)) continue;
     const PointRange& r = loops_[s.first_loop];
@@ -94,12 +104,20 @@ void OcclusionCull::Rasterise(const PixelPoint& a, const PixelPoint& b, const Pi
   const Real dzdx = ((b.z - a.z) * (c.y - a.y) - (c.z - a.z) * (b.y - a.y)) * inv;
   const Real dzdy = ((c.z - a.z) * (b.x - a.x) - (b.z - a.z) * (c.x - a.x)) * inv;
   const Affine z{a.z + (x - a.x) * dzdx + (y - a.y) * dzdy, dzdx, dzdy};
+  // For strokes, the depth moved back as BspOrder::ForSegments moves the plane (at most to the
+  // far plane, z = 1).
+  const float shift = static_cast<float>(line_reach_ * std::max(std::abs(dzdx), std::abs(dzdy)));
   for (int j = j0; j <= j1; ++j) {
     const Real rows = j - j0;
     Real w0 = e0.at + rows * e0.dy, w1 = e1.at + rows * e1.dy, w2 = e2.at + rows * e2.dy, depth = z.at + rows * z.dy;
-    float* row = &depth_[static_cast<std::size_t>(j) * static_cast<std::size_t>(width_)];
-    for (int i = i0; i <= i1; ++i, w0 += e0.dx, w1 += e1.dx, w2 += e2.dx, depth += z.dx)
-      if (w0 >= 0 && w1 >= 0 && w2 >= 0) row[i] = std::min(row[i], static_cast<float>(depth));
+    const std::size_t first = static_cast<std::size_t>(j) * static_cast<std::size_t>(width_);
+    float* row = &depth_[first];
+    float* line_row = line_depth_.empty() ? nullptr : &line_depth_[first];
+    for (int i = i0; i <= i1; ++i, w0 += e0.dx, w1 += e1.dx, w2 += e2.dx, depth += z.dx) {
+      if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+      row[i] = std::min(row[i], static_cast<float>(depth));
+      if (line_row) line_row[i] = std::min(line_row[i], std::min(static_cast<float>(depth) + shift, 1.0f));
+    }
   }
 }
 
@@ -120,8 +138,9 @@ bool OcclusionCull::Hidden(const DepthShape& s) const {
   const int j1 = static_cast<int>(std::min<Real>(height_ - 1, std::floor(y1 + reach - 0.5)));
   if (i0 > i1 || j0 > j1) return true;
   const float limit = static_cast<float>(z0) - margin_;
+  const std::vector<float>& buffer = paint.op == PathPaint::Stroke && !line_depth_.empty() ? line_depth_ : depth_;
   for (int j = j0; j <= j1; ++j) {
-    const float* row = &depth_[static_cast<std::size_t>(j) * static_cast<std::size_t>(width_)];
+    const float* row = &buffer[static_cast<std::size_t>(j) * static_cast<std::size_t>(width_)];
     for (int i = i0; i <= i1; ++i)
       if (!(row[i] < limit)) return false;
   }

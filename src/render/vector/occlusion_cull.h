@@ -22,8 +22,10 @@ namespace og::vector {
 // hidden). Images of more than 16 M pixels are not culled (the buffer would take over 64 MB).
 class OcclusionCull {
  public:
+  // `line_reach` (pixels): strokes are tested against the occluders moved back by that many
+  // pixels' worth of their depth slope, as BspOrder::SetLineReach places them.
   OcclusionCull(std::span<const PointRange> loops, std::span<const PixelPoint> points, std::span<const PathPaint> paints,
-                int width, int height);
+                int width, int height, Real line_reach = 0);
 
   // The shapes that may show, in their order.
   std::vector<DepthShape> Visible(const std::vector<DepthShape>& shapes);
@@ -37,7 +39,9 @@ class OcclusionCull {
   std::span<const PixelPoint> points_;
   std::span<const PathPaint> paints_;
   int width_, height_;
+  Real line_reach_;
   std::vector<float> depth_;  // nearest opaque depth at each pixel centre, row by row
+  std::vector<float> line_depth_;  // the same with the occluders moved back, for strokes (may be empty)
   float margin_ = 0;          // how far in front an occluder must be
 };
 
