@@ -155,14 +155,14 @@ TEST_P(DepthOrder, SegmentPassingThroughATriangle) {
                 Name("segment_through"));
 }
 
-// A thick line lying in a plane that recedes steeply (z = 3 y), drawn before it: where the plane
-// comes nearer across the line's width it would cover half of the line (in OpenGL) or all of it
-// (in the vector path, which paints coplanar shapes in drawing order), but the faces are placed
+// A thick line on a plane that recedes steeply (z = 3 y), a little behind it as a chord of a
+// curve on a curved surface may be: where the plane comes nearer across the line's width it would
+// cover half of the line (in OpenGL) or all of it (in the vector path), but the faces are placed
 // behind lines moved back by the widest line's reach times their depth slope, so the line shows
 // whole in every picture; a line a clear distance behind the plane stays hidden.
 TEST_P(DepthOrder, ThickLineInASteepPlaneShowsItsWholeWidth) {
   const auto on_plane = [](Real x, Real y) { return P3d(x, y, 3 * y); };
-  Polyline on = Line(on_plane(-5, 0), on_plane(5, 0), Blue);
+  Polyline on = Line(on_plane(-5, 0) - V3d(0, 0, 0.1), on_plane(5, 0) - V3d(0, 0, 0.1), Blue);
   on.style.weight = 12;  // 4 pixels wide; 1.5 units of depth across it
   frame_.Add(on);
   Polyline behind = Line({-5, 2, 3}, {5, 2, 3}, Blue);  // 3 units behind the plane
@@ -174,6 +174,28 @@ TEST_P(DepthOrder, ThickLineInASteepPlaneShowsItsWholeWidth) {
                 {{on_plane(2, -0.07), Hue::Blue}, {on_plane(2, 0), Hue::Blue}, {on_plane(2, 0.07), Hue::Blue},
                  {on_plane(2, 2), Hue::Red}},
                 Name("line_in_steep_plane"));
+}
+
+// Two lines crossing on screen, no surface in the frame (so neither is cut into pieces): the long
+// one reaches far back (mean depth −4) but where it crosses the short one (depth −1) it lies at
+// depth 0, in front.
+TEST_P(DepthOrder, CrossingLinesAreOrderedWhereTheyCross) {
+  frame_.Add(Line({-6, 0, 2}, {6, 0, -10}, Blue));
+  frame_.Add(Line({-4, -5, -1}, {-4, 5, -1}, Green));
+  ExpectInFront(frame_, {{{-4, 0, 0}, Hue::Blue}, {{-4, 3, -1}, Hue::Green}, {{2, 0, -6}, Hue::Blue}},
+                Name("crossing_lines"));
+}
+
+// Two lines drawn on each other (the second a part of the first, its mean depth farther): the one
+// drawn later is on top, as a depth buffer's "less or equal" paints it. (In OpenGL the two
+// interpolate their depths from other ends, so rounding decides pixel by pixel there.)
+TEST_P(DepthOrder, CoincidentLinesShowTheLaterOnTop) {
+  frame_.Add(Line({-6, 0, 2}, {6, 0, -2}, Blue));
+  frame_.Add(Line({0, 0, 0}, {6, 0, -2}, Green));
+  frame_.Add(Line({-6, 3, 2}, {0, 3, 0}, Green));
+  frame_.Add(Line({-6, 3, 2}, {6, 3, -2}, Blue));
+  ExpectInFront(frame_, {{{3, 0, -1}, Hue::Green}, {{-3, 0, 1}, Hue::Blue}, {{-3, 3, 1}, Hue::Blue}}, Name("coincident_lines"),
+                false);
 }
 
 // Translucent triangles: the far one is painted first, so the near one's colour dominates.

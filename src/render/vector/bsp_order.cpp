@@ -373,10 +373,7 @@ BspOrder::Box BspOrder::BoxOf(std::uint32_t id) const {
 BspOrder::Relation BspOrder::Relate(std::uint32_t a, std::uint32_t b, const Box& box_a, const Box& box_b) {
   const DepthShape &s = pieces_[a].shape, &t = pieces_[b].shape;
   const bool area_a = IsArea(s), area_b = IsArea(t);
-  if (!area_a && !area_b) {
-    // Two lines: by mean depth, which is the order of the leaves too.
-    return s.depth > t.depth || (s.depth == t.depth && s.order < t.order) ? FirstBehind : SecondBehind;
-  }
+  if (!area_a && !area_b) return RelateSegments(a, b);
   // Apart in depth: the farther first, whether or not they overlap on screen (a needless
   // constraint of this kind agrees with every order by depth, and is cheaper than the test). An
   // area meets a segment with its depths moved back (ForSegments).
@@ -396,6 +393,44 @@ BspOrder::Relation BspOrder::Relate(std::uint32_t a, std::uint32_t b, const Box&
   if (b_of_a == 1 || a_of_b == -1) return FirstBehind;
   if (b_of_a == -1 || a_of_b == 1) return SecondBehind;
   return Conflict;
+}
+
+// Two lines are ordered where they come nearest on screen (where they cross, or a point of the
+// stretch they share): the farther there first, and at one depth there (two lines drawn on each
+// other) in drawing order, as a depth buffer's "less or equal" paints the later one on top. Lines
+// farther apart on screen than their half widths and a pixel are not related.
+BspOrder::Relation BspOrder::RelateSegments(std::uint32_t a, std::uint32_t b) const {
+  const DepthShape &s = pieces_[a].shape, &t = pieces_[b].shape;
+  const auto by_order = [&] { return s.order < t.order ? FirstBehind : SecondBehind; };
+  const PointRange &ra = loops_[s.first_loop], &rb = loops_[t.first_loop];
+  if (s.loop_count != 1 || t.loop_count != 1 || ra.count != 2 || rb.count != 2)  // by mean depth
+    return s.depth > t.depth || (s.depth == t.depth && s.order < t.order) ? FirstBehind : SecondBehind;
+  const PixelPoint &p = points_[ra.first], &p1 = points_[ra.first + 1], &q = points_[rb.first], &q1 = points_[rb.first + 1];
+  // The nearest points p + u (p1 − p) and q + v (q1 − q) on screen (Ericson, Real-Time Collision
+  // Detection 5.1.9), u and v in [0, 1].
+  const Real dx = p1.x - p.x, dy = p1.y - p.y, ex = q1.x - q.x, ey = q1.y - q.y, rx = p.x - q.x, ry = p.y - q.y;
+  const Real aa = dx * dx + dy * dy, ee = ex * ex + ey * ey, f = ex * rx + ey * ry;
+  Real u = 0, v = 0;
+  if (aa <= 0 && ee > 0) {
+    v = std::clamp(f / ee, Real{0}, Real{1});
+  } else if (aa > 0) {
+    const Real c = dx * rx + dy * ry;
+    if (ee <= 0) {
+      u = std::clamp(-c / aa, Real{0}, Real{1});
+    } else {
+      const Real bb = dx * ex + dy * ey, denominator = aa * ee - bb * bb;
+      u = denominator > 0 ? std::clamp((bb * f - c * ee) / denominator, Real{0}, Real{1}) : 0;
+      v = (bb * u + f) / ee;
+      if (v < 0) v = 0, u = std::clamp(-c / aa, Real{0}, Real{1});
+      else if (v > 1) v = 1, u = std::clamp((bb - c) / aa, Real{0}, Real{1});
+    }
+  }
+  const Real gx = rx + u * dx - v * ex, gy = ry + u * dy - v * ey;
+  const Real reach = 0.5 * (paints_[s.paint].width + paints_[t.paint].width) + 1;
+  if (gx * gx + gy * gy > reach * reach) return Unrelated;
+  const Real zs = p.z + u * (p1.z - p.z), zt = q.z + v * (q1.z - q.z);
+  if (std::abs(zs - zt) <= epsilon_ / depth_scale_) return by_order();
+  return zs > zt ? FirstBehind : SecondBehind;
 }
 
 int BspOrder::SideOf(std::uint32_t id, std::uint32_t by) {

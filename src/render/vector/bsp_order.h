@@ -131,6 +131,7 @@ class BspOrder {
   Box BoxOf(std::uint32_t id) const;
   enum Relation { Unrelated, FirstBehind, SecondBehind, Conflict };
   Relation Relate(std::uint32_t a, std::uint32_t b, const Box& box_a, const Box& box_b);
+  Relation RelateSegments(std::uint32_t a, std::uint32_t b) const;
   bool Overlap(std::uint32_t a, std::uint32_t b, Real margin) const;
   // Where `id` lies relative to the plane of `by`: -1 wholly behind, 1 wholly in front, 0 in it,
   // 2 across or undecided.

@@ -37,8 +37,9 @@ class DepthList {
   void SetLightPoint(const P3d& light_point) { light_point_ = light_point; }
 
   // Cuts segments into pieces at most this long on screen (0: never). The order cuts segments
-  // where they cross a surface's plane anyway; short pieces still help two lines that cross,
-  // which are ordered by mean depth.
+  // where they cross a surface's plane anyway; short pieces relate to fewer triangles (a long
+  // line over a curved surface is in front of some and behind others), and where a cycle leaves
+  // lines to the BSP tree's leaves, which order them by mean depth, short pieces come out right.
   void SetMaxSegmentPixels(Real length) { max_segment_px_ = length; }
 
   // Projects an item and appends its shapes in drawing order. Text is not a shape and is ignored.

@@ -21,8 +21,7 @@ bool Visible(const Color& c) { return !c.none && c.a > 0; }
 // instead of written as arcs.
 constexpr Real kMaxArcExtent = 1e6;
 
-// Lines among surfaces are cut into pieces this long, so that lines crossing each other, which
-// the depth order sorts by mean depth, come out right at the crossing.
+// Lines among surfaces are cut into pieces this long (see DepthList::SetMaxSegmentPixels).
 constexpr Real kMaxSortedSegmentPx = 8;
 
 const Style& StyleOf(const Primitive& item) {
