@@ -62,21 +62,12 @@ struct KnownFailure {
 // Each line: a scene, a check it fails today, and what is wrong. Remove a line when the scene is
 // fixed (the test says so); never add one for a scene that passes.
 const std::vector<KnownFailure> kKnownFailures = {
-    {"base_functions", Check::Svg, "a knot line shows in another colour in PNG and SVG (overlapping lines painted in another order)"},
-    {"boolean_operations", Check::Svg, "where the cubes' contour lines border a face seen at a grazing angle, the PNG's line rims are depth-tested against that face and come out lighter than the SVG's (69 and 115 px)"},
+    {"base_functions", Check::Svg, "the red knot lines of neighbouring base functions lie on each other: the PNG blends each line's antialiased edges over the other's, the SVG strokes all red lines as one path, so their edges are blended once and come out lighter"},
     {"curvature_lines", Check::Svg, "the curvature lines on the ellipsoid: the SVG shows parts of them that the PNG hides behind the surface"},
-    {"dupin_cyclide", Check::Svg, "where a blue circle of curvature runs along the silhouette the PNG shows it and the SVG hides it behind the surface (73 px)"},
-    {"helix", Check::Svg, "the axis is solid black in the PNG and broken grey in the SVG; the turns differ in front of it"},
+    {"helix", Check::Svg, "the axis, a vertical MEDIUM line on a pixel boundary: the PNG's depth-writing line cores paint every pixel covered by half or more solid black, the SVG antialiases it exactly into two half-grey columns, darker where its 8-pixel pieces overlap"},
     {"homography_texture", Check::Svg, "the PNG shows the grid lines through the mapped picture with white seams between its pieces; the SVG hides them under the picture"},
-    {"monge_views", Check::Svg, "where a hidden (dashed) and a visible edge of the house coincide in a view, the PNG and the SVG paint them in another order"},
-    {"penetration", Check::Svg, "the red penetration polygon on the prism's front edge: solid in the PNG, partly covered in the SVG"},
-    {"pluecker_conoid", Check::Svg, "the generators behind the conoid: the SVG shows parts of them that the PNG hides"},
+    {"reconstruction", Check::Svg, "the red square's left contour, a vertical MEDIUM line near a pixel boundary: the PNG's depth-writing line cores paint every pixel covered by half or more solid, a pixel wider than the SVG's exactly antialiased line (68 px)"},
     {"regulus", Check::Svg, "the green tangents along the polar plane's conic: the PNG hides more of them behind the surface than the SVG"},
-    {"some_objects", Check::Svg, "the rim of the cylinder's top and the tray's lower edge differ between PNG and SVG"},
-    {"sweep_frames", Check::Svg, "along the coils' grazing silhouettes the PNG's smooth shading antialiases lighter than the SVG's flat triangles (76 px)"},
-    {"three_planes", Check::Svg, "the PNG loses the three THICK intersection segments that the SVG shows"},
-    {"tribar", Check::Svg, "edge-on faces show as light lines along two silhouette edges in the PNG"},
-    {"tube_knot", Check::Svg, "along the pipe's silhouette the PNG's smooth shading antialiases lighter than the SVG's flat triangles (79 px)"},
 };
 
 bool IsKnownFailure(const std::string& scene, Check check) {
