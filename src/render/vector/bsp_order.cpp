@@ -428,8 +428,14 @@ BspOrder::Relation BspOrder::RelateSegments(std::uint32_t a, std::uint32_t b) co
   const Real gx = rx + u * dx - v * ex, gy = ry + u * dy - v * ey;
   const Real reach = 0.5 * (paints_[s.paint].width + paints_[t.paint].width) + 1;
   if (gx * gx + gy * gy > reach * reach) return Unrelated;
+  // A depth buffer gives a line's fragments the depth of its centre line beside them, so where
+  // two lines overlap their depths differ from those at the nearest points by up to the lines'
+  // depth slopes times their reach: closer than that (curves drawn on one surface crossing each
+  // other, lines on each other) the pixels go either way, and drawing order decides.
   const Real zs = p.z + u * (p1.z - p.z), zt = q.z + v * (q1.z - q.z);
-  if (std::abs(zs - zt) <= epsilon_ / depth_scale_) return by_order();
+  const Real slopes = std::abs(p1.z - p.z) / std::max<Real>(std::sqrt(aa), 1) * (0.5 * paints_[s.paint].width + 1) +
+                      std::abs(q1.z - q.z) / std::max<Real>(std::sqrt(ee), 1) * (0.5 * paints_[t.paint].width + 1);
+  if (std::abs(zs - zt) <= std::max(epsilon_ / depth_scale_, slopes)) return by_order();
   return zs > zt ? FirstBehind : SecondBehind;
 }
 
