@@ -20,6 +20,7 @@
 #include "og/app/scene_state.h"
 #include "og/core/error.h"
 #include "og/core/rand_num.h"
+#include "og/core/type_name.h"
 #include "og/draw/frame_codec.h"
 #include "worker_protocol.h"
 
@@ -42,12 +43,7 @@ struct Failure {
 };
 std::unique_ptr<Failure> g_failure;  // the first failure of the current request
 
-std::string TypeName(const std::type_info* type) {
-  if (!type) return "unknown";
-  int status = 0;
-  std::unique_ptr<char, void (*)(void*)> name(abi::__cxa_demangle(type->name(), nullptr, nullptr, &status), std::free);
-  return status == 0 && name ? name.get() : type->name();
-}
+std::string TypeName(const std::type_info* type) { return type ? og::TypeName(*type) : "unknown"; }
 
 std::string Mebibytes(std::uint64_t bytes) { return std::to_string(bytes >> 20) + " MB"; }
 

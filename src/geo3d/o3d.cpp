@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "og/core/error.h"
+#include "og/core/type_name.h"
 #include "og/draw/frame.h"
 #include "og/geo3d/drawing3d.h"
 
@@ -160,7 +161,7 @@ void O3d::Shade(ShadeMode mode, Reflection reflection) const {
   if (std::optional<Shape> shape = NativeShape(mode)) mesh.shape = std::make_shared<const Shape>(std::move(*shape));
   Frame& frame = CurrentFrame();
   if (frame.shadows && frame.central_light && color_.a >= 1 && IsClosed(faces_))
-    CheckLampOutside(frame, {&mesh, 1}, "O3d::Shade");
+    CheckLampOutside(frame, {&mesh, 1}, ClassName(typeid(*this)) + "::Shade");
   frame.items.push_back(std::move(mesh));
 }
 

@@ -1,16 +1,14 @@
 #include "og/solids/solid.h"
 
-#include <cxxabi.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <numeric>
 #include <string>
 #include <typeinfo>
 #include <utility>
 
 #include "og/core/error.h"
+#include "og/core/type_name.h"
 #include "og/geo3d/box.h"
 #include "og/geo3d/cad3_data.h"
 #include "og/geo3d/o3d.h"
@@ -34,12 +32,7 @@ const std::shared_ptr<const SolidData>& EmptyData() {
 std::string Describe(const O3d& o) {
   if (const auto* member = dynamic_cast<const Cad3Member*>(&o); member && !member->GetFileName().empty())
     return "the model '" + member->GetFileName() + "'";
-  int status = 0;
-  char* name = abi::__cxa_demangle(typeid(o).name(), nullptr, nullptr, &status);
-  std::string type = status == 0 && name ? name : typeid(o).name();
-  std::free(name);
-  if (type.rfind("og::", 0) == 0) type.erase(0, 4);
-  return "the " + type;
+  return "the " + ClassName(typeid(o));
 }
 
 // Neumaier's compensated sum: volumes of large meshes stay accurate to the last digits.

@@ -180,7 +180,7 @@ TEST(Shadow, ALampInsideAClosedShadowCasterIsRefusedInOneLine) {
     EXPECT_NE(in_box.find("Box::Shade: the lamp (PointLight at (0.25, -0.5, 0.5)) lies inside this closed surface"),
               std::string::npos) << in_box;
     const std::string in_cube = ErrorOf([&] { cube.Shade(); });
-    EXPECT_NE(in_cube.find("O3d::Shade: the lamp"), std::string::npos) << in_cube;
+    EXPECT_NE(in_cube.find("Polyhedron::Shade: the lamp"), std::string::npos) << in_cube;
     EXPECT_EQ(frame.items.size(), 0u);  // refused, not recorded
     for (const std::string& message : {in_box, in_cube}) {
       EXPECT_NE(message.find("CastShadows"), std::string::npos) << message;
