@@ -271,7 +271,8 @@ int PrintFrame(const std::string& scene_name, int k, const std::string& keys, co
 
 // A name that makes a file NAME.cpp and a C++ identifier in the scene's wrapper.
 void CheckSceneName(const std::string& name) {
-  if (name.size() > 100 || !std::regex_match(name, std::regex("[A-Za-z_][A-Za-z0-9_-]*")))
+  static const std::regex kSceneName("[A-Za-z_][A-Za-z0-9_-]*");
+  if (name.size() > 100 || !std::regex_match(name, kSceneName))
     throw UsageError("invalid scene name '" + name + "': use up to 100 letters, digits, '_' and '-', starting with a letter or '_'");
 }
 
@@ -467,6 +468,9 @@ std::string CommandLine::UsageMessage(const CLI::ParseError& e, int argc, char**
     if (argc > 1) return std::string("unknown option ") + argv[1] + " (og --help lists the commands and their options)";
     return "no command given: og list, render, frame, new, run, gallery or config (og --help shows them)";
   }
+  // Compiled once: a regex costs more to build than to match.
+  static const std::regex kLeadingOption("^(-[-A-Za-z0-9]+)"), kExcludes("(\\S+) excludes (\\S+)"),
+      kRequired("(\\w+) is required"), kOption("(--[-a-z0-9]+)");
   std::smatch m;
   if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
     const std::string extra = AfterColon(what);
@@ -474,17 +478,17 @@ std::string CommandLine::UsageMessage(const CLI::ParseError& e, int argc, char**
     if (!first.empty() && first[0] == '-') return "unknown option " + first + " for " + og + see;
     return "unexpected argument '" + first + "' for " + og + see;
   }
-  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) && std::regex_search(what, m, std::regex("^(-[-A-Za-z0-9]+)")))
+  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) && std::regex_search(what, m, kLeadingOption))
     return m[1].str() + " needs a value" + see;
   if (dynamic_cast<const CLI::ExcludesError*>(&e) &&
-      std::regex_match(what, m, std::regex("(\\S+) excludes (\\S+)")))
+      std::regex_match(what, m, kExcludes))
     return m[1].str() + " and " + m[2].str() + " cannot be given together";
-  if (dynamic_cast<const CLI::RequiredError*>(&e) && std::regex_match(what, m, std::regex("(\\w+) is required"))) {
+  if (dynamic_cast<const CLI::RequiredError*>(&e) && std::regex_match(what, m, kRequired)) {
     if (m[1] == "scene") return og + " needs a SCENE: a gallery name (og list) or a .cpp file";
     if (m[1] == "name") return og + " needs a NAME for the scene file";
     return og + " needs its " + m[1].str() + see;
   }
-  if (dynamic_cast<const CLI::ConversionError*>(&e) && std::regex_search(what, m, std::regex("(--[-a-z0-9]+)")))
+  if (dynamic_cast<const CLI::ConversionError*>(&e) && std::regex_search(what, m, kOption))
     return m[1].str() + ": not a valid value" + see;
   return what + see;
 }
