@@ -339,8 +339,10 @@ void BSplineCore<D>::EvaluateGrid(Real a, Real b, int n, bool rational, Real* ou
     long end = n;
     if (s + 1 < spans && h > 0) {
       const Real right = t_[cache_span_[s] + 1];
-      // The first grid index at or beyond the span's right knot, by the kernel's own formula.
-      end = std::clamp(static_cast<long>(std::ceil((right - a) / h)), begin, static_cast<long>(n));
+      // The first grid index at or beyond the span's right knot, by the kernel's own formula;
+      // limited before the conversion, since a tiny step puts it far beyond any integer.
+      const Real first = std::ceil((right - a) / h);
+      end = !(first < n) ? n : first <= begin ? begin : static_cast<long>(first);
       while (end > begin && a + (end - 1) * h >= right) --end;
       while (end < n && a + end * h < right) ++end;
     } else if (s + 1 < spans) {

@@ -175,6 +175,15 @@ TEST(NURBS2d, NineWeightedPointsGiveAnExactCircle) {
   for (Real u = 0.01; u < 1; u += 0.1) EXPECT_NEAR(c.Curvature(u), 1 / r, 1e-11);
 }
 
+TEST(NURBS2d, AGridFarFinerThanItsSpansGivesItsPoints) {
+  // Three parameters 1e-300 apart: the next knot lies 1e299 grid steps away, beyond any integer.
+  NURBS2d c;
+  test::DefNurbsCircle(c, 2, 50);
+  const std::vector<P2d> grid = c.CurvePoints(0, 1e-300, 3);
+  ASSERT_EQ(grid.size(), 3u);
+  for (const P2d& q : grid) EXPECT_LT(q.Distance(c.CurvePoint(0)), 1e-14);
+}
+
 TEST(NURBS3d, DerivativesAgreeWithDifferences) {
   std::mt19937_64 rng(27);
   const auto p = test::RandomPoints3d(rng, 9);
