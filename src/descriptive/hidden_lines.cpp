@@ -7,6 +7,7 @@
 
 #include "hidden_lines_internal.h"
 #include "og/core/error.h"
+#include "og/core/finite.h"
 #include "og/draw/frame.h"
 #include "og/geo3d/o3d.h"
 #include "og/geo3d/param_surface.h"
@@ -19,8 +20,6 @@ HiddenLines::HiddenLines(const HiddenLines&) = default;
 HiddenLines& HiddenLines::operator=(const HiddenLines&) = default;
 
 namespace {
-
-bool Finite(const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 // Newell's normal of a face (not normalised: its length is twice the area).
 V3d Newell(const std::vector<P3d>& v, const std::vector<std::uint32_t>& face) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "og/core/error.h"
+#include "og/core/finite.h"
 
 namespace og {
 namespace {
@@ -63,10 +64,6 @@ bool Frame::IsEssential(std::size_t i) const {
                                       [](std::size_t j, const auto& range) { return j < range.first; });
   return after != essential_.begin() && i < std::prev(after)->second;
 }
-
-namespace {
-bool Finite(const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
-}  // namespace
 
 void Frame::AddSegment(const P3d& a, const P3d& b, const Style& style) {
   if (style.color.none || !Finite(a) || !Finite(b)) return;

@@ -4,13 +4,12 @@
 #include <cstdio>
 
 #include "og/core/error.h"
+#include "og/core/finite.h"
 #include "og/draw/frame.h"
 
 namespace og {
 
 namespace {
-
-bool Finite(const V3d& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "og/core/error.h"
+#include "og/core/finite.h"
 #include "og/core/ridders.h"
 #include "og/geo3d/regular_unit_normal.h"
 
@@ -19,8 +20,6 @@ std::string Num(Real x) {
   s << x;
   return s.str();
 }
-
-bool Finite(const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 // v turned about the unit axis t by the angle a (Rodrigues).
 V3d Turn(const V3d& v, const V3d& t, Real a) {

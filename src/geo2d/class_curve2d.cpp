@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "og/core/finite.h"
 #include "og/core/ridders.h"
 
 namespace og {
@@ -19,8 +20,6 @@ struct LineCoefficients {
   LineCoefficients operator*(Real f) const { return {f * n, f * c}; }
 };
 Real Norm(const LineCoefficients& l) { return std::fmax(l.n.Length(), std::fabs(l.c)); }
-
-bool Finite(const P2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
 }  // namespace
 

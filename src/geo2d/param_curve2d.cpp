@@ -4,6 +4,7 @@
 #include <string>
 
 #include "og/core/error.h"
+#include "og/core/finite.h"
 #include "og/core/gauss_legendre.h"
 #include "og/core/ridders.h"
 #include "og/draw/frame.h"
@@ -13,8 +14,6 @@ namespace og {
 namespace {
 
 constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
-
-bool Finite(const P2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
 // World units per reference pixel of the view the frame is drawn in.
 Real WorldPerReferencePixel() {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "og/core/error.h"
+#include "og/core/finite.h"
 #include "og/core/gauss_legendre.h"
 #include "og/core/ridders.h"
 #include "og/draw/frame.h"
@@ -17,8 +18,6 @@ static Real Norm(const V3d& v) { return v.Length(); }
 namespace {
 
 constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
-
-bool Finite(const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 Real WorldPerReferencePixel() {
   const View& view = CurrentFrame().view;

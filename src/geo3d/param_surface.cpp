@@ -6,6 +6,7 @@
 
 #include "og/core/error.h"
 #include "og/draw/frame.h"
+#include "grid_mesh.h"
 
 namespace og {
 
@@ -108,12 +109,7 @@ void ParamSurface::Shade(ShadeMode mode, Reflection reflection) {
   GridPoints(us, vs, mesh.vertices.data(), mode == SMOOTH ? mesh.normals.data() : nullptr);
   for (P3d& p : mesh.vertices) p = Place(p);
   for (V3d& n : mesh.normals) n = PlaceNormal(n);
-  mesh.indices.reserve(6 * count);
-  for (int i = 0; i + 1 < n1_; ++i)
-    for (int j = 0; j + 1 < n2_; ++j) {
-      const auto a = static_cast<std::uint32_t>(i * n2_ + j), b = a + static_cast<std::uint32_t>(n2_);
-      mesh.indices.insert(mesh.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
-    }
+  TriangulateGrid(mesh, n1_, n2_);
   // A flat-shaded surface shows its facets on purpose: only smooth ones become exact objects.
   if (mode == SMOOTH)
     if (std::optional<Shape> shape = NativeShape()) {

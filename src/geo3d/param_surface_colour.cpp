@@ -9,6 +9,7 @@
 #include "og/draw/frame.h"
 #include "og/geo2d/texture_map.h"
 #include "og/geo3d/param_surface.h"
+#include "grid_mesh.h"
 
 namespace og {
 
@@ -85,17 +86,7 @@ void ParamSurface::ShadeColored(const std::vector<Color>& colors, int m1, int m2
   for (P3d& p : mesh.vertices) p = Place(p);
   for (V3d& n : mesh.normals) n = PlaceNormal(n);
   mesh.colors = colors;
-  mesh.indices.reserve(6 * count);
-  auto finite = [&](std::uint32_t k) {
-    const P3d& p = mesh.vertices[k];
-    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-  };
-  for (int i = 0; i + 1 < m1; ++i)
-    for (int j = 0; j + 1 < m2; ++j) {
-      const auto a = static_cast<std::uint32_t>(i * m2 + j), b = a + static_cast<std::uint32_t>(m2);
-      if (!finite(a) || !finite(b) || !finite(a + 1) || !finite(b + 1)) continue;  // a gap, as curves have
-      mesh.indices.insert(mesh.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
-    }
+  TriangulateGrid(mesh, m1, m2);
   CurrentFrame().items.push_back(std::move(mesh));
 }
 

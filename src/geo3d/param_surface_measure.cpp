@@ -6,13 +6,12 @@
 
 #include "og/core/cubature.h"
 #include "og/core/error.h"
+#include "og/core/finite.h"
 #include "og/geo3d/param_surface.h"
 
 namespace og {
 
 namespace {
-
-bool Finite(const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 // Whether the edges u = u1 and u = u2 (in_u) or v = v1 and v = v2 meet point for point, at 17
 // samples along them, to `tolerance`.

@@ -4,14 +4,13 @@
 #include <string>
 
 #include "og/core/error.h"
+#include "og/core/finite.h"
 #include "og/geo3d/param_surface.h"
 #include "zero_set.h"
 
 namespace og {
 
 namespace {
-
-bool Finite(const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 Real DistanceToChord(const P3d& p, const P3d& a, const P3d& b) {
   const V3d ab = b - a;

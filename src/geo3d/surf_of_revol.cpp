@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "og/core/error.h"
+#include "og/core/finite.h"
 
 namespace og {
 
@@ -54,7 +55,8 @@ std::optional<Shape> SurfOfRevol::NativeShape() const {
 }
 
 void Sphere::Def(const Color& col, const P3d& center, Real radius, int n) {
-  if (!(radius > 0)) throw Error("Sphere::Def: the radius must be positive");
+  if (!(radius > 0) || !std::isfinite(radius)) throw Error("Sphere::Def: the radius must be positive and finite");
+  if (!Finite(center)) throw Error("Sphere::Def: the centre must be a finite point");
   center_ = center;
   radius_ = radius;
   ParamSurface::Def(col, n, 2 * n, -PI_2, PI_2, 0, 2 * PI);
@@ -85,7 +87,9 @@ std::optional<Shape> Sphere::NativeShape() const {
 }
 
 void Torus::Def(const Color& col, const P3d& center, Real R, Real r, int n1, int n2) {
-  if (!(R > 0) || !(r > 0)) throw Error("Torus::Def: both radii must be positive");
+  if (!(R > 0) || !(r > 0) || !std::isfinite(R) || !std::isfinite(r))
+    throw Error("Torus::Def: both radii must be positive and finite");
+  if (!Finite(center)) throw Error("Torus::Def: the centre must be a finite point");
   center_ = center;
   R_ = R;
   r_ = r;

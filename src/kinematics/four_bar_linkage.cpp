@@ -5,14 +5,11 @@
 #include <cstdio>
 
 #include "og/core/error.h"
+#include "og/core/finite.h"
 #include "og/geo2d/circ2d.h"
 #include "og/geo2d/drawing2d.h"
 
 namespace og {
-
-namespace {
-bool Finite(const P2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
-}  // namespace
 
 FourBarLinkage& FourBarLinkage::Def(const P2d& L, const P2d& M, const P2d& A, const P2d& B) {
   if (!Finite(L) || !Finite(M) || !Finite(A) || !Finite(B))

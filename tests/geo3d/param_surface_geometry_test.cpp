@@ -3,9 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <initializer_list>
+#include <string>
+#include <utility>
 #include <random>
 
 #include "og/core/error.h"
+#include "og/draw/frame.h"
 #include "og/geo3d/surf_of_revol.h"
 
 namespace og {
@@ -258,6 +263,47 @@ TEST(SurfaceBadInput, SingularAndNonFinitePointsAreNamedErrors) {
   EXPECT_THROW(cone.Principal(1, 0), Error);
   EXPECT_THROW(cone.Def(Yellow, 30, 10, 1, 1, 0, 2), Error);  // empty range
   EXPECT_THROW(cone.Def(Yellow, 30, 10, 0, 1, 2, 0), Error);  // reversed range
+}
+
+TEST(SurfaceBadInput, WhereASurfaceIsNotFiniteItsShadingHasAGap) {
+  // z = √(u − 0.5) on [0, 1]²: a grid of 11 × 11 points, of which the rows u ≥ 0.5 are finite.
+  Broken broken;
+  broken.Def(Yellow, 11, 11, 0, 1, 0, 1);
+  for (const ShadeMode mode : {FLAT, SMOOTH}) {
+    Frame frame;
+    {
+      ScopedFrame scope(frame);
+      broken.Shade(mode);
+    }
+    ASSERT_EQ(frame.items.size(), 1u);
+    const Mesh& mesh = std::get<Mesh>(frame.items[0]);
+    EXPECT_EQ(mesh.vertices.size(), 6u * 11u);   // the six rows u = 0.5, 0.6, …, 1
+    EXPECT_EQ(mesh.indices.size(), 5u * 10u * 6u);  // the quads between them, two triangles each
+    for (const P3d& p : mesh.vertices) {
+      EXPECT_GE(p.x, 0.5 - 1e-12);
+      EXPECT_TRUE(std::isfinite(p.z));
+    }
+    for (const std::uint32_t i : mesh.indices) EXPECT_LT(i, mesh.vertices.size());
+    EXPECT_EQ(mesh.normals.size(), mode == SMOOTH ? mesh.vertices.size() : 0u);
+    for (const V3d& n : mesh.normals) EXPECT_TRUE(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z));
+  }
+}
+
+TEST(SurfaceBadInput, ASphereOrTorusAboutAPointThatIsNotFiniteIsANamedError) {
+  const P3d nowhere(1, std::nan(""), 0);
+  Sphere sphere;
+  Torus torus;
+  for (const auto& [define, name] : std::initializer_list<std::pair<std::function<void()>, std::string>>{
+           {[&] { sphere.Def(Gray, nowhere, 1, 10); }, "Sphere::Def: the centre must be a finite point"},
+           {[&] { torus.Def(Gray, nowhere, 3, 1, 10, 10); }, "Torus::Def: the centre must be a finite point"},
+           {[&] { torus.Def(Gray, P3d(0, 0, 0), INFINITY, 1, 10, 10); }, "Torus::Def: both radii must be positive and finite"}}) {
+    try {
+      define();
+      ADD_FAILURE() << "no error for " << name;
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()), name);
+    }
+  }
 }
 
 }  // namespace

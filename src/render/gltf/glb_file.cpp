@@ -16,6 +16,7 @@
 #include "../frontend/frame_meshes.h"
 #include "../frontend/polygon_tessellator.h"
 #include "og/core/error.h"
+#include "og/core/finite.h"
 
 namespace og::gltf {
 
@@ -43,8 +44,6 @@ double Linear(float c) {
   const double x = std::clamp<double>(c, 0, 1);
   return x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4);
 }
-
-bool Finite(const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 // The JSON that describes the file and the pieces of its binary chunk. The frame's own arrays
 // (positions, normals, indices) are not copied: they are converted as the file is written, so a

@@ -8,6 +8,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "og/core/finite.h"
+
 namespace og::povray {
 
 namespace {
@@ -162,8 +164,6 @@ void AppendIndices(std::string& out, const char* block, const std::vector<Corner
   }
   out += "}\n";
 }
-
-bool Finite(const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 // A normal rounded so that its largest component is ±99: POV-Ray normalises it again.
 std::optional<Triple> RoundNormal(const V3d& world) {

@@ -14,6 +14,7 @@
 #include "../frontend/polygon_tessellator.h"
 #include "mesh2_encoder.h"
 #include "og/core/error.h"
+#include "og/core/finite.h"
 
 namespace og::povray {
 
@@ -56,8 +57,6 @@ std::string Exact(const V3d& v) {
 std::string Vec(const P3d& p) { return Vec(p.x, p.y, p.z); }
 // A world point in POV-Ray's coordinates.
 std::string At(const P3d& world) { return Vec(ToPov(world)); }
-
-bool Finite(const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 std::string Pigment(const Color& c) {
   // Opacity becomes transmission: what is behind shows through by 1 − alpha.
