@@ -176,7 +176,11 @@ inline std::vector<Construction> AllConstructions() {
          const V2d v = n.Vector2();
          StrL2d g;
          Step([&] { g.Def(a, v); });
-         Step([&] { g.Rotate(n.Point2(), n.Scalar()); });
+         Step([&] {
+           const auto arg0 = n.Point2();
+           const auto arg1 = n.Scalar();
+           g.Rotate(arg0, arg1);
+         });
          Line2(g);
          Step([&] { Mark2(g.NormalProjectionOfPoint(n.Point2())); });
        }},
@@ -304,7 +308,9 @@ inline std::vector<Construction> AllConstructions() {
          Step([&] {
            L2d chain;
            chain.Def(Blue, count, p.data());
-           chain.Rotate(n.Point2(), n.Scalar());
+           const auto arg0 = n.Point2();
+           const auto arg1 = n.Scalar();
+           chain.Rotate(arg0, arg1);
            chain.Draw(THIN);
          });
          Step([&] {
@@ -328,18 +334,24 @@ inline std::vector<Construction> AllConstructions() {
          Step([&] {
            RegPoly2d r;
            const P2d c = n.Point2();
-           r.Def(Black, c, n.Length(), n.Count(1, 12), FILLED);
+           const auto arg0 = n.Length();
+           const auto arg1 = n.Count(1, 12);
+           r.Def(Black, c, arg0, arg1, FILLED);
            r.Draw(THIN);
          });
          Step([&] {
            Rect2d rect;
-           rect.Def(Blue, n.Length(), n.Length(), FILLED);
+           const auto arg0 = n.Length();
+           const auto arg1 = n.Length();
+           rect.Def(Blue, arg0, arg1, FILLED);
            rect.Draw(THIN);
          });
          const P2d a = n.Point2(), m = n.Point2(), b = n.Point2();
          Step([&] {
            Sector2d s;
-           s.Def(Black, a, m, n.Scalar(), n.Count(1, 50), FILLED);
+           const auto arg0 = n.Scalar();
+           const auto arg1 = n.Count(1, 50);
+           s.Def(Black, a, m, arg0, arg1, FILLED);
            s.Draw(false, THIN);
            s.Shade();
          });
@@ -353,11 +365,36 @@ inline std::vector<Construction> AllConstructions() {
        [](Numbers& n) {
          const P2d a = n.Point2(), v = n.Point2(), b = n.Point2();
          Step([&] { StraightLine2d(Black, a, b, THICK); });
-         Step([&] { MarkAngle(Blue, a, v, b, n.Length(), n.Count(1, 20), THIN); });
-         Step([&] { DrawArrow2d(Red, a, b, n.Length(), n.Length(), FILLED, THIN); });
-         Step([&] { ShowAxes2d(Black, n.Scalar(), n.Scalar(), n.Scalar(), n.Scalar()); });
-         Step([&] { PrintString(Black, n.Scalar(), n.Scalar(), "%g", n.Scalar()); });
-         Step([&] { WriteNice(Black, "text", n.Scalar(), n.Scalar(), n.Scalar(), n.Length()); });
+         Step([&] {
+           const auto arg0 = n.Length();
+           const auto arg1 = n.Count(1, 20);
+           MarkAngle(Blue, a, v, b, arg0, arg1, THIN);
+         });
+         Step([&] {
+           const auto arg0 = n.Length();
+           const auto arg1 = n.Length();
+           DrawArrow2d(Red, a, b, arg0, arg1, FILLED, THIN);
+         });
+         Step([&] {
+           const auto arg0 = n.Scalar();
+           const auto arg1 = n.Scalar();
+           const auto arg2 = n.Scalar();
+           const auto arg3 = n.Scalar();
+           ShowAxes2d(Black, arg0, arg1, arg2, arg3);
+         });
+         Step([&] {
+           const auto arg0 = n.Scalar();
+           const auto arg1 = n.Scalar();
+           const auto arg2 = n.Scalar();
+           PrintString(Black, arg0, arg1, "%g", arg2);
+         });
+         Step([&] {
+           const auto arg0 = n.Scalar();
+           const auto arg1 = n.Scalar();
+           const auto arg2 = n.Scalar();
+           const auto arg3 = n.Length();
+           WriteNice(Black, "text", arg0, arg1, arg2, arg3);
+         });
        }},
       // ------------------------------------------------------------------ curves
       {"ParamCurve2d: the associated curves", false,
@@ -386,14 +423,19 @@ inline std::vector<Construction> AllConstructions() {
          Step([&] {
            FunctionCurve2d f([=](Real u) { return P2d(u, p * u * u + q); });
            const Real u1 = n.Scalar();
-           f.Def(Black, n.Count(2, 40), u1, u1 + n.Length());
+           const auto arg0 = n.Count(2, 40);
+           const auto arg1 = n.Length();
+           f.Def(Black, arg0, u1, u1 + arg1);
            f.Draw(THIN);
          });
          Step([&] {
            ImplicitCurve2d i;
            const Real x1 = n.Scalar(), y1 = n.Scalar();
-           i.Def(Blue, [=](Real x, Real y) { return x * x + p * y * y - r; }, x1, x1 + n.Length(), y1, y1 + n.Length(),
-                 n.Count(1, 40), n.Count(1, 40));
+           const auto arg0 = n.Length();
+           const auto arg1 = n.Length();
+           const auto arg2 = n.Count(1, 40);
+           const auto arg3 = n.Count(1, 40);
+           i.Def(Blue, [=](Real x, Real y) { return x * x + p * y * y - r; }, x1, x1 + arg0, y1, y1 + arg1, arg2, arg3);
            i.Draw(THIN);
          });
          Step([&] {
@@ -416,7 +458,9 @@ inline std::vector<Construction> AllConstructions() {
          });
          Step([&] {
            RatBezierCurve2d r;
-           r.Def(Blue, n.Count(2, 100), p, Weights(n, count));
+           const auto arg0 = n.Count(2, 100);
+           const auto arg1 = Weights(n, count);
+           r.Def(Blue, arg0, p, arg1);
            r.Draw(THIN);
          });
        }},
@@ -426,7 +470,9 @@ inline std::vector<Construction> AllConstructions() {
          const std::vector<P2d> p = Points2(n, count);
          Step([&] {
            NUBS2d a;
-           a.Def(Black, n.Count(2, 100), order, Knots(n, count + order), p);
+           const auto arg0 = n.Count(2, 100);
+           const auto arg1 = Knots(n, count + order);
+           a.Def(Black, arg0, order, arg1, p);
            a.Draw(THIN);
            const Real lo = a.GetKnot(order - 1), hi = a.GetKnot(count);
            Step([&] { Mark2(a.CurvePoint(n.Parameter(lo, hi))); });
@@ -437,17 +483,25 @@ inline std::vector<Construction> AllConstructions() {
          });
          Step([&] {
            NUBS2d b;
-           b.Def(Blue, n.Count(2, 100), count, p.data(), n.Count(0, 4), n.Count(0, 1) == 1);
+           const auto arg0 = n.Count(2, 100);
+           const auto arg1 = n.Count(0, 4);
+           const auto arg2 = n.Count(0, 1);
+           b.Def(Blue, arg0, count, p.data(), arg1, arg2 == 1);
            b.Draw(THIN);
          });
          Step([&] {
            NURBS2d c;
-           c.Def(Green, n.Count(2, 100), order, Knots(n, count + order), p, Weights(n, count));
+           const auto arg0 = n.Count(2, 100);
+           const auto arg1 = Knots(n, count + order);
+           const auto arg2 = Weights(n, count);
+           c.Def(Green, arg0, order, arg1, p, arg2);
            c.Draw(THIN);
          });
          Step([&] {
            NUBS2d d;
-           d.DefInterpolating(Red, n.Count(2, 100), count, p.data(), n.Count(0, 3));
+           const auto arg0 = n.Count(2, 100);
+           const auto arg1 = n.Count(0, 3);
+           d.DefInterpolating(Red, arg0, count, p.data(), arg1);
            d.Draw(THIN);
          });
        }},
@@ -461,7 +515,9 @@ inline std::vector<Construction> AllConstructions() {
            f.Rotate(n.Scalar());
            f.Draw(Black, THIN);
            L2d curve;
-           f.GetCouplerCurve(Blue, n.Point2(), n.Count(2, 100), curve);
+           const auto arg0 = n.Point2();
+           const auto arg1 = n.Count(2, 100);
+           f.GetCouplerCurve(Blue, arg0, arg1, curve);
            curve.Draw(THIN);
          });
          Step([&] {
@@ -476,14 +532,23 @@ inline std::vector<Construction> AllConstructions() {
          Step([&] {
            EquiangularSpiral s;
            const Real t0 = n.Scalar();
-           s.Def(Black, n.Count(2, 100), n.Length(), n.Length(), t0, t0 + n.Length());
+           const auto arg0 = n.Count(2, 100);
+           const auto arg1 = n.Length();
+           const auto arg2 = n.Length();
+           const auto arg3 = n.Length();
+           s.Def(Black, arg0, arg1, arg2, t0, t0 + arg3);
            s.Draw(THIN);
-           const Motion2d roll = s.RollingMotion(n.Scalar(), n.Point2(), n.Vector2());
+           const Real at = n.Scalar();
+           const P2d fixed = n.Point2();
+           const V2d along = n.Vector2();
+           const Motion2d roll = s.RollingMotion(at, fixed, along);
            Mark2(roll.Apply(n.Point2()));
          });
          Step([&] {
            MalteseGear g;
-           g.Def(n.Length(), n.Length());
+           const auto arg0 = n.Length();
+           const auto arg1 = n.Length();
+           g.Def(arg0, arg1);
            g.Rotate(n.Scalar());
            Mark2(g.PinCenter());
          });
@@ -497,15 +562,47 @@ inline std::vector<Construction> AllConstructions() {
       {"Canvas, clipSegment, LSystem", false,
        [](Numbers& n) {
          Canvas canvas(640, 480);
-         Step([&] { canvas.setWindow(n.Scalar(), n.Scalar(), n.Scalar(), n.Scalar()); });
-         Step([&] { canvas.setViewport(n.Scalar(), n.Scalar(), n.Scalar(), n.Scalar()); });
+         Step([&] {
+           const auto arg0 = n.Scalar();
+           const auto arg1 = n.Scalar();
+           const auto arg2 = n.Scalar();
+           const auto arg3 = n.Scalar();
+           canvas.setWindow(arg0, arg1, arg2, arg3);
+         });
+         Step([&] {
+           const auto arg0 = n.Scalar();
+           const auto arg1 = n.Scalar();
+           const auto arg2 = n.Scalar();
+           const auto arg3 = n.Scalar();
+           canvas.setViewport(arg0, arg1, arg2, arg3);
+         });
          Step([&] {
            canvas.moveTo(n.Point2());
            canvas.lineTo(n.Point2());
          });
-         Step([&] { canvas.ngon(n.Count(1, 12), n.Scalar(), n.Scalar(), n.Length(), n.Scalar()); });
-         Step([&] { canvas.stellation(n.Count(1, 12), n.Count(1, 6), n.Scalar(), n.Scalar(), n.Length()); });
-         Step([&] { canvas.drawArc(n.Point2(), n.Length(), n.Scalar(), n.Scalar()); });
+         Step([&] {
+           const auto arg0 = n.Count(1, 12);
+           const auto arg1 = n.Scalar();
+           const auto arg2 = n.Scalar();
+           const auto arg3 = n.Length();
+           const auto arg4 = n.Scalar();
+           canvas.ngon(arg0, arg1, arg2, arg3, arg4);
+         });
+         Step([&] {
+           const auto arg0 = n.Count(1, 12);
+           const auto arg1 = n.Count(1, 6);
+           const auto arg2 = n.Scalar();
+           const auto arg3 = n.Scalar();
+           const auto arg4 = n.Length();
+           canvas.stellation(arg0, arg1, arg2, arg3, arg4);
+         });
+         Step([&] {
+           const auto arg0 = n.Point2();
+           const auto arg1 = n.Length();
+           const auto arg2 = n.Scalar();
+           const auto arg3 = n.Scalar();
+           canvas.drawArc(arg0, arg1, arg2, arg3);
+         });
          Step([&] { canvas.forward(n.Scalar(), true); });
          Step([&] {
            P2d a = n.Point2(), b = n.Point2();
@@ -529,7 +626,11 @@ inline std::vector<Construction> AllConstructions() {
          g.Draw(Black, -5, 5, THIN);
          Step([&] { if (const auto s = e.Intersection(h)) Mark3(*s); });
          Step([&] { if (const auto s = g.Intersection(h)) Mark3(*s); });
-         Step([&] { e2.Def(n.Point3(), n.Vector3()); });
+         Step([&] {
+           const auto arg0 = n.Point3();
+           const auto arg1 = n.Vector3();
+           e2.Def(arg0, arg1);
+         });
          Step([&] { if (const auto s = e.SectionWithPlane(e2)) s->Draw(Blue, -5, 5, THIN); });
          Step([&] {
            const P3d p = n.Point3(), q = n.Point3(), r = n.Point3();
@@ -540,7 +641,11 @@ inline std::vector<Construction> AllConstructions() {
            if (e.SectionWithTwoOtherPlanes(e2, e3, s)) Mark3(s);
          });
          Step([&] { Mark3(e * h); });
-         Step([&] { Mark3(Rotated(n.Point3(), g, n.Scalar())); });
+         Step([&] {
+           const auto arg0 = n.Point3();
+           const auto arg1 = n.Scalar();
+           Mark3(Rotated(arg0, g, arg1));
+         });
        }},
       {"Poly3d, RegPoly3d, Circ3d", true,
        [](Numbers& n) {
@@ -588,7 +693,10 @@ inline std::vector<Construction> AllConstructions() {
        [](Numbers& n) {
          Step([&] {
            Box b;
-           b.Def(Gray, n.Length(), n.Length(), n.Length());
+           const auto arg0 = n.Length();
+           const auto arg1 = n.Length();
+           const auto arg2 = n.Length();
+           b.Def(Gray, arg0, arg1, arg2);
            b.ShadeWithContour(Black, THIN);
          });
          Step([&] {
@@ -596,26 +704,38 @@ inline std::vector<Construction> AllConstructions() {
            const P3d p = n.Point3(), q = n.Point3();
            c.Def(Gray, p, q);
            RotMatrix m;
-           m.Def(n.Scalar(), n.Vector3());
+           const auto arg0 = n.Scalar();
+           const auto arg1 = n.Vector3();
+           m.Def(arg0, arg1);
            c.MatrixMult(m);
            c.Shade();
          });
          Step([&] {
            RegFrustum f;
            const P3d a = n.Point3(), d = n.Point3();
-           f.Def(Gray, n.Length(), n.Length(), n.Length(), n.Count(1, 40), SOLID, StrL3d(a, d));
+           const auto arg0 = n.Length();
+           const auto arg1 = n.Length();
+           const auto arg2 = n.Length();
+           const auto arg3 = n.Count(1, 40);
+           f.Def(Gray, arg0, arg1, arg2, arg3, SOLID, StrL3d(a, d));
            f.Shade();
            f.Contour(Black, THIN);
          });
          Step([&] {
            RegPrism prism;
-           prism.Def(Gray, n.Length(), n.Length(), n.Count(1, 40), HOLLOW);
+           const auto arg0 = n.Length();
+           const auto arg1 = n.Length();
+           const auto arg2 = n.Count(1, 40);
+           prism.Def(Gray, arg0, arg1, arg2, HOLLOW);
            prism.Shade();
          });
          Step([&] {
            RegDodecahedron dodecahedron;
            dodecahedron.Def(Gray, n.Length());
-           dodecahedron.Rotate(StrL3d(n.Point3(), n.Vector3()), n.Scalar());
+           const auto arg0 = n.Point3();
+           const auto arg1 = n.Vector3();
+           const auto arg2 = n.Scalar();
+           dodecahedron.Rotate(StrL3d(arg0, arg1), arg2);
            dodecahedron.Shade();
          });
          Step([&] {
@@ -629,14 +749,20 @@ inline std::vector<Construction> AllConstructions() {
          Step([&] {
            Sphere s;
            const P3d c = n.Point3();
-           s.Def(Gray, c, n.Length(), n.Count(1, 20));
+           const auto arg0 = n.Length();
+           const auto arg1 = n.Count(1, 20);
+           s.Def(Gray, c, arg0, arg1);
            s.Shade();
            s.Contour(Black, THIN);
          });
          Step([&] {
            Torus t;
            const P3d d = n.Point3();
-           t.Def(Gray, d, n.Length(), n.Length(), n.Count(1, 20), n.Count(1, 20));
+           const auto arg0 = n.Length();
+           const auto arg1 = n.Length();
+           const auto arg2 = n.Count(1, 20);
+           const auto arg3 = n.Count(1, 20);
+           t.Def(Gray, d, arg0, arg1, arg2, arg3);
            t.Shade();
          });
          CubicSpline3d m;
@@ -648,7 +774,9 @@ inline std::vector<Construction> AllConstructions() {
            SurfOfRevol r;
            const P3d a = n.Point3(), b = n.Point3();
            const Real angle = n.Scalar();
-           r.Def(Gray, true, n.Count(1, 30), m, angle, angle + n.Length(), StrL3d(a, b));
+           const auto arg0 = n.Count(1, 30);
+           const auto arg1 = n.Length();
+           r.Def(Gray, true, arg0, m, angle, angle + arg1, StrL3d(a, b));
            r.Shade();
          });
        }},
@@ -662,11 +790,16 @@ inline std::vector<Construction> AllConstructions() {
          Step([&] {
            PathCurve3d path;
            path.Def(Blue, n.Count(1, 20));
-           for (int i = n.Count(0, 6); i > 0; --i) path.AddPoint(n.Point3(), n.Length());
+           for (int i = n.Count(0, 6); i > 0; --i) {
+             const P3d point = n.Point3();
+             path.AddPoint(point, n.Length());
+           }
            path.Draw(THIN);
          });
          Step([&] {
-           NumberHelix h(n.Length(), n.Scalar());
+           const auto arg0 = n.Length();
+           const auto arg1 = n.Scalar();
+           NumberHelix h(arg0, arg1);
            const Real u1 = n.Scalar(), u2 = u1 + n.Length();
            h.Def(Black, n.Count(2, 100), u1, u2);
            h.Draw(THIN);
@@ -675,8 +808,17 @@ inline std::vector<Construction> AllConstructions() {
          });
          const P3d a = n.Point3(), v = n.Point3(), b = n.Point3();
          Step([&] { StraightLine3d(Black, a, b, THIN, n.Length()); });
-         Step([&] { MarkAngle(Blue, a, v, b, n.Length(), n.Count(1, 20), THIN); });
-         Step([&] { ShowAxes3d(Black, n.Length(), n.Length(), n.Length()); });
+         Step([&] {
+           const auto arg0 = n.Length();
+           const auto arg1 = n.Count(1, 20);
+           MarkAngle(Blue, a, v, b, arg0, arg1, THIN);
+         });
+         Step([&] {
+           const auto arg0 = n.Length();
+           const auto arg1 = n.Length();
+           const auto arg2 = n.Length();
+           ShowAxes3d(Black, arg0, arg1, arg2);
+         });
        }},
       {"Bezier, NUBS and NURBS curves in space", true,
        [](Numbers& n) {
@@ -689,17 +831,25 @@ inline std::vector<Construction> AllConstructions() {
          });
          Step([&] {
            RatBezierCurve3d r;
-           r.Def(Blue, n.Count(2, 100), p, Weights(n, count));
+           const auto arg0 = n.Count(2, 100);
+           const auto arg1 = Weights(n, count);
+           r.Def(Blue, arg0, p, arg1);
            r.Draw(THIN);
          });
          Step([&] {
            NURBS3d c;
-           c.Def(Green, n.Count(2, 100), order, Knots(n, count + order), p, Weights(n, count));
+           const auto arg0 = n.Count(2, 100);
+           const auto arg1 = Knots(n, count + order);
+           const auto arg2 = Weights(n, count);
+           c.Def(Green, arg0, order, arg1, p, arg2);
            c.Draw(THIN);
          });
          Step([&] {
            NUBS3d d;
-           d.Def(Red, n.Count(2, 100), count, p.data(), n.Count(0, 4), n.Count(0, 1) == 1);
+           const auto arg0 = n.Count(2, 100);
+           const auto arg1 = n.Count(0, 4);
+           const auto arg2 = n.Count(0, 1);
+           d.Def(Red, arg0, count, p.data(), arg1, arg2 == 1);
            d.Draw(THIN);
          });
        }},

@@ -25,8 +25,8 @@ class Numbers {
     Real r = 0;
     switch (Pick(8)) {
       case 0: r = 0; break;
-      case 1: r = Sign() * std::pow(10.0, -300 + 291 * Uniform()); break;  // 1e-300 … 1e-9
-      case 2: r = Sign() * std::pow(10.0, 3 + (far_ ? 300 : 5) * Uniform()); break;
+      case 1: r = Sign(), r *= std::pow(10.0, -300 + 291 * Uniform()); break;  // 1e-300 … 1e-9
+      case 2: r = Sign(), r *= std::pow(10.0, 3 + (far_ ? 300 : 5) * Uniform()); break;
       case 3: r = std::round(20 * Uniform() - 10); break;  // whole numbers: equal values are likely
       case 4: r = far_ ? Raw() : 20 * Uniform() - 10; break;
       default: r = 20 * Uniform() - 10; break;
@@ -72,16 +72,30 @@ class Numbers {
     const auto k = static_cast<std::uint32_t>(points2_.size());
     switch (k ? Pick(9) : 8) {
       case 0: p = points2_[Pick(k)]; break;                                    // coincident
-      case 1: p = points2_[Pick(k)] + Tiny() * Direction2(); break;             // nearly coincident
-      case 2: p = Between(points2_[Pick(k)], points2_[Pick(k)], 4 * Uniform() - 1.5); break;  // collinear
-      case 3: p = Between(points2_[Pick(k)], points2_[Pick(k)], 4 * Uniform() - 1.5) + Tiny() * Direction2(); break;
+      case 1: {  // nearly coincident
+        p = points2_[Pick(k)];
+        const Real tiny = Tiny();
+        p += tiny * Direction2();
+        break;
+      }
+      case 2: p = Collinear2(k); break;
+      case 3: {
+        p = Collinear2(k);
+        const Real tiny = Tiny();
+        p += tiny * Direction2();
+        break;
+      }
       case 4: {  // on the circle about one earlier point through another: tangencies, concyclic points
         const P2d c = points2_[Pick(k)], q = points2_[Pick(k)];
         const Real angle = 2 * PI * Uniform(), r = c.Distance(q) * (1 + (Pick(2) ? 0 : Tiny()));
         p = P2d(c.x + r * std::cos(angle), c.y + r * std::sin(angle));
         break;
       }
-      case 5: p = points2_[Pick(k)] + (points2_[Pick(k)] - points2_[Pick(k)]); break;  // parallelogram: parallels
+      case 5: {  // parallelogram: parallels
+        const P2d a = points2_[Pick(k)], b = points2_[Pick(k)], c = points2_[Pick(k)];
+        p = a + (b - c);
+        break;
+      }
       default: break;
     }
     points2_.push_back(p);
@@ -89,8 +103,12 @@ class Numbers {
     return p;
   }
   V2d Vector2() {
-    V2d v = Scalar() * Direction2();
-    if (!vectors2_.empty() && Pick(3) == 0) v = Scalar() * vectors2_[Pick(static_cast<std::uint32_t>(vectors2_.size()))];  // parallel
+    const Real length = Scalar();
+    V2d v = length * Direction2();
+    if (!vectors2_.empty() && Pick(3) == 0) {  // parallel
+      const Real scale = Scalar();
+      v = scale * vectors2_[Pick(static_cast<std::uint32_t>(vectors2_.size()))];
+    }
     vectors2_.push_back(v);
     return v;
   }
@@ -100,12 +118,23 @@ class Numbers {
     const auto k = static_cast<std::uint32_t>(points3_.size());
     switch (k ? Pick(8) : 7) {
       case 0: p = points3_[Pick(k)]; break;
-      case 1: p = points3_[Pick(k)] + Tiny() * Direction3(); break;
-      case 2: p = Between(points3_[Pick(k)], points3_[Pick(k)], 4 * Uniform() - 1.5); break;
-      case 3: p = Between(points3_[Pick(k)], points3_[Pick(k)], 4 * Uniform() - 1.5) + Tiny() * Direction3(); break;
+      case 1: {
+        p = points3_[Pick(k)];
+        const Real tiny = Tiny();
+        p += tiny * Direction3();
+        break;
+      }
+      case 2: p = Collinear3(k); break;
+      case 3: {
+        p = Collinear3(k);
+        const Real tiny = Tiny();
+        p += tiny * Direction3();
+        break;
+      }
       case 4: {  // in the plane of three earlier points: coplanar
         const P3d a = points3_[Pick(k)], b = points3_[Pick(k)], c = points3_[Pick(k)];
-        p = a + (2 * Uniform() - 1) * (b - a) + (2 * Uniform() - 1) * (c - a);
+        const Real s = 2 * Uniform() - 1, t = 2 * Uniform() - 1;
+        p = a + s * (b - a) + t * (c - a);
         break;
       }
       default: break;
@@ -115,8 +144,12 @@ class Numbers {
     return p;
   }
   V3d Vector3() {
-    V3d v = Scalar() * Direction3();
-    if (!vectors3_.empty() && Pick(3) == 0) v = Scalar() * vectors3_[Pick(static_cast<std::uint32_t>(vectors3_.size()))];
+    const Real length = Scalar();
+    V3d v = length * Direction3();
+    if (!vectors3_.empty() && Pick(3) == 0) {  // parallel
+      const Real scale = Scalar();
+      v = scale * vectors3_[Pick(static_cast<std::uint32_t>(vectors3_.size()))];
+    }
     vectors3_.push_back(v);
     return v;
   }
@@ -137,8 +170,19 @@ class Numbers {
     if (far_ && Pick(6) == 0) return Raw();
     return Pick(3) == 0 ? std::round(20 * Uniform() - 10) : 20 * Uniform() - 10;
   }
-  P2d Fresh2() { return P2d(Coordinate(), Coordinate()); }
-  P3d Fresh3() { return P3d(Coordinate(), Coordinate(), Coordinate()); }
+  // Braces: the coordinates are drawn in order (function arguments are not), so that every compiler
+  // turns the same fuzzer bytes into the same numbers and a finding replays in the main build.
+  P2d Fresh2() { return P2d{Coordinate(), Coordinate()}; }
+  P3d Fresh3() { return P3d{Coordinate(), Coordinate(), Coordinate()}; }
+  // On the line of two earlier points, between them or beyond.
+  P2d Collinear2(std::uint32_t k) {
+    const P2d a = points2_[Pick(k)], b = points2_[Pick(k)];
+    return Between(a, b, 4 * Uniform() - 1.5);
+  }
+  P3d Collinear3(std::uint32_t k) {
+    const P3d a = points3_[Pick(k)], b = points3_[Pick(k)];
+    return Between(a, b, 4 * Uniform() - 1.5);
+  }
   V2d Direction2() {
     const Real a = 2 * PI * Uniform();
     return V2d(std::cos(a), std::sin(a));
