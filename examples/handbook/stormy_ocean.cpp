@@ -18,7 +18,20 @@ public:
   }
 };
 
+// The deck closes the hull at its rim (u along, w across from port −1 to starboard 1): without it
+// the sea, which runs on under the ship, would show inside the open hull.
+class Deck: public ParamSurface
+{
+public:
+  virtual P3d SurfacePoint( Real u, Real w )
+  {
+    Real width = 1.3 * sqrt( 1 - pow( fabs( u ), 3 ) );
+    return P3d( 4 * u, width * w, 0.25 * u * u );
+  }
+};
+
 Hull ShipHull;
+Deck ShipDeck;
 Box Cabin, Funnel;
 P3d ShipPos;
 RotMatrix Attitude;
@@ -49,7 +62,9 @@ void PlaceShip( )
       n += NormalUnder( q.x, q.y );
       h += Sea.HeightAt( q.x, q.y );
     }
-  ShipPos.z = h / 9 + 0.35;
+  // the rim half a unit above the mean water: the waves shorter than the ship, which it does not
+  // follow, stay below the deck
+  ShipPos.z = h / 9 + 0.5;
   RotMatrix turn, tilt;
   turn.Def( Arc( Heading ), Zdir );
   tilt.FromDirection( n );
@@ -61,7 +76,10 @@ void DefShip( )
   ShipHull.Def( Brown, 40, 16, -1, 1, 0, PI );
   ShipHull.MatrixMult( Attitude );
   ShipHull.Translate( ShipPos.ToVector( ) );
-  Cabin.Def( White, P3d( -2.2, -0.8, 0.2 ), P3d( 0.6, 0.8, 1.4 ) );
+  ShipDeck.Def( Color( 0.75, 0.6, 0.4 ), 40, 8, -1, 1, -1, 1 );
+  ShipDeck.MatrixMult( Attitude );
+  ShipDeck.Translate( ShipPos.ToVector( ) );
+  Cabin.Def( White, P3d( -2.2, -0.8, 0 ), P3d( 0.6, 0.8, 1.4 ) );
   Cabin.MatrixMult( Attitude );
   Cabin.Translate( ShipPos.ToVector( ) );
   Funnel.Def( Red, P3d( -1.4, -0.3, 1.4 ), P3d( -0.8, 0.3, 2.6 ) );
@@ -87,10 +105,11 @@ void Scene::Draw( )
   Sea.Shade( SMOOTH, REFLECTING );
   ShipHull.Shade( SMOOTH, REFLECTING );
   ShipHull.Contour( Black, THIN );
+  ShipDeck.Shade( SMOOTH, REFLECTING );
   Cabin.ShadeWithContour( Black, THIN );
   Funnel.ShadeWithContour( Black, THIN );
   // the mast
-  StraightLine3d( Black, ShipPos + Attitude * V3d( 1.5, 0, 0.2 ), ShipPos + Attitude * V3d( 1.5, 0, 4 ), THICK );
+  StraightLine3d( Black, ShipPos + Attitude * V3d( 1.5, 0, 0 ), ShipPos + Attitude * V3d( 1.5, 0, 4 ), THICK );
 }
 
 void Scene::Animate( )
