@@ -4,7 +4,9 @@
 // bench/README.md.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <thread>
 #include <vector>
 
 #include "og/draw/frame.h"
@@ -73,14 +75,14 @@ void BM_GaussianCurvatureNumeric(benchmark::State& state) {
   torus.Def(Yellow, 40, 20, 0, 2 * PI, 0, 2 * PI);
   Curvature(state, torus);
 }
-BENCHMARK(BM_GaussianCurvatureNumeric)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GaussianCurvatureNumeric)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_GaussianCurvatureExact(benchmark::State& state) {
   Torus torus;
   torus.Def(Yellow, Origin, 3, 1, 40, 20);
   Curvature(state, torus);
 }
-BENCHMARK(BM_GaussianCurvatureExact)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GaussianCurvatureExact)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The peer: the user's SurfacePoint at the same 64 × 64 points.
 void BM_TorusSurfacePoints(benchmark::State& state) {
@@ -94,7 +96,7 @@ void BM_TorusSurfacePoints(benchmark::State& state) {
   }
   state.counters["points/s"] = benchmark::Counter(64.0 * 64 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_TorusSurfacePoints)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TorusSurfacePoints)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The same points through a ParamSurface& the compiler cannot see through, as the library calls
 // it: no sine or cosine of u hoisted out of the inner loop.
@@ -111,10 +113,11 @@ void BM_TorusSurfacePointsVirtual(benchmark::State& state) {
   }
   state.counters["points/s"] = benchmark::Counter(64.0 * 64 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_TorusSurfacePointsVirtual)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TorusSurfacePointsVirtual)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The curvature grid ShadeByCurvature colours by: 64 × 64 vertices, the user's torus (the compact
-// stencil) and Torus (its exact derivatives).
+// stencil; the argument is SetThreads', 0 one thread a core) and Torus (its exact derivatives).
+// Real time, since the threads' work does not show in the calling thread's CPU time.
 template <class Surface>
 void CurvatureGrid(benchmark::State& state, Surface& s) {
   for (auto _ : state) benchmark::DoNotOptimize(s.CurvatureGrid(CurvatureKind::Gaussian));
@@ -124,16 +127,19 @@ void CurvatureGrid(benchmark::State& state, Surface& s) {
 void BM_CurvatureGridNumeric(benchmark::State& state) {
   UserTorus torus;
   torus.Def(Yellow, 64, 64, 0, 2 * PI, 0, 2 * PI);
+  const int threads = static_cast<int>(state.range(0));
+  torus.SetThreads(threads);
   CurvatureGrid(state, torus);
+  state.counters["threads"] = threads > 0 ? threads : static_cast<double>(std::max(1u, std::thread::hardware_concurrency()));
 }
-BENCHMARK(BM_CurvatureGridNumeric)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CurvatureGridNumeric)->ArgName("threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_CurvatureGridExact(benchmark::State& state) {
   Torus torus;
   torus.Def(Yellow, Origin, 3, 1, 64, 64);
   CurvatureGrid(state, torus);
 }
-BENCHMARK(BM_CurvatureGridExact)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CurvatureGridExact)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace og

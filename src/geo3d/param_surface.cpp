@@ -34,6 +34,12 @@ ParamSurface& ParamSurface::Translate(const V3d& v) {
   return *this;
 }
 
+ParamSurface& ParamSurface::SetThreads(int threads) {
+  if (threads < 0) throw Error(Name() + "::SetThreads: the number of threads must be 0 (one a core) or more, not " + std::to_string(threads));
+  threads_ = threads;
+  return *this;
+}
+
 ParamSurface& ParamSurface::Rotate(const StrL3d& axis, Real degrees) {
   RotMatrix r;
   r.Def(Arc(degrees), axis.GetDir());

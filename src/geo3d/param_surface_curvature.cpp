@@ -7,6 +7,7 @@
 
 #include "og/core/error.h"
 #include "og/geo3d/param_surface.h"
+#include "../fractals/parallel_rows.h"
 #include "surface_stencil.h"
 
 namespace og {
@@ -90,32 +91,53 @@ void ParamSurface::PrincipalCurvatures(Real u, Real v, Real& k1, Real& k2, V3d& 
   d2 = k.d2;
 }
 
-// A surface that writes only SurfacePoint gets its vertices' derivatives from the compact stencil
-// (surface_stencil.h), less than half the single-point path's surface points; a vertex where the
-// stencil declines, and every vertex of a surface with its own derivatives, goes through Forms.
+namespace {
+
+// Below this many vertices starting a thread costs more than its share of the grid saves.
+constexpr int kThreadedGrid = 1024;
+
+// The curvature at one vertex of the grid. A surface that writes only SurfacePoint gets its
+// derivatives from the compact stencil (surface_stencil.h), less than half the single-point
+// path's surface points; a vertex where the stencil declines, and every vertex of a surface with
+// its own derivatives, goes through Forms.
+Real VertexCurvature(ParamSurface& s, Real u, Real v, bool stencil, CurvatureKind kind) {
+  Real value = kNaN;
+  SurfaceDerivatives d;
+  FundamentalForms f;
+  if (stencil && StencilDerivatives(s, u, v, d) && FormsOf(d, f)) value = CurvatureOf(f, kind);
+  // At a singular point (a pole) the value is its limit: taken a hair's breadth inside.
+  const Real du = 1e-6 * (s.u2 - s.u1), dv = 1e-6 * (s.v2 - s.v1);
+  for (const Real shift : {0.0, 1.0, 100.0}) {
+    if (std::isfinite(value)) break;
+    try {
+      const Real a = std::clamp(u + shift * du * (u < 0.5 * (s.u1 + s.u2) ? 1 : -1), s.u1, s.u2);
+      const Real b = std::clamp(v + shift * dv * (v < 0.5 * (s.v1 + s.v2) ? 1 : -1), s.v1, s.v2);
+      value = CurvatureOf(s.Forms(a, b), kind);
+    } catch (const Error&) {
+    }
+  }
+  return value;
+}
+
+}  // namespace
+
+// Every vertex is computed alone from the same samples whichever thread takes its row, so the
+// grid is the same for any number of threads. Only a surface that writes only SurfacePoint is
+// shared among threads: the ones with their own derivatives (the spline surfaces, whose caches
+// are filled on first use) are several times faster already.
 std::vector<Real> ParamSurface::CurvatureGrid(CurvatureKind kind) {
   std::vector<Real> values(static_cast<std::size_t>(n1_) * static_cast<std::size_t>(n2_));
+  // This also evaluates the surface once on the calling thread, before any other.
   const bool stencil = UsesNumericDerivatives(*this, 0.5 * (u1 + u2), 0.5 * (v1 + v2));
-  const Real du = 1e-6 * (u2 - u1), dv = 1e-6 * (v2 - v1);
-  for (int i = 0; i < n1_; ++i)
-    for (int j = 0; j < n2_; ++j) {
-      const Real u = u1 + (u2 - u1) * i / (n1_ - 1), v = v1 + (v2 - v1) * j / (n2_ - 1);
-      Real value = kNaN;
-      SurfaceDerivatives d;
-      FundamentalForms f;
-      if (stencil && StencilDerivatives(*this, u, v, d) && FormsOf(d, f)) value = CurvatureOf(f, kind);
-      // At a singular point (a pole) the value is its limit: taken a hair's breadth inside.
-      for (const Real shift : {0.0, 1.0, 100.0}) {
-        if (std::isfinite(value)) break;
-        try {
-          const Real a = std::clamp(u + shift * du * (u < 0.5 * (u1 + u2) ? 1 : -1), u1, u2);
-          const Real b = std::clamp(v + shift * dv * (v < 0.5 * (v1 + v2) ? 1 : -1), v1, v2);
-          value = CurvatureOf(Forms(a, b), kind);
-        } catch (const Error&) {
-        }
-      }
-      values[static_cast<std::size_t>(i * n2_ + j)] = value;
-    }
+  auto row = [&](int i) {
+    const Real u = u1 + (u2 - u1) * i / (n1_ - 1);
+    for (int j = 0; j < n2_; ++j)
+      values[static_cast<std::size_t>(i * n2_ + j)] = VertexCurvature(*this, u, v1 + (v2 - v1) * j / (n2_ - 1), stencil, kind);
+  };
+  if (!stencil || threads_ == 1 || n1_ * n2_ < kThreadedGrid)
+    for (int i = 0; i < n1_; ++i) row(i);
+  else
+    fractals_detail::ParallelRows(n1_, threads_, row);
   return values;
 }
 

@@ -4,6 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <mutex>
+#include <set>
+#include <string>
+#include <thread>
 #include <vector>
 
 #include "og/core/error.h"
@@ -104,6 +109,76 @@ TEST(CurvatureGrid, ABadlyScaledSurfaceStillGetsItsCurvature) {
       const Real u = 0.1 + 0.1 * i / 4, v = 0.1 + 0.1 * j / 4;
       EXPECT_NEAR(k[i * 5 + j], waves.GaussianCurvature(u, v), 1e-6 * (1 + std::fabs(k[i * 5 + j]))) << i << " " << j;
     }
+}
+
+// The user torus, noting every thread its SurfacePoint ran on.
+class ThreadNotingTorus : public UserTorus {
+ public:
+  P3d SurfacePoint(Real u, Real v) override {
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      threads.insert(std::this_thread::get_id());
+    }
+    return UserTorus::SurfacePoint(u, v);
+  }
+  std::mutex mutex;
+  std::set<std::thread::id> threads;
+};
+
+// A surface whose points stop existing beyond u = 0.9: the rows there throw.
+class Torn : public UserTorus {
+ public:
+  P3d SurfacePoint(Real u, Real v) override {
+    if (u > 0.9 * 2 * PI) throw Error("Torn::SurfacePoint: no surface beyond u = 0.9 · 2π");
+    return UserTorus::SurfacePoint(u, v);
+  }
+};
+
+// Threads share the rows of a large grid; every vertex is the same as on one thread, bit for bit,
+// on the compact stencil and where it declines.
+TEST(CurvatureGrid, AnyNumberOfThreadsGivesTheSameGrid) {
+  UserTorus torus;
+  torus.Def(Yellow, 64, 40, 0, 2 * PI, 0, 2 * PI);
+  FastWaves waves;
+  waves.Def(Yellow, 32, 32, 0.1, 0.2, 0.1, 0.2);
+  for (ParamSurface* s : std::initializer_list<ParamSurface*>{&torus, &waves})
+    for (const CurvatureKind kind : {CurvatureKind::Gaussian, CurvatureKind::Mean}) {
+      const std::vector<Real> one = s->SetThreads(1).CurvatureGrid(kind);
+      for (const int threads : {2, 3, 0}) {
+        const std::vector<Real> many = s->SetThreads(threads).CurvatureGrid(kind);
+        ASSERT_EQ(many.size(), one.size());
+        for (std::size_t n = 0; n < one.size(); ++n)
+          ASSERT_EQ(many[n], one[n]) << s->Name() << ", " << threads << " threads, vertex " << n;
+      }
+    }
+}
+
+TEST(CurvatureGrid, OneThreadKeepsEverySurfacePointOnTheCallingThread) {
+  ThreadNotingTorus torus;
+  torus.Def(Yellow, 64, 64, 0, 2 * PI, 0, 2 * PI);
+  torus.SetThreads(1).CurvatureGrid(CurvatureKind::Gaussian);
+  EXPECT_EQ(torus.threads, std::set<std::thread::id>{std::this_thread::get_id()});
+  torus.threads.clear();
+  torus.SetThreads(2).CurvatureGrid(CurvatureKind::Gaussian);
+  EXPECT_LE(torus.threads.size(), 2u);
+  EXPECT_EQ(torus.threads.count(std::this_thread::get_id()), 1u);
+}
+
+TEST(CurvatureGrid, AnErrorInAnyRowReachesTheCallerWhicheverThreadRanIt) {
+  Torn torn;
+  torn.Def(Yellow, 64, 64, 0, 2 * PI, 0, 2 * PI);
+  try {
+    torn.SetThreads(2).CurvatureGrid(CurvatureKind::Gaussian);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "Torn::SurfacePoint: no surface beyond u = 0.9 · 2π");
+  }
+  try {
+    torn.SetThreads(-1);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("SetThreads: the number of threads must be 0"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ShadeWithTexture, VertexColoursSampleThePicture) {

@@ -184,8 +184,15 @@ class ParamSurface {
   // colour bar with its numbers at the right border of the image.
   void ShadeByCurvature(CurvatureKind kind, ColorMap map = ColorMap::BlueWhiteRed, Real limit = 0,
                         ShadeMode mode = SMOOTH, bool legend = true);
-  // The curvature values on the shading grid (n1 × n2, [i · n2 + j]).
+  // The curvature values on the shading grid (n1 × n2, [i · n2 + j]). For a surface that writes
+  // only SurfacePoint the rows are shared among Threads( ) threads when the grid has 1024 vertices
+  // or more; the values do not depend on how many.
   std::vector<Real> CurvatureGrid(CurvatureKind kind);
+  // The threads whole-grid evaluations (CurvatureGrid) may call SurfacePoint on at once: 0, the
+  // default, one a core; 1 only the calling thread — for a SurfacePoint that is not safe to call
+  // from several threads at a time (one that writes to members or globals). og::Error for < 0.
+  ParamSurface& SetThreads(int threads);
+  int Threads() const { return threads_; }
   // Shades the surface with a picture laid on it by its parameters: texture column 0 at u1,
   // row 0 (the top) at v2. The picture is sampled at the vertices of a grid as fine as the
   // picture (at most 512 × 512), so it shows in every renderer; vector files show it as one
@@ -214,6 +221,7 @@ class ParamSurface {
   RotMatrix placement_;  // drawn point = placement_ · SurfacePoint + shift_
   V3d shift_;
   bool placed_ = false;
+  int threads_ = 0;
 };
 
 }  // namespace og
