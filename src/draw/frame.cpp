@@ -72,11 +72,28 @@ void Frame::AddSegment(const P3d& a, const P3d& b, const Style& style) {
 
 void Frame::AddPolyline(std::vector<P3d> points, bool closed, const Style& style) {
   if (style.color.none || points.size() < 2) return;
-  items.push_back(Polyline{std::move(points), closed, style});
+  const auto bad = std::find_if_not(points.begin(), points.end(), [](const P3d& p) { return Finite(p); });
+  if (bad == points.end()) {
+    items.push_back(Polyline{std::move(points), closed, style});
+    return;
+  }
+  // The runs of finite points, each open: a gap at every point that is not finite.
+  for (auto first = points.begin(); first != points.end();) {
+    first = std::find_if(first, points.end(), [](const P3d& p) { return Finite(p); });
+    const auto last = std::find_if_not(first, points.end(), [](const P3d& p) { return Finite(p); });
+    if (last - first >= 2) items.push_back(Polyline{std::vector<P3d>(first, last), false, style});
+    first = last;
+  }
 }
 
+namespace {
+bool AllFinite(const std::vector<P3d>& loop) {
+  return std::all_of(loop.begin(), loop.end(), [](const P3d& p) { return Finite(p); });
+}
+}  // namespace
+
 void Frame::AddPolygon(std::vector<P3d> loop, const Style& style) {
-  if (style.color.none || loop.size() < 3) return;
+  if (style.color.none || loop.size() < 3 || !AllFinite(loop)) return;
   FilledPolygon polygon;
   polygon.loops.push_back(std::move(loop));
   polygon.style = style;
@@ -84,7 +101,7 @@ void Frame::AddPolygon(std::vector<P3d> loop, const Style& style) {
 }
 
 void Frame::AddPolygon(std::vector<std::vector<P3d>> loops, const Style& style) {
-  if (style.color.none || loops.empty()) return;
+  if (style.color.none || loops.empty() || !std::all_of(loops.begin(), loops.end(), AllFinite)) return;
   FilledPolygon polygon;
   polygon.loops = std::move(loops);
   polygon.style = style;

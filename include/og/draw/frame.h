@@ -116,9 +116,9 @@ class Frame {
   PointBuffers buffers;
 
   void Add(Primitive p) { items.push_back(std::move(p)); }
-  // Convenience recorders; a NoColor style records nothing, and neither does a segment, arc or
-  // text at a point that is not finite (a point at infinity is not drawn, as curves have gaps
-  // where their points are not finite).
+  // Convenience recorders; a NoColor style records nothing, nor a segment, arc, text or filled
+  // area at a point that is not finite, and a polyline has a gap there (a point at infinity is not
+  // drawn, as curves have gaps where their points are not finite): the frame stays finite.
   void AddSegment(const P3d& a, const P3d& b, const Style& style);
   void AddPolyline(std::vector<P3d> points, bool closed, const Style& style);
   void AddPolygon(std::vector<P3d> loop, const Style& style);
