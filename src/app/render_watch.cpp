@@ -5,6 +5,7 @@
 #include <sys/signalfd.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -36,13 +37,26 @@ int SignalFd() {
   return fd;
 }
 
-// One render: its line, or the error as one line; the files of the last good render stay.
-void RenderOnce(const RenderJob& job, Clock::time_point since, const char* from) {
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// One render: its line, or the error as one line; the files of the last good render stay. After
+// a save the line tells where the time went: the compiler, the link, the render (the worker's
+// start, loading the scene, the frame, the file); the rest is the reloader's wait for the end of
+// the save (SceneReloader::kSettle).
+void RenderOnce(const RenderJob& job, Clock::time_point since, const char* from, const SceneReloader::Event* save = nullptr) {
   try {
+    const Clock::time_point render = Clock::now();
     const std::vector<std::string> written = job.Run();
-    const double seconds = std::chrono::duration<double>(Clock::now() - since).count();
+    const Clock::time_point done = Clock::now();
     const std::string what = written.size() == 1 ? written.front() : std::to_string(written.size()) + " files from " + written.front();
-    std::printf("%s (%.2f s from %s to picture)\n", what.c_str(), seconds, from);
+    std::string phases;
+    if (save) {
+      char text[128];
+      std::snprintf(text, sizeof text, ": compile %.2f s, link %.2f s, render %.2f s", save->compile_seconds,
+                    save->link_seconds, Seconds(done - std::max(render, save->ready)));
+      phases = text;
+    }
+    std::printf("%s (%.2f s from %s to picture%s)\n", what.c_str(), Seconds(done - since), from, phases.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "og: error: %s\n", e.what());
   }
@@ -81,7 +95,7 @@ int RenderOnSave(RenderJob job, const std::string& scene_file) {
       if (e->kind == Kind::Failed) std::fprintf(stderr, "og: error: %s\n", e->message.c_str());
       if (e->kind == Kind::Compiled) {
         job.scene = e->scene;
-        RenderOnce(job, e->saved, "save");
+        RenderOnce(job, e->saved, "save", &*e);
       }
       std::fflush(stderr);
     }

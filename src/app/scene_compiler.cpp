@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -101,18 +102,34 @@ std::vector<std::string> Unchanged(const std::string& manifest) {
   return files;
 }
 
+// Whether `program` is on the PATH (or, with a slash, exists).
+bool OnPath(const std::string& program) {
+  std::error_code ec;
+  if (program.find('/') != std::string::npos) return fs::exists(program, ec);
+  const char* path = std::getenv("PATH");
+  std::istringstream folders(path ? path : "");
+  for (std::string folder; std::getline(folders, folder, ':');)
+    if (!folder.empty() && fs::exists(fs::path(folder) / program, ec)) return true;
+  return false;
+}
+
 // gold links a scene's shared object in about half the time of ld.bfd (bench/README.md); it is
-// used when the system has it (binutils ships it beside ld on Debian), else gcc's default.
+// used when the system has it (binutils ships it beside ld on Debian), else the default.
 bool HaveGold() {
-  static const bool found = [] {
-    const char* path = std::getenv("PATH");
-    std::istringstream folders(path ? path : "");
-    std::error_code ec;
-    for (std::string folder; std::getline(folders, folder, ':');)
-      if (!folder.empty() && fs::exists(fs::path(folder) / "ld.gold", ec)) return true;
-    return false;
-  }();
+  static const bool found = OnPath("ld.gold");
   return found;
+}
+
+// clang names itself clang, clang++ or clang++-14 (the Debian links end in llvm-N/bin/clang).
+bool NamesClang(const std::string& compiler) {
+  std::error_code ec;
+  fs::path real = fs::canonical(compiler.find('/') == std::string::npos ? fs::path("/usr/bin") / compiler : fs::path(compiler), ec);
+  if (ec) real = compiler;
+  return real.filename().string().find("clang") != std::string::npos || fs::path(compiler).filename().string().find("clang") != std::string::npos;
+}
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // The time the running program was built: a rebuilt og recompiles the scenes, whose code calls
@@ -176,10 +193,24 @@ std::string SceneCompiler::DefaultCacheFolder() {
 }
 
 SceneCompiler::SceneCompiler(const Installation& installation, std::string cache_folder)
-    : installation_(installation), cache_folder_(std::move(cache_folder)) {}
+    : installation_(installation), clang_(NamesClang(installation.compiler)), cache_folder_(std::move(cache_folder)) {}
 
 // The precompiled header is valid for these flags only: the scenes are compiled with the same.
 std::vector<std::string> SceneCompiler::CommonFlags() const { return {"-std=c++20", "-O1", "-fPIC", "-w"}; }
+
+// clang is given its .pch by name; gcc finds PCH/opengeom.h.gch for the wrapper's first
+// #include "opengeom.h" when PCH comes first on the include path.
+std::vector<std::string> SceneCompiler::PrecompiledHeaderFlags(const std::string& folder) const {
+  if (folder.empty()) return {};
+  if (clang_) return {"-include-pch", (fs::path(folder) / "opengeom.h.pch").string()};
+  return {"-I", folder};
+}
+
+std::vector<std::string> SceneCompiler::LinkFlags() const {
+  std::vector<std::string> flags{"-shared"};
+  if (HaveGold()) flags.push_back("-fuse-ld=gold");
+  return flags;
+}
 
 // The compiler, the flags and every header of the installation: any change makes a new .gch.
 std::string SceneCompiler::HeaderKey() const {
@@ -226,7 +257,7 @@ std::string SceneCompiler::PrecompiledHeaderFolder() {
   if (pch_tried_) return pch_folder_;
   pch_tried_ = true;
   const fs::path folder = fs::path(cache_folder_) / "pch" / HeaderKey();
-  const fs::path gch = folder / "opengeom.h.gch";
+  const fs::path pch = folder / (clang_ ? "opengeom.h.pch" : "opengeom.h.gch");
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec) return {};
@@ -234,24 +265,27 @@ std::string SceneCompiler::PrecompiledHeaderFolder() {
   const int lock = open((folder / "lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (lock < 0) return {};
   flock(lock, LOCK_EX);
-  if (!fs::exists(gch, ec)) {
+  if (!fs::exists(pch, ec)) {
     if (isatty(STDERR_FILENO)) std::fprintf(stderr, "og: precompiling opengeom.h for scene files (once) ...\n");
-    const fs::path temp = gch.string() + ".tmp" + std::to_string(getpid());
+    const fs::path temp = pch.string() + ".tmp" + std::to_string(getpid());
     std::vector<std::string> argv{installation_.compiler};
     for (const std::string& flag : CommonFlags()) argv.push_back(flag);
+    // clang: the templates the header uses are instantiated once here, not in every scene; and
+    // the headers are checked by size, not time, since the key holds their contents.
+    if (clang_) argv.insert(argv.end(), {"-fpch-instantiate-templates", "-Xclang", "-fno-pch-timestamp"});
     for (const std::string& a : {std::string("-I"), installation_.include_dir, std::string("-x"), std::string("c++-header"),
                                  (fs::path(installation_.include_dir) / "opengeom.h").string(), std::string("-o"), temp.string()})
       argv.push_back(a);
-    if (Run(argv, (folder / "build.log").string()) == 0) fs::rename(temp, gch, ec);
+    if (Run(argv, (folder / "build.log").string()) == 0) fs::rename(temp, pch, ec);
     fs::remove(temp, ec);
   }
   // gcc takes PCH/opengeom.h.gch for the wrapper's first #include "opengeom.h"; the scene's own
   // #include "opengeom.h" then finds the same file (#pragma once) through the link.
   const fs::path link = folder / "opengeom.h";
-  if (!fs::exists(link, ec)) fs::create_symlink(fs::path(installation_.include_dir) / "opengeom.h", link, ec);
+  if (!clang_ && !fs::exists(link, ec)) fs::create_symlink(fs::path(installation_.include_dir) / "opengeom.h", link, ec);
   flock(lock, LOCK_UN);
   close(lock);
-  if (fs::exists(gch, ec) && fs::exists(link, ec)) pch_folder_ = folder.string();
+  if (fs::exists(pch, ec) && (clang_ || fs::exists(link, ec))) pch_folder_ = folder.string();
   return pch_folder_;
 }
 
@@ -285,19 +319,30 @@ CompiledScene SceneCompiler::Compile(const std::string& scene_file, const std::s
     if (!before.count(f)) before[f] = HashOf(ContentsOrNothing(f));
   const std::string id = std::to_string(getpid());
   const fs::path wrapper = folder / ("scene" + id + ".cpp"), deps = folder / ("scene" + id + ".d");
-  const fs::path temp = folder / ("scene.so.tmp" + id), log = folder / ("scene" + id + ".log");
+  const fs::path object = folder / ("scene" + id + ".o"), temp = folder / ("scene.so.tmp" + id);
+  const fs::path log = folder / ("scene" + id + ".log");
   AtomicFile::WriteText(wrapper.string(), wrapper_text);
   const auto started = fs::last_write_time(wrapper, ec);  // on the clock the files' times are on
+  // Compiled and linked apart (one more start of the driver, a few milliseconds) so that a save's
+  // time can be told phase by phase.
   std::vector<std::string> argv{installation_.compiler};
   for (const std::string& flag : CommonFlags()) argv.push_back(flag);
-  argv.push_back("-shared");
-  if (HaveGold()) argv.push_back("-fuse-ld=gold");
-  if (!pch.empty()) argv.insert(argv.end(), {"-I", pch});
+  for (const std::string& flag : PrecompiledHeaderFlags(pch)) argv.push_back(flag);
   argv.insert(argv.end(), {"-I", installation_.include_dir, "-I", fs::path(scene_file).parent_path().string(), "-MD", "-MF",
-                           deps.string(), wrapper.string(), "-o", temp.string()});
-  const int status = Run(argv, log.string());
+                           deps.string(), "-c", wrapper.string(), "-o", object.string()});
+  auto phase = std::chrono::steady_clock::now();
+  int status = Run(argv, log.string());
+  result.compile_seconds = SecondsSince(phase);
+  if (status == 0 && !cancelled_) {
+    argv = {installation_.compiler};
+    for (const std::string& flag : LinkFlags()) argv.push_back(flag);
+    argv.insert(argv.end(), {object.string(), "-o", temp.string()});
+    phase = std::chrono::steady_clock::now();
+    status = Run(argv, log.string());
+    result.link_seconds = SecondsSince(phase);
+  }
   const auto clean = [&] {
-    for (const fs::path& f : {wrapper, deps, temp, log}) fs::remove(f, ec);
+    for (const fs::path& f : {wrapper, deps, object, temp, log}) fs::remove(f, ec);
   };
   if (status != 0 || cancelled_) {
     const std::string output = ContentsOrNothing(log);

@@ -53,6 +53,8 @@ LoadedSceneFile LoadSceneFile(const std::string& path, SceneCompiler& compiler) 
   loaded.includes = compiled.includes;
   loaded.cached = compiled.cached;
   loaded.manifest = compiled.manifest;
+  loaded.compile_seconds = compiled.compile_seconds;
+  loaded.link_seconds = compiled.link_seconds;
   return loaded;
 }
 

@@ -1,6 +1,8 @@
 #include "og/core/installation.h"
 
+#include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <system_error>
 
 // The build tree's paths come from src/CMakeLists.txt, for this file only.
@@ -33,8 +35,26 @@ std::string ProgramPrefix() {
   return exe.parent_path().parent_path().string();
 }
 
-// The compiler the library was built with when it is there, else the one on the PATH.
+// A program on the PATH, by its full name; empty when there is none.
+std::string OnPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::istringstream folders(path ? path : "");
+  std::error_code ec;
+  for (std::string folder; std::getline(folders, folder, ':');)
+    if (!folder.empty() && fs::exists(fs::path(folder) / program, ec)) return (fs::path(folder) / program).string();
+  return {};
+}
+
+// The compiler user scenes are compiled with: $OG_SCENE_CXX when set; else clang++, which reads
+// the precompiled opengeom.h lazily and so compiles a scene several times faster than gcc
+// (bench/README.md; it uses the same libstdc++, so scenes and library share one ABI); else the
+// compiler the library was built with when it is there, else the one on the PATH.
 std::string Compiler() {
+  if (const char* chosen = std::getenv("OG_SCENE_CXX"); chosen && *chosen) {
+    const std::string found = std::string(chosen).find('/') == std::string::npos ? OnPath(chosen) : chosen;
+    return found.empty() ? chosen : found;
+  }
+  if (std::string clang = OnPath("clang++"); !clang.empty()) return clang;
   std::error_code ec;
   return fs::exists(OG_CXX_COMPILER, ec) ? OG_CXX_COMPILER : "c++";
 }

@@ -23,6 +23,7 @@
 #include "og/core/error.h"
 #include "og/core/installation.h"
 #include "og/core/read_file.h"
+#include "og/core/color.h"
 #include "og/render/image.h"
 #include "og_command.h"
 
@@ -200,13 +201,14 @@ TEST(SceneCompilerCache, ACompileErrorNamesFileAndLine) {
 }
 
 // A compiler that reads the scene's header and, when a flag file says so, has the header saved
-// anew before it ends (as an editor would while gcc runs): "change" with a new time, "keep-time"
+// anew before its compile ends (as an editor would while gcc runs): "change" with a new time, "keep-time"
 // with the time it had. It makes no precompiled header and no real library (none is loaded).
 void WriteHeaderEditingCompiler(const fs::path& script, const fs::path& scene, const fs::path& header) {
   const std::string folder = script.parent_path().string(), h = header.string();
   std::ofstream(script) << "#!/bin/sh\n"
                            "case \" $* \" in *' c++-header '*) exit 1;; esac\n"
                            "prev=; for a; do case $prev in -MF) deps=$a;; -o) out=$a;; esac; prev=$a; done\n"
+                           "if [ -z \"$deps\" ]; then echo library > \"$out\"; exit 0; fi\n"  // the link
                            "cat '" + h + "' > /dev/null\n"
                            "printf 'scene.o: %s %s\\n' '" + scene.string() + "' '" + h + "' > \"$deps\"\n"
                            "echo library > \"$out\"\n"
@@ -263,6 +265,73 @@ TEST(SceneCompilerCache, LeavesOutASceneWhoseHeaderChangedWhileItCompiled) {
   EXPECT_FALSE(LoadSceneFile(scene.string(), compiler).cached);
   EXPECT_TRUE(LoadSceneFile(scene.string(), compiler).cached);
 }
+
+// ---------------------------------------------------------------- the scene's compiler and the library's
+
+// A scene compiled by clang (the default when it is there) or by gcc runs against the library,
+// which gcc built: the two must share one ABI. The scene below says which compiler built it, and
+// what came across: an og::Error thrown in the library and caught in the scene, a std::string
+// returned and a std::vector handed over, the library's code calling the scene's own
+// SurfacePoint through the vtable (the unit normal of z = 4 - u² - v² at (0.5, 0) is
+// (1, 0, 1) / √2), dynamic_cast and typeid of the scene's class; frame 2 throws an og::Error
+// from the scene, which the worker (library code) must catch and name.
+const char kAbiScene[] = R"(#include "opengeom.h"
+#include <typeinfo>
+class Dome : public ParamSurface {
+ public:
+  P3d SurfacePoint( Real u, Real v ) override { return P3d( u, v, 4 - u * u - v * v ); }
+};
+Dome D;
+L2d Path;
+std::string Caught;
+void Scene::Init( ) {
+  D.Def( Yellow, 10, 10, -1, 1, -1, 1 );
+  try {
+    Circ2d K;
+    K.Def( Black, P2d( -4, 0 ), P2d( 0, 0 ), P2d( 4, 0 ) );
+  } catch ( const og::Error& e ) { Caught = e.what( ); }
+  Path.Def( Black, std::vector<P2d>{ P2d( 0, 0 ), P2d( 1, 0 ), P2d( 1, 1 ) } );
+}
+void Scene::Draw( ) {
+  if ( FrameNum( ) == 2 ) throw og::Error( "thrown in the scene" );
+#ifdef __clang__
+  PrintString( Black, 0, 0, "compiler clang" );
+#else
+  PrintString( Black, 0, 0, "compiler gcc" );
+#endif
+  PrintString( Black, 0, 1, "caught %s", Caught.c_str( ) );
+  ParamSurface* s = &D;
+  PrintString( Black, 0, 2, "cast %d typeid %d", dynamic_cast<Dome*>( s ) == &D, typeid( *s ) == typeid( Dome ) );
+  const V3d n = D.NormalVector( 0.5, 0 );
+  PrintString( Black, 0, 3, "normal %.3f %.3f %.3f", n.x, n.y, n.z );
+  PrintString( Black, 0, 4, "points %d hex %s", (int) Path.Points( ).size( ), Red.Hex( ).c_str( ) );
+}
+void Scene::Animate( ) { }
+void Scene::CleanUp( ) { }
+void Projection::Def( ) { if ( VeryFirstTime( ) ) xyCoordinates( -8.0, 8.0, -4.5, 4.5 ); }
+)";
+
+void ExpectTheSceneSharesTheLibrarysAbi(const std::string& compiler, const std::string& kind) {
+  const fs::path folder = TempFolder("abi_" + kind);
+  const fs::path scene = folder / ("abi_" + kind + ".cpp");
+  SaveInPlace(scene, kAbiScene);
+  const std::string env = "OG_SCENE_CXX='" + compiler + "' ";
+  const og_command::Result r = og_command::Shell(env + "'" + OG_EXE + "' frame '" + scene.string() + "' --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const std::string& text : {"compiler " + kind, std::string("caught Circ2d::Def: the three points are collinear"),
+                                  std::string("cast 1 typeid 1"), std::string("normal 0.707 0.000 0.707"),
+                                  "points 3 hex " + Red.Hex()})
+    EXPECT_NE(r.out.find("\"text\": \"" + text + "\""), std::string::npos) << text << "\n" << r.out.substr(0, 2000);
+  og_command::ExpectOneLineError(og_command::Shell(env + "'" + OG_EXE + "' frame '" + scene.string() + "' --frame 2"),
+                                 "abi_" + kind + ".cpp: Scene::Draw in frame 2: thrown in the scene");
+}
+
+TEST(SceneAbi, AClangCompiledSceneRunsAgainstTheLibrary) {
+  if (!fs::exists("/usr/bin/clang++")) GTEST_SKIP() << "no clang++: scenes are compiled by gcc";
+  ExpectTheSceneSharesTheLibrarysAbi("/usr/bin/clang++", "clang");
+}
+
+TEST(SceneAbi, AGccCompiledSceneRunsAgainstTheLibrary) { ExpectTheSceneSharesTheLibrarysAbi("g++", "gcc"); }
 
 // ---------------------------------------------------------------- og render --watch
 
@@ -324,7 +393,8 @@ TEST(RenderWatch, RendersAgainOnEverySaveAndKeepsThePictureOnACompileError) {
 
   SaveByRename(scene, DiscScene(5));  // the disc moves to the right
   ASSERT_TRUE(WaitFor([&] { return og.Lines() >= 2; }, 30)) << og.Out() << og.Err();
-  EXPECT_TRUE(std::regex_search(og.Out(), std::regex("\nwatched\\.png \\([0-9.]+ s from save to picture\\)\n")))
+  EXPECT_TRUE(std::regex_search(
+      og.Out(), std::regex("\nwatched\\.png \\([0-9.]+ s from save to picture: compile [0-9.]+ s, link [0-9.]+ s, render [0-9.]+ s\\)\n")))
       << og.Out();
   Image second = ReadPng(png.string());
   EXPECT_FALSE(DarkAt(second, 30));

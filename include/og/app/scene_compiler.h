@@ -1,7 +1,8 @@
 /// SceneCompiler: compiles a user's scene file (already wrapped for the registry) into a shared
 /// object with this installation's compiler and headers, fast enough to redraw on save:
-/// opengeom.h is precompiled once per installation into the cache folder (gcc's .gch, keyed by
-/// compiler, flags and the headers' contents), and compiled scenes are cached, keyed by the
+/// opengeom.h is precompiled once per installation into the cache folder (clang's .pch, which
+/// clang reads lazily, or gcc's .gch, which gcc maps whole; keyed by compiler, flags and the
+/// headers' contents), and compiled scenes are cached, keyed by the
 /// source and the contents of the user's files it includes (from the compiler's -MD output), so
 /// that an unchanged scene loads without the compiler. The contents are those the compile read:
 /// hashed before it for the files known, compared after it, and a file changed in between (a
@@ -47,6 +48,8 @@ struct CompiledScene {
   std::vector<std::string> includes;  // the scene file and the user's files it includes (not
                                       // opengeom's headers or the system's), absolute
   bool cached = false;                // true: found compiled, no compiler was run
+  double compile_seconds = 0;         // the compiler's run to an object file (0 when cached)
+  double link_seconds = 0;            // the link of the shared object (0 when cached)
   // What the library was made from, one "hash path" a line over `includes`; a file that changed
   // while it compiled has a hash no contents give, so SourcesChanged says so.
   std::string manifest;
@@ -65,9 +68,12 @@ class SceneCompiler {
   // named `name`; CompileFailure "cannot compile FILE: file:line:column: message" with the first
   // error.
   CompiledScene Compile(const std::string& scene_file, const std::string& name, const std::string& wrapper_text);
-  // The folder holding opengeom.h.gch, built on the first call (for every process at once under
-  // a lock); empty when it cannot be built, and scenes are compiled without it.
+  // The folder holding the precompiled opengeom.h (opengeom.h.pch for clang, opengeom.h.gch for
+  // gcc), built on the first call (for every process at once under a lock); empty when it cannot
+  // be built, and scenes are compiled without it.
   std::string PrecompiledHeaderFolder();
+  // Whether the compiler is clang (else gcc, or one that takes gcc's flags).
+  bool IsClang() const { return clang_; }
   // Ends a compile running in another thread, and refuses later ones: Compile throws
   // og::Error("… cancelled").
   void Cancel();
@@ -76,8 +82,11 @@ class SceneCompiler {
   std::string HeaderKey() const;
   int Run(const std::vector<std::string>& argv, const std::string& log);
   std::vector<std::string> CommonFlags() const;
+  std::vector<std::string> PrecompiledHeaderFlags(const std::string& folder) const;
+  std::vector<std::string> LinkFlags() const;
 
   Installation installation_;
+  bool clang_ = false;
   std::string cache_folder_;
   std::string pch_folder_;  // once built
   bool pch_tried_ = false;

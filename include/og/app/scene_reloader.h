@@ -32,6 +32,10 @@ class SceneReloader {
                           // Missing: the file's name
     std::string brief;    // Failed: a compile error as file:line: message, else the message
     Clock::time_point saved;  // when the save was seen
+    // Compiled: the compiler's run and the link, in seconds (0 when cached), and when the new
+    // library was there.
+    double compile_seconds = 0, link_seconds = 0;
+    Clock::time_point ready;
   };
 
   // Watches loaded.includes (the scene file first), and compiles at once when one changed since
