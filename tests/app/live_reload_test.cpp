@@ -193,9 +193,10 @@ TEST(SceneCompilerCache, ACompileErrorNamesFileAndLine) {
   } catch (const CompileFailure& e) {
     EXPECT_NE(std::string(e.what()).find("cannot compile " + scene.string() + ": broken.cpp:2:"), std::string::npos)
         << e.what();
-    EXPECT_NE(std::string(e.what()).find("was not declared in this scope"), std::string::npos) << e.what();
-    // gcc quotes the name with ' or with ‘ ’, after the locale
-    EXPECT_TRUE(std::regex_match(e.First().Brief(), std::regex("broken\\.cpp:2: \\S+Q\\S+ was not declared in this scope")))
+    // gcc quotes the name with ' or with ‘ ’, after the locale; clang says it its own way
+    const std::string said = "(\\S+Q\\S+ was not declared in this scope|use of undeclared identifier 'Q')";
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex("broken\\.cpp:2:23: " + said + "$"))) << e.what();
+    EXPECT_TRUE(std::regex_match(e.First().Brief(), std::regex("broken\\.cpp:2: " + said)))
         << "the window's message: " << e.First().Brief();
   }
 }
@@ -303,7 +304,7 @@ void Scene::Draw( ) {
   ParamSurface* s = &D;
   PrintString( Black, 0, 2, "cast %d typeid %d", dynamic_cast<Dome*>( s ) == &D, typeid( *s ) == typeid( Dome ) );
   const V3d n = D.NormalVector( 0.5, 0 );
-  PrintString( Black, 0, 3, "normal %.3f %.3f %.3f", n.x, n.y, n.z );
+  PrintString( Black, 0, 3, "normal %.3f %.3f %.3f", n.x, std::round( n.y * 1000 ) / 1000 + 0.0, n.z );
   PrintString( Black, 0, 4, "points %d hex %s", (int) Path.Points( ).size( ), Red.Hex( ).c_str( ) );
 }
 void Scene::Animate( ) { }
@@ -318,7 +319,7 @@ void ExpectTheSceneSharesTheLibrarysAbi(const std::string& compiler, const std::
   const std::string env = "OG_SCENE_CXX='" + compiler + "' ";
   const og_command::Result r = og_command::Shell(env + "'" + OG_EXE + "' frame '" + scene.string() + "' --json");
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const std::string& text : {"compiler " + kind, std::string("caught Circ2d::Def: the three points are collinear"),
+  for (const std::string& text : {"compiler " + kind, std::string("caught Circ2d::Def: the three points are collinear (or coincide), no circle passes through them"),
                                   std::string("cast 1 typeid 1"), std::string("normal 0.707 0.000 0.707"),
                                   "points 3 hex " + Red.Hex()})
     EXPECT_NE(r.out.find("\"text\": \"" + text + "\""), std::string::npos) << text << "\n" << r.out.substr(0, 2000);

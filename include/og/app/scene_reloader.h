@@ -35,7 +35,7 @@ class SceneReloader {
     // Compiled: the compiler's run and the link, in seconds (0 when cached), and when the new
     // library was there.
     double compile_seconds = 0, link_seconds = 0;
-    Clock::time_point ready;
+    Clock::time_point ready{};
   };
 
   // Watches loaded.includes (the scene file first), and compiles at once when one changed since
