@@ -52,8 +52,8 @@ void RenderOnce(const RenderJob& job, Clock::time_point since, const char* from,
     std::string phases;
     if (save) {
       char text[128];
-      std::snprintf(text, sizeof text, ": compile %.2f s, link %.2f s, render %.2f s", save->compile_seconds,
-                    save->link_seconds, Seconds(done - std::max(render, save->ready)));
+      std::snprintf(text, sizeof text, ": compile %.2f s, link %.2f s (%.2f s of CPU), render %.2f s", save->compile_seconds,
+                    save->link_seconds, save->cpu_seconds, Seconds(done - std::max(render, save->ready)));
       phases = text;
     }
     std::printf("%s (%.2f s from %s to picture%s)\n", what.c_str(), Seconds(done - since), from, phases.c_str());

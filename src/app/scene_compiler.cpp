@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/file.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -206,6 +207,14 @@ std::vector<std::string> SceneCompiler::PrecompiledHeaderFlags(const std::string
   return {"-I", folder};
 }
 
+// clang's driver loads the LLVM libraries at every start (about 0.15 s of CPU), gcc's does not
+// (0.05 s): a clang object is linked by g++ when it is there, which gives the same link (the same
+// crt files, libstdc++ and linker).
+std::string SceneCompiler::LinkDriver() const {
+  static const bool gxx = OnPath("g++");
+  return clang_ && gxx ? "g++" : installation_.compiler;
+}
+
 std::vector<std::string> SceneCompiler::LinkFlags() const {
   std::vector<std::string> flags{"-shared"};
   if (HaveGold()) flags.push_back("-fuse-ld=gold");
@@ -225,7 +234,7 @@ std::string SceneCompiler::HeaderKey() const {
   return HashOf(all);
 }
 
-int SceneCompiler::Run(const std::vector<std::string>& argv, const std::string& log) {
+int SceneCompiler::Run(const std::vector<std::string>& argv, const std::string& log, double* cpu_seconds) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
@@ -241,9 +250,14 @@ int SceneCompiler::Run(const std::vector<std::string>& argv, const std::string& 
   running_ = pid;
   if (cancelled_) kill(pid, SIGTERM);  // Cancel came between the spawn and here
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  rusage usage{};
+  while (wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {
   }
   running_ = -1;
+  if (cpu_seconds) {
+    const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
+    *cpu_seconds += seconds(usage.ru_utime) + seconds(usage.ru_stime);
+  }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
@@ -331,14 +345,14 @@ CompiledScene SceneCompiler::Compile(const std::string& scene_file, const std::s
   argv.insert(argv.end(), {"-I", installation_.include_dir, "-I", fs::path(scene_file).parent_path().string(), "-MD", "-MF",
                            deps.string(), "-c", wrapper.string(), "-o", object.string()});
   auto phase = std::chrono::steady_clock::now();
-  int status = Run(argv, log.string());
+  int status = Run(argv, log.string(), &result.cpu_seconds);
   result.compile_seconds = SecondsSince(phase);
   if (status == 0 && !cancelled_) {
-    argv = {installation_.compiler};
+    argv = {LinkDriver()};
     for (const std::string& flag : LinkFlags()) argv.push_back(flag);
     argv.insert(argv.end(), {object.string(), "-o", temp.string()});
     phase = std::chrono::steady_clock::now();
-    status = Run(argv, log.string());
+    status = Run(argv, log.string(), &result.cpu_seconds);
     result.link_seconds = SecondsSince(phase);
   }
   const auto clean = [&] {

@@ -55,6 +55,7 @@ LoadedSceneFile LoadSceneFile(const std::string& path, SceneCompiler& compiler) 
   loaded.manifest = compiled.manifest;
   loaded.compile_seconds = compiled.compile_seconds;
   loaded.link_seconds = compiled.link_seconds;
+  loaded.cpu_seconds = compiled.cpu_seconds;
   return loaded;
 }
 

@@ -116,7 +116,8 @@ void SceneReloader::OnSave(Clock::time_point saved) {
   try {
     const LoadedSceneFile loaded = LoadSceneFile(file_, compiler_);
     includes_ = loaded.includes;
-    Post({Event::Kind::Compiled, loaded.info, file_, file_, saved, loaded.compile_seconds, loaded.link_seconds, Clock::now()});
+    Post({Event::Kind::Compiled, loaded.info, file_, file_, saved, loaded.compile_seconds, loaded.link_seconds,
+          loaded.cpu_seconds, Clock::now()});
   } catch (const CompileFailure& e) {
     Post({Event::Kind::Failed, {}, e.what(), e.First().Brief(), saved});
   } catch (const Error& e) {

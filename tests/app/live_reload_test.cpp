@@ -395,7 +395,7 @@ TEST(RenderWatch, RendersAgainOnEverySaveAndKeepsThePictureOnACompileError) {
   SaveByRename(scene, DiscScene(5));  // the disc moves to the right
   ASSERT_TRUE(WaitFor([&] { return og.Lines() >= 2; }, 30)) << og.Out() << og.Err();
   EXPECT_TRUE(std::regex_search(
-      og.Out(), std::regex("\nwatched\\.png \\([0-9.]+ s from save to picture: compile [0-9.]+ s, link [0-9.]+ s, render [0-9.]+ s\\)\n")))
+      og.Out(), std::regex("\nwatched\\.png \\([0-9.]+ s from save to picture: compile [0-9.]+ s, link [0-9.]+ s \\([0-9.]+ s of CPU\\), render [0-9.]+ s\\)\n")))
       << og.Out();
   Image second = ReadPng(png.string());
   EXPECT_FALSE(DarkAt(second, 30));

@@ -50,6 +50,8 @@ struct CompiledScene {
   bool cached = false;                // true: found compiled, no compiler was run
   double compile_seconds = 0;         // the compiler's run to an object file (0 when cached)
   double link_seconds = 0;            // the link of the shared object (0 when cached)
+  double cpu_seconds = 0;             // the CPU time of both (user and system), which load
+                                      // does not stretch as it does the others
   // What the library was made from, one "hash path" a line over `includes`; a file that changed
   // while it compiled has a hash no contents give, so SourcesChanged says so.
   std::string manifest;
@@ -80,9 +82,11 @@ class SceneCompiler {
 
  private:
   std::string HeaderKey() const;
-  int Run(const std::vector<std::string>& argv, const std::string& log);
+  // The compiler's exit status; its CPU time (user and system) is added to *cpu_seconds.
+  int Run(const std::vector<std::string>& argv, const std::string& log, double* cpu_seconds = nullptr);
   std::vector<std::string> CommonFlags() const;
   std::vector<std::string> PrecompiledHeaderFlags(const std::string& folder) const;
+  std::string LinkDriver() const;
   std::vector<std::string> LinkFlags() const;
 
   Installation installation_;

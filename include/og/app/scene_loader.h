@@ -23,7 +23,7 @@ struct LoadedSceneFile {
   std::vector<std::string> includes;
   bool cached = false;  // found compiled: no compiler ran
   std::string manifest;  // what it was compiled from (CompiledScene::manifest)
-  double compile_seconds = 0, link_seconds = 0;  // CompiledScene's: 0 when cached
+  double compile_seconds = 0, link_seconds = 0, cpu_seconds = 0;  // CompiledScene's: 0 when cached
 };
 LoadedSceneFile LoadSceneFile(const std::string& path, SceneCompiler& compiler);
 

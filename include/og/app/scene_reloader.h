@@ -32,9 +32,9 @@ class SceneReloader {
                           // Missing: the file's name
     std::string brief;    // Failed: a compile error as file:line: message, else the message
     Clock::time_point saved;  // when the save was seen
-    // Compiled: the compiler's run and the link, in seconds (0 when cached), and when the new
-    // library was there.
-    double compile_seconds = 0, link_seconds = 0;
+    // Compiled: the compiler's run and the link, in seconds (0 when cached), the CPU time of
+    // both, and when the new library was there.
+    double compile_seconds = 0, link_seconds = 0, cpu_seconds = 0;
     Clock::time_point ready{};
   };
 
