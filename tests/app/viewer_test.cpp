@@ -885,8 +885,9 @@ TEST_F(ViewerXvfb, ReloadsTheSceneFileOnSave) {
   }
   std::ofstream(scene) << DiscScene(0, true);
   ASSERT_TRUE(StatusHas("reload_me.cpp:2:", 60)) << Log();
-  EXPECT_TRUE(std::regex_search(Status(), std::regex("error: reload_me\\.cpp:2: \\S+nonsense\\S+ was not declared in this "
-                                                    "scope \\(the last good scene runs on\\)")))
+  // gcc's words or clang's
+  EXPECT_TRUE(std::regex_search(Status(), std::regex("error: reload_me\\.cpp:2: (\\S+nonsense\\S+ was not declared in this "
+                                                    "scope|use of undeclared identifier 'nonsense') \\(the last good scene runs on\\)")))
       << Log();
   EXPECT_EQ(Status().find(scene.string()), std::string::npos) << "the file is named once, as file:line: " << Log();
   if (screenshots) {
