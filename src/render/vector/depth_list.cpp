@@ -259,12 +259,19 @@ void DepthList::AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1
   const P3d& lit = lit_at ? *lit_at : centroid;
   if (light_point_ && (*light_point_ - lit).Length() > 0) light = (*light_point_ - lit).Normalized();
   const Color color = FlatShade(base, normal, eye, light, mesh.reflecting);
+  // A smooth mesh's triangle also keeps where it came from, to be shaded across (SmoothColors).
+  std::uint32_t smooth = DepthShape::kNoSmooth;
+  if (mesh.normals.size() == mesh.vertices.size()) {
+    smooth = static_cast<std::uint32_t>(smooth_.size());
+    smooth_.push_back({&mesh, i0, i1, i2});
+  }
   if (pieces && !pieces->empty()) {
     // In shade a surface has its ambient light only, as in the raster renderers.
     const Color shade = frontend::InTheShade(base);
     for (const frontend::ShadowPiece& piece : *pieces) {
       const Color& c = piece.lit ? color : shade;
       StartShape({PathPaint::FillNonZero, c, 0, c.a >= 1 ? kSeamPx : 0});
+      if (piece.lit) shapes_.back().smooth = smooth;
       clip_.clear();
       for (const P3d& p : piece.polygon) clip_.push_back(ToClip(p, offset_));
       AddLoop(true);
@@ -273,9 +280,58 @@ void DepthList::AddTriangle(const Mesh& mesh, std::uint32_t i0, std::uint32_t i1
     return;
   }
   StartShape({PathPaint::FillNonZero, color, 0, color.a >= 1 ? kSeamPx : 0});
+  shapes_.back().smooth = smooth;
   clip_.assign({ToClip(a, offset_), ToClip(b, offset_), ToClip(c, offset_)});
   AddLoop(true);
   FinishShape();
+}
+
+bool DepthList::SmoothColors(const DepthShape& s, std::span<const PixelPoint> points, std::vector<Color>& colors) const {
+  if (s.smooth >= smooth_.size()) return false;
+  const SmoothTriangle& t = smooth_[s.smooth];
+  const Mesh& mesh = *t.mesh;
+  const std::uint32_t index[3] = {t.i0, t.i1, t.i2};
+  PixelPoint corner[3];
+  Real inverse_w[3];
+  for (int k = 0; k < 3; ++k) {
+    const Vec4 clip = ToClip(mesh.vertices[index[k]], mesh.style.offset);
+    if (!(clip.w > 0)) return false;  // partly behind the eye: no projected triangle to interpolate in
+    corner[k] = mapper_.FromClip(clip);
+    inverse_w[k] = 1 / clip.w;
+  }
+  const Real area = (corner[1].x - corner[0].x) * (corner[2].y - corner[0].y) -
+                    (corner[2].x - corner[0].x) * (corner[1].y - corner[0].y);
+  if (!(std::abs(area) > 0) || !std::isfinite(area)) return false;
+  const bool vertex_colors = mesh.colors.size() == mesh.vertices.size();
+  colors.clear();
+  for (const PixelPoint& p : points) {
+    // Barycentric in the image, then weighted by 1/w for the barycentric in space.
+    Real weight[3] = {((corner[1].x - p.x) * (corner[2].y - p.y) - (corner[2].x - p.x) * (corner[1].y - p.y)) / area,
+                      ((corner[2].x - p.x) * (corner[0].y - p.y) - (corner[0].x - p.x) * (corner[2].y - p.y)) / area, 0};
+    weight[2] = 1 - weight[0] - weight[1];
+    Real sum = 0;
+    for (int k = 0; k < 3; ++k) sum += weight[k] *= inverse_w[k];
+    V3d normal(0, 0, 0), position(0, 0, 0);
+    Color base = mesh.style.color;
+    if (vertex_colors) base.r = base.g = base.b = 0;
+    for (int k = 0; k < 3; ++k) {
+      const Real w = weight[k] / sum;
+      normal += w * mesh.normals[index[k]];
+      position += w * mesh.vertices[index[k]].ToVector();
+      if (!vertex_colors) continue;
+      const Color& c = mesh.colors[index[k]];
+      base.r += static_cast<float>(w * c.r);
+      base.g += static_cast<float>(w * c.g);
+      base.b += static_cast<float>(w * c.b);
+    }
+    if (!(normal.Length() > 0) || !std::isfinite(normal.Length())) return false;
+    const P3d at(position);
+    const V3d eye = mapper_.TowardEye(at);
+    V3d light = has_light_ ? light_ : eye;
+    if (light_point_ && (*light_point_ - at).Length() > 0) light = (*light_point_ - at).Normalized();
+    colors.push_back(FlatShade(base, normal.Normalized(), eye, light, mesh.reflecting));
+  }
+  return true;
 }
 
 void DepthList::StartShape(const PathPaint& paint) {

@@ -23,6 +23,8 @@ struct DepthShape {
   std::uint32_t paint;                   // index of its PathPaint
   std::uint32_t first_loop, loop_count;  // its PointRanges
   std::uint32_t order;                   // its place in drawing order (shared by its pieces)
+  std::uint32_t smooth = kNoSmooth;      // a smooth mesh's lit triangle: its DepthList::SmoothTriangle
+  static constexpr std::uint32_t kNoSmooth = UINT32_MAX;
 };
 
 // Vector formats have no depth buffer, so 3D frames are painted back to front. Lines are cut into
@@ -57,6 +59,11 @@ class DepthList {
   std::span<const PixelPoint> PointsOf(const PointRange& r) const {
     return std::span(points_).subspan(r.first, r.count);
   }
+  // For a shape of a smooth mesh's triangle (or a piece of it), the colour at each of `points`:
+  // the shading of its triangle (the same light and rules) with the normal, the position and the
+  // vertex colour interpolated there (barycentric in the triangle, perspective-correct). False
+  // for other shapes. The mesh must still exist.
+  bool SmoothColors(const DepthShape& s, std::span<const PixelPoint> points, std::vector<Color>& colors) const;
 
  private:
   void AddPolyline(const Polyline& line);
@@ -80,6 +87,12 @@ class DepthList {
   Vec4 ToClip(const P3d& world, Real offset) const;
   Real RadiusInPixels(const CircleArc& arc) const;
 
+  // A triangle of a smooth mesh (normals at the vertices), shaded across by SmoothColors.
+  struct SmoothTriangle {
+    const Mesh* mesh;
+    std::uint32_t i0, i1, i2;
+  };
+
   const PixelMapper& mapper_;
   V3d light_;
   bool has_light_;
@@ -90,6 +103,7 @@ class DepthList {
   std::vector<PathPaint> paints_;
   std::vector<PointRange> loops_;
   std::vector<PixelPoint> points_;
+  std::vector<SmoothTriangle> smooth_;
   // A loop being added, in clip space and in pixels (kept to allocate once, not once a triangle).
   std::vector<Vec4> clip_;
   std::vector<PixelPoint> loop_;

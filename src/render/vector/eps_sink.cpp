@@ -10,6 +10,7 @@
 #include "ascii85_encoder.h"
 #include "deflate.h"
 #include "glyph_path.h"
+#include "mesh_shading.h"
 #include "outline_font.h"
 #include "text_layout.h"
 
@@ -45,6 +46,9 @@ EpsSink::EpsSink(const std::string& file, const Frame& frame) : file_(file), out
     }
   // Pixel images are compressed (FlateDecode, PostScript LanguageLevel 3); the rest is level 2.
   for (const Primitive& item : frame.items) deflate_images_ |= std::holds_alternative<PixelImage>(item) && CanDeflate();
+  for (const Primitive& item : frame.items)
+    if (const Mesh* mesh = std::get_if<Mesh>(&item))
+      shades_ |= !mesh->indices.empty() && mesh->normals.size() == mesh->vertices.size();
   std::sort(glyphs_.begin(), glyphs_.end());
   glyphs_.erase(std::unique(glyphs_.begin(), glyphs_.end()), glyphs_.end());
 }
@@ -174,12 +178,35 @@ void EpsSink::Image(const ImageRun& image) {
   out_ << "grestore\n";
 }
 
+void EpsSink::Shaded(std::span<const ShadedPiece> pieces) {
+  for (const ShadedPiece& piece : pieces)
+    if (piece.flat.seam > 0) PaintFlat(*this, piece);
+  for (const ShadedPiece& piece : pieces)
+    if (piece.flat.color.a < 1) NoteBlending();
+  // A PostScript string holds at most 65535 bytes: that many vertices a shading.
+  constexpr std::size_t kMaxTriangles = 65535 / (3 * MeshShading::kVertexBytes);
+  std::size_t first = 0;
+  while (first < pieces.size()) {
+    std::size_t end = first, triangles = 0;
+    while (end < pieces.size() && (end == first || triangles + pieces[end].corners.size() - 2 <= kMaxTriangles))
+      triangles += pieces[end++].corners.size() - 2;
+    const MeshShading mesh(pieces.subspan(first, end - first), &paper_);
+    out_ << "<< /ShadingType 4 /ColorSpace /DeviceRGB /BitsPerCoordinate 16 /BitsPerComponent 8 /BitsPerFlag 8\n/Decode [";
+    out_.Number(mesh.x0, 4).Number(mesh.x1, 4).Number(mesh.y0, 4).Number(mesh.y1, 4) << "0 1 0 1 0 1] /DataSource <~\n";
+    Ascii85Encoder text(out_);
+    text.Write(mesh.data);
+    text.Finish();
+    out_ << " >> shfill\n";
+    first = end;
+  }
+}
+
 void EpsSink::Prolog(int width, int height) {
   out_ << "%!PS-Adobe-3.0 EPSF-3.0\n%%Creator: opengeom\n%%BoundingBox: 0 0 ";
   out_.Integer(width) << ' ';
   out_.Integer(height) << "\n%%HiResBoundingBox: 0 0 ";
   out_.Integer(width) << ' ';
-  out_.Integer(height) << "\n%%LanguageLevel: " << (deflate_images_ ? "3" : "2") << "\n%%DocumentData: Clean7Bit\n%%EndComments\n%%BeginProlog\n/ogdict ";
+  out_.Integer(height) << "\n%%LanguageLevel: " << (deflate_images_ || shades_ ? "3" : "2") << "\n%%DocumentData: Clean7Bit\n%%EndComments\n%%BeginProlog\n/ogdict ";
   out_.Integer(static_cast<long long>(glyphs_.size()) + 20) << " dict def\nogdict begin\n"
           "/m /moveto load def /l /lineto load def /C /curveto load def /h /closepath load def\n"
           "/a /arc load def /k /setrgbcolor load def /w /setlinewidth load def\n"

@@ -33,6 +33,9 @@ class EpsSink final : public VectorSink {
   // The level 2 `image` operator on DeviceRGB with ASCII85 data; alpha and opacity are blended
   // with the background like translucent colours.
   void Image(const ImageRun& image) override;
+  // The pieces as free-form Gouraud shadings (type 4, `shfill`, LanguageLevel 3), their vertex
+  // data an ASCII85 string, over their outlines painted flat with the seam.
+  void Shaded(std::span<const ShadedPiece> pieces) override;
   void End() override;
 
  private:
@@ -42,6 +45,7 @@ class EpsSink final : public VectorSink {
   void Prolog(int width, int height);
 
   bool deflate_images_ = false;
+  bool shades_ = false;  // the frame has smooth meshes, which may be shaded (LanguageLevel 3)
   frontend::FileWriter file_;
   OutputBuffer out_;
   Color paper_ = {1, 1, 1};  // what translucent colours are blended with

@@ -34,6 +34,19 @@ bool IsSurface(const Primitive& item) {
   return std::holds_alternative<Mesh>(item) || std::holds_alternative<FilledPolygon>(item);
 }
 
+// Whether a loop turns one way only (collinear corners allowed), so that it fans into triangles.
+bool IsConvex(std::span<const PixelPoint> loop) {
+  bool left = false, right = false;
+  const std::size_t n = loop.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const PixelPoint &a = loop[i], &b = loop[(i + 1) % n], &c = loop[(i + 2) % n];
+    const Real turn = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
+    left = left || turn > 0;
+    right = right || turn < 0;
+  }
+  return !(left && right);
+}
+
 // Whether some depth-sorted item is a surface that lines could pass in front of and behind.
 bool HasSortedSurfaces(const Frame& frame) {
   return std::any_of(frame.items.begin(), frame.items.end(),
@@ -271,13 +284,57 @@ void FramePainter::PaintImagePart(const PixelImage& image, int u0, int u1, int v
 void FramePainter::PaintMesh(const Mesh& mesh) {
   DepthList list(mapper_, frame_.light);
   if (frame_.central_light) list.SetLightPoint(frame_.light_point);
-  list.Add(mesh);
+  list.Add(Primitive(std::in_place_type<Mesh>, mesh));  // a temporary copy would not outlive the list
   list.OrderBackToFront();
   PaintShapes(list);
 }
 
+bool FramePainter::AddShaded(const DepthList& list, const DepthShape& shape) {
+  if (shape.smooth == DepthShape::kNoSmooth || shape.loop_count != 1) return false;
+  const std::span<const PixelPoint> points = list.PointsOf(list.LoopsOf(shape)[0]);
+  if (points.size() < 3 || !IsConvex(points)) return false;
+  for (const PixelPoint& p : points)
+    if (!guard_.Contains(p)) return false;
+  if (!list.SmoothColors(shape, points, colors_)) return false;
+  // Under a level's change it is written flat, as it was (bytes).
+  constexpr float kLevel = 1.0f / 255;
+  Color low = colors_[0], high = colors_[0], mean{0, 0, 0, colors_[0].a};
+  for (const Color& c : colors_) {
+    low = {std::min(low.r, c.r), std::min(low.g, c.g), std::min(low.b, c.b)};
+    high = {std::max(high.r, c.r), std::max(high.g, c.g), std::max(high.b, c.b)};
+    mean.r += c.r / static_cast<float>(colors_.size());
+    mean.g += c.g / static_cast<float>(colors_.size());
+    mean.b += c.b / static_cast<float>(colors_.size());
+  }
+  if (std::max({high.r - low.r, high.g - low.g, high.b - low.b}) <= kLevel) return false;
+  // Pieces of one call are opaque, or there is one (a translucent overlap is blended twice).
+  if (!shaded_ranges_.empty() && (mean.a < 1 || shaded_ranges_.back().flat.color.a < 1)) PaintShaded();
+  PathPaint flat = list.PaintOf(shape);
+  flat.color = mean;
+  shaded_ranges_.push_back({shaded_points_.size(), points.size(), flat});
+  shaded_points_.insert(shaded_points_.end(), points.begin(), points.end());
+  shaded_colors_.insert(shaded_colors_.end(), colors_.begin(), colors_.end());
+  if (static_cast<int>(shaded_ranges_.size()) >= sink_.MaxBatchShapes()) PaintShaded();
+  return true;
+}
+
+void FramePainter::PaintShaded() {
+  if (shaded_ranges_.empty()) return;
+  batch_.Flush();
+  shaded_pieces_.clear();
+  for (const ShadedRange& r : shaded_ranges_)
+    shaded_pieces_.push_back({std::span(shaded_points_).subspan(r.first, r.count),
+                              std::span(shaded_colors_).subspan(r.first, r.count), r.flat});
+  sink_.Shaded(shaded_pieces_);
+  shaded_ranges_.clear();
+  shaded_points_.clear();
+  shaded_colors_.clear();
+}
+
 void FramePainter::PaintShapes(const DepthList& list) {
   for (const DepthShape& shape : list.Shapes()) {
+    if (AddShaded(list, shape)) continue;
+    PaintShaded();
     const PathPaint& paint = list.PaintOf(shape);
     batch_.Begin(paint);
     for (const PointRange& range : list.LoopsOf(shape)) {
@@ -291,6 +348,7 @@ void FramePainter::PaintShapes(const DepthList& list) {
       for (std::size_t i = 1; i < points.size(); ++i) path.LineTo(points[i]);
     }
   }
+  PaintShaded();
 }
 
 }  // namespace og::vector

@@ -38,6 +38,10 @@ class FramePainter {
   void PaintImagePart(const PixelImage& image, int u0, int u1, int v0, int v1, Real a, Real b, Real c, Real d,
                       Real e, Real f);
   void PaintShapes(const DepthList& list);
+  // Whether the shape is a convex piece of a smooth surface whose colour changes across it by more
+  // than one 8-bit level; then its corners and colours are appended to the run of shaded pieces.
+  bool AddShaded(const DepthList& list, const DepthShape& shape);
+  void PaintShaded();
 
   VectorSink& sink_;
   const Frame& frame_;
@@ -47,6 +51,16 @@ class FramePainter {
   BatchedPath batch_;
   std::vector<PixelPoint> loop_;  // reused for every polygon loop, to allocate once
   std::vector<std::uint8_t> crop_;  // the visible part of an image
+  // The run of consecutive shaded pieces being gathered: their corners, colours and flat paints.
+  struct ShadedRange {
+    std::size_t first, count;
+    PathPaint flat;
+  };
+  std::vector<PixelPoint> shaded_points_;
+  std::vector<Color> shaded_colors_;
+  std::vector<ShadedRange> shaded_ranges_;
+  std::vector<ShadedPiece> shaded_pieces_;
+  std::vector<Color> colors_;  // of one piece
 };
 
 }  // namespace og::vector

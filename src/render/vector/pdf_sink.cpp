@@ -6,6 +6,7 @@
 
 #include "../frontend/png_memory.h"
 #include "deflate.h"
+#include "mesh_shading.h"
 #include "pdf_file.h"
 #include "text_layout.h"
 
@@ -28,6 +29,12 @@ constexpr int kPngLevel = 6;
 constexpr Real kKappa = 0.5522847498307936;  // 4/3 (√2 − 1): a quarter circle's Bézier controls
 
 bool SameRgb(const Color& a, const Color& b) { return !b.none && a.r == b.r && a.g == b.g && a.b == b.b; }
+
+// Collects bytes in a string (a compressed stream written later).
+struct StringSink final : frontend::ByteSink {
+  std::string bytes;
+  void Write(std::string_view more) override { bytes.append(more); }
+};
 
 // "12 0 R"
 std::string Reference(int object) { return std::to_string(object) + " 0 R"; }
@@ -260,6 +267,32 @@ void PdfSink::WriteImage(const PendingImage& image) {
   if (image.mask != 0) file_.Stream(image.mask, dictionary("/DeviceGray", 1, 0), image.mask_data);
 }
 
+void PdfSink::Shaded(std::span<const ShadedPiece> pieces) {
+  if (pieces.empty()) return;
+  for (const ShadedPiece& piece : pieces)
+    if (piece.flat.seam > 0) PaintFlat(*this, piece);
+  const MeshShading mesh(pieces);
+  PendingShading shading{file_.NewObject(), {}, {}};
+  OutputBuffer d;
+  d << "/ShadingType 4 /ColorSpace /DeviceRGB /BitsPerCoordinate 16 /BitsPerComponent 8 /BitsPerFlag 8 /Decode [";
+  d.Number(mesh.x0, 4).Number(mesh.x1, 4).Number(mesh.y0, 4).Number(mesh.y1, 4) << "0 1 0 1 0 1]";
+  if (CanDeflate()) {
+    d << " /Filter /FlateDecode";
+    StringSink compressed;
+    Deflater deflater(compressed, kDeflateLevel);
+    deflater.Write(mesh.data);
+    deflater.Finish();
+    shading.data = std::move(compressed.bytes);
+  } else {
+    shading.data = mesh.data;
+  }
+  shading.dictionary = std::string(d.View());
+  SetAlpha(pieces.front().flat.color.a);  // `sh` paints with the fill's opacity
+  content_ << "/S";
+  content_.Integer(static_cast<long long>(shadings_.size())) << " sh\n";
+  shadings_.push_back(std::move(shading));
+}
+
 void PdfSink::WriteResources(const std::vector<int>& states, const std::vector<int>& fonts) {
   OutputBuffer& out = file_.BeginObject(resources_);
   out << "<< /ExtGState <<";
@@ -273,6 +306,13 @@ void PdfSink::WriteResources(const std::vector<int>& states, const std::vector<i
   for (std::size_t i = 0; i < images_.size(); ++i) {
     out << " /I";
     out.Integer(static_cast<long long>(i)) << ' ' << Reference(images_[i].object);
+  }
+  if (!shadings_.empty()) {
+    out << " >>\n/Shading <<";
+    for (std::size_t i = 0; i < shadings_.size(); ++i) {
+      out << " /S";
+      out.Integer(static_cast<long long>(i)) << ' ' << Reference(shadings_[i].object);
+    }
   }
   out << " >>\n/Font <<";
   for (std::size_t i = 0; i < fonts.size(); ++i) {
@@ -319,6 +359,7 @@ void PdfSink::End() {
   if (stroked_circle_ != 0) WriteCircleForm(stroked_circle_, false);
   if (filled_circle_ != 0) WriteCircleForm(filled_circle_, true);
   for (const PendingImage& image : images_) WriteImage(image);
+  for (const PendingShading& shading : shadings_) file_.Stream(shading.object, shading.dictionary, shading.data);
   fonts_.Write(file_, font_objects);
   file_.Finish(catalog_);
 }

@@ -19,7 +19,8 @@ namespace og::vector {
 // in a form XObject (/C stroked, /D filled) and placed with `cm` ("q r 0 0 r x y cm w /C Do Q"):
 // a quarter of the bytes and numbers of four Béziers. Opacity uses ExtGState (CA/ca), so
 // translucency is exact. Images are XObjects compressed as in PNG files (libpng makes them, so
-// they are compressed even without zlib in this build). Text is drawn in Type 3 fonts made of the glyph outlines (see
+// they are compressed even without zlib in this build). Smooth surfaces are Gouraud shadings
+// (type 4, their vertex data binary and compressed like the content). Text is drawn in Type 3 fonts made of the glyph outlines (see
 // PdfGlyphFonts): nothing is embedded, and the text can still be searched and copied.
 // The content stream goes to the file as it is produced; it is compressed in builds with zlib.
 class PdfSink final : public VectorSink {
@@ -38,6 +39,9 @@ class PdfSink final : public VectorSink {
   void Text(const TextRun& text) override;
   // An image XObject (RGB, with an SMask of its alpha unless it is opaque) placed with `cm`.
   void Image(const ImageRun& image) override;
+  // The pieces as one free-form Gouraud shading (type 4, /S<n> sh), over their outlines painted
+  // flat with the seam (which covers the anti-aliasing gaps along the pieces' edges).
+  void Shaded(std::span<const ShadedPiece> pieces) override;
   void End() override;
 
  private:
@@ -49,6 +53,11 @@ class PdfSink final : public VectorSink {
     bool interpolate;
   };
   void WriteImage(const PendingImage& image);
+  // A shading stream to write at the end.
+  struct PendingShading {
+    int object;
+    std::string dictionary, data;
+  };
 
   struct PlacedCircle {
     Real x, y, r;
@@ -77,6 +86,7 @@ class PdfSink final : public VectorSink {
   Real circle_margin_ = 1;             // the stroked form's box: unit circle plus half a stroke
   PdfGlyphFonts fonts_;
   std::vector<PendingImage> images_;  // /I0, /I1, …
+  std::vector<PendingShading> shadings_;  // /S0, /S1, …
   std::map<float, int> alphas_;  // opacity → number of its ExtGState /a<n>
   float alpha_ = 1;
   Color stroke_ = Color::NoneColor(), fill_ = Color::NoneColor();  // current colours (none: unset)

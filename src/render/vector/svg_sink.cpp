@@ -123,6 +123,97 @@ void SvgSink::Paint(const PathPaint& paint) {
   out_ << "/>\n";
 }
 
+SvgGradient::SvgGradient(const ShadedPiece& piece) {
+  const std::size_t n = piece.corners.size();
+  Real mx = 0, my = 0;
+  for (const PixelPoint& p : piece.corners) mx += p.x / n, my += p.y / n;
+  Real mean[3] = {0, 0, 0};
+  for (const Color& c : piece.colors) mean[0] += c.r / n, mean[1] += c.g / n, mean[2] += c.b / n;
+  const auto channel = [&](std::size_t i, int k) -> Real {
+    const Color& c = piece.colors[i];
+    return (k == 0 ? c.r : k == 1 ? c.g : c.b) - mean[k];
+  };
+  // The gradient of each channel by least squares: A g = Σ d (c − c̄), A = Σ d dᵀ.
+  Real axx = 0, axy = 0, ayy = 0, b[3][2] = {};
+  for (std::size_t i = 0; i < n; ++i) {
+    const Real dx = piece.corners[i].x - mx, dy = piece.corners[i].y - my;
+    axx += dx * dx, axy += dx * dy, ayy += dy * dy;
+    for (int k = 0; k < 3; ++k) b[k][0] += dx * channel(i, k), b[k][1] += dy * channel(i, k);
+  }
+  const Real det = axx * ayy - axy * axy;
+  if (!(std::abs(det) > 1e-12 * (axx * ayy + 1e-300))) return;
+  // The direction v of steepest change: the leading eigenvector of Σ g gᵀ.
+  Real mxx = 0, mxy = 0, myy = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Real gx = (ayy * b[k][0] - axy * b[k][1]) / det, gy = (axx * b[k][1] - axy * b[k][0]) / det;
+    mxx += gx * gx, mxy += gx * gy, myy += gy * gy;
+  }
+  const Real half_trace = (mxx + myy) / 2, root = std::sqrt(std::max(0.0, half_trace * half_trace - (mxx * myy - mxy * mxy)));
+  const Real largest = half_trace + root;
+  Real vx = mxy, vy = largest - mxx;
+  if (std::abs(mxx - largest) < std::abs(myy - largest)) vx = largest - myy, vy = mxy;
+  const Real length = std::hypot(vx, vy);
+  if (!(length > 0)) return;
+  vx /= length, vy /= length;
+  // The colours along v: c̄ + β t by least squares on the corners, t = v·(p − p̄).
+  Real t_low = HUGE_VAL, t_high = -HUGE_VAL, tt = 0, beta[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i) {
+    const Real t = vx * (piece.corners[i].x - mx) + vy * (piece.corners[i].y - my);
+    t_low = std::min(t_low, t), t_high = std::max(t_high, t), tt += t * t;
+    for (int k = 0; k < 3; ++k) beta[k] += t * channel(i, k);
+  }
+  if (!(tt > 0)) return;
+  const auto at = [&](Real t) {
+    const auto value = [&](int k) { return static_cast<float>(std::clamp(mean[k] + beta[k] / tt * t, 0.0, 1.0)); };
+    return Color(value(0), value(1), value(2), piece.colors[0].a);
+  };
+  x1 = mx + t_low * vx, y1 = my + t_low * vy, x2 = mx + t_high * vx, y2 = my + t_high * vy;
+  from = at(t_low);
+  to = at(t_high);
+  constexpr float kLevel = 1.0f / 255;
+  flat = std::max({std::abs(to.r - from.r), std::abs(to.g - from.g), std::abs(to.b - from.b)}) <= kLevel;
+}
+
+void SvgSink::Shaded(std::span<const ShadedPiece> pieces) {
+  OutputBuffer gradient;
+  for (const ShadedPiece& piece : pieces) {
+    const SvgGradient fit(piece);
+    if (fit.flat) {
+      PaintFlat(*this, piece);
+      continue;
+    }
+    gradient = OutputBuffer();
+    gradient << "gradientUnits=\"userSpaceOnUse\" x1=\"";
+    gradient.Fixed(fit.x1, kDecimals) << "\" y1=\"";
+    gradient.Fixed(fit.y1, kDecimals) << "\" x2=\"";
+    gradient.Fixed(fit.x2, kDecimals) << "\" y2=\"";
+    gradient.Fixed(fit.y2, kDecimals) << "\"><stop stop-color=\"";
+    Hex(gradient, fit.from);
+    gradient << "\"/><stop offset=\"1\" stop-color=\"";
+    Hex(gradient, fit.to);
+    gradient << "\"/>";
+    const auto [it, added] = gradients_.try_emplace(std::string(gradient.View()), static_cast<int>(gradients_.size()));
+    if (added) {
+      out_ << "<linearGradient id=\"g";
+      out_.Integer(it->second) << "\" " << gradient.View() << "</linearGradient>\n";
+    }
+    for (std::size_t i = 0; i < piece.corners.size(); ++i) Point(i == 0 ? 'M' : 'L', piece.corners[i].x, piece.corners[i].y);
+    out_ << "Z\" fill=\"url(#g";
+    out_.Integer(it->second) << ")\"";
+    if (piece.flat.color.a < 1) {
+      out_ << " fill-opacity=\"";
+      out_.Fixed(std::max(0.0f, piece.flat.color.a), 3) << '"';
+    }
+    if (piece.flat.seam > 0) {
+      out_ << " stroke=\"url(#g";
+      out_.Integer(it->second) << ")\" stroke-width=\"";
+      out_.Fixed(piece.flat.seam, 3) << '"';
+    }
+    out_ << "/>\n";
+    path_open_ = false;
+  }
+}
+
 void SvgSink::Escaped(std::string_view utf8) {
   for (char ch : utf8) {
     switch (ch) {

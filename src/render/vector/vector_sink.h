@@ -3,10 +3,12 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <string_view>
 
 #include "og/draw/frame.h"
 #include "path_paint.h"
+#include "pixel_mapper.h"
 
 namespace og::vector {
 
@@ -50,6 +52,15 @@ struct ImageRun {
   }
 };
 
+// A convex piece of a smooth surface whose colour changes across it: its corners (three or more,
+// in order) and the colour at each, to be interpolated linearly in between (Gouraud shading).
+// `flat` paints it in one colour (the mean of the corners', with the seam of opaque fills).
+struct ShadedPiece {
+  std::span<const PixelPoint> corners;
+  std::span<const Color> colors;
+  PathPaint flat;
+};
+
 // Poppler paints an image on every device pixel its edges touch, so an image whose edges lie on
 // pixel edges comes out one pixel wider and taller, resampled. PDF images are shrunk by this much
 // on each side (far too little to see anywhere else), so that 1:1 pixels stay exact there too.
@@ -82,8 +93,24 @@ class VectorSink {
   // Draws an image at once (the painter has painted what came before). Its corners lie within
   // the guard rectangle's margin of the page.
   virtual void Image(const ImageRun& image) = 0;
+  // Paints consecutive pieces of smooth surfaces in this order, at once (the painter has painted
+  // what came before). Their corners are inside the guard rectangle; the pieces of one call are
+  // opaque, or there is one. Formats without colour gradients paint each piece flat.
+  virtual void Shaded(std::span<const ShadedPiece> pieces);
   // Completes the picture (the direct writers write their file here). Throws og::Error.
   virtual void End() = 0;
 };
+
+// Paints each piece as a filled path in its flat paint: the sinks' fallback.
+inline void PaintFlat(VectorSink& sink, const ShadedPiece& piece) {
+  sink.MoveTo(piece.corners[0].x, piece.corners[0].y);
+  for (std::size_t i = 1; i < piece.corners.size(); ++i) sink.LineTo(piece.corners[i].x, piece.corners[i].y);
+  sink.ClosePath();
+  sink.Paint(piece.flat);
+}
+
+inline void VectorSink::Shaded(std::span<const ShadedPiece> pieces) {
+  for (const ShadedPiece& piece : pieces) PaintFlat(*this, piece);
+}
 
 }  // namespace og::vector

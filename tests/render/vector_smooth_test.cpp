@@ -1,0 +1,301 @@
+// Smooth surfaces in the vector formats: Gouraud shadings (type 4) in PDF and EPS carry the
+// lighting at each vertex, SVG pieces carry linear gradients between the colours at their
+// extreme points, and flat meshes are written as before (one colour a triangle).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../../src/render/vector/flat_shading.h"
+#include "../../src/render/vector/svg_sink.h"
+#include "og/render/image.h"
+#include "og/render/vector_writer.h"
+
+#include "vector_tools.h"
+
+namespace og {
+namespace {
+
+using namespace vector_tools;
+namespace fs = std::filesystem;
+
+constexpr int kWidth = 400, kHeight = 400;
+const V3d kLight = V3d(0.3, 0.5, 0.8).Normalized();
+
+// An orthographic view from +z onto a unit sphere filling most of the picture.
+View TopView() {
+  View view;
+  view.kind = View::ThreeD;
+  view.camera.eye = {0, 0, 30};
+  view.camera.target = {0, 0, 0};
+  view.camera.up = {0, 1, 0};
+  view.camera.ortho = true;
+  view.camera.ortho_height = 2.5;
+  return view;
+}
+
+// A unit sphere of `rings` × 2·`rings` quads whose pole points to the light, so that one vertex
+// faces it; normals at the vertices (SMOOTH) unless `flat`.
+Mesh Sphere(int rings, bool reflecting, bool flat = false) {
+  const V3d w = kLight, u = (w ^ V3d(0, 0, 1)).Normalized(), v = w ^ u;
+  Mesh mesh;
+  const int segments = 2 * rings;
+  for (int i = 0; i <= rings; ++i)
+    for (int j = 0; j <= segments; ++j) {
+      const Real theta = PI * i / rings, phi = 2 * PI * j / segments;
+      const V3d n = std::cos(theta) * w + std::sin(theta) * (std::cos(phi) * u + std::sin(phi) * v);
+      mesh.vertices.push_back(P3d(n));
+      if (!flat) mesh.normals.push_back(n);
+    }
+  const auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * (segments + 1) + j); };
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      if (i > 0) mesh.indices.insert(mesh.indices.end(), {at(i, j), at(i + 1, j), at(i, j + 1)});
+      if (i + 1 < rings) mesh.indices.insert(mesh.indices.end(), {at(i, j + 1), at(i + 1, j), at(i + 1, j + 1)});
+    }
+  mesh.style.color = Color(0.9f, 0.5f, 0.2f);
+  mesh.reflecting = reflecting;
+  return mesh;
+}
+
+Frame SphereFrame(const Mesh& mesh) {
+  Frame frame;
+  frame.view = TopView();
+  frame.light = kLight;
+  frame.background = White;
+  frame.Add(mesh);
+  return frame;
+}
+
+fs::path Write(const Frame& frame, VectorFormat format, const std::string& name) {
+  const fs::path path = Folder() / name;
+  WriteVector(frame, kWidth, kHeight, format, path.string());
+  return path;
+}
+
+// The colour FlatShade gives a normal of the sphere, seen from the orthographic eye.
+Color Expected(const Mesh& mesh, const V3d& normal) {
+  return vector::FlatShade(mesh.style.color, normal, V3d(0, 0, 1), kLight, mesh.reflecting);
+}
+
+int Level(float v) { return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)); }
+
+// The front-facing vertex of the sphere that projects within 0.05 pixels of (x, y), if any.
+const V3d* VertexAt(const Mesh& mesh, const View& view, Real x, Real y) {
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (mesh.normals.size() == mesh.vertices.size() && mesh.normals[i].z <= 0) continue;
+    const P3d p = view.ToPixel(mesh.vertices[i], kWidth, kHeight);
+    if (std::hypot(p.x - x, p.y - y) < 0.05) return &mesh.normals[i];
+  }
+  return nullptr;
+}
+
+struct DecodedVertex {
+  Real x, y;
+  int r, g, b;
+};
+
+// The vertices of every type-4 shading stream of the PDF (BitsPerCoordinate 16, BitsPerComponent
+// 8, BitsPerFlag 8), mapped by their Decode arrays.
+std::vector<DecodedVertex> ShadingVertices(const std::string& pdf) {
+  std::vector<DecodedVertex> vertices;
+  const std::regex dictionary(R"(/ShadingType 4 [^\[]*/Decode \[([-0-9. ]+)\][^>]*>>\s*stream\n)");
+  for (auto it = std::sregex_iterator(pdf.begin(), pdf.end(), dictionary); it != std::sregex_iterator(); ++it) {
+    std::istringstream decode((*it)[1].str());
+    Real x0, x1, y0, y1;
+    decode >> x0 >> x1 >> y0 >> y1;
+    const std::size_t start = static_cast<std::size_t>(it->position() + it->length());
+    const std::size_t end = pdf.find("\nendstream", start);
+    EXPECT_EQ((end - start) % 8, 0u) << "8 bytes a vertex";
+    for (std::size_t at = start; at + 8 <= end; at += 8) {
+      const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(pdf[at + k]); };
+      EXPECT_EQ(byte(0), 0) << "every triangle is three vertices of its own (flag 0)";
+      const Real x = x0 + (x1 - x0) * (byte(1) << 8 | byte(2)) / 65535.0;
+      const Real y = y0 + (y1 - y0) * (byte(3) << 8 | byte(4)) / 65535.0;
+      vertices.push_back({x, y, byte(5), byte(6), byte(7)});
+    }
+  }
+  return vertices;
+}
+
+// ---- PDF and EPS -------------------------------------------------------------------------------
+
+TEST(SmoothVector, PdfShadingCarriesTheLightingAtEachVertex) {
+  const Mesh sphere = Sphere(12, true);
+  const Frame frame = SphereFrame(sphere);
+  const std::string pdf = InflatePdfStreams(Slurp(Write(frame, VectorFormat::Pdf, "sphere.pdf")));
+  EXPECT_NE(pdf.find(" sh\n"), std::string::npos) << "the shading is painted";
+  const std::vector<DecodedVertex> vertices = ShadingVertices(pdf);
+  ASSERT_GT(vertices.size(), 300u);
+  // The page is flipped (y down), so the stream's coordinates are pixels.
+  int matched = 0;
+  bool facing_light = false;
+  for (const DecodedVertex& d : vertices) {
+    const V3d* normal = VertexAt(sphere, frame.view, d.x, d.y);
+    if (!normal) continue;  // a corner of a piece that the order cut
+    ++matched;
+    const Color expected = Expected(sphere, *normal);
+    EXPECT_NEAR(d.r, Level(expected.r), 1) << "at (" << d.x << ", " << d.y << ")";
+    EXPECT_NEAR(d.g, Level(expected.g), 1) << "at (" << d.x << ", " << d.y << ")";
+    EXPECT_NEAR(d.b, Level(expected.b), 1) << "at (" << d.x << ", " << d.y << ")";
+    facing_light = facing_light || (*normal - kLight).Length() < 1e-9;
+  }
+  EXPECT_GT(matched, static_cast<int>(vertices.size() * 9 / 10));
+  EXPECT_TRUE(facing_light) << "the vertex facing the light is in a shading";
+}
+
+TEST(SmoothVector, FlatMeshHasNoShadingAndOneColourATriangle) {
+  const Frame frame = SphereFrame(Sphere(12, true, true));
+  const std::string pdf = InflatePdfStreams(Slurp(Write(frame, VectorFormat::Pdf, "flat.pdf")));
+  EXPECT_EQ(pdf.find("/ShadingType"), std::string::npos);
+  EXPECT_EQ(pdf.find("/Shading"), std::string::npos) << "no empty resource either";
+  const std::string eps = Slurp(Write(frame, VectorFormat::Eps, "flat.eps"));
+  EXPECT_EQ(eps.find("shfill"), std::string::npos);
+  EXPECT_NE(eps.find("%%LanguageLevel: 2"), std::string::npos);
+  const std::string svg = Slurp(Write(frame, VectorFormat::Svg, "flat.svg"));
+  EXPECT_EQ(svg.find("Gradient"), std::string::npos);
+  // One colour a triangle: many paths of plain fills.
+  const std::regex fill("fill=\"#([0-9a-f]{6})\"");
+  const auto paths = std::distance(std::sregex_iterator(svg.begin(), svg.end(), fill), std::sregex_iterator());
+  EXPECT_GT(paths, 200);
+}
+
+TEST(SmoothVector, EpsIsLevel3WithShadingsThatGhostscriptPaints) {
+  const Frame frame = SphereFrame(Sphere(12, true));
+  const fs::path path = Write(frame, VectorFormat::Eps, "sphere.eps");
+  const std::string eps = Slurp(path);
+  EXPECT_NE(eps.find("%%LanguageLevel: 3"), std::string::npos);
+  EXPECT_NE(eps.find("/ShadingType 4"), std::string::npos);
+  EXPECT_NE(eps.find("shfill"), std::string::npos);
+  if (!HasTool("gs")) GTEST_SKIP() << "ghostscript is not installed";
+  const Image picture = Rasterise(path, VectorFormat::Eps);
+  ASSERT_EQ(picture.width, kWidth);
+  // The point facing the light (orthographic: its image is the light's x and y).
+  const P3d p = frame.view.ToPixel(P3d(kLight), kWidth, kHeight);
+  const auto pixel = picture.Pixel(static_cast<int>(p.x), static_cast<int>(p.y));
+  const Color expected = Expected(Sphere(12, true), kLight);
+  EXPECT_NEAR(pixel[0], Level(expected.r), 6);
+  EXPECT_NEAR(pixel[1], Level(expected.g), 6);
+  EXPECT_NEAR(pixel[2], Level(expected.b), 6);
+}
+
+// The largest change of a channel between neighbouring pixels along the row through the centre of
+// the highlight (where the half vector between light and eye is the normal), 40 pixels each way.
+int LargestStep(const Image& picture) {
+  const P3d centre = TopView().ToPixel(P3d((kLight + V3d(0, 0, 1)).Normalized()), kWidth, kHeight);
+  const int y = static_cast<int>(centre.y);
+  int largest = 0;
+  for (int x = static_cast<int>(centre.x) - 40; x < static_cast<int>(centre.x) + 40; ++x) {
+    const auto a = picture.Pixel(x, y), b = picture.Pixel(x + 1, y);
+    for (int k = 0; k < 3; ++k) largest = std::max(largest, std::abs(a[k] - b[k]));
+  }
+  return largest;
+}
+
+// Across the highlight of a coarse sphere, flat facets jump by tens of levels from one pixel to
+// the next; shaded across, the colour changes by a few levels a pixel at most.
+TEST(SmoothVector, PdfAndSvgHaveNoBandsAcrossTheHighlight) {
+  const Frame smooth = SphereFrame(Sphere(16, true)), flat = SphereFrame(Sphere(16, true, true));
+  for (const VectorFormat format : {VectorFormat::Pdf, VectorFormat::Svg}) {
+    if (!HasTool(Rasteriser(format))) continue;
+    const std::string ext = Extension(format);
+    const int shaded = LargestStep(Rasterise(Write(smooth, format, "bands." + ext), format));
+    const int faceted = LargestStep(Rasterise(Write(flat, format, "bands_flat." + ext), format));
+    EXPECT_LE(shaded, 6) << ext << ": shaded across";
+    EXPECT_GE(faceted, 20) << ext << ": flat facets (the check can tell them apart)";
+  }
+}
+
+// ---- SVG ---------------------------------------------------------------------------------------
+
+vector::ShadedPiece Piece(const std::vector<vector::PixelPoint>& corners, const std::vector<Color>& colors) {
+  return {corners, colors, {vector::PathPaint::FillNonZero, colors[0], 0, 0.5}};
+}
+
+TEST(SvgGradient, ExactWhereTheColourIsOneScalarTimesABase) {
+  // Colour = s · (0.8, 0.4, 0.2) with s affine in the page: exact along its gradient.
+  const Color base(0.8f, 0.4f, 0.2f);
+  const auto colour = [&](Real x, Real y) {
+    const float s = static_cast<float>(0.3 + 0.01 * x + 0.02 * y);
+    return Color(base.r * s, base.g * s, base.b * s);
+  };
+  const std::vector<vector::PixelPoint> corners = {{10, 10, 0}, {30, 12, 0}, {14, 25, 0}};
+  const std::vector<Color> colors = {colour(10, 10), colour(30, 12), colour(14, 25)};
+  const vector::SvgGradient g(Piece(corners, colors));
+  ASSERT_FALSE(g.flat);
+  // Along (1, 2)/√5, from the corner of least s to that of most.
+  const Real dx = g.x2 - g.x1, dy = g.y2 - g.y1;
+  EXPECT_NEAR(dx * 2 - dy * 1, 0, 1e-9) << "the direction of steepest change";
+  EXPECT_NEAR((g.x1 - 10) * 1 + (g.y1 - 10) * 2, 0, 1e-9) << "starts level with (10, 10)";
+  EXPECT_NEAR((g.x2 - 14) * 1 + (g.y2 - 25) * 2, 0, 1e-9) << "ends level with (14, 25)";
+  EXPECT_NEAR(g.from.r, colour(10, 10).r, 1e-6);
+  EXPECT_NEAR(g.from.b, colour(10, 10).b, 1e-6);
+  EXPECT_NEAR(g.to.g, colour(14, 25).g, 1e-6);
+  EXPECT_NEAR(g.to.r, colour(14, 25).r, 1e-6);
+}
+
+TEST(SvgGradient, UnderALevelIsFlat) {
+  const std::vector<vector::PixelPoint> corners = {{0, 0, 0}, {10, 0, 0}, {0, 10, 0}};
+  const Color c(0.5f, 0.5f, 0.5f);
+  EXPECT_TRUE(vector::SvgGradient(Piece(corners, {c, Color(0.5f + 0.5f / 255, 0.5f, 0.5f), c})).flat);
+  EXPECT_FALSE(vector::SvgGradient(Piece(corners, {c, Color(0.5f + 3.0f / 255, 0.5f, 0.5f), c})).flat);
+}
+
+// Every gradient of the SVG of a sphere without highlight (its colours one scalar times the base)
+// carries the colours at the extreme corners of its path, where these are vertices of the mesh.
+TEST(SmoothVector, SvgGradientsCarryTheColoursAtTheExtremeCorners) {
+  const Mesh sphere = Sphere(12, false);
+  const Frame frame = SphereFrame(sphere);
+  const std::string svg = Slurp(Write(frame, VectorFormat::Svg, "sphere.svg"));
+  const std::regex gradient(
+      R"re(<linearGradient id="(g\d+)" gradientUnits="userSpaceOnUse" x1="([-0-9.]+)" y1="([-0-9.]+)" x2="([-0-9.]+)" y2="([-0-9.]+)"><stop stop-color="#([0-9a-f]{6})"/><stop offset="1" stop-color="#([0-9a-f]{6})"/></linearGradient>)re");
+  const std::regex path(R"re(<path d="([^"]*)Z" fill="url\(#(g\d+)\)")re");
+  std::map<std::string, std::array<Real, 4>> ends;
+  std::map<std::string, std::array<std::string, 2>> stops;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), gradient); it != std::sregex_iterator(); ++it) {
+    const std::smatch& m = *it;
+    ends[m[1]] = {std::stod(m[2]), std::stod(m[3]), std::stod(m[4]), std::stod(m[5])};
+    stops[m[1]] = {m[6], m[7]};
+  }
+  ASSERT_GT(ends.size(), 100u);
+  const auto hex = [](const std::string& h, int k) { return std::stoi(h.substr(2 * k, 2), nullptr, 16); };
+  int checked = 0;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path); it != std::sregex_iterator(); ++it) {
+    const std::string id = (*it)[2];
+    ASSERT_TRUE(ends.count(id)) << id;
+    const auto [x1, y1, x2, y2] = ends[id];
+    // The path's corners, and which lie lowest and highest along the gradient.
+    std::vector<std::pair<Real, Real>> corners;
+    const std::string d = (*it)[1];
+    const std::regex point(R"([ML]([-0-9.]+) ([-0-9.]+))");
+    for (auto p = std::sregex_iterator(d.begin(), d.end(), point); p != std::sregex_iterator(); ++p)
+      corners.push_back({std::stod((*p)[1]), std::stod((*p)[2])});
+    ASSERT_GE(corners.size(), 3u);
+    const auto t = [&](const std::pair<Real, Real>& c) { return (c.first - x1) * (x2 - x1) + (c.second - y1) * (y2 - y1); };
+    const auto [low, high] = std::minmax_element(corners.begin(), corners.end(), [&](auto& a, auto& b) { return t(a) < t(b); });
+    const Real length2 = (x2 - x1) * (x2 - x1) + (y2 - y1) * (y2 - y1);
+    EXPECT_NEAR(t(*low) / length2, 0, 0.02) << id << ": starts at the lowest corner";
+    EXPECT_NEAR(t(*high) / length2, 1, 0.02) << id << ": ends at the highest corner";
+    const V3d* n_low = VertexAt(sphere, frame.view, low->first, low->second);
+    const V3d* n_high = VertexAt(sphere, frame.view, high->first, high->second);
+    if (!n_low || !n_high) continue;
+    ++checked;
+    const Color c_low = Expected(sphere, *n_low), c_high = Expected(sphere, *n_high);
+    EXPECT_NEAR(hex(stops[id][0], 0), Level(c_low.r), 1) << id;
+    EXPECT_NEAR(hex(stops[id][0], 1), Level(c_low.g), 1) << id;
+    EXPECT_NEAR(hex(stops[id][1], 0), Level(c_high.r), 1) << id;
+    EXPECT_NEAR(hex(stops[id][1], 2), Level(c_high.b), 1) << id;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+}  // namespace
+}  // namespace og
