@@ -179,8 +179,7 @@ void EpsSink::Image(const ImageRun& image) {
 }
 
 void EpsSink::Shaded(std::span<const ShadedPiece> pieces) {
-  for (const ShadedPiece& piece : pieces)
-    if (piece.flat.seam > 0) PaintFlat(*this, piece);
+  PaintUnderlay(*this, pieces);
   for (const ShadedPiece& piece : pieces)
     if (piece.flat.color.a < 1) NoteBlending();
   // A PostScript string holds at most 65535 bytes: that many vertices a shading.

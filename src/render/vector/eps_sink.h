@@ -34,7 +34,8 @@ class EpsSink final : public VectorSink {
   // with the background like translucent colours.
   void Image(const ImageRun& image) override;
   // The pieces as free-form Gouraud shadings (type 4, `shfill`, LanguageLevel 3), their vertex
-  // data an ASCII85 string, over their outlines painted flat with the seam.
+  // data an ASCII85 string, over their outlines filled flat
+  // (PaintUnderlay: anti-aliased edges).
   void Shaded(std::span<const ShadedPiece> pieces) override;
   void End() override;
 

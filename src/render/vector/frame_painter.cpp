@@ -47,6 +47,22 @@ bool IsConvex(std::span<const PixelPoint> loop) {
   return !(left && right);
 }
 
+// Whether two convex loops overlap by more than `touch` across every edge direction of either
+// (separating axes): loops that share an edge or a corner only do not.
+bool ConvexOverlap(std::span<const PixelPoint> a, std::span<const PixelPoint> b, Real touch) {
+  for (const std::span<const PixelPoint> loop : {a, b})
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const PixelPoint &p = loop[i], &q = loop[(i + 1) % loop.size()];
+      const Real nx = q.y - p.y, ny = p.x - q.x, length = std::hypot(nx, ny);
+      if (!(length > 0)) continue;
+      Real a0 = HUGE_VAL, a1 = -HUGE_VAL, b0 = HUGE_VAL, b1 = -HUGE_VAL;
+      for (const PixelPoint& v : a) a0 = std::min(a0, (v.x * nx + v.y * ny) / length), a1 = std::max(a1, (v.x * nx + v.y * ny) / length);
+      for (const PixelPoint& v : b) b0 = std::min(b0, (v.x * nx + v.y * ny) / length), b1 = std::max(b1, (v.x * nx + v.y * ny) / length);
+      if (a1 <= b0 + touch || b1 <= a0 + touch) return false;
+    }
+  return true;
+}
+
 // Whether some depth-sorted item is a surface that lines could pass in front of and behind.
 bool HasSortedSurfaces(const Frame& frame) {
   return std::any_of(frame.items.begin(), frame.items.end(),
@@ -296,7 +312,8 @@ bool FramePainter::AddShaded(const DepthList& list, const DepthShape& shape) {
   for (const PixelPoint& p : points)
     if (!guard_.Contains(p)) return false;
   if (!list.SmoothColors(shape, points, colors_)) return false;
-  // Under a level's change it is written flat, as it was (bytes).
+  // Under a level's change it is written flat, as it was (bytes), unless it continues a run of
+  // shaded pieces (where it costs less than ending the run; SVG still writes it flat).
   constexpr float kLevel = 1.0f / 255;
   Color low = colors_[0], high = colors_[0], mean{0, 0, 0, colors_[0].a};
   for (const Color& c : colors_) {
@@ -306,16 +323,31 @@ bool FramePainter::AddShaded(const DepthList& list, const DepthShape& shape) {
     mean.g += c.g / static_cast<float>(colors_.size());
     mean.b += c.b / static_cast<float>(colors_.size());
   }
-  if (std::max({high.r - low.r, high.g - low.g, high.b - low.b}) <= kLevel) return false;
-  // Pieces of one call are opaque, or there is one (a translucent overlap is blended twice).
-  if (!shaded_ranges_.empty() && (mean.a < 1 || shaded_ranges_.back().flat.color.a < 1)) PaintShaded();
+  if (std::max({high.r - low.r, high.g - low.g, high.b - low.b}) <= kLevel && shaded_ranges_.empty()) return false;
+  // Pieces of one call are opaque, or there is one (a translucent overlap is blended twice). A
+  // piece in front of another of the run starts a new one, so that the other's shading does not
+  // cover the anti-aliased rim of its underlay.
+  Real x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
+  for (const PixelPoint& p : points) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  if (!shaded_ranges_.empty() &&
+      (mean.a < 1 || shaded_ranges_.back().flat.color.a < 1 || OverlapsRun(points, x0, y0, x1, y1)))
+    PaintShaded();
   PathPaint flat = list.PaintOf(shape);
   flat.color = mean;
-  shaded_ranges_.push_back({shaded_points_.size(), points.size(), flat});
+  shaded_ranges_.push_back({shaded_points_.size(), points.size(), flat, x0, y0, x1, y1});
   shaded_points_.insert(shaded_points_.end(), points.begin(), points.end());
   shaded_colors_.insert(shaded_colors_.end(), colors_.begin(), colors_.end());
   if (static_cast<int>(shaded_ranges_.size()) >= sink_.MaxBatchShapes()) PaintShaded();
   return true;
+}
+
+bool FramePainter::OverlapsRun(std::span<const PixelPoint> piece, Real x0, Real y0, Real x1, Real y1) const {
+  constexpr Real kTouch = 0.05;  // pixels: pieces that share an edge only touch
+  for (const ShadedRange& r : shaded_ranges_) {
+    if (r.x0 >= x1 - kTouch || x0 >= r.x1 - kTouch || r.y0 >= y1 - kTouch || y0 >= r.y1 - kTouch) continue;
+    if (ConvexOverlap(piece, std::span(shaded_points_).subspan(r.first, r.count), kTouch)) return true;
+  }
+  return false;
 }
 
 void FramePainter::PaintShaded() {

@@ -39,9 +39,11 @@ class FramePainter {
                       Real e, Real f);
   void PaintShapes(const DepthList& list);
   // Whether the shape is a convex piece of a smooth surface whose colour changes across it by more
-  // than one 8-bit level; then its corners and colours are appended to the run of shaded pieces.
+  // than one 8-bit level; then its corners and colours are appended to the run of shaded pieces
+  // (which is painted first when the piece overlaps one of it: see PaintUnderlay).
   bool AddShaded(const DepthList& list, const DepthShape& shape);
   void PaintShaded();
+  bool OverlapsRun(std::span<const PixelPoint> piece, Real x0, Real y0, Real x1, Real y1) const;
 
   VectorSink& sink_;
   const Frame& frame_;
@@ -55,6 +57,7 @@ class FramePainter {
   struct ShadedRange {
     std::size_t first, count;
     PathPaint flat;
+    Real x0, y0, x1, y1;  // the piece's box
   };
   std::vector<PixelPoint> shaded_points_;
   std::vector<Color> shaded_colors_;

@@ -269,8 +269,7 @@ void PdfSink::WriteImage(const PendingImage& image) {
 
 void PdfSink::Shaded(std::span<const ShadedPiece> pieces) {
   if (pieces.empty()) return;
-  for (const ShadedPiece& piece : pieces)
-    if (piece.flat.seam > 0) PaintFlat(*this, piece);
+  PaintUnderlay(*this, pieces);
   const MeshShading mesh(pieces);
   PendingShading shading{file_.NewObject(), {}, {}};
   OutputBuffer d;

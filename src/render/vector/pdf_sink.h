@@ -39,8 +39,8 @@ class PdfSink final : public VectorSink {
   void Text(const TextRun& text) override;
   // An image XObject (RGB, with an SMask of its alpha unless it is opaque) placed with `cm`.
   void Image(const ImageRun& image) override;
-  // The pieces as one free-form Gouraud shading (type 4, /S<n> sh), over their outlines painted
-  // flat with the seam (which covers the anti-aliasing gaps along the pieces' edges).
+  // The pieces as one free-form Gouraud shading (type 4, /S<n> sh), over their outlines
+  // filled flat (PaintUnderlay: anti-aliased edges).
   void Shaded(std::span<const ShadedPiece> pieces) override;
   void End() override;
 

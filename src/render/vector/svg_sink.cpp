@@ -183,11 +183,13 @@ void SvgSink::Shaded(std::span<const ShadedPiece> pieces) {
       continue;
     }
     gradient = OutputBuffer();
+    // A thin piece's gradient is short across it and its corners far along: one more decimal
+    // keeps the direction, and so the colour at those corners, within a hundredth of a pixel.
     gradient << "gradientUnits=\"userSpaceOnUse\" x1=\"";
-    gradient.Fixed(fit.x1, kDecimals) << "\" y1=\"";
-    gradient.Fixed(fit.y1, kDecimals) << "\" x2=\"";
-    gradient.Fixed(fit.x2, kDecimals) << "\" y2=\"";
-    gradient.Fixed(fit.y2, kDecimals) << "\"><stop stop-color=\"";
+    gradient.Fixed(fit.x1, kDecimals + 1) << "\" y1=\"";
+    gradient.Fixed(fit.y1, kDecimals + 1) << "\" x2=\"";
+    gradient.Fixed(fit.x2, kDecimals + 1) << "\" y2=\"";
+    gradient.Fixed(fit.y2, kDecimals + 1) << "\"><stop stop-color=\"";
     Hex(gradient, fit.from);
     gradient << "\"/><stop offset=\"1\" stop-color=\"";
     Hex(gradient, fit.to);
