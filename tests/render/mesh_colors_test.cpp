@@ -1,5 +1,5 @@
 // Meshes with a colour a vertex (the surfaces' curvature and texture shading): the CPU rasteriser
-// interpolates the corners' colours, the SVG writer paints each triangle in their mean.
+// interpolates the corners' colours, and so do the vector writers where the mesh is smooth.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -42,7 +42,7 @@ TEST(MeshColors, CpuRendererInterpolatesTheCornerColours) {
   EXPECT_GT(middle[0], 40);
 }
 
-TEST(MeshColors, SvgPaintsEachTriangleInTheMeanOfItsCorners) {
+TEST(MeshColors, SvgShadesEachTriangleFromItsRedToItsBlueCorners) {
   const std::string path = std::string(OG_BINARY_DIR) + "/mesh_colors_test.svg";
   WriteVector(TwoColouredSquare(), 200, 200, VectorFormat::Svg, path);
   std::ifstream in(path);
@@ -50,11 +50,16 @@ TEST(MeshColors, SvgPaintsEachTriangleInTheMeanOfItsCorners) {
   text << in.rdbuf();
   std::remove(path.c_str());
   const std::string svg = text.str();
-  // both triangles have two corners of one colour and one of the other: neither pure red nor
-  // pure blue, a mixture of both
-  EXPECT_EQ(svg.find("#ff0000"), std::string::npos);
-  EXPECT_EQ(svg.find("#0000ff"), std::string::npos);
-  EXPECT_NE(svg.find("<path"), std::string::npos);
+  // The mesh is smooth: each triangle is shaded across, by a gradient from its red corners' colour
+  // to its blue corner's (or the other way), both lit head-on at full strength.
+  const auto count = [&](const std::string& part) {
+    std::size_t n = 0;
+    for (std::size_t at = svg.find(part); at != std::string::npos; at = svg.find(part, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("<linearGradient"), 2u) << svg;
+  EXPECT_EQ(count("stop-color=\"#ff0000\""), 2u) << "each gradient ends in pure red";
+  EXPECT_EQ(count("stop-color=\"#0000ff\""), 2u) << "and in pure blue";
 }
 
 }  // namespace

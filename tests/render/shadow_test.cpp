@@ -8,6 +8,8 @@
 #include <regex>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "../../src/render/frontend/shadow_polygons.h"
 #include "../../src/render/frontend/surface_shadows.h"
@@ -159,8 +161,20 @@ TEST(Shadows, ShadowPolygonsAreCutToTheirReceiver) {
     }
 }
 
+// The grey of an SVG linear gradient (gradientUnits userSpaceOnUse, two stops) at a point.
+struct SvgGreyGradient {
+  Real x1, y1, x2, y2;
+  int from, to;
+  Real At(Real x, Real y) const {
+    const Real t = std::clamp(((x - x1) * (x2 - x1) + (y - y1) * (y2 - y1)) / ((x2 - x1) * (x2 - x1) + (y2 - y1) * (y2 - y1)), 0.0, 1.0);
+    return from + t * (to - from);
+  }
+};
+
 // Under a lamp, a flat face takes one shade in the vector files: each triangle lit from its own
-// centroid would give the floor's two triangles two shades and a seam along their diagonal.
+// centroid would give the floor's two triangles two shades and a seam along their diagonal. With
+// smooth normals it is shaded across instead, as in the raster pictures: each triangle a gradient,
+// the two of the same grey at the corners they share.
 TEST(Shadows, UnderALampAFlatFaceOfTwoTrianglesHasOneShadeInSvg) {
   Frame frame;
   frame.view.kind = View::ThreeD;
@@ -176,6 +190,27 @@ TEST(Shadows, UnderALampAFlatFaceOfTwoTrianglesHasOneShadeInSvg) {
     const auto path = vector_tools::Folder() / "lamp_floor.svg";
     WriteVector(frame, kWidth, kHeight, VectorFormat::Svg, path.string());
     const std::string svg = vector_tools::Slurp(path);
+    if (normals) {
+      const std::regex gradient(
+          R"re(x1="([-0-9.]+)" y1="([-0-9.]+)" x2="([-0-9.]+)" y2="([-0-9.]+)"><stop stop-color="#([0-9a-f]{2})[0-9a-f]{4}"/><stop offset="1" stop-color="#([0-9a-f]{2})[0-9a-f]{4}"/>)re");
+      std::vector<SvgGreyGradient> gradients;
+      for (auto it = std::sregex_iterator(svg.begin(), svg.end(), gradient); it != std::sregex_iterator(); ++it)
+        gradients.push_back({std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]), std::stod((*it)[4]),
+                             std::stoi((*it)[5], nullptr, 16), std::stoi((*it)[6], nullptr, 16)});
+      ASSERT_EQ(gradients.size(), 2u) << svg;
+      const std::regex corner(R"([ML]([-0-9.]+) ([-0-9.]+))");
+      std::vector<std::pair<Real, Real>> corners;
+      for (auto it = std::sregex_iterator(svg.begin(), svg.end(), corner); it != std::sregex_iterator(); ++it)
+        corners.push_back({std::stod((*it)[1]), std::stod((*it)[2])});
+      int shared = 0;
+      for (const auto& a : corners)
+        if (std::count(corners.begin(), corners.end(), a) == 2) {
+          ++shared;
+          EXPECT_NEAR(gradients[0].At(a.first, a.second), gradients[1].At(a.first, a.second), 1.5) << a.first << " " << a.second;
+        }
+      EXPECT_EQ(shared, 4) << "two corners, each in both triangles";
+      continue;
+    }
     const std::regex fill("<path [^>]*fill=\"(#[0-9a-f]{6})\"");
     std::set<std::string> fills;
     for (auto it = std::sregex_iterator(svg.begin(), svg.end(), fill); it != std::sregex_iterator(); ++it)
