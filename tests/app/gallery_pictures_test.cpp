@@ -63,8 +63,7 @@ struct KnownFailure {
 const std::vector<KnownFailure> kKnownFailures = {
     {"base_functions", Check::Svg, "a knot line shows in another colour in PNG and SVG (overlapping lines painted in another order)"},
     {"boolean_operations", Check::Svg, "where the cubes' contour lines border a face seen at a grazing angle, the PNG's line rims are depth-tested against that face and come out lighter than the SVG's (69 and 115 px)"},
-    {"curvature_lines", Check::Svg, "the curvature lines on the ellipsoid: the SVG shows parts of them that the PNG hides behind the surface"},
-    {"dupin_cyclide", Check::Svg, "where a blue circle of curvature runs along the silhouette the PNG shows it and the SVG hides it behind the surface (73 px)"},
+    {"geodesics", Check::Svg, "the ellipsoid's contour along its top silhouette: solid black in the PNG, half covered by the rim's triangles in the SVG (64 px; 60 allowed)"},
     {"helix", Check::Svg, "the axis is solid black in the PNG and broken grey in the SVG; the turns differ in front of it"},
     {"homography_texture", Check::Svg, "the PNG shows the grid lines through the mapped picture with white seams between its pieces; the SVG hides them under the picture"},
     {"monge_views", Check::Svg, "where a hidden (dashed) and a visible edge of the house coincide in a view, the PNG and the SVG paint them in another order"},
@@ -72,10 +71,10 @@ const std::vector<KnownFailure> kKnownFailures = {
     {"pluecker_conoid", Check::Svg, "the generators behind the conoid: the SVG shows parts of them that the PNG hides"},
     {"regulus", Check::Svg, "the green tangents along the polar plane's conic: the PNG hides more of them behind the surface than the SVG"},
     {"some_objects", Check::Svg, "the rim of the cylinder's top and the tray's lower edge differ between PNG and SVG"},
-    {"sweep_frames", Check::Svg, "along the coils' grazing silhouettes the PNG's smooth shading antialiases lighter than the SVG's flat triangles (76 px)"},
+    {"sweep_frames", Check::Svg, "along the coils' grazing silhouettes the PNG antialiases lighter than the SVG (63 px; with the SVG shaded smoothly too, it is the edge, not the shading)"},
     {"three_planes", Check::Svg, "the PNG loses the three THICK intersection segments that the SVG shows"},
     {"tribar", Check::Svg, "edge-on faces show as light lines along two silhouette edges in the PNG"},
-    {"tube_knot", Check::Svg, "along the pipe's silhouette the PNG's smooth shading antialiases lighter than the SVG's flat triangles (79 px)"},
+    {"tube_knot", Check::Svg, "along the pipe's silhouette the PNG antialiases lighter than the SVG (80 px; with the SVG shaded smoothly too, it is the edge, not the shading)"},
 };
 
 bool IsKnownFailure(const std::string& scene, Check check) {
