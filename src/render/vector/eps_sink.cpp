@@ -28,6 +28,23 @@ Color Blend(const Color& c, const Color& paper) {
   return {c.r * a + paper.r * (1 - a), c.g * a + paper.g * (1 - a), c.b * a + paper.b * (1 - a), 1};
 }
 
+// Whether the painter may hand some of the mesh's triangles to Shaded: it is smooth, and its colour
+// may change across a triangle (normals or colours differ at its corners, or the light or the
+// highlight is taken from every point).
+bool MayShade(const Mesh& mesh, const Frame& frame) {
+  const std::size_t n = mesh.vertices.size();
+  if (mesh.normals.size() != n) return false;
+  if (frame.central_light || (mesh.reflecting && !frame.view.camera.ortho)) return !mesh.indices.empty();
+  const bool colors = mesh.colors.size() == n;
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
+    if (a >= n || b >= n || c >= n) continue;
+    if (!(mesh.normals[a] == mesh.normals[b]) || !(mesh.normals[a] == mesh.normals[c])) return true;
+    if (colors && (!(mesh.colors[a] == mesh.colors[b]) || !(mesh.colors[a] == mesh.colors[c]))) return true;
+  }
+  return false;
+}
+
 void GlyphProcedure(OutputBuffer& out, std::uint32_t index, const GlyphOutline& glyph) {
   out << "/G";
   out.Integer(index) << " {";
@@ -47,8 +64,7 @@ EpsSink::EpsSink(const std::string& file, const Frame& frame) : file_(file), out
   // Pixel images are compressed (FlateDecode, PostScript LanguageLevel 3); the rest is level 2.
   for (const Primitive& item : frame.items) deflate_images_ |= std::holds_alternative<PixelImage>(item) && CanDeflate();
   for (const Primitive& item : frame.items)
-    if (const Mesh* mesh = std::get_if<Mesh>(&item))
-      shades_ |= !mesh->indices.empty() && mesh->normals.size() == mesh->vertices.size();
+    if (const Mesh* mesh = std::get_if<Mesh>(&item)) shades_ = shades_ || MayShade(*mesh, frame);
   std::sort(glyphs_.begin(), glyphs_.end());
   glyphs_.erase(std::unique(glyphs_.begin(), glyphs_.end()), glyphs_.end());
 }
