@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <variant>
 
+#include "../src/render/vector/depth_list.h"
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
 #include "og/render/vector_writer.h"
@@ -24,11 +25,28 @@ Frame SceneFrame(const char* name, bool smooth) {
   return frame;
 }
 
+// The filled shapes of the ordered frame (visible triangles and their pieces), as FramePainter
+// paints them: the unit of the bytes a triangle.
+std::size_t VisibleAreas(const Frame& frame, int width, int height) {
+  const vector::PixelMapper mapper(frame.view, width, height);
+  vector::DepthList list(mapper, frame.light);
+  for (const Primitive& item : frame.items)
+    if (!std::holds_alternative<Text>(item) && !std::holds_alternative<PixelImage>(item) &&
+        std::visit([](const auto& p) { return p.style.zbuffer; }, item))
+      list.Add(item);
+  list.OrderBackToFront();
+  std::size_t areas = 0;
+  for (const vector::DepthShape& s : list.Shapes()) areas += list.PaintOf(s).op != vector::PathPaint::Stroke;
+  return areas;
+}
+
 void BM_SmoothVector(benchmark::State& state, const char* scene, bool smooth, VectorFormat format, const char* file) {
   const Frame frame = SceneFrame(scene, smooth);
   const std::filesystem::path path = std::filesystem::temp_directory_path() / file;
   for (auto _ : state) WriteVector(frame, 1280, 720, format, path.string());
-  state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));
+  const auto bytes = static_cast<double>(std::filesystem::file_size(path));
+  state.counters["bytes"] = bytes;
+  state.counters["bytes_per_area"] = bytes / static_cast<double>(VisibleAreas(frame, 1280, 720));
 }
 
 #define OG_SMOOTH_VECTOR(scene, format, ext)                                                                       \
@@ -42,6 +60,10 @@ OG_SMOOTH_VECTOR(torus_as_locus2, Pdf, pdf)
 OG_SMOOTH_VECTOR(torus_as_locus2, Eps, eps)
 OG_SMOOTH_VECTOR(some_objects, Svg, svg)
 OG_SMOOTH_VECTOR(some_objects, Pdf, pdf)
+OG_SMOOTH_VECTOR(tube_knot, Svg, svg)
+OG_SMOOTH_VECTOR(tube_knot, Pdf, pdf)
+OG_SMOOTH_VECTOR(sweep_frames, Svg, svg)
+OG_SMOOTH_VECTOR(sweep_frames, Pdf, pdf)
 
 }  // namespace
 }  // namespace og
