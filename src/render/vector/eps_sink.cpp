@@ -10,6 +10,7 @@
 #include "ascii85_encoder.h"
 #include "deflate.h"
 #include "glyph_path.h"
+#include "mesh_shading.h"
 #include "outline_font.h"
 #include "text_layout.h"
 
@@ -25,6 +26,23 @@ Real Degrees(Real radians) { return radians * 180 / PI; }
 Color Blend(const Color& c, const Color& paper) {
   const float a = std::clamp(c.a, 0.0f, 1.0f);
   return {c.r * a + paper.r * (1 - a), c.g * a + paper.g * (1 - a), c.b * a + paper.b * (1 - a), 1};
+}
+
+// Whether the painter may hand some of the mesh's triangles to Shaded: it is smooth, and its colour
+// may change across a triangle (normals or colours differ at its corners, or the light or the
+// highlight is taken from every point).
+bool MayShade(const Mesh& mesh, const Frame& frame) {
+  const std::size_t n = mesh.vertices.size();
+  if (mesh.normals.size() != n) return false;
+  if (frame.central_light || (mesh.reflecting && !frame.view.camera.ortho)) return !mesh.indices.empty();
+  const bool colors = mesh.colors.size() == n;
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
+    if (a >= n || b >= n || c >= n) continue;
+    if (!(mesh.normals[a] == mesh.normals[b]) || !(mesh.normals[a] == mesh.normals[c])) return true;
+    if (colors && (!(mesh.colors[a] == mesh.colors[b]) || !(mesh.colors[a] == mesh.colors[c]))) return true;
+  }
+  return false;
 }
 
 void GlyphProcedure(OutputBuffer& out, std::uint32_t index, const GlyphOutline& glyph) {
@@ -45,6 +63,8 @@ EpsSink::EpsSink(const std::string& file, const Frame& frame) : file_(file), out
     }
   // Pixel images are compressed (FlateDecode, PostScript LanguageLevel 3); the rest is level 2.
   for (const Primitive& item : frame.items) deflate_images_ |= std::holds_alternative<PixelImage>(item) && CanDeflate();
+  for (const Primitive& item : frame.items)
+    if (const Mesh* mesh = std::get_if<Mesh>(&item)) shades_ = shades_ || MayShade(*mesh, frame);
   std::sort(glyphs_.begin(), glyphs_.end());
   glyphs_.erase(std::unique(glyphs_.begin(), glyphs_.end()), glyphs_.end());
 }
@@ -174,12 +194,34 @@ void EpsSink::Image(const ImageRun& image) {
   out_ << "grestore\n";
 }
 
+void EpsSink::Shaded(std::span<const ShadedPiece> pieces) {
+  PaintUnderlay(*this, pieces);
+  for (const ShadedPiece& piece : pieces)
+    if (piece.flat.color.a < 1) NoteBlending();
+  // A PostScript string holds at most 65535 bytes: that many vertices a shading.
+  constexpr std::size_t kMaxTriangles = 65535 / (3 * MeshShading::kVertexBytes);
+  std::size_t first = 0;
+  while (first < pieces.size()) {
+    std::size_t end = first, triangles = 0;
+    while (end < pieces.size() && (end == first || triangles + pieces[end].corners.size() - 2 <= kMaxTriangles))
+      triangles += pieces[end++].corners.size() - 2;
+    const MeshShading mesh(pieces.subspan(first, end - first), &paper_);
+    out_ << "<< /ShadingType 4 /ColorSpace /DeviceRGB /BitsPerCoordinate 16 /BitsPerComponent 8 /BitsPerFlag 8\n/Decode [";
+    out_.Number(mesh.x0, 4).Number(mesh.x1, 4).Number(mesh.y0, 4).Number(mesh.y1, 4) << "0 1 0 1 0 1] /DataSource <~\n";
+    Ascii85Encoder text(out_);
+    text.Write(mesh.data);
+    text.Finish();
+    out_ << " >> shfill\n";
+    first = end;
+  }
+}
+
 void EpsSink::Prolog(int width, int height) {
   out_ << "%!PS-Adobe-3.0 EPSF-3.0\n%%Creator: opengeom\n%%BoundingBox: 0 0 ";
   out_.Integer(width) << ' ';
   out_.Integer(height) << "\n%%HiResBoundingBox: 0 0 ";
   out_.Integer(width) << ' ';
-  out_.Integer(height) << "\n%%LanguageLevel: " << (deflate_images_ ? "3" : "2") << "\n%%DocumentData: Clean7Bit\n%%EndComments\n%%BeginProlog\n/ogdict ";
+  out_.Integer(height) << "\n%%LanguageLevel: " << (deflate_images_ || shades_ ? "3" : "2") << "\n%%DocumentData: Clean7Bit\n%%EndComments\n%%BeginProlog\n/ogdict ";
   out_.Integer(static_cast<long long>(glyphs_.size()) + 20) << " dict def\nogdict begin\n"
           "/m /moveto load def /l /lineto load def /C /curveto load def /h /closepath load def\n"
           "/a /arc load def /k /setrgbcolor load def /w /setlinewidth load def\n"
