@@ -9,8 +9,11 @@
 #include <thread>
 #include <vector>
 
+#include "og/app/scene_registry.h"
+#include "og/app/scene_runner.h"
 #include "og/draw/frame.h"
 #include "og/geo3d/surf_of_revol.h"
+#include "og/render/headless_gl.h"
 #include "og/surfaces/trochoidal_sea.h"
 
 namespace og {
@@ -50,6 +53,35 @@ void BM_SeaSurfacePoints256(benchmark::State& state) {
   state.counters["points/s"] = benchmark::Counter(256.0 * 256 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SeaSurfacePoints256)->Unit(benchmark::kMillisecond);
+
+// stormy_ocean as the window animates it, beside cast_shadows (the window's other measured 3D
+// scene): one animation step built and drawn by OpenGL into a canvas of the window's size with
+// its 4× multisampling, no read-back. llvmpipe takes a few hundred frames to reach its pace.
+void BM_WindowFrames(benchmark::State& state, const char* name) {
+  const SceneInfo* info = SceneRegistry::Instance().Find(name);
+  if (!info) {
+    state.SkipWithError("no such scene");
+    return;
+  }
+  SceneRunner runner(*info);
+  runner.Start();
+  HeadlessGl gl(1200, 700, 4);
+  gl.Render(runner.Draw());  // shaders, glyph atlas
+  for (int i = 0; i < 200; ++i) {
+    runner.Advance();
+    gl.Draw(runner.Draw());
+    gl.Finish();
+  }
+  for (auto _ : state) {
+    runner.Advance();
+    gl.Draw(runner.Draw());
+    gl.Finish();
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["vertices"] = static_cast<double>(gl.LastStats().vertices);
+}
+BENCHMARK_CAPTURE(BM_WindowFrames, stormy_ocean, "stormy_ocean")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_WindowFrames, cast_shadows, "cast_shadows")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 class UserTorus : public ParamSurface {  // what a user writes: SurfacePoint only
  public:

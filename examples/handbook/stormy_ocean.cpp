@@ -92,7 +92,7 @@ void Scene::Init( )
   std::vector<TrochoidalWave> waves = {
     { 0.56, 22, 0, 0 }, { 0.31, 13, 25, 1 }, { 0.18, 8, -40, 2 }, { 0.10, 5, 70, 0.5 },
     { 0.057, 3, -15, 1.5 }, { 0.029, 1.8, 110, 2.5 } };
-  Sea.Def( Color( 0.1, 0.35, 0.6 ), waves, 160, -25, 25, -25, 25 );
+  Sea.Def( Color( 0.1, 0.35, 0.6 ), waves, 96, -25, 25, -25, 25 );
   Time = 0;
   Sea.SetTime( Time );
   PlaceShip( );
