@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "og/core/finite.h"
+
 namespace og {
 
 namespace {
@@ -12,8 +14,6 @@ namespace {
 // its interval they balance near 2e-3, for one that varies six times faster (a torus over 2π) near
 // 3e-4; 1.5e-3 keeps both near 1e-10 of the surface's size.
 constexpr Real kStep = 1.5e-3;
-
-bool Finite(const P3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 // Samples at ±1, ±2 steps along a line of the parameter plane.
 struct Line {
