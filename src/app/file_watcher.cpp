@@ -67,10 +67,12 @@ std::set<std::string> FileWatcher::Changes() {
   std::set<std::string> changed;
   const std::set<std::string> lost = lost_;
   RewatchLostFolders();
+  // A file of a folder found again counts whether it is there or not: one deleted meanwhile is
+  // found missing by the reader.
   for (const std::string& folder : lost)
     if (!lost_.count(folder))
       for (const std::string& f : files_)
-        if (fs::path(f).parent_path() == folder && fs::exists(f)) changed.insert(f);
+        if (fs::path(f).parent_path() == folder) changed.insert(f);
   alignas(inotify_event) char buffer[16384];
   for (;;) {
     const ssize_t n = read(fd_, buffer, sizeof buffer);
@@ -78,6 +80,12 @@ std::set<std::string> FileWatcher::Changes() {
     for (char* at = buffer; at < buffer + n;) {
       const auto* e = reinterpret_cast<const inotify_event*>(at);
       at += sizeof(inotify_event) + e->len;
+      // The kernel's queue was full and dropped events, a save among them perhaps: every file
+      // counts as changed (the reader compiles once more, or finds a file missing).
+      if (e->mask & IN_Q_OVERFLOW) {
+        changed.insert(files_.begin(), files_.end());
+        continue;
+      }
       const auto folder = folders_.find(e->wd);
       if (folder == folders_.end()) continue;
       if (e->mask & (IN_DELETE_SELF | IN_MOVE_SELF | IN_IGNORED)) {

@@ -36,8 +36,8 @@ void Drain(int fd) {
 
 }  // namespace
 
-SceneReloader::SceneReloader(const LoadedSceneFile& loaded, std::function<void()> wake)
-    : file_(loaded.info.source), includes_(loaded.includes), wake_(std::move(wake)), event_fd_(EventFd()), stop_fd_(EventFd()) {
+SceneReloader::SceneReloader(const LoadedSceneFile& loaded, std::function<void()> wake, const Installation& installation)
+    : file_(loaded.info.source), compiler_(installation), includes_(loaded.includes), wake_(std::move(wake)), event_fd_(EventFd()), stop_fd_(EventFd()) {
   if (includes_.empty()) includes_.push_back(file_);
   try {
     watcher_.emplace();

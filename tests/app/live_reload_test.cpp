@@ -151,6 +151,31 @@ TEST_F(Watcher, KeepsASaveMadeBeforeTheFilesAreWatchedAgain) {
   EXPECT_TRUE(Next(0.2).empty()) << "a file no longer watched";
 }
 
+// More events than the kernel queues for a watcher (fs.inotify.max_queued_events) come before the
+// save, which is then dropped with them: the overflow must count as a change of every file.
+TEST_F(Watcher, ASaveDroppedByAFullQueueIsNotLost) {
+  const long queued = std::stol(Slurp("/proc/sys/fs/inotify/max_queued_events"));
+  if (queued > 200000) GTEST_SKIP() << "fs.inotify.max_queued_events is " << queued << ": too many files to make";
+  for (long i = 0; i < queued / 3 + 100; ++i) {  // made, closed, deleted: three events a file
+    fs::path f = folder_ / "f";
+    f += std::to_string(i);
+    std::ofstream{f};
+    fs::remove(f);
+  }
+  SaveInPlace(file_, "2");
+  EXPECT_EQ(Next(), std::set<std::string>{file_.string()});
+}
+
+// A folder deleted with the watched file and made again without it: the file counts as changed,
+// so the reader finds it missing.
+TEST_F(Watcher, TellsOfAFileGoneWithItsFolder) {
+  fs::remove_all(folder_);
+  watcher_.Changes();  // the folder's end is read
+  fs::create_directories(folder_);
+  EXPECT_EQ(Next(), std::set<std::string>{file_.string()});
+  EXPECT_EQ(watcher_.Missing(), std::vector<std::string>{file_.string()});
+}
+
 TEST_F(Watcher, FindsTheFolderAgainWhenItIsMadeAnew) {
   fs::remove_all(folder_);
   watcher_.Changes();  // the folder's end is read

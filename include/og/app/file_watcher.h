@@ -24,8 +24,9 @@ class FileWatcher {
   void Watch(const std::vector<std::string>& files);
   // Readable when events are waiting (for poll); Changes() reads them.
   int Fd() const { return fd_; }
-  // The watched files written, moved into place or made since the last call (without
-  // blocking); a burst of events for one save gives the file once.
+  // The watched files written, moved into place, made or deleted since the last call (without
+  // blocking); a burst of events for one save gives the file once. When the kernel's queue
+  // overflowed (events were dropped), every watched file.
   std::set<std::string> Changes();
   // The watched files that do not exist now.
   std::vector<std::string> Missing() const;

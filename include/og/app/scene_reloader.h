@@ -40,8 +40,9 @@ class SceneReloader {
 
   // Watches loaded.includes (the scene file first), and compiles at once when one changed since
   // loaded.manifest; `wake` is called whenever an event waits (the window posts an empty event
-  // to its loop).
-  explicit SceneReloader(const LoadedSceneFile& loaded, std::function<void()> wake = {});
+  // to its loop). The scenes are compiled with `installation`'s compiler and headers.
+  explicit SceneReloader(const LoadedSceneFile& loaded, std::function<void()> wake = {},
+                         const Installation& installation = Installation::Current());
   ~SceneReloader();  // ends the thread and a compile that runs
   SceneReloader(const SceneReloader&) = delete;
   SceneReloader& operator=(const SceneReloader&) = delete;
