@@ -243,9 +243,23 @@ int SceneCompiler::Run(const std::vector<std::string>& argv, const std::string& 
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  // The compiler starts with no signal blocked and SIGINT and SIGTERM at their defaults:
+  // `og render --watch` blocks them in every thread (they come through a signalfd), and a
+  // compiler that inherited the mask would run on after Cancel()'s SIGTERM to its end.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none, defaults;
+  sigemptyset(&none);
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGINT);
+  sigaddset(&defaults, SIGTERM);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setsigdefault(&attributes, &defaults);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
   pid_t pid = -1;
-  const int failed = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  const int failed = posix_spawnp(&pid, args[0], &actions, &attributes, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
   if (failed) throw Error("cannot start the compiler " + argv[0] + ": " + std::strerror(failed));
   running_ = pid;
   if (cancelled_) kill(pid, SIGTERM);  // Cancel came between the spawn and here

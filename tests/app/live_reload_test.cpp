@@ -292,6 +292,44 @@ TEST(SceneCompilerCache, LeavesOutASceneWhoseHeaderChangedWhileItCompiled) {
   EXPECT_TRUE(LoadSceneFile(scene.string(), compiler).cached);
 }
 
+// `og render --watch` blocks SIGINT and SIGTERM in all its threads (they come through a
+// signalfd); the compiler must not inherit that, or Cancel()'s SIGTERM leaves it running to its
+// end (and Ctrl+C waits for the compile). The fake compiler is perl, which keeps the mask it is
+// given (a shell would clear it): it sleeps 20 s, then leaves a file saying it was not ended.
+TEST(SceneCompilerCancel, EndsACompilerStartedWhileSignalsAreBlocked) {
+  if (!fs::exists("/usr/bin/perl")) GTEST_SKIP() << "no perl for the fake compiler";
+  const fs::path folder = TempFolder("compiler_cancel");
+  const fs::path scene = folder / "slow.cpp", script = folder / "sleeping-c++", finished = folder / "finished";
+  SaveInPlace(scene, DiscScene(0));
+  std::ofstream(script) << "#!/usr/bin/perl\n"
+                           "exit 1 if grep { $_ eq 'c++-header' } @ARGV;\n"
+                           "sleep 20;\n"
+                           "open( my $f, '>', '" + finished.string() + "' );\n";
+  fs::permissions(script, fs::perms::owner_all);
+  Installation installation = Installation::Current();
+  installation.compiler = script.string();
+  sigset_t blocked, before;
+  sigemptyset(&blocked);
+  sigaddset(&blocked, SIGINT);
+  sigaddset(&blocked, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &blocked, &before);
+  SceneCompiler compiler(installation, (folder / "cache").string());
+  std::string error;
+  std::thread compile([&] {  // inherits the blocked signals, as the reloader's thread does
+    try {
+      LoadSceneFile(scene.string(), compiler);
+    } catch (const Error& e) {
+      error = e.what();
+    }
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  compiler.Cancel();
+  compile.join();
+  pthread_sigmask(SIG_SETMASK, &before, nullptr);
+  EXPECT_FALSE(fs::exists(finished)) << "the compiler ran to its end";
+  EXPECT_EQ(error, "compiling " + scene.string() + " was cancelled");
+}
+
 // ---------------------------------------------------------------- the scene's compiler and the library's
 
 // A scene compiled by clang (the default when it is there) or by gcc runs against the library,
