@@ -38,6 +38,12 @@ class FramePainter {
   void PaintImagePart(const PixelImage& image, int u0, int u1, int v0, int v1, Real a, Real b, Real c, Real d,
                       Real e, Real f);
   void PaintShapes(const DepthList& list);
+  // Whether the shape is a convex piece of a smooth surface whose colour changes across it by more
+  // than one 8-bit level; then its corners and colours are appended to the run of shaded pieces
+  // (which is painted first when the piece overlaps one of it: see PaintUnderlay).
+  bool AddShaded(const DepthList& list, const DepthShape& shape);
+  void PaintShaded();
+  bool OverlapsRun(std::span<const PixelPoint> piece, Real x0, Real y0, Real x1, Real y1) const;
 
   VectorSink& sink_;
   const Frame& frame_;
@@ -47,6 +53,17 @@ class FramePainter {
   BatchedPath batch_;
   std::vector<PixelPoint> loop_;  // reused for every polygon loop, to allocate once
   std::vector<std::uint8_t> crop_;  // the visible part of an image
+  // The run of consecutive shaded pieces being gathered: their corners, colours and flat paints.
+  struct ShadedRange {
+    std::size_t first, count;
+    PathPaint flat;
+    Real x0, y0, x1, y1;  // the piece's box
+  };
+  std::vector<PixelPoint> shaded_points_;
+  std::vector<Color> shaded_colors_;
+  std::vector<ShadedRange> shaded_ranges_;
+  std::vector<ShadedPiece> shaded_pieces_;
+  std::vector<Color> colors_;  // of one piece
 };
 
 }  // namespace og::vector
