@@ -37,6 +37,7 @@ class EpsSink final : public VectorSink {
   // data an ASCII85 string, over their outlines filled flat
   // (PaintUnderlay: anti-aliased edges).
   void Shaded(std::span<const ShadedPiece> pieces) override;
+  bool UnderlaysShadings() const override { return true; }
   void End() override;
 
  private:

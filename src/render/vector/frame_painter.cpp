@@ -329,11 +329,16 @@ bool FramePainter::AddShaded(const DepthList& list, const DepthShape& shape) {
   // cover the anti-aliased rim of its underlay.
   Real x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
   for (const PixelPoint& p : points) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-  if (!shaded_ranges_.empty() &&
-      (mean.a < 1 || shaded_ranges_.back().flat.color.a < 1 || OverlapsRun(points, x0, y0, x1, y1)))
+  const bool underlaid = sink_.UnderlaysShadings();
+  if (!shaded_ranges_.empty() && (mean.a < 1 || shaded_ranges_.back().flat.color.a < 1 ||
+                                  (underlaid && OverlapsRun(points, x0, y0, x1, y1))))
     PaintShaded();
   PathPaint flat = list.PaintOf(shape);
   flat.color = mean;
+  if (underlaid) {
+    const auto index = static_cast<std::uint32_t>(shaded_ranges_.size());
+    ForCells(x0, y0, x1, y1, [&](std::uint64_t key) { run_cells_[key].push_back(index); });
+  }
   shaded_ranges_.push_back({shaded_points_.size(), points.size(), flat, x0, y0, x1, y1});
   shaded_points_.insert(shaded_points_.end(), points.begin(), points.end());
   shaded_colors_.insert(shaded_colors_.end(), colors_.begin(), colors_.end());
@@ -341,13 +346,31 @@ bool FramePainter::AddShaded(const DepthList& list, const DepthShape& shape) {
   return true;
 }
 
+template <class F>
+void FramePainter::ForCells(Real x0, Real y0, Real x1, Real y1, F f) {
+  constexpr Real kCell = 32;  // pixels: a few pieces across
+  const auto cell = [](Real v) { return static_cast<std::int64_t>(std::floor(v / kCell)); };
+  for (std::int64_t i = cell(x0); i <= cell(x1); ++i)
+    for (std::int64_t j = cell(y0); j <= cell(y1); ++j)
+      f(static_cast<std::uint64_t>(i) << 32 ^ static_cast<std::uint32_t>(j));
+}
+
 bool FramePainter::OverlapsRun(std::span<const PixelPoint> piece, Real x0, Real y0, Real x1, Real y1) const {
   constexpr Real kTouch = 0.05;  // pixels: pieces that share an edge only touch
-  for (const ShadedRange& r : shaded_ranges_) {
-    if (r.x0 >= x1 - kTouch || x0 >= r.x1 - kTouch || r.y0 >= y1 - kTouch || y0 >= r.y1 - kTouch) continue;
-    if (ConvexOverlap(piece, std::span(shaded_points_).subspan(r.first, r.count), kTouch)) return true;
-  }
-  return false;
+  bool overlaps = false;
+  ForCells(x0, y0, x1, y1, [&](std::uint64_t key) {
+    const auto cell = run_cells_.find(key);
+    if (overlaps || cell == run_cells_.end()) return;
+    for (const std::uint32_t index : cell->second) {
+      const ShadedRange& r = shaded_ranges_[index];
+      if (r.x0 >= x1 - kTouch || x0 >= r.x1 - kTouch || r.y0 >= y1 - kTouch || y0 >= r.y1 - kTouch) continue;
+      if (ConvexOverlap(piece, std::span(shaded_points_).subspan(r.first, r.count), kTouch)) {
+        overlaps = true;
+        return;
+      }
+    }
+  });
+  return overlaps;
 }
 
 void FramePainter::PaintShaded() {
@@ -359,6 +382,7 @@ void FramePainter::PaintShaded() {
                               std::span(shaded_colors_).subspan(r.first, r.count), r.flat});
   sink_.Shaded(shaded_pieces_);
   shaded_ranges_.clear();
+  run_cells_.clear();
   shaded_points_.clear();
   shaded_colors_.clear();
 }

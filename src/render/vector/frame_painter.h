@@ -1,6 +1,7 @@
 // FramePainter: paints a Frame onto a VectorSink in pixel coordinates.
 #pragma once
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "batched_path.h"
@@ -44,6 +45,9 @@ class FramePainter {
   bool AddShaded(const DepthList& list, const DepthShape& shape);
   void PaintShaded();
   bool OverlapsRun(std::span<const PixelPoint> piece, Real x0, Real y0, Real x1, Real y1) const;
+  // Calls f(key) for the grid cells the box meets.
+  template <class F>
+  static void ForCells(Real x0, Real y0, Real x1, Real y1, F f);
 
   VectorSink& sink_;
   const Frame& frame_;
@@ -62,6 +66,8 @@ class FramePainter {
   std::vector<PixelPoint> shaded_points_;
   std::vector<Color> shaded_colors_;
   std::vector<ShadedRange> shaded_ranges_;
+  // The run's pieces by the cells of a coarse grid their boxes meet (for OverlapsRun).
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> run_cells_;
   std::vector<ShadedPiece> shaded_pieces_;
   std::vector<Color> colors_;  // of one piece
 };

@@ -42,6 +42,7 @@ class PdfSink final : public VectorSink {
   // The pieces as one free-form Gouraud shading (type 4, /S<n> sh), over their outlines
   // filled flat (PaintUnderlay: anti-aliased edges).
   void Shaded(std::span<const ShadedPiece> pieces) override;
+  bool UnderlaysShadings() const override { return true; }
   void End() override;
 
  private:

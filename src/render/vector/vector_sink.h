@@ -98,6 +98,9 @@ class VectorSink {
   // what came before). Their corners are inside the guard rectangle; the pieces of one call are
   // opaque, or there is one. Formats without colour gradients paint each piece flat.
   virtual void Shaded(std::span<const ShadedPiece> pieces);
+  // Whether Shaded paints the pieces' outlines beneath them first (PaintUnderlay): then a run
+  // ends before a piece that overlaps one of it.
+  virtual bool UnderlaysShadings() const { return false; }
   // Completes the picture (the direct writers write their file here). Throws og::Error.
   virtual void End() = 0;
 };
