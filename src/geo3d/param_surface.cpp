@@ -79,6 +79,8 @@ Mat4 ParamSurface::Placement() const {
 
 P3d ParamSurface::Place(const P3d& p) const { return placed_ ? placement_ * p + shift_ : p; }
 
+V3d ParamSurface::PlaceVector(const V3d& v) const { return placed_ ? placement_ * v : v; }
+
 V3d ParamSurface::PlaceNormal(const V3d& n) const {
   if (!placed_) return n;
   // Normals go with the cofactor matrix det·M^-T: columns c_i give Σ n_i (c_{i+1} × c_{i+2}).

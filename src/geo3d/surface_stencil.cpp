@@ -57,27 +57,30 @@ bool UsesNumericDerivatives(ParamSurface& surface, Real u, Real v) {
   return numeric;
 }
 
+// The samples are taken in the surface's own coordinates and only the results are placed: one
+// placement for the point and five turns of vectors instead of seventeen placed points.
 bool StencilDerivatives(ParamSurface& s, Real u, Real v, SurfaceDerivatives& d) {
   const Real hu = kStep * (s.u2 - s.u1), hv = kStep * (s.v2 - s.v1);
-  d.point = s.Point(u, v);
-  const Line along_u = Sample([&](int k) { return s.Point(u + k * hu, v); });
-  const Line along_v = Sample([&](int k) { return s.Point(u, v + k * hv); });
-  const Line rising = Sample([&](int k) { return s.Point(u + k * hu, v + k * hv); });
-  const Line falling = Sample([&](int k) { return s.Point(u + k * hu, v - k * hv); });
-  if (!Finite(d.point) || !along_u.Finite() || !along_v.Finite() || !rising.Finite() || !falling.Finite()) return false;
-  const Real size = d.point.ToVector().Length() + (along_u.p1 - along_u.m1).Length() + (along_v.p1 - along_v.m1).Length();
+  const P3d centre = s.SurfacePoint(u, v);
+  const Line along_u = Sample([&](int k) { return s.SurfacePoint(u + k * hu, v); });
+  const Line along_v = Sample([&](int k) { return s.SurfacePoint(u, v + k * hv); });
+  const Line rising = Sample([&](int k) { return s.SurfacePoint(u + k * hu, v + k * hv); });
+  const Line falling = Sample([&](int k) { return s.SurfacePoint(u + k * hu, v - k * hv); });
+  if (!Finite(centre) || !along_u.Finite() || !along_v.Finite() || !rising.Finite() || !falling.Finite()) return false;
+  const Real size = centre.ToVector().Length() + (along_u.p1 - along_u.m1).Length() + (along_v.p1 - along_v.m1).Length();
   V3d qu2, qv2, qr2, qf2;
-  const V3d qu = along_u.Second(d.point, qu2), qv = along_v.Second(d.point, qv2);
-  const V3d qr = rising.Second(d.point, qr2), qf = falling.Second(d.point, qf2);
+  const V3d qu = along_u.Second(centre, qu2), qv = along_v.Second(centre, qv2);
+  const V3d qr = rising.Second(centre, qr2), qf = falling.Second(centre, qf2);
   const Real scale = qu.Length() + qv.Length() + qr.Length() + qf.Length() + 1e-9 * size;
   if (!Agrees(qu, qu2, scale) || !Agrees(qv, qv2, scale) || !Agrees(qr, qr2, scale) || !Agrees(qf, qf2, scale))
     return false;
-  d.su = along_u.First() / hu;
-  d.sv = along_v.First() / hv;
-  d.suu = qu / (hu * hu);
-  d.svv = qv / (hv * hv);
+  d.point = s.Place(centre);
+  d.su = s.PlaceVector(along_u.First() / hu);
+  d.sv = s.PlaceVector(along_v.First() / hv);
+  d.suu = s.PlaceVector(qu / (hu * hu));
+  d.svv = s.PlaceVector(qv / (hv * hv));
   // Along (hu, ±hv) the second derivative is suu hu² ± 2 suv hu hv + svv hv².
-  d.suv = (qr - qf) / (4 * hu * hv);
+  d.suv = s.PlaceVector((qr - qf) / (4 * hu * hv));
   return true;
 }
 

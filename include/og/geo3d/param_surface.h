@@ -110,6 +110,7 @@ class ParamSurface {
   V3d Normal(Real u, Real v);   // the placed unit normal
   P3d Place(const P3d& p) const;        // a point of the surface's own coordinates, placed
   V3d PlaceNormal(const V3d& n) const;  // a unit normal of the surface's own coordinates, placed
+  V3d PlaceVector(const V3d& v) const;  // a tangent or derivative of its own coordinates, turned with it
 
   void Shade(ShadeMode mode = SMOOTH, Reflection reflection = NOT_REFLECTING);
   // The silhouette for the current camera: the curves where the normal is perpendicular to the
