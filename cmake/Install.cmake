@@ -49,5 +49,6 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "g++, pkg-config, fonts-dejavu-core, libgl1-mesa-dri, libegl1, \
 libepoxy-dev, libegl-dev, libglu1-mesa-dev, libcairo2-dev, libfreetype-dev, libpng-dev, zlib1g-dev, \
 libassimp-dev, libcgal-dev, libgmp-dev, libmpfr-dev, libboost-dev, libglfw3-dev, libimgui-dev, libeigen3-dev, libcli11-dev, nlohmann-json3-dev")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "cmake, ffmpeg, libjs-three")
+# clang: scene files compile with it when it is there, in about half gcc's time (live reload).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "cmake, ffmpeg, libjs-three, clang")
 include(CPack)
