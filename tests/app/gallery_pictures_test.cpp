@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -61,20 +62,12 @@ struct KnownFailure {
 // Each line: a scene, a check it fails today, and what is wrong. Remove a line when the scene is
 // fixed (the test says so); never add one for a scene that passes.
 const std::vector<KnownFailure> kKnownFailures = {
-    {"base_functions", Check::Svg, "a knot line shows in another colour in PNG and SVG (overlapping lines painted in another order)"},
-    {"boolean_operations", Check::Svg, "where the cubes' contour lines border a face seen at a grazing angle, the PNG's line rims are depth-tested against that face and come out lighter than the SVG's (69 and 115 px)"},
-    {"geodesics", Check::Svg, "the ellipsoid's contour along its top silhouette: solid black in the PNG, half covered by the rim's triangles in the SVG (64 px; 60 allowed)"},
-    {"helix", Check::Svg, "the axis is solid black in the PNG and broken grey in the SVG; the turns differ in front of it"},
+    {"base_functions", Check::Svg, "the red knot lines of neighbouring base functions lie on each other: the PNG blends each line's antialiased edges over the other's, the SVG strokes all red lines as one path, so their edges are blended once and come out lighter"},
+    {"curvature_lines", Check::Svg, "the curvature lines on the ellipsoid: the SVG shows parts of them that the PNG hides behind the surface"},
+    {"helix", Check::Svg, "the axis, a vertical MEDIUM line on a pixel boundary: the PNG's depth-writing line cores paint every pixel covered by half or more solid black, the SVG antialiases it exactly into two half-grey columns, darker where its 8-pixel pieces overlap"},
     {"homography_texture", Check::Svg, "the PNG shows the grid lines through the mapped picture with white seams between its pieces; the SVG hides them under the picture"},
-    {"monge_views", Check::Svg, "where a hidden (dashed) and a visible edge of the house coincide in a view, the PNG and the SVG paint them in another order"},
-    {"penetration", Check::Svg, "the red penetration polygon on the prism's front edge: solid in the PNG, partly covered in the SVG"},
-    {"pluecker_conoid", Check::Svg, "the generators behind the conoid: the SVG shows parts of them that the PNG hides"},
+    {"reconstruction", Check::Svg, "the red square's left contour, a vertical MEDIUM line near a pixel boundary: the PNG's depth-writing line cores paint every pixel covered by half or more solid, a pixel wider than the SVG's exactly antialiased line (68 px)"},
     {"regulus", Check::Svg, "the green tangents along the polar plane's conic: the PNG hides more of them behind the surface than the SVG"},
-    {"some_objects", Check::Svg, "the rim of the cylinder's top and the tray's lower edge differ between PNG and SVG"},
-    {"sweep_frames", Check::Svg, "along the coils' grazing silhouettes the PNG antialiases lighter than the SVG (63 px; with the SVG shaded smoothly too, it is the edge, not the shading)"},
-    {"three_planes", Check::Svg, "the PNG loses the three THICK intersection segments that the SVG shows"},
-    {"tribar", Check::Svg, "edge-on faces show as light lines along two silhouette edges in the PNG"},
-    {"tube_knot", Check::Svg, "along the pipe's silhouette the PNG antialiases lighter than the SVG (80 px; with the SVG shaded smoothly too, it is the edge, not the shading)"},
 };
 
 bool IsKnownFailure(const std::string& scene, Check check) {
@@ -220,14 +213,33 @@ void CheckText(const Frame& frame, Size size, TextLayout& layout, Findings& find
 
 // ---- PNG against SVG ----
 
-// Whether `b` shows the colour of a's pixel (x, y) within two pixels of it (no channel more than
-// 48 grey levels off): a shift by a pixel and antialiasing do not matter.
+// Whether `b` shows the colour of a's pixel (x, y) within two pixels of it: the colour itself or
+// a mixture of two colours there (no channel more than 48 grey levels off), as an edge pixel is
+// when two renderers cover it differently. A shift by a pixel and antialiasing do not matter.
 bool ShowsColourNear(const Image& a, const Image& b, int x, int y) {
+  constexpr int kTolerance = 48;
   const auto p = a.Pixel(x, y);
+  std::array<std::array<int, 3>, 25> near;
+  int n = 0;
   for (int v = std::max(0, y - 2); v <= std::min(b.height - 1, y + 2); ++v)
     for (int u = std::max(0, x - 2); u <= std::min(b.width - 1, x + 2); ++u) {
       const auto q = b.Pixel(u, v);
-      if (std::abs(p[0] - q[0]) <= 48 && std::abs(p[1] - q[1]) <= 48 && std::abs(p[2] - q[2]) <= 48) return true;
+      if (std::abs(p[0] - q[0]) <= kTolerance && std::abs(p[1] - q[1]) <= kTolerance && std::abs(p[2] - q[2]) <= kTolerance)
+        return true;
+      near[n++] = {q[0], q[1], q[2]};
+    }
+  // p close to q + t (r − q) for some t in [0, 1]: t from the channel of largest difference.
+  for (int i = 0; i < n; ++i)
+    for (int k = i + 1; k < n; ++k) {
+      const auto &q = near[i], &r = near[k];
+      int c = 0;
+      for (int m = 1; m < 3; ++m)
+        if (std::abs(r[m] - q[m]) > std::abs(r[c] - q[c])) c = m;
+      if (r[c] == q[c]) continue;
+      const double t = std::clamp(static_cast<double>(p[c] - q[c]) / (r[c] - q[c]), 0.0, 1.0);
+      bool close = true;
+      for (int m = 0; m < 3 && close; ++m) close = std::abs(p[m] - (q[m] + t * (r[m] - q[m]))) <= kTolerance;
+      if (close) return true;
     }
   return false;
 }

@@ -373,15 +373,15 @@ BspOrder::Box BspOrder::BoxOf(std::uint32_t id) const {
 BspOrder::Relation BspOrder::Relate(std::uint32_t a, std::uint32_t b, const Box& box_a, const Box& box_b) {
   const DepthShape &s = pieces_[a].shape, &t = pieces_[b].shape;
   const bool area_a = IsArea(s), area_b = IsArea(t);
-  if (!area_a && !area_b) {
-    // Two lines: by mean depth, which is the order of the leaves too.
-    return s.depth > t.depth || (s.depth == t.depth && s.order < t.order) ? FirstBehind : SecondBehind;
-  }
+  if (!area_a && !area_b) return RelateSegments(a, b);
   // Apart in depth: the farther first, whether or not they overlap on screen (a needless
-  // constraint of this kind agrees with every order by depth, and is cheaper than the test).
+  // constraint of this kind agrees with every order by depth, and is cheaper than the test). An
+  // area meets a segment with its depths moved back (ForSegments).
   const Real tolerance = epsilon_ / depth_scale_;
-  if (box_a.z0 >= box_b.z1 - tolerance && box_a.z1 > box_b.z0) return FirstBehind;
-  if (box_b.z0 >= box_a.z1 - tolerance && box_b.z1 > box_a.z0) return SecondBehind;
+  const Real shift_a = area_a && !area_b ? SegmentShift(a) : 0, shift_b = area_b && !area_a ? SegmentShift(b) : 0;
+  const Real a0 = box_a.z0 + shift_a, a1 = box_a.z1 + shift_a, b0 = box_b.z0 + shift_b, b1 = box_b.z1 + shift_b;
+  if (a0 >= b1 - tolerance && a1 > b0) return FirstBehind;
+  if (b0 >= a1 - tolerance && b1 > a0) return SecondBehind;
   if (box_a.convex && box_b.convex) {
     const Real margin = !area_a ? 0.5 * paints_[s.paint].width + 1 : !area_b ? 0.5 * paints_[t.paint].width + 1 : 0;
     if (!Overlap(a, b, margin)) return Unrelated;
@@ -393,6 +393,50 @@ BspOrder::Relation BspOrder::Relate(std::uint32_t a, std::uint32_t b, const Box&
   if (b_of_a == 1 || a_of_b == -1) return FirstBehind;
   if (b_of_a == -1 || a_of_b == 1) return SecondBehind;
   return Conflict;
+}
+
+// Two lines are ordered where they come nearest on screen (where they cross, or a point of the
+// stretch they share): the farther there first, and at one depth there (two lines drawn on each
+// other) in drawing order, as a depth buffer's "less or equal" paints the later one on top. Lines
+// farther apart on screen than their half widths and a pixel are not related.
+BspOrder::Relation BspOrder::RelateSegments(std::uint32_t a, std::uint32_t b) const {
+  const DepthShape &s = pieces_[a].shape, &t = pieces_[b].shape;
+  const auto by_order = [&] { return s.order < t.order ? FirstBehind : SecondBehind; };
+  const PointRange &ra = loops_[s.first_loop], &rb = loops_[t.first_loop];
+  if (s.loop_count != 1 || t.loop_count != 1 || ra.count != 2 || rb.count != 2)  // by mean depth
+    return s.depth > t.depth || (s.depth == t.depth && s.order < t.order) ? FirstBehind : SecondBehind;
+  const PixelPoint &p = points_[ra.first], &p1 = points_[ra.first + 1], &q = points_[rb.first], &q1 = points_[rb.first + 1];
+  // The nearest points p + u (p1 − p) and q + v (q1 − q) on screen (Ericson, Real-Time Collision
+  // Detection 5.1.9), u and v in [0, 1].
+  const Real dx = p1.x - p.x, dy = p1.y - p.y, ex = q1.x - q.x, ey = q1.y - q.y, rx = p.x - q.x, ry = p.y - q.y;
+  const Real aa = dx * dx + dy * dy, ee = ex * ex + ey * ey, f = ex * rx + ey * ry;
+  Real u = 0, v = 0;
+  if (aa <= 0 && ee > 0) {
+    v = std::clamp(f / ee, Real{0}, Real{1});
+  } else if (aa > 0) {
+    const Real c = dx * rx + dy * ry;
+    if (ee <= 0) {
+      u = std::clamp(-c / aa, Real{0}, Real{1});
+    } else {
+      const Real bb = dx * ex + dy * ey, denominator = aa * ee - bb * bb;
+      u = denominator > 0 ? std::clamp((bb * f - c * ee) / denominator, Real{0}, Real{1}) : 0;
+      v = (bb * u + f) / ee;
+      if (v < 0) v = 0, u = std::clamp(-c / aa, Real{0}, Real{1});
+      else if (v > 1) v = 1, u = std::clamp((bb - c) / aa, Real{0}, Real{1});
+    }
+  }
+  const Real gx = rx + u * dx - v * ex, gy = ry + u * dy - v * ey;
+  const Real reach = 0.5 * (paints_[s.paint].width + paints_[t.paint].width) + 1;
+  if (gx * gx + gy * gy > reach * reach) return Unrelated;
+  // A depth buffer gives a line's fragments the depth of its centre line beside them, so where
+  // two lines overlap their depths differ from those at the nearest points by up to the lines'
+  // depth slopes times their reach: closer than that (curves drawn on one surface crossing each
+  // other, lines on each other) the pixels go either way, and drawing order decides.
+  const Real zs = p.z + u * (p1.z - p.z), zt = q.z + v * (q1.z - q.z);
+  const Real slopes = std::abs(p1.z - p.z) / std::max<Real>(std::sqrt(aa), 1) * (0.5 * paints_[s.paint].width + 1) +
+                      std::abs(q1.z - q.z) / std::max<Real>(std::sqrt(ee), 1) * (0.5 * paints_[t.paint].width + 1);
+  if (std::abs(zs - zt) <= std::max(epsilon_ / depth_scale_, slopes)) return by_order();
+  return zs > zt ? FirstBehind : SecondBehind;
 }
 
 int BspOrder::SideOf(std::uint32_t id, std::uint32_t by) {
@@ -568,9 +612,28 @@ Real BspOrder::Score(const std::vector<std::uint32_t>& sample, const Plane& plan
   return kCutCost * cuts + (balance ? std::abs(positive - negative) : 0);
 }
 
-BspOrder::Side BspOrder::Classify(std::uint32_t id, const Plane& plane, std::uint32_t plane_id) {
+// The far side is where c points; z − Δz on the moved plane is z on the plane, so d changes by
+// −c Δz with Δz = reach · max( |dz/dx|, |dz/dy| ) = reach · max( |a|, |b| ) / |c|, and at most
+// the whole depth range (the renderers clamp the moved depth to the far plane).
+BspOrder::Plane BspOrder::ForSegments(const Plane& plane) const {
+  if (!(line_reach_ > 0) || plane.c == 0) return plane;
+  const Real shift = std::min(line_reach_ * std::max(std::abs(plane.a), std::abs(plane.b)), 2 * std::abs(plane.c));
+  return {plane.a, plane.b, plane.c, plane.d - std::copysign(shift, plane.c)};
+}
+
+Real BspOrder::SegmentShift(std::uint32_t id) const {
+  const std::uint32_t plane_id = pieces_[id].plane;
+  if (!(line_reach_ > 0) || plane_id == kNoPlane) return 0;
+  const Plane& plane = planes_[plane_id];
+  const Real slope = std::max(std::abs(plane.a), std::abs(plane.b));
+  return plane.c == 0 ? 2 : std::min(line_reach_ * slope / std::abs(plane.c), Real{2});
+}
+
+BspOrder::Side BspOrder::Classify(std::uint32_t id, const Plane& splitter, std::uint32_t plane_id) {
   const Piece& piece = pieces_[id];
   if (plane_id != kNoPlane && piece.plane == plane_id) return Coplanar;
+  // A segment meets a filled shape's plane moved back; a plane along the view rays stays.
+  const Plane plane = plane_id != kNoPlane && !IsArea(piece.shape) ? ForSegments(splitter) : splitter;
   Real high = 0, low = 0;  // the farthest points on either side
   dist_.clear();
   for (std::uint32_t l = 0; l < piece.shape.loop_count; ++l) {
