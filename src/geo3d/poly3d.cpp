@@ -4,6 +4,7 @@
 #include <string>
 
 #include "og/core/error.h"
+#include "og/core/finite.h"
 #include "og/draw/frame.h"
 
 namespace og {
@@ -63,6 +64,8 @@ void Poly3d::Draw(ThinOrThick weight) const {
 
 void Poly3d::Shade() const {
   if (Size() < 3 || color_.none) return;
+  // A filled area at a point that is not finite is left out, as the frame leaves out such polygons.
+  if (!std::all_of(points_.begin(), points_.end(), [](const P3d& p) { return Finite(p); })) return;
   Mesh mesh;
   mesh.vertices = points_;
   const V3d n = GetPlane().GetNormal();
