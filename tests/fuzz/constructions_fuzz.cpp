@@ -50,6 +50,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const og::Error&) {
     }
   }
-  og::fuzz::RequireFinite(frame, construction.name);
+  // A finding names the numbers the construction was given.
+  if (const std::string where = og::test::FirstNonFinite(frame); !where.empty()) {
+    std::fprintf(stderr, "%s: a non-finite number in the frame: %s; the numbers: %s\n", construction.name,
+                 where.c_str(), numbers.Log().c_str());
+    std::abort();
+  }
   return 0;
 }
