@@ -66,20 +66,10 @@ Real L2d::Length() const {
 void L2d::Draw(ThinOrThick weight) const { Draw(color_, weight); }
 
 void L2d::Draw(const Color& col, ThinOrThick weight) const {
-  const Style style{col, static_cast<float>(weight)};
-  std::vector<P3d> run = CurrentFrame().NewPoints(points_.size());
-  auto flush = [&] {
-    CurrentFrame().AddPolyline(std::move(run), false, style);
-    run.clear();
-  };
-  for (const auto& p : points_) {
-    if (std::isfinite(p.x) && std::isfinite(p.y)) {
-      run.emplace_back(p);
-    } else {
-      flush();
-    }
-  }
-  flush();
+  Frame& frame = CurrentFrame();
+  std::vector<P3d> points = frame.NewPoints(points_.size());
+  for (const auto& p : points_) points.emplace_back(p);
+  frame.AddPolyline(std::move(points), false, Style{col, static_cast<float>(weight)});  // gaps where not finite
 }
 
 }  // namespace og

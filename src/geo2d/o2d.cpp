@@ -39,18 +39,10 @@ void O2d::Rotate(const P2d& center, Real degrees) {
 }
 
 void O2d::Draw(const Color& col, ThinOrThick weight) const {
-  const Style style{col, static_cast<float>(weight)};
   Frame& frame = CurrentFrame();
-  std::vector<P3d> run = frame.NewPoints(points_.size());
-  for (const auto& p : points_) {
-    if (std::isfinite(p.x) && std::isfinite(p.y)) {
-      run.emplace_back(p);
-    } else {
-      frame.AddPolyline(std::move(run), false, style);
-      run.clear();
-    }
-  }
-  frame.AddPolyline(std::move(run), false, style);
+  std::vector<P3d> points = frame.NewPoints(points_.size());
+  for (const auto& p : points_) points.emplace_back(p);
+  frame.AddPolyline(std::move(points), false, Style{col, static_cast<float>(weight)});  // gaps where not finite
 }
 
 }  // namespace og
