@@ -198,6 +198,48 @@ TEST_P(DepthOrder, CoincidentLinesShowTheLaterOnTop) {
                 false);
 }
 
+// A sphere of radius `r` about the origin, `rows` bands of latitude by 2 × `rows` of longitude.
+Mesh Sphere(Real r, int rows, const Color& color) {
+  Mesh mesh;
+  for (int i = 0; i <= rows; ++i)
+    for (int j = 0; j <= 2 * rows; ++j) {
+      const Real theta = PI * i / rows, phi = PI * j / rows;
+      const V3d n(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+      mesh.vertices.push_back(P3d(0, 0, 0) + n * r);
+      mesh.normals.push_back(n);
+    }
+  const auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * (2 * rows + 1) + j); };
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < 2 * rows; ++j)
+      mesh.indices.insert(mesh.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+  mesh.style.color = color;
+  return mesh;
+}
+
+// A curve on a surface traced with a fine step, as a curvature line to 1e-8 is (hundreds of
+// points a pixel): its segments piled up so that the order's search for overlapping pairs gave up
+// and left the frame to the BSP tree, whose leaves and halves along the view rays go by mean
+// depth and painted faces over parts of the line. It shows whole, as on a depth buffer.
+TEST_P(DepthOrder, FinelyTracedCurveOnASphereShowsWhole) {
+  frame_.Add(Sphere(6, 48, Red));
+  Polyline circle;
+  const Real theta = 0.8, z = 6 * std::cos(theta), rho = 6 * std::sin(theta);
+  for (int k = 0; k < 300000; ++k) {
+    const Real phi = 2 * PI * k / 300000;
+    circle.points.push_back({rho * std::cos(phi), rho * std::sin(phi), z});
+  }
+  circle.closed = true;
+  circle.style.color = Blue;
+  circle.style.weight = 6;
+  frame_.Add(circle);
+  std::vector<Probe> probes;
+  for (int k = 0; k < 48; ++k) {
+    const Real phi = 2 * PI * (k + 0.25) / 48;
+    probes.push_back({{rho * std::cos(phi), rho * std::sin(phi), z}, Hue::Blue});
+  }
+  ExpectInFront(frame_, probes, Name("fine_curve_on_sphere"));
+}
+
 // Translucent triangles: the far one is painted first, so the near one's colour dominates.
 // (OpenGL blends translucent items in frame order, so it is no reference here.)
 TEST_P(DepthOrder, TranslucentShapesBackToFront) {

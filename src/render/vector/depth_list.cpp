@@ -166,7 +166,22 @@ void DepthList::AddChain(const std::vector<P3d>& points, bool closed, const Styl
   const Real width = mapper_.FromReference(style.weight);
   if (!Visible(style.color) || !(width > 0) || points.size() < 2) return;
   const PathPaint paint{PathPaint::Stroke, style.color, width, 0};
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) AddSegment(points[i], points[i + 1], paint);
+  // Points within a tenth of a pixel of the last one kept add nothing a viewer can see (the
+  // writers drop them from 2D paths too), but a segment each: a curve traced with a fine step
+  // (the curvature lines of an ellipsoid, to 1e-8) gives millions of them, so many in a few
+  // pixels that the order's search for overlapping pairs gives up and leaves the whole frame to
+  // the BSP tree, which orders what it cannot separate by mean depth.
+  constexpr Real kTolerance = 0.1;
+  std::size_t last = 0;
+  PixelPoint last_pixel = mapper_.FromClip(ToClip(points[0], offset_));
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const PixelPoint pixel = mapper_.FromClip(ToClip(points[i], offset_));
+    if (i + 1 < points.size() && pixel.IsFinite() && last_pixel.IsFinite() &&
+        std::fabs(pixel.x - last_pixel.x) < kTolerance && std::fabs(pixel.y - last_pixel.y) < kTolerance)
+      continue;
+    AddSegment(points[last], points[i], paint);
+    last = i, last_pixel = pixel;
+  }
   if (closed && points.size() > 2) AddSegment(points.back(), points.front(), paint);
 }
 
