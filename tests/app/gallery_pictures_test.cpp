@@ -63,11 +63,8 @@ struct KnownFailure {
 // fixed (the test says so); never add one for a scene that passes.
 const std::vector<KnownFailure> kKnownFailures = {
     {"base_functions", Check::Svg, "the red knot lines of neighbouring base functions lie on each other: the PNG blends each line's antialiased edges over the other's, the SVG strokes all red lines as one path, so their edges are blended once and come out lighter"},
-    {"curvature_lines", Check::Svg, "the curvature lines on the ellipsoid: the SVG shows parts of them that the PNG hides behind the surface"},
-    {"helix", Check::Svg, "the axis, a vertical MEDIUM line on a pixel boundary: the PNG's depth-writing line cores paint every pixel covered by half or more solid black, the SVG antialiases it exactly into two half-grey columns, darker where its 8-pixel pieces overlap"},
     {"homography_texture", Check::Svg, "the PNG shows the grid lines through the mapped picture with white seams between its pieces; the SVG hides them under the picture"},
-    {"reconstruction", Check::Svg, "the red square's left contour, a vertical MEDIUM line near a pixel boundary: the PNG's depth-writing line cores paint every pixel covered by half or more solid, a pixel wider than the SVG's exactly antialiased line (68 px)"},
-    {"regulus", Check::Svg, "the green tangents along the polar plane's conic: the PNG hides more of them behind the surface than the SVG"},
+    {"regulus", Check::Svg, "the thin generators and tangents lying on the translucent hyperboloid: lines thinner than a pixel have no pixel they cover wholly or by half, so nothing of them writes depth and the PNG blends the surface over them, dimmed by its opacity, where the SVG paints them after it (writing their rims' depths instead leaves the surface's tint out around them, 123 px)"},
 };
 
 bool IsKnownFailure(const std::string& scene, Check check) {

@@ -406,6 +406,49 @@ TYPED_TEST(RendererTest, ADenseThickChainInSpaceHasNoLightSpecksAtItsJoints) {
   EXPECT_EQ(light, 0) << "of " << probes << " pixels on the centre line";
 }
 
+// Darkness summed along one row: a line's width in pixels where it crosses the row.
+double RowInk(const Image& image, int y) {
+  double ink = 0;
+  for (int x = 0; x < image.width; ++x) ink += 1 - Luminance(image.Pixel(x, y)) / 255.0;
+  return ink;
+}
+
+// A line in space one pixel wide on the boundary of two pixel columns covers each by half: both
+// are half grey, as an exact antialiasing (the vector files' stroke) paints them. The cores that
+// write depth are the pixels a line covers wholly; those covered by half or more were painted
+// solid, the line a pixel wider than it is.
+TYPED_TEST(RendererTest, LineInSpaceOnAPixelBoundaryIsAntialiasedExactly) {
+  Frame frame = Frame3d();
+  frame.Add(Line({{0, 0, -8}, {0, 0, 8}}, Black, 3));  // through the target: at x = 160.0, 1 px wide
+  const Image image = this->target_.Render(frame);
+  Dump(image, "line_on_pixel_boundary");
+  const int y = kHeight / 2 + 20;
+  EXPECT_NEAR(RowInk(image, y), 1.0, 0.1);
+  EXPECT_NEAR(1 - Luminance(image.Pixel(159, y)) / 255.0, 0.5, 0.1);
+  EXPECT_NEAR(1 - Luminance(image.Pixel(160, y)) / 255.0, 0.5, 0.1);
+}
+
+// A line traced with a fine step (dozens of points a pixel, as a curvature line to 1e-8 is) is as
+// wide as the same line of two points: each segment blended its rim once more over the others,
+// at depths a float cannot tell apart, until the line was solid.
+TYPED_TEST(RendererTest, FinelyTracedLineInSpaceIsAsWideAsTheLineItTraces) {
+  const P3d a(-8, 0, -6), b(8, 4, 5);
+  Frame coarse = Frame3d(), fine = Frame3d();
+  coarse.Add(Line({a, b}, Black, 3));
+  std::vector<P3d> points;
+  for (int i = 0; i <= 20000; ++i) points.push_back(a + (b - a) * (i / 20000.0));
+  fine.Add(Line(points, Black, 3));
+  const Image coarse_image = this->target_.Render(coarse), fine_image = this->target_.Render(fine);
+  Dump(fine_image, "finely_traced_line");
+  const int top = static_cast<int>(PixelOf(coarse, b).y), bottom = static_cast<int>(PixelOf(coarse, a).y);
+  ASSERT_GT(bottom - top, 100);
+  for (int y = top + 10; y < bottom - 10; y += 15) {
+    const double expected = RowInk(coarse_image, y);
+    EXPECT_GT(expected, 0.5) << "row " << y;
+    EXPECT_NEAR(RowInk(fine_image, y), expected, 0.15 * expected) << "row " << y;
+  }
+}
+
 TYPED_TEST(RendererTest, NonFinitePointsAreSkipped) {
   Frame frame = WhiteFrame2d();
   frame.Add(Line({{-5, 0, 0}, {kNaN, 0, 0}, {5, 0, 0}}, Black, 10));  // both segments touch NaN

@@ -94,13 +94,14 @@ void CpuRenderer::Impl::PrepareCommands(const frontend::FrameBatches& b, const f
   surfaces.polygon_offset = b.polygon_offset;
   commands.push_back(cpu::TriangleStage::Prepare(b.opaque_triangles, 0, b.opaque_triangles.size(), u, layout, surfaces, shadow));
   commands.push_back(images.Prepare(b.opaque_images, 0, b.opaque_images.size(), u, layout, opaque));
-  // Line rims are blended (alpha = coverage); in 3D cores first, then rims without depth writes
-  // (see GlRenderer::Impl::DrawOpaque for why).
+  // Line rims are blended (alpha = coverage); in 3D cores first, then the depths of the rim pixels
+  // covered by half or more, then rims without depth writes (see GlRenderer::Impl::DrawOpaque).
   const auto lines = cpu::SegmentStage::Prepare(b.opaque_segments, 0, b.opaque_segments.size(), u, layout);
   if (!u.clip_near) {
     commands.push_back(cpu::SegmentStage::Command(lines, Mode::All, samples, {DepthFunc::LessEqual, true, Blend::Alpha}));
   } else {
     commands.push_back(cpu::SegmentStage::Command(lines, Mode::Cores, samples, {DepthFunc::LessEqual, true, Blend::Alpha}));
+    commands.push_back(cpu::SegmentStage::Command(lines, Mode::RimDepths, samples, {DepthFunc::LessEqual, true, Blend::DepthOnly}));
     commands.push_back(cpu::SegmentStage::Command(lines, Mode::Rims, samples, {DepthFunc::LessEqual, false, Blend::Alpha}));
   }
   // Truly depth-tested translucent parts first: items on top must blend over them.

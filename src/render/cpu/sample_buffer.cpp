@@ -57,6 +57,7 @@ void SampleBuffer::Merge(int x, int y, unsigned mask, const float (&depth)[4], c
     float& stored = depth_[first + s];
     if (!Passes(depth[s], stored, state.depth_func)) continue;
     if (state.depth_write) stored = depth[s];
+    if (state.blend == Blend::DepthOnly) continue;
     std::uint8_t* out = &color_[(first + s) * 4];
     if (state.blend == Blend::None) {
       std::copy(plain, plain + 3, out);

@@ -13,8 +13,9 @@ namespace og::cpu {
 
 enum class DepthFunc { Less, LessEqual };
 // None: the colour replaces; Alpha: GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA; Premultiplied: GL_ONE,
-// GL_ONE_MINUS_SRC_ALPHA. Alpha is never written, as GlRenderer masks it.
-enum class Blend { None, Alpha, Premultiplied };
+// GL_ONE_MINUS_SRC_ALPHA; DepthOnly: no colour is written (glColorMask all false), only the depth.
+// Alpha is never written, as GlRenderer masks it.
+enum class Blend { None, Alpha, Premultiplied, DepthOnly };
 
 struct MergeState {
   DepthFunc depth_func = DepthFunc::LessEqual;

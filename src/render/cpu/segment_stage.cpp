@@ -40,8 +40,9 @@ struct Shade {
     // Lines thinner than a pixel are drawn one pixel wide and correspondingly fainter.
     double coverage = std::clamp(std::max(k.half_width, 0.5) + 0.5 - d, 0.0, 1.0) * std::min(1.0, 2.0 * k.half_width);
     if (coverage <= 0) return false;
-    if ((mode == Mode::Cores && coverage < 0.5) || (mode == Mode::Rims && coverage >= 0.5)) return false;
-    if (mode == Mode::Cores) coverage = 1;
+    if ((mode == Mode::Cores && coverage < 1) || (mode == Mode::Rims && coverage >= 1) ||
+        (mode == Mode::RimDepths && (coverage >= 1 || coverage < 0.5)))
+      return false;
     std::copy(k.rgba, k.rgba + 4, rgba);
     if (mode == Mode::Translucent && samples > 1) {
       const int n = static_cast<int>(coverage * samples + 0.5);

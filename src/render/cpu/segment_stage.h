@@ -15,9 +15,10 @@ namespace og::cpu {
 class SegmentStage {
  public:
   // Which fragments a draw call keeps, as the shader's u_coverage_pass and OG_TRANSLUCENT: all
-  // (2D), the cores of opaque 3D lines (coverage ≥ ½, drawn solid), their rims, or translucent
-  // lines (coverage as a sample mask when there are several samples).
-  enum class Mode { All, Cores, Rims, Translucent };
+  // (2D), the cores of opaque 3D lines (the pixels they cover wholly), their rims (antialiased),
+  // the rims covered by half or more (for their depths), or translucent lines (coverage as a
+  // sample mask when there are several samples).
+  enum class Mode { All, Cores, Rims, RimDepths, Translucent };
 
   // The segment's ends in window pixels and its flat values: the vertex shader's outputs.
   struct Capsule {

@@ -114,13 +114,19 @@ void FrameBatcher::AddSegment(const P3d& a, const P3d& b, const ItemStyle& s, fl
 void FrameBatcher::AddChain(const std::vector<P3d>& points, bool closed, const ItemStyle& s, float half_width) {
   const std::size_t before = batches_.translucent_segments.size();
   if (points.size() == 1) AddSegment(points[0], points[0], s, half_width);  // a dot
+  if (!is_2d_) {
+    AddChain3d(points, s, half_width);
+    if (closed && points.size() > 2) AddSegment(points.back(), points.front(), s, half_width);
+    NoteTranslucent(BatchKind::Segments, s.layered, before);
+    return;
+  }
   // In 2D, points closer than a third of a pixel to the last one drawn add nothing visible: a
   // level-12 Koch curve (16 million points) becomes a few hundred thousand segments.
-  const Real skip = is_2d_ ? kChainTolerancePixels / std::max(std::fabs(world_to_clip_.m[0][0]) * 0.5 * width_, 1e-300) : 0;
+  const Real skip = kChainTolerancePixels / std::max(std::fabs(world_to_clip_.m[0][0]) * 0.5 * width_, 1e-300);
   std::size_t last = 0;
   for (std::size_t i = 1; i < points.size(); ++i) {
     const bool final_point = i + 1 == points.size();
-    if (!final_point && skip > 0 && std::fabs(points[i].x - points[last].x) < skip &&
+    if (!final_point && std::fabs(points[i].x - points[last].x) < skip &&
         std::fabs(points[i].y - points[last].y) < skip)
       continue;
     AddSegment(points[last], points[i], s, half_width);
@@ -128,6 +134,52 @@ void FrameBatcher::AddChain(const std::vector<P3d>& points, bool closed, const I
   }
   if (closed && points.size() > 2) AddSegment(points.back(), points.front(), s, half_width);
   NoteTranslucent(BatchKind::Segments, s.layered, before);
+}
+
+// Each segment blends its rims over its neighbours' where their round caps overlap, and a curve
+// traced with a fine step (dozens of points a pixel, as a curvature line to 1e-8 is) would blend
+// every rim pixel dozens of times, at depths a float cannot tell apart, until the line is solid.
+// So points within a tenth of a pixel of the last one kept are dropped, and then a run of points
+// becomes one segment while every point of it lies within a tenth of a pixel of the segment on
+// screen and near its depth there (the depth after the divide is affine along a projected line,
+// so interpolating it is exact), for at most kChainRun points.
+void FrameBatcher::AddChain3d(const std::vector<P3d>& points, const ItemStyle& s, float half_width) {
+  constexpr Real kDeviation = 0.1, kDepthDeviation = 1e-6;
+  constexpr std::size_t kChainRun = 32;
+  const std::size_t n = points.size();
+  projected_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    Projected p;
+    p.ok = Project(points[i], p.x, p.y, p.z);
+    p.index = i;
+    const Projected* back = projected_.empty() ? nullptr : &projected_.back();
+    if (i + 1 < n && back && p.ok && back->ok && std::fabs(p.x - back->x) < kDeviation && std::fabs(p.y - back->y) < kDeviation)
+      continue;
+    projected_.push_back(p);
+  }
+  // Whether the points strictly between `a` and `b` lie on the segment a b.
+  const auto fits = [&](std::size_t a, std::size_t b) {
+    const Projected &p = projected_[a], &q = projected_[b];
+    if (!p.ok || !q.ok) return false;
+    const Real dx = q.x - p.x, dy = q.y - p.y, length2 = dx * dx + dy * dy;
+    for (std::size_t j = a + 1; j < b; ++j) {
+      const Projected& r = projected_[j];
+      if (!r.ok) return false;
+      const Real t = length2 > 0 ? std::clamp(((r.x - p.x) * dx + (r.y - p.y) * dy) / length2, Real{0}, Real{1}) : 0;
+      const Real ex = p.x + t * dx - r.x, ey = p.y + t * dy - r.y;
+      if (ex * ex + ey * ey > kDeviation * kDeviation || std::fabs(p.z + t * (q.z - p.z) - r.z) > kDepthDeviation) return false;
+    }
+    return true;
+  };
+  const std::size_t m = projected_.size();
+  const auto add = [&](std::size_t a, std::size_t b) { AddSegment(points[projected_[a].index], points[projected_[b].index], s, half_width); };
+  std::size_t last = 0;
+  for (std::size_t i = 2; i < m; ++i)
+    if (i - last > kChainRun || !fits(last, i)) {
+      add(last, i - 1);
+      last = i - 1;
+    }
+  if (m > 1) add(last, m - 1);
 }
 
 void FrameBatcher::Add(const Polyline& line, const ItemStyle& s, const Style& style) {

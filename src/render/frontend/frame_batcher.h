@@ -41,6 +41,9 @@ class FrameBatcher {
   bool Opaque(const PixelImage& image);
 
   void AddChain(const std::vector<P3d>& points, bool closed, const ItemStyle& s, float half_width);
+  // The open chain of points in space as the fewest segments that leave none of its points off
+  // by more than a tenth of a pixel on screen, or off in depth.
+  void AddChain3d(const std::vector<P3d>& points, const ItemStyle& s, float half_width);
   void AddSegment(const P3d& a, const P3d& b, const ItemStyle& s, float half_width);
   // `colors`, when given, replaces the style's red, green and blue at the three corners.
   void AddTriangle(const P3d (&corners)[3], const V3d (&normals)[3], const ItemStyle& s, float shading,
@@ -54,6 +57,12 @@ class FrameBatcher {
   Real PixelRadius(const CircleArc& arc) const;
 
   Mat4 world_to_clip_;
+  struct Projected {
+    Real x, y, z;
+    std::size_t index;  // into the chain's points
+    bool ok;
+  };
+  std::vector<Projected> projected_;  // AddChain3d's, kept to allocate once
   int width_ = 0, height_ = 0;
   bool is_2d_ = true;
   std::size_t item_count_ = 0;

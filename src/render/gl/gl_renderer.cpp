@@ -128,8 +128,14 @@ void GlRenderer::Impl::DrawOpaque(const gl::FrameUniforms& u) {
     return;
   }
   // 3D: along a line that recedes from the eye each segment lies a little deeper than the one
-  // before, so a rim written first would punch holes into its neighbour: cores, then rims.
+  // before, so a rim written first would punch holes into its neighbour: the cores (the pixels a
+  // line covers wholly, solid), then the depths of the rim pixels covered by half or more (a
+  // farther line, or a translucent surface the line lies on, does not show over them), then the
+  // rims, antialiased exactly over whatever lies behind.
   segments.DrawOpaque(u, stats, 1);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  segments.DrawOpaque(u, stats, 3);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
   glDepthMask(GL_FALSE);
   segments.DrawOpaque(u, stats, 2);
   glDepthMask(GL_TRUE);

@@ -18,7 +18,7 @@ class SegmentPipeline {
   SegmentPipeline& operator=(const SegmentPipeline&) = delete;
 
   void Upload(const frontend::FrameBatches& batches);
-  // pass: 0 all of each line; in 3D 1 the cores, then 2 the rims (see the fragment shader).
+  // pass: 0 all of each line; in 3D 1 the cores, then 2 the rims, 3 the rims' depths (see the fragment shader).
   void DrawOpaque(const FrameUniforms& u, GlStats& stats, int pass = 0);
   void DrawTranslucent(const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats);
   // Whether layered translucent lines may write depth (and test with GL_LESS) without seams.

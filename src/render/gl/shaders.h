@@ -80,9 +80,10 @@ flat in vec2 v_b;
 flat in float v_half_width;
 flat in vec4 v_color;
 uniform int u_samples;
-// Opaque lines in 3D are drawn twice: 1 the cores (coverage of at least one half), writing depth,
-// then 2 the rims, blended without writing depth, so that the faint rim of one segment never
-// hides the core of a farther neighbour at a join. 0 (2D): everything in one pass.
+// Opaque lines in 3D are drawn in three passes: 1 the cores (the pixels covered wholly), writing
+// depth; 3 the depths of the rim pixels covered by half or more; 2 the rims, blended without
+// writing depth, so that the faint rim of one segment never hides the core of a farther
+// neighbour at a join. 0 (2D): everything in one pass.
 uniform int u_coverage_pass;
 out vec4 o_color;
 
@@ -94,8 +95,8 @@ void main() {
   float coverage = clamp(max(v_half_width, 0.5) + 0.5 - d, 0.0, 1.0) * min(1.0, 2.0 * v_half_width);
   if (coverage <= 0.0) discard;
 #if !OG_TRANSLUCENT
-  if ((u_coverage_pass == 1 && coverage < 0.5) || (u_coverage_pass == 2 && coverage >= 0.5)) discard;
-  if (u_coverage_pass == 1) coverage = 1.0;  // solid cores: whichever segment wins a pixel, it is covered
+  if ((u_coverage_pass == 1 && coverage < 1.0) || (u_coverage_pass >= 2 && coverage >= 1.0)) discard;
+  if (u_coverage_pass == 3 && coverage < 0.5) discard;
 #endif
 #if OG_TRANSLUCENT && OG_SAMPLE_MASK
   if (u_samples > 1) {
