@@ -5,11 +5,14 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "og/render/image.h"
 #include "og/render/vector_writer.h"
@@ -127,6 +130,57 @@ inline Image Rasterise(const std::filesystem::path& file, VectorFormat format) {
               Quote(png) + " " + in;
   EXPECT_EQ(std::system((command + " > /dev/null 2>&1").c_str()), 0) << command;
   return ReadPng(png.string());
+}
+
+// Where two pictures of one size differ, outside a band along the edges of either picture: an
+// edge pixel is one whose colour differs from one of its eight neighbours' by more than
+// `threshold` in some channel, and the band is the edge pixels and those within `band` − 1
+// pixels of them. Antialiased edges and a shift of an edge by a pixel (two renderers cover edge
+// pixels differently) fall in the band; a face, line or shade that one picture shows and the
+// other does not is counted.
+struct PictureDifference {
+  long differ = 0;   // pixels outside the band that differ by more than the threshold
+  long outside = 0;  // pixels outside the band
+  long total = 0;    // all pixels
+  double Share() const { return total > 0 ? static_cast<double>(differ) / static_cast<double>(total) : 0; }
+};
+
+inline PictureDifference DifferOutsideEdges(const Image& a, const Image& b, int threshold = 32, int band = 1) {
+  PictureDifference d;
+  if (a.width != b.width || a.height != b.height) return d;
+  const int w = a.width, h = a.height;
+  const auto far = [threshold](const std::array<std::uint8_t, 4>& p, const std::array<std::uint8_t, 4>& q) {
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(int{p[k]} - int{q[k]}) > threshold) return true;
+    return false;
+  };
+  std::vector<std::uint8_t> in_band(static_cast<std::size_t>(w) * h, 0);
+  for (const Image* image : {&a, &b})
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const auto p = image->Pixel(x, y);
+        bool edge = false;
+        for (int v = std::max(0, y - 1); v <= std::min(h - 1, y + 1) && !edge; ++v)
+          for (int u = std::max(0, x - 1); u <= std::min(w - 1, x + 1) && !edge; ++u) edge = far(p, image->Pixel(u, v));
+        if (edge) in_band[static_cast<std::size_t>(y) * w + x] = 1;
+      }
+  for (int grow = 1; grow < band; ++grow) {  // widen the band by a pixel
+    std::vector<std::uint8_t> wider = in_band;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (in_band[static_cast<std::size_t>(y) * w + x])
+          for (int v = std::max(0, y - 1); v <= std::min(h - 1, y + 1); ++v)
+            for (int u = std::max(0, x - 1); u <= std::min(w - 1, x + 1); ++u) wider[static_cast<std::size_t>(v) * w + u] = 1;
+    in_band = std::move(wider);
+  }
+  d.total = static_cast<long>(w) * h;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (in_band[static_cast<std::size_t>(y) * w + x]) continue;
+      ++d.outside;
+      d.differ += far(a.Pixel(x, y), b.Pixel(x, y));
+    }
+  return d;
 }
 
 }  // namespace og::vector_tools
