@@ -59,6 +59,41 @@ void CairoSink::Paint(const PathPaint& paint) {
   }
 }
 
+void CairoSink::Shaded(std::span<const ShadedPiece> pieces) {
+  if (!options_.mesh_patterns) {
+    VectorSink::Shaded(pieces);
+    return;
+  }
+  // With seams: the mesh is one fill a run, and runs end every few pieces; beneath the next
+  // run, the seam covers the anti-aliased rim of the last, as between flat fills.
+  PaintUnderlay(*this, pieces, pieces.front().flat.seam);
+  cairo_pattern_t* mesh = cairo_pattern_create_mesh();
+  const auto corner = [&](unsigned index, const Color& c) {
+    cairo_mesh_pattern_set_corner_color_rgba(mesh, index, c.r, c.g, c.b, std::clamp(c.a, 0.0f, 1.0f));
+  };
+  for (const ShadedPiece& piece : pieces)
+    for (std::size_t i = 1; i + 1 < piece.corners.size(); ++i) {
+      cairo_mesh_pattern_begin_patch(mesh);
+      cairo_mesh_pattern_move_to(mesh, piece.corners[0].x, piece.corners[0].y);
+      cairo_mesh_pattern_line_to(mesh, piece.corners[i].x, piece.corners[i].y);
+      cairo_mesh_pattern_line_to(mesh, piece.corners[i + 1].x, piece.corners[i + 1].y);
+      corner(0, piece.colors[0]);
+      corner(1, piece.colors[i]);
+      corner(2, piece.colors[i + 1]);
+      corner(3, piece.colors[0]);  // the fourth side closes back to the first corner
+      cairo_mesh_pattern_end_patch(mesh);
+    }
+  for (const ShadedPiece& piece : pieces) {
+    cairo_move_to(cr_, piece.corners[0].x, piece.corners[0].y);
+    for (std::size_t i = 1; i < piece.corners.size(); ++i) cairo_line_to(cr_, piece.corners[i].x, piece.corners[i].y);
+    cairo_close_path(cr_);
+  }
+  cairo_set_source(cr_, mesh);
+  cairo_set_fill_rule(cr_, CAIRO_FILL_RULE_WINDING);
+  cairo_fill(cr_);
+  cairo_pattern_destroy(mesh);
+}
+
 void CairoSink::Text(const TextRun& text) {
   if (!font_set_) {
     cairo_set_font_face(cr_, FontFace::DejaVuSans());

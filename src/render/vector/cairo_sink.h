@@ -21,6 +21,9 @@ class CairoSink final : public VectorSink {
     bool coarse_stroke_extents = false;
     // Images shrunk by this many pixels on each side (kPdfImageInset for PDF).
     Real image_inset = 0;
+    // Smooth surfaces shaded across with mesh patterns (Gouraud triangles) instead of flat. Cairo
+    // rasterises them (its SVG surface writes them as images), so this is for PNG.
+    bool mesh_patterns = false;
   };
 
   CairoSink(cairo_t* cr, const Options& options) : cr_(cr), options_(options) {}
@@ -37,6 +40,11 @@ class CairoSink final : public VectorSink {
   // An image surface (premultiplied ARGB32, or RGB24 when opaque) as the source, painted through
   // the image's rectangle; nearest filtering when magnified.
   void Image(const ImageRun& image) override;
+  // With mesh_patterns: the pieces' flat underlay (PaintUnderlay, with seams), then one fill of all their
+  // outlines with a mesh pattern of their triangles (a Coons patch each, one corner repeated,
+  // the corners' colours): one fill, so no seams between the pieces. Otherwise flat.
+  void Shaded(std::span<const ShadedPiece> pieces) override;
+  bool UnderlaysShadings() const override { return options_.mesh_patterns; }
   // Nothing to do: the caller finishes the surface and checks the context's status (a failing
   // Cairo operation makes later ones no-ops, so one check at the end catches every error).
   void End() override {}

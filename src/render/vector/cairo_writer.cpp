@@ -25,6 +25,7 @@ bool HasTranslucency(const Frame& frame) {
 CairoSink::Options OptionsFor(VectorFormat format, const Frame& frame) {
   CairoSink::Options options;
   if (format == VectorFormat::CairoPng) options.max_shapes = 8;
+  options.mesh_patterns = format == VectorFormat::CairoPng;
   if (format == VectorFormat::Pdf) options.image_inset = kPdfImageInset;
   // PostScript has no transparency, so Cairo rasterises translucent parts into fallback images.
   options.coarse_stroke_extents =

@@ -9,6 +9,7 @@
 #include "../frontend/shadow_polygons.h"
 #include "../frontend/utf8.h"
 #include "clipped_path.h"
+#include "fragment_merge.h"
 
 namespace og::vector {
 
@@ -310,6 +311,8 @@ bool FramePainter::AddShaded(const DepthList& list, const DepthShape& shape) {
   if (points.size() < 3 || !IsConvex(points)) return false;
   for (const PixelPoint& p : points)
     if (!guard_.Contains(p)) return false;
+  // A sliver amid a run is dropped (it would end the run); otherwise MergeOrDrop takes it.
+  if (LoopArea(points) < kSliverArea) return !shaded_ranges_.empty();
   if (!list.SmoothColors(shape, points, colors_)) return false;
   // Under a level's change it is written flat, as it was (bytes), unless it continues a run of
   // shaded pieces (where it costs less than ending the run; SVG still writes it flat).
@@ -374,6 +377,7 @@ bool FramePainter::OverlapsRun(std::span<const PixelPoint> piece, Real x0, Real 
 
 void FramePainter::PaintShaded() {
   if (shaded_ranges_.empty()) return;
+  FlushMerge();
   batch_.Flush();
   shaded_pieces_.clear();
   for (const ShadedRange& r : shaded_ranges_)
@@ -386,11 +390,24 @@ void FramePainter::PaintShaded() {
   shaded_colors_.clear();
 }
 
+namespace {
+
+// 8-bit colours (what SVG writes; PDF and EPS write three decimals, finer than this), so that
+// pieces whose colours differ by less than a level paint as one.
+Color Quantised(const Color& c) {
+  const auto level = [](float v) { return std::round(std::clamp(v, 0.0f, 1.0f) * 255) / 255; };
+  return {level(c.r), level(c.g), level(c.b), c.a};
+}
+
+}  // namespace
+
 void FramePainter::PaintShapes(const DepthList& list) {
   for (const DepthShape& shape : list.Shapes()) {
     if (AddShaded(list, shape)) continue;
     PaintShaded();
     const PathPaint& paint = list.PaintOf(shape);
+    if (paint.op != PathPaint::Stroke && MergeOrDrop(list, shape)) continue;
+    FlushMerge();
     batch_.Begin(paint);
     for (const PointRange& range : list.LoopsOf(shape)) {
       const std::span<const PixelPoint> points = list.PointsOf(range);
@@ -404,6 +421,55 @@ void FramePainter::PaintShapes(const DepthList& list) {
     }
   }
   PaintShaded();
+  FlushMerge();
+}
+
+bool FramePainter::MergeOrDrop(const DepthList& list, const DepthShape& shape) {
+  PathPaint paint = list.PaintOf(shape);
+  Real area = 0;
+  bool inside = true;
+  for (const PointRange& range : list.LoopsOf(shape)) {
+    const std::span<const PixelPoint> points = list.PointsOf(range);
+    area += LoopArea(points);
+    for (const PixelPoint& p : points) inside = inside && guard_.Contains(p);
+  }
+  const bool sliver = area < kSliverArea;
+  if (!inside || paint.op != PathPaint::FillNonZero || !(paint.color.a >= 1)) return sliver;
+  paint.color = Quantised(paint.color);
+  // A sliver joins the pieces painted just before it, whatever their colour, or else those just
+  // after it (it is painted with them: nothing comes between); the others join pieces of their
+  // paint. The merge is painted in its first whole piece's paint.
+  if (!sliver) {
+    if (!merge_.Empty() && merge_whole_ && !(paint == merge_paint_)) FlushMerge();
+    if (!merge_whole_) merge_paint_ = paint;
+    merge_whole_ = true;
+  } else if (merge_.Empty()) {
+    merge_paint_ = paint;
+  }
+  merge_area_ += area;
+  for (const PointRange& range : list.LoopsOf(shape)) merge_.Add(list.PointsOf(range));
+  return true;
+}
+
+void FramePainter::FlushMerge() {
+  if (merge_.Empty()) return;
+  // Slivers with no whole piece to join: painted together where they add up to more than one.
+  const bool drop = !merge_whole_ && merge_area_ < kSliverArea;
+  merge_whole_ = false;
+  merge_area_ = 0;
+  if (drop) {
+    merge_.Clear();
+    return;
+  }
+  merge_.Outline(merged_points_, merged_loops_);
+  merge_.Clear();
+  batch_.Begin(merge_paint_);
+  for (const PointRange& range : merged_loops_) {
+    const std::span<const PixelPoint> points = std::span(merged_points_).subspan(range.first, range.count);
+    sink_.MoveTo(points[0].x, points[0].y);
+    for (std::size_t i = 1; i < points.size(); ++i) sink_.LineTo(points[i].x, points[i].y);
+    sink_.ClosePath();
+  }
 }
 
 }  // namespace og::vector

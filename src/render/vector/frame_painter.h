@@ -6,6 +6,7 @@
 
 #include "batched_path.h"
 #include "depth_list.h"
+#include "fragment_merge.h"
 #include "guard_rect.h"
 #include "og/draw/frame.h"
 #include "pixel_mapper.h"
@@ -39,6 +40,12 @@ class FramePainter {
   void PaintImagePart(const PixelImage& image, int u0, int u1, int v0, int v1, Real a, Real b, Real c, Real d,
                       Real e, Real f);
   void PaintShapes(const DepthList& list);
+  // Opaque fills inside the guard rectangle gather into merge_ while their 8-bit paint stays the
+  // same, and are painted as the outline of their union (FragmentMerge). Pieces under
+  // kSliverArea join the gathered ones whatever their paint (or the next), so that none is
+  // painted on its own; translucent or clipped ones are dropped. True when the shape is taken.
+  bool MergeOrDrop(const DepthList& list, const DepthShape& shape);
+  void FlushMerge();
   // Whether the shape is a convex piece of a smooth surface whose colour changes across it by more
   // than one 8-bit level; then its corners and colours are appended to the run of shaded pieces
   // (which is painted first when the piece overlaps one of it: see PaintUnderlay).
@@ -55,6 +62,12 @@ class FramePainter {
   PixelMapper mapper_;
   GuardRect guard_;
   BatchedPath batch_;
+  FragmentMerge merge_;
+  PathPaint merge_paint_;
+  bool merge_whole_ = false;  // merge_ holds a piece that is not a sliver
+  Real merge_area_ = 0;
+  std::vector<PixelPoint> merged_points_;
+  std::vector<PointRange> merged_loops_;
   std::vector<PixelPoint> loop_;  // reused for every polygon loop, to allocate once
   std::vector<std::uint8_t> crop_;  // the visible part of an image
   // The run of consecutive shaded pieces being gathered: their corners, colours and flat paints.

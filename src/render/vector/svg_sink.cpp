@@ -174,46 +174,139 @@ SvgGradient::SvgGradient(const ShadedPiece& piece) {
   flat = std::max({std::abs(to.r - from.r), std::abs(to.g - from.g), std::abs(to.b - from.b)}) <= kLevel;
 }
 
-void SvgSink::Shaded(std::span<const ShadedPiece> pieces) {
-  OutputBuffer gradient;
-  for (const ShadedPiece& piece : pieces) {
-    const SvgGradient fit(piece);
-    if (fit.flat) {
-      PaintFlat(*this, piece);
-      continue;
+namespace {
+
+// The largest difference (0 to 1) between the corners' colours and what the fit paints there:
+// the gradient's colour along its direction, or for a flat fit the corners' mean.
+float FitError(const SvgGradient& fit, const ShadedPiece& piece) {
+  Color mean(0, 0, 0);
+  const auto n = static_cast<float>(piece.colors.size());
+  for (const Color& c : piece.colors) mean = {mean.r + c.r / n, mean.g + c.g / n, mean.b + c.b / n};
+  const Real dx = fit.x2 - fit.x1, dy = fit.y2 - fit.y1, length2 = dx * dx + dy * dy;
+  float error = 0;
+  for (std::size_t i = 0; i < piece.corners.size(); ++i) {
+    Color at = mean;
+    if (!fit.flat && length2 > 0) {
+      const auto t = static_cast<float>(std::clamp(((piece.corners[i].x - fit.x1) * dx + (piece.corners[i].y - fit.y1) * dy) / length2, 0.0, 1.0));
+      at = {fit.from.r + (fit.to.r - fit.from.r) * t, fit.from.g + (fit.to.g - fit.from.g) * t, fit.from.b + (fit.to.b - fit.from.b) * t};
     }
-    gradient = OutputBuffer();
-    // A thin piece's gradient is short across it and its corners far along: one more decimal
-    // keeps the direction, and so the colour at those corners, within a hundredth of a pixel.
-    gradient << "gradientUnits=\"userSpaceOnUse\" x1=\"";
-    gradient.Fixed(fit.x1, kDecimals + 1) << "\" y1=\"";
-    gradient.Fixed(fit.y1, kDecimals + 1) << "\" x2=\"";
-    gradient.Fixed(fit.x2, kDecimals + 1) << "\" y2=\"";
-    gradient.Fixed(fit.y2, kDecimals + 1) << "\"><stop stop-color=\"";
-    Hex(gradient, fit.from);
-    gradient << "\"/><stop offset=\"1\" stop-color=\"";
-    Hex(gradient, fit.to);
-    gradient << "\"/>";
-    const auto [it, added] = gradients_.try_emplace(std::string(gradient.View()), static_cast<int>(gradients_.size()));
-    if (added) {
-      out_ << "<linearGradient id=\"g";
-      out_.Integer(it->second) << "\" " << gradient.View() << "</linearGradient>\n";
-    }
-    for (std::size_t i = 0; i < piece.corners.size(); ++i) Point(i == 0 ? 'M' : 'L', piece.corners[i].x, piece.corners[i].y);
-    out_ << "Z\" fill=\"url(#g";
-    out_.Integer(it->second) << ")\"";
-    if (piece.flat.color.a < 1) {
-      out_ << " fill-opacity=\"";
-      out_.Fixed(std::max(0.0f, piece.flat.color.a), 3) << '"';
-    }
-    if (piece.flat.seam > 0) {
-      out_ << " stroke=\"url(#g";
-      out_.Integer(it->second) << ")\" stroke-width=\"";
-      out_.Fixed(piece.flat.seam, 3) << '"';
-    }
-    out_ << "/>\n";
-    path_open_ = false;
+    const Color& c = piece.colors[i];
+    error = std::max({error, std::abs(c.r - at.r), std::abs(c.g - at.g), std::abs(c.b - at.b)});
   }
+  return error;
+}
+
+}  // namespace
+
+std::size_t SvgSink::Group(std::span<const ShadedPiece> pieces) {
+  const ShadedPiece& first = pieces.front();
+  if (!(first.flat.color.a >= 1)) return 1;
+  group_corners_.assign(first.corners.begin(), first.corners.end());
+  group_colors_.assign(first.colors.begin(), first.colors.end());
+  std::size_t count = 1;
+  for (; count < pieces.size() && count < kMaxGroup; ++count) {
+    const ShadedPiece& next = pieces[count];
+    if (!(next.flat.color.a >= 1) || next.flat.seam != first.flat.seam) break;
+    const std::size_t corners = group_corners_.size();
+    group_corners_.insert(group_corners_.end(), next.corners.begin(), next.corners.end());
+    group_colors_.insert(group_colors_.end(), next.colors.begin(), next.colors.end());
+    const ShadedPiece together{group_corners_, group_colors_, first.flat};
+    if (FitError(SvgGradient(together), together) > kGroupTolerance) {
+      group_corners_.resize(corners);
+      group_colors_.resize(corners);
+      break;
+    }
+  }
+  return count;
+}
+
+void SvgSink::Shaded(std::span<const ShadedPiece> pieces) {
+  for (std::size_t i = 0; i < pieces.size();) {
+    const std::size_t count = Group(pieces.subspan(i));
+    if (count == 1) {
+      ShadedAlone(pieces[i]);
+    } else {
+      merge_.Clear();
+      for (std::size_t k = i; k < i + count; ++k) merge_.Add(pieces[k].corners);
+      merge_.Outline(outline_points_, outline_loops_);
+      const ShadedPiece together{group_corners_, group_colors_, pieces[i].flat};
+      const SvgGradient fit(together);
+      if (fit.flat) {
+        Color mean(0, 0, 0);
+        const auto n = static_cast<float>(group_colors_.size());
+        for (const Color& c : group_colors_) mean = {mean.r + c.r / n, mean.g + c.g / n, mean.b + c.b / n};
+        PathPaint paint = pieces[i].flat;
+        paint.color = mean;
+        OutlinePath();
+        Paint(paint);
+      } else {
+        const int id = GradientId(fit);
+        OutlinePath();
+        GradientPaint(id, pieces[i].flat);
+      }
+    }
+    i += count;
+  }
+}
+
+void SvgSink::OutlinePath() {
+  for (const PointRange& loop : outline_loops_) {
+    for (std::uint32_t k = 0; k < loop.count; ++k) {
+      const PixelPoint& p = outline_points_[loop.first + k];
+      Point(k == 0 ? 'M' : 'L', p.x, p.y);
+    }
+    out_ << 'Z';
+  }
+}
+
+int SvgSink::GradientId(const SvgGradient& fit) {
+  gradient_ = OutputBuffer();
+  // A thin piece's gradient is short across it and its corners far along: one more decimal
+  // keeps the direction, and so the colour at those corners, within a hundredth of a pixel.
+  gradient_ << "gradientUnits=\"userSpaceOnUse\" x1=\"";
+  gradient_.Fixed(fit.x1, kDecimals + 1) << "\" y1=\"";
+  gradient_.Fixed(fit.y1, kDecimals + 1) << "\" x2=\"";
+  gradient_.Fixed(fit.x2, kDecimals + 1) << "\" y2=\"";
+  gradient_.Fixed(fit.y2, kDecimals + 1) << "\"><stop stop-color=\"";
+  Hex(gradient_, fit.from);
+  gradient_ << "\"/><stop offset=\"1\" stop-color=\"";
+  Hex(gradient_, fit.to);
+  gradient_ << "\"/>";
+  const auto [it, added] = gradients_.try_emplace(std::string(gradient_.View()), static_cast<int>(gradients_.size()));
+  if (added) {
+    out_ << "<linearGradient id=\"g";
+    out_.Integer(it->second) << "\" " << gradient_.View() << "</linearGradient>\n";
+  }
+  return it->second;
+}
+
+void SvgSink::GradientPaint(int id, const PathPaint& flat) {
+  if (!path_open_) return;
+  out_ << "\" fill=\"url(#g";
+  out_.Integer(id) << ")\"";
+  if (flat.color.a < 1) {
+    out_ << " fill-opacity=\"";
+    out_.Fixed(std::max(0.0f, flat.color.a), 3) << '"';
+  }
+  if (flat.seam > 0) {
+    out_ << " stroke=\"url(#g";
+    out_.Integer(id) << ")\" stroke-width=\"";
+    out_.Fixed(flat.seam, 3) << '"';
+  }
+  out_ << "/>\n";
+  path_open_ = false;
+}
+
+void SvgSink::ShadedAlone(const ShadedPiece& piece) {
+  const SvgGradient fit(piece);
+  if (fit.flat) {
+    PaintFlat(*this, piece);
+    return;
+  }
+  const int id = GradientId(fit);
+  for (std::size_t i = 0; i < piece.corners.size(); ++i) Point(i == 0 ? 'M' : 'L', piece.corners[i].x, piece.corners[i].y);
+  out_ << 'Z';
+  GradientPaint(id, piece.flat);
 }
 
 void SvgSink::Escaped(std::string_view utf8) {

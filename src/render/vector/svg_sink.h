@@ -2,8 +2,10 @@
 #pragma once
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "../frontend/file_writer.h"
+#include "fragment_merge.h"
 #include "output_buffer.h"
 #include "vector_sink.h"
 
@@ -42,7 +44,8 @@ class SvgSink final : public VectorSink {
   // SVG has no Gouraud shading: each piece is filled (and its seam stroked) with a linear
   // gradient along the direction its colour changes most (see SvgGradient), exact where the
   // colour changes along one line of RGB (a light on a colour without highlight); equal gradients
-  // are written once.
+  // are written once. Consecutive opaque pieces that one gradient (or one colour) fits within
+  // kGroupTolerance at every corner are one path, the outline of their union (FragmentMerge).
   void Shaded(std::span<const ShadedPiece> pieces) override;
   void End() override;
 
@@ -51,11 +54,31 @@ class SvgSink final : public VectorSink {
   void ArcTo(Real r, Real x, Real y);         // a clockwise arc of at most a quarter turn
   void Colour(const char* attribute, const Color& c);  // ` fill="#rrggbb"` (+ opacity)
   void Escaped(std::string_view utf8);
+  // How many of the first pieces form a group (at least one); their corners and colours are
+  // left in group_corners_ and group_colors_.
+  std::size_t Group(std::span<const ShadedPiece> pieces);
+  void ShadedAlone(const ShadedPiece& piece);
+  void OutlinePath();  // the subpaths of outline_loops_
+  // Writes the gradient unless an equal one was, and returns its id.
+  int GradientId(const SvgGradient& fit);
+  // Ends the open path filled (and its seam stroked) with the gradient.
+  void GradientPaint(int id, const PathPaint& flat);
+
+  // Within a level and a half of 8 bits: less than the steps of a flat shade a triangle, and
+  // below what Gouraud shading itself is off from the lit surface between the corners.
+  static constexpr float kGroupTolerance = 1.5f / 255;
+  // Pieces a group: the fit takes time in the group's corners.
+  static constexpr std::size_t kMaxGroup = 48;
 
   frontend::FileWriter file_;
   OutputBuffer out_;
   bool path_open_ = false;  // `<path d="` is written and awaits its paint
   std::unordered_map<std::string, int> gradients_;  // the text of each gradient written → its id
+  OutputBuffer gradient_;  // the text of one gradient
+  std::vector<PixelPoint> group_corners_, outline_points_;
+  std::vector<Color> group_colors_;
+  std::vector<PointRange> outline_loops_;
+  FragmentMerge merge_;
 };
 
 }  // namespace og::vector

@@ -117,27 +117,9 @@ inline void PaintFlat(VectorSink& sink, const ShadedPiece& piece) {
 // where its centre is): the opaque pieces' outlines filled flat, anti-aliased, so that the pixels
 // along an edge over what lies behind blend as in the other fills. Consecutive pieces whose
 // colours differ by at most two 8-bit levels share one fill in the first one's colour (only a
-// fraction of a pixel along the edges shows it). Translucent pieces get none (they would be
-// blended twice).
-inline void PaintUnderlay(VectorSink& sink, std::span<const ShadedPiece> pieces) {
-  constexpr float kTolerance = 2.0f / 255;
-  bool open = false;
-  PathPaint paint{PathPaint::FillNonZero, {}, 0, 0};
-  for (const ShadedPiece& piece : pieces) {
-    if (piece.flat.color.a < 1) continue;
-    const Color& c = piece.flat.color;
-    if (open && std::max({std::abs(c.r - paint.color.r), std::abs(c.g - paint.color.g), std::abs(c.b - paint.color.b)}) > kTolerance) {
-      sink.Paint(paint);
-      open = false;
-    }
-    if (!open) paint.color = c;
-    open = true;
-    sink.MoveTo(piece.corners[0].x, piece.corners[0].y);
-    for (std::size_t i = 1; i < piece.corners.size(); ++i) sink.LineTo(piece.corners[i].x, piece.corners[i].y);
-    sink.ClosePath();
-  }
-  if (open) sink.Paint(paint);
-}
+// fraction of a pixel along the edges shows it), the outline of their union (FragmentMerge).
+// Translucent pieces get none (they would be blended twice). `seam`: the fills' PathPaint::seam.
+void PaintUnderlay(VectorSink& sink, std::span<const ShadedPiece> pieces, Real seam = 0);
 
 inline void VectorSink::Shaded(std::span<const ShadedPiece> pieces) {
   for (const ShadedPiece& piece : pieces) PaintFlat(*this, piece);

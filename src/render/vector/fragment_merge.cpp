@@ -1,0 +1,154 @@
+#include "fragment_merge.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace og::vector {
+
+namespace {
+
+std::uint64_t Key(std::uint32_t a, std::uint32_t b) { return static_cast<std::uint64_t>(a) << 32 | b; }
+
+std::uint64_t CellKey(std::int64_t i, std::int64_t j) {
+  return static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32 | static_cast<std::uint32_t>(j);
+}
+
+// Whether the outline goes straight on at b (from a to c), within kWeld of the line.
+bool Straight(const PixelPoint& a, const PixelPoint& b, const PixelPoint& c) {
+  const Real ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
+  const Real cross = ux * vy - uy * vx, dot = ux * vx + uy * vy;
+  return dot > 0 && std::abs(cross) <= FragmentMerge::kWeld * std::hypot(c.x - a.x, c.y - a.y);
+}
+
+}  // namespace
+
+Real LoopArea(std::span<const PixelPoint> loop) {
+  Real twice = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const PixelPoint &a = loop[i], &b = loop[(i + 1) % loop.size()];
+    twice += a.x * b.y - b.x * a.y;
+  }
+  return std::abs(twice) / 2;
+}
+
+std::uint32_t FragmentMerge::Vertex(const PixelPoint& p) {
+  const std::int64_t i = static_cast<std::int64_t>(std::floor(p.x / kWeld)), j = static_cast<std::int64_t>(std::floor(p.y / kWeld));
+  for (std::int64_t di = -1; di <= 1; ++di)
+    for (std::int64_t dj = -1; dj <= 1; ++dj) {
+      const auto cell = cells_.find(CellKey(i + di, j + dj));
+      if (cell == cells_.end()) continue;
+      const PixelPoint& q = vertices_[cell->second];
+      if ((di == 0 && dj == 0) || (std::abs(q.x - p.x) <= kWeld && std::abs(q.y - p.y) <= kWeld)) return cell->second;
+    }
+  const auto index = static_cast<std::uint32_t>(vertices_.size());
+  vertices_.push_back(p);
+  cells_.emplace(CellKey(i, j), index);
+  return index;
+}
+
+void FragmentMerge::Add(std::span<const PixelPoint> loop) {
+  ++pieces_;
+  loop_.clear();
+  for (const PixelPoint& p : loop) {
+    const std::uint32_t v = Vertex(p);
+    if (loop_.empty() || loop_.back() != v) loop_.push_back(v);
+  }
+  while (loop_.size() > 1 && loop_.back() == loop_.front()) loop_.pop_back();
+  if (loop_.size() < 2) return;
+  for (std::size_t k = 0; k < loop_.size(); ++k) {
+    const std::uint32_t a = loop_[k], b = loop_[(k + 1) % loop_.size()];
+    const auto back = edges_.find(Key(b, a));
+    if (back != edges_.end()) {
+      if (--back->second == 0) edges_.erase(back);
+      continue;
+    }
+    ++edges_[Key(a, b)];
+  }
+}
+
+void FragmentMerge::Outline(std::vector<PixelPoint>& points, std::vector<PointRange>& loops) {
+  points.clear();
+  loops.clear();
+  // The edges left, sorted by their start (and end, so that the result does not depend on the
+  // hash table's order), then walked: every vertex has as many edges in as out, so a walk from a
+  // vertex along unused edges can only get stuck where it started.
+  std::vector<std::uint64_t> edges;
+  edges.reserve(edges_.size());
+  for (const auto& [key, count] : edges_)
+    for (int k = 0; k < count; ++k) edges.push_back(key);
+  std::sort(edges.begin(), edges.end());
+  std::vector<bool> used(edges.size(), false);
+  const auto first_from = [&](std::uint32_t v) {
+    return static_cast<std::size_t>(std::lower_bound(edges.begin(), edges.end(), Key(v, 0)) - edges.begin());
+  };
+  std::vector<std::uint32_t> walk;
+  for (std::size_t start = 0; start < edges.size(); ++start) {
+    if (used[start]) continue;
+    walk.clear();
+    std::size_t e = start;
+    const auto origin = static_cast<std::uint32_t>(edges[start] >> 32);
+    while (true) {
+      used[e] = true;
+      walk.push_back(static_cast<std::uint32_t>(edges[e] >> 32));
+      const auto to = static_cast<std::uint32_t>(edges[e]);
+      // Closed (if the origin has more edges out, they are walked as loops of their own).
+      if (to == origin) break;
+      std::size_t next = first_from(to);
+      while (next < edges.size() && used[next] && (edges[next] >> 32) == to) ++next;
+      if (next == edges.size() || (edges[next] >> 32) != to) break;  // cannot happen: balanced
+      e = next;
+    }
+    // Straight corners and spurs (a → b → a) removed, going round once more for the seam.
+    const auto first = static_cast<std::uint32_t>(points.size());
+    std::vector<std::uint32_t> kept;
+    kept.reserve(walk.size());
+    for (const std::uint32_t v : walk) {
+      kept.push_back(v);
+      while (kept.size() >= 3) {
+        const std::size_t n = kept.size();
+        if (kept[n - 3] == kept[n - 1]) {
+          kept.resize(n - 2);
+          continue;
+        }
+        if (Straight(vertices_[kept[n - 3]], vertices_[kept[n - 2]], vertices_[kept[n - 1]])) {
+          kept.erase(kept.end() - 2);
+          continue;
+        }
+        break;
+      }
+    }
+    // The corners where the loop closes.
+    bool changed = true;
+    while (changed && kept.size() >= 3) {
+      changed = false;
+      const std::size_t n = kept.size();
+      if (kept[n - 2] == kept[0]) {
+        kept.pop_back();
+        kept.pop_back();
+        changed = true;
+      } else if (kept[n - 1] == kept[1]) {
+        kept.erase(kept.begin());
+        kept.erase(kept.begin());
+        changed = true;
+      } else if (Straight(vertices_[kept[n - 2]], vertices_[kept[n - 1]], vertices_[kept[0]])) {
+        kept.pop_back();
+        changed = true;
+      } else if (Straight(vertices_[kept[n - 1]], vertices_[kept[0]], vertices_[kept[1]])) {
+        kept.erase(kept.begin());
+        changed = true;
+      }
+    }
+    if (kept.size() < 3) continue;
+    for (const std::uint32_t v : kept) points.push_back(vertices_[v]);
+    loops.push_back({first, static_cast<std::uint32_t>(kept.size())});
+  }
+}
+
+void FragmentMerge::Clear() {
+  vertices_.clear();
+  cells_.clear();
+  edges_.clear();
+  pieces_ = 0;
+}
+
+}  // namespace og::vector
