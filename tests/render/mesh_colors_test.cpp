@@ -50,16 +50,13 @@ TEST(MeshColors, SvgShadesEachTriangleFromItsRedToItsBlueCorners) {
   text << in.rdbuf();
   std::remove(path.c_str());
   const std::string svg = text.str();
-  // The mesh is smooth: each triangle is shaded across, by a gradient from its red corners' colour
-  // to its blue corner's (or the other way), both lit head-on at full strength.
-  const auto count = [&](const std::string& part) {
-    std::size_t n = 0;
-    for (std::size_t at = svg.find(part); at != std::string::npos; at = svg.find(part, at + 1)) ++n;
-    return n;
-  };
-  EXPECT_EQ(count("<linearGradient"), 2u) << svg;
-  EXPECT_EQ(count("stop-color=\"#ff0000\""), 2u) << "each gradient ends in pure red";
-  EXPECT_EQ(count("stop-color=\"#0000ff\""), 2u) << "and in pure blue";
+  // The mesh is smooth and its colour changes linearly across the whole square, red on the left,
+  // blue on the right, lit head-on at full strength: one gradient covers both triangles exactly,
+  // so they are one path, the square's outline, filled with it.
+  EXPECT_EQ(count("<linearGradient"), 1u) << svg;
+  EXPECT_EQ(count("stop-color=\"#ff0000\""), 1u) << "the gradient ends in pure red";
+  EXPECT_EQ(count("stop-color=\"#0000ff\""), 1u) << "and in pure blue";
+  EXPECT_NE(svg.find("<path d=\"M150 50L150 150L50 150L50 50Z\" fill=\"url(#g0)\""), std::string::npos) << svg;
 }
 
 }  // namespace

@@ -10,6 +10,8 @@ namespace og::vector {
 namespace {
 
 constexpr int kDecimals = 2;  // 1/100 pixel
+// The enclosing group's stroke width, so that the fills' seams (this wide) need not repeat it.
+constexpr Real kGroupStrokeWidth = 0.5;
 constexpr int kPngLevel = 6;  // zlib's default: the data URIs are most of such a file
 
 void Hex(OutputBuffer& out, const Color& c) {
@@ -40,7 +42,8 @@ void SvgSink::Begin(int width, int height, const Color& background) {
     out_ << "/>\n";
   }
   // xml:space keeps the spaces of labels (which count for their alignment).
-  out_ << "<g stroke-linecap=\"round\" stroke-linejoin=\"round\" font-family=\"DejaVu Sans\" xml:space=\"preserve\">\n";
+  out_ << "<g stroke-linecap=\"round\" stroke-linejoin=\"round\" font-family=\"DejaVu Sans\" xml:space=\"preserve\" stroke-width=\"";
+  out_.Fixed(kGroupStrokeWidth, 3) << "\">\n";
 }
 
 void SvgSink::Point(char command, Real x, Real y) {
@@ -102,6 +105,12 @@ void SvgSink::Colour(const char* attribute, const Color& c) {
   }
 }
 
+void SvgSink::SeamWidth(Real width) {
+  if (width == kGroupStrokeWidth) return;
+  out_ << " stroke-width=\"";
+  out_.Fixed(width, 3) << '"';
+}
+
 void SvgSink::Paint(const PathPaint& paint) {
   if (!path_open_) return;  // every point was clipped away
   path_open_ = false;
@@ -117,8 +126,7 @@ void SvgSink::Paint(const PathPaint& paint) {
   if (paint.op == PathPaint::FillEvenOdd) out_ << " fill-rule=\"evenodd\"";
   if (paint.seam > 0) {
     Colour("stroke", paint.color);
-    out_ << " stroke-width=\"";
-    out_.Fixed(paint.seam, 3) << '"';
+    SeamWidth(paint.seam);
   }
   out_ << "/>\n";
 }
@@ -290,8 +298,8 @@ void SvgSink::GradientPaint(int id, const PathPaint& flat) {
   }
   if (flat.seam > 0) {
     out_ << " stroke=\"url(#g";
-    out_.Integer(id) << ")\" stroke-width=\"";
-    out_.Fixed(flat.seam, 3) << '"';
+    out_.Integer(id) << ")\"";
+    SeamWidth(flat.seam);
   }
   out_ << "/>\n";
   path_open_ = false;

@@ -23,8 +23,8 @@ struct SvgGradient {
 };
 
 // One <path> a painted batch (d with M, L, A and Z; a circle is four quarter arcs), stroke and fill
-// as presentation attributes; round caps and joins, the font and whitespace handling are set
-// once on the enclosing group. Text stays text (searchable, and rendered by the viewer's own
+// as presentation attributes; round caps and joins, the seams' stroke width, the font and
+// whitespace handling are set once on the enclosing group. Text stays text (searchable, and rendered by the viewer's own
 // DejaVu Sans).
 class SvgSink final : public VectorSink {
  public:
@@ -53,6 +53,7 @@ class SvgSink final : public VectorSink {
   void Point(char command, Real x, Real y);  // "M12.5 3"
   void ArcTo(Real r, Real x, Real y);         // a clockwise arc of at most a quarter turn
   void Colour(const char* attribute, const Color& c);  // ` fill="#rrggbb"` (+ opacity)
+  void SeamWidth(Real width);  // ` stroke-width="…"` unless it is the group's
   void Escaped(std::string_view utf8);
   // How many of the first pieces form a group (at least one); their corners and colours are
   // left in group_corners_ and group_colors_.
