@@ -42,7 +42,7 @@ TEST(MeshColors, CpuRendererInterpolatesTheCornerColours) {
   EXPECT_GT(middle[0], 40);
 }
 
-TEST(MeshColors, SvgShadesEachTriangleFromItsRedToItsBlueCorners) {
+TEST(MeshColors, SvgShadesTheSquareFromItsRedToItsBlueSide) {
   const std::string path = std::string(OG_BINARY_DIR) + "/mesh_colors_test.svg";
   WriteVector(TwoColouredSquare(), 200, 200, VectorFormat::Svg, path);
   std::ifstream in(path);
@@ -50,6 +50,11 @@ TEST(MeshColors, SvgShadesEachTriangleFromItsRedToItsBlueCorners) {
   text << in.rdbuf();
   std::remove(path.c_str());
   const std::string svg = text.str();
+  const auto count = [&](const std::string& part) {
+    std::size_t n = 0;
+    for (std::size_t at = svg.find(part); at != std::string::npos; at = svg.find(part, at + 1)) ++n;
+    return n;
+  };
   // The mesh is smooth and its colour changes linearly across the whole square, red on the left,
   // blue on the right, lit head-on at full strength: one gradient covers both triangles exactly,
   // so they are one path, the square's outline, filled with it.

@@ -463,6 +463,7 @@ void FramePainter::FlushMerge() {
   }
   merge_.Outline(merged_points_, merged_loops_);
   merge_.Clear();
+  if (merged_loops_.empty()) return;  // pieces of no area
   batch_.Begin(merge_paint_);
   for (const PointRange& range : merged_loops_) {
     const std::span<const PixelPoint> points = std::span(merged_points_).subspan(range.first, range.count);

@@ -271,11 +271,12 @@ int SvgSink::GradientId(const SvgGradient& fit) {
   gradient_ = OutputBuffer();
   // A thin piece's gradient is short across it and its corners far along: one more decimal
   // keeps the direction, and so the colour at those corners, within a hundredth of a pixel.
+  constexpr int decimals = kDecimals + 1;
   gradient_ << "gradientUnits=\"userSpaceOnUse\" x1=\"";
-  gradient_.Fixed(fit.x1, kDecimals + 1) << "\" y1=\"";
-  gradient_.Fixed(fit.y1, kDecimals + 1) << "\" x2=\"";
-  gradient_.Fixed(fit.x2, kDecimals + 1) << "\" y2=\"";
-  gradient_.Fixed(fit.y2, kDecimals + 1) << "\"><stop stop-color=\"";
+  gradient_.Fixed(fit.x1, decimals) << "\" y1=\"";
+  gradient_.Fixed(fit.y1, decimals) << "\" x2=\"";
+  gradient_.Fixed(fit.x2, decimals) << "\" y2=\"";
+  gradient_.Fixed(fit.y2, decimals) << "\"><stop stop-color=\"";
   Hex(gradient_, fit.from);
   gradient_ << "\"/><stop offset=\"1\" stop-color=\"";
   Hex(gradient_, fit.to);
