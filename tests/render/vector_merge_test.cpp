@@ -286,5 +286,42 @@ TEST(VectorMerge, CairoPngShadesSmoothMeshesAcross) {
   }
 }
 
+// A unit sphere of 10 × 20 quads seen from +z, smooth (normals at the vertices) unless `flat`.
+Mesh Sphere(bool flat) {
+  Mesh mesh;
+  constexpr int kRings = 10, kSegments = 20;
+  for (int i = 0; i <= kRings; ++i)
+    for (int j = 0; j <= kSegments; ++j) {
+      const Real theta = PI * i / kRings, phi = 2 * PI * j / kSegments;
+      const V3d n(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+      mesh.vertices.push_back(P3d(n));
+      if (!flat) mesh.normals.push_back(n);
+    }
+  const auto at = [](int i, int j) { return static_cast<std::uint32_t>(i * (kSegments + 1) + j); };
+  for (int i = 0; i < kRings; ++i)
+    for (int j = 0; j < kSegments; ++j) {
+      if (i > 0) mesh.indices.insert(mesh.indices.end(), {at(i, j), at(i, j + 1), at(i + 1, j)});
+      if (i + 1 < kRings) mesh.indices.insert(mesh.indices.end(), {at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
+    }
+  mesh.style.color = Color(0.9f, 0.5f, 0.2f);
+  return mesh;
+}
+
+// The Cairo PNG of a smooth sphere is close to the PDF's Gouraud shading (rasterised by poppler),
+// and closer than the same sphere painted flat.
+TEST(VectorMerge, CairoPngOfASmoothSphereMatchesThePdfsShading) {
+  if (!HasTool("pdftoppm")) GTEST_SKIP() << "pdftoppm missing";
+  Frame smooth = PlaneFrame(), flat = PlaneFrame();
+  smooth.light = flat.light = V3d(0.3, 0.5, 0.8).Normalized();
+  smooth.Add(Sphere(false));
+  flat.Add(Sphere(true));
+  const Image pdf = Rasterise(Write(smooth, VectorFormat::Pdf, "sphere.pdf"), VectorFormat::Pdf);
+  const Image cairo = Rasterise(Write(smooth, VectorFormat::CairoPng, "sphere.png"), VectorFormat::CairoPng);
+  const Image cairo_flat = Rasterise(Write(flat, VectorFormat::CairoPng, "sphere_flat.png"), VectorFormat::CairoPng);
+  const ImageDifference shaded = CompareImages(cairo, pdf, 8), faceted = CompareImages(cairo_flat, pdf, 8);
+  EXPECT_LT(shaded.mean, 0.5 * faceted.mean) << shaded.mean << " against " << faceted.mean;
+  EXPECT_LT(shaded.fraction_over, 0.01) << "pixels differing by more than 8 levels";
+}
+
 }  // namespace
 }  // namespace og

@@ -29,6 +29,8 @@ class CairoSink final : public VectorSink {
   CairoSink(cairo_t* cr, const Options& options) : cr_(cr), options_(options) {}
 
   int MaxBatchShapes() const override { return options_.max_shapes; }
+  // A mesh pattern's run is one fill: the longer, the fewer the seams between runs.
+  int MaxShadedPieces() const override { return options_.mesh_patterns ? 1000 : options_.max_shapes; }
   void Begin(int width, int height, const Color& background) override;
   void MoveTo(Real x, Real y) override { cairo_move_to(cr_, x, y); }
   void LineTo(Real x, Real y) override { cairo_line_to(cr_, x, y); }

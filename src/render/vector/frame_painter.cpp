@@ -344,7 +344,7 @@ bool FramePainter::AddShaded(const DepthList& list, const DepthShape& shape) {
   shaded_ranges_.push_back({shaded_points_.size(), points.size(), flat, x0, y0, x1, y1});
   shaded_points_.insert(shaded_points_.end(), points.begin(), points.end());
   shaded_colors_.insert(shaded_colors_.end(), colors_.begin(), colors_.end());
-  if (static_cast<int>(shaded_ranges_.size()) >= sink_.MaxBatchShapes()) PaintShaded();
+  if (static_cast<int>(shaded_ranges_.size()) >= sink_.MaxShadedPieces()) PaintShaded();
   return true;
 }
 

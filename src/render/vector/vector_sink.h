@@ -76,6 +76,8 @@ class VectorSink {
 
   // Shapes that the painter may merge into one path (see BatchedPath).
   virtual int MaxBatchShapes() const { return 1000; }
+  // Pieces one Shaded call may hold.
+  virtual int MaxShadedPieces() const { return MaxBatchShapes(); }
 
   // Starts the picture; the background is none or invisible for a transparent picture.
   virtual void Begin(int width, int height, const Color& background) = 0;
