@@ -63,7 +63,6 @@ struct KnownFailure {
 // fixed (the test says so); never add one for a scene that passes.
 const std::vector<KnownFailure> kKnownFailures = {
     {"base_functions", Check::Svg, "the red knot lines of neighbouring base functions lie on each other: the PNG blends each line's antialiased edges over the other's, the SVG strokes all red lines as one path, so their edges are blended once and come out lighter"},
-    {"homography_texture", Check::Svg, "the PNG shows the grid lines through the mapped picture with white seams between its pieces; the SVG hides them under the picture"},
     {"regulus", Check::Svg, "the thin generators and tangents lying on the translucent hyperboloid: lines thinner than a pixel have no pixel they cover wholly or by half, so nothing of them writes depth and the PNG blends the surface over them, dimmed by its opacity, where the SVG paints them after it (writing their rims' depths instead leaves the surface's tint out around them, 123 px)"},
 };
 

@@ -268,6 +268,28 @@ TYPED_TEST(RendererTest, TranslucentColoursBlendInFrameOrder) {
   EXPECT_EQ(int{At(z, PixelOf(zigzag, {0, 0, 0}))[0]}, int{At(z, PixelOf(zigzag, {-3, 0, 0}))[0]});
 }
 
+// An opaque line drawn over a translucent area (a picture with see-through parts, say) blends its
+// antialiased edges over the area, not over what lies beneath it: opaque items are drawn first,
+// and the area then failed the depth test under the line, whose edges showed as light seams.
+TYPED_TEST(RendererTest, OpaqueLineOverATranslucentAreaBlendsOverTheArea) {
+  Frame frame = WhiteFrame2d();
+  Color half_red = PureRed;
+  half_red.a = 0.5f;
+  frame.Add(FilledPolygon{{{{-6, -6, 0}, {6, -6, 0}, {6, 6, 0}, {-6, 6, 0}}}, Colored(half_red)});
+  frame.Add(Line({{0, -4, 0}, {0, 4, 0}}, Black, 3));  // at x = 160.0, one pixel wide: two half columns
+  const Image image = this->target_.Render(frame);
+  Dump(image, "line_over_translucent");
+  const int y = static_cast<int>(PixelOf(frame, {0, 1, 0}).y);
+  const auto area = image.Pixel(150, y);
+  EXPECT_NEAR(area[0], 255, 4);
+  EXPECT_NEAR(area[1], 128, 12);
+  for (const int x : {159, 160}) {
+    const auto p = image.Pixel(x, y);
+    EXPECT_NEAR(p[0], 128, 16) << "column " << x;  // half black over the half red
+    EXPECT_NEAR(p[1], 64, 16) << "column " << x;
+  }
+}
+
 TYPED_TEST(RendererTest, GreekTextDrawsInkAtItsAnchor) {
   Frame frame = WhiteFrame2d();
   Text text;

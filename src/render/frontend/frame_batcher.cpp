@@ -47,6 +47,7 @@ const FrameBatches& FrameBatcher::Build(const Frame& frame, int width, int heigh
   width_ = width;
   height_ = height;
   is_2d_ = frame.view.Is2d();
+  translucent_below_ = false;
   item_count_ = frame.items.size();
   atlas_ = &atlas;
   atlas.BeginFrame();
@@ -57,7 +58,13 @@ const FrameBatches& FrameBatcher::Build(const Frame& frame, int width, int heigh
     std::visit(
         [&](const auto& item) {
           ItemStyle s;
-          if (MakeStyle(item.style, i, s)) Add(item, s, item.style);
+          if (!MakeStyle(item.style, i, s)) return;
+          // Opaque items are drawn before translucent ones, and the blended rims of an opaque
+          // line on top of a translucent picture would blend with what lies beneath the picture
+          // (which then fails the depth test there): in 2D everything after the first
+          // translucent item (text aside) is drawn with the translucent ones, in frame order.
+          if (is_2d_ && translucent_below_) s.translucent = true;
+          Add(item, s, item.style);
         },
         frame.items[i]);
   }
@@ -88,6 +95,7 @@ void FrameBatcher::NoteTranslucent(BatchKind kind, bool layered, std::size_t bef
                             : kind == BatchKind::Images    ? batches_.translucent_images.size()
                                                            : batches_.glyphs.size();
   if (after == before) return;
+  translucent_below_ = translucent_below_ || kind != BatchKind::Glyphs;
   auto& runs = batches_.translucent_runs;
   if (!runs.empty() && runs.back().kind == kind && runs.back().layered == layered &&
       runs.back().first + runs.back().count == before) {

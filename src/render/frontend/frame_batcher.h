@@ -65,6 +65,7 @@ class FrameBatcher {
   std::vector<Projected> projected_;  // AddChain3d's, kept to allocate once
   int width_ = 0, height_ = 0;
   bool is_2d_ = true;
+  bool translucent_below_ = false;  // a translucent item other than text was added
   std::size_t item_count_ = 0;
   GlyphAtlas* atlas_ = nullptr;
   FrameBatches batches_;
