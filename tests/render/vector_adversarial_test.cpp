@@ -3,6 +3,7 @@
 // and three.js issues #22150 and #6887 — drawn as SVG (read back by librsvg) and PDF (by poppler):
 // each differs from the CPU renderer's picture of the same frame in at most 0.2 % of the pixels
 // outside a one-pixel band along the edges of either picture (vector_tools::DifferOutsideEdges).
+// And where two items lie on each other, the vector files blend both, as the PNG does.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -203,6 +204,29 @@ TEST_P(VectorAdversarial, DiffersFromThePngInAtMostATenthOfAPercentOutsideEdges)
 
 INSTANTIATE_TEST_SUITE_P(Formats, VectorAdversarial, ::testing::Values(VectorFormat::Svg, VectorFormat::Pdf),
                          [](const auto& info) { return std::string(vector_tools::Extension(info.param)); });
+
+// Two items lying on each other each blend their antialiased edges, in the vector files as in
+// the raster renderers: two black lines one pixel wide on a pixel boundary make both rows three
+// quarters black (1 − ½ · ½), not half black as one path holding both lines paints them. (In SVG,
+// read back by librsvg: poppler snaps a thin line to whole pixels.)
+TEST(VectorLinesOnEachOther, BlendTheirEdgesTwiceAsInThePng) {
+  const VectorFormat format = VectorFormat::Svg;
+  if (!vector_tools::HasTool(vector_tools::Rasteriser(format))) GTEST_SKIP() << vector_tools::Rasteriser(format) << " is missing";
+  Frame frame;
+  frame.view.kind = View::TwoD;  // window [-12, 12] × [-10, 10]: y = 0 is the boundary of rows 119 and 120
+  frame.background = PureWhite;
+  frame.Add(Line({-8, 0, 0}, {8, 0, 0}, Black, 3));
+  frame.Add(Line({-8, 0, 0}, {8, 0, 0}, Black, 3));
+  static CpuRenderer cpu;
+  const Image png = cpu.Render(frame, kWidth, kHeight);
+  const std::filesystem::path file = vector_tools::Folder() / (std::string("lines_on_each_other.") + vector_tools::Extension(format));
+  WriteVector(frame, kWidth, kHeight, format, file.string());
+  const Image drawn = vector_tools::Rasterise(file, format);
+  for (const int y : {119, 120}) {
+    EXPECT_NEAR(int{png.Pixel(160, y)[0]}, 64, 16) << "row " << y;
+    EXPECT_NEAR(int{drawn.Pixel(160, y)[0]}, int{png.Pixel(160, y)[0]}, 16) << "row " << y;
+  }
+}
 
 // The measure itself: a face missing from one picture is counted, antialiased edges are not.
 TEST(DifferOutsideEdges, CountsAMissingAreaButNotTheEdgesAround) {

@@ -140,10 +140,20 @@ void FramePainter::Paint3d() {
     if (const Text* text = std::get_if<Text>(&item)) PaintText(*text);
 }
 
+// The pixels a 2D item's points may paint: their box mapped, widened by `margin` pixels.
+BatchedPath::Box FramePainter::BoxOf(const std::vector<P3d>& points, Real margin) const {
+  Real x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (const P3d& p : points)
+    if (std::isfinite(p.x) && std::isfinite(p.y)) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  if (!(x0 <= x1)) return {};
+  const PixelPoint a = mapper_.ToPixel(P3d(x0, y0, 0)), b = mapper_.ToPixel(P3d(x1, y1, 0));
+  return {std::min(a.x, b.x) - margin, std::min(a.y, b.y) - margin, std::max(a.x, b.x) + margin, std::max(a.y, b.y) + margin};
+}
+
 void FramePainter::PaintPolyline(const Polyline& line) {
   const Real width = mapper_.FromReference(line.style.weight);
   if (!Visible(line.style.color) || !(width > 0) || line.points.empty()) return;
-  batch_.Begin({PathPaint::Stroke, line.style.color, width, 0});
+  batch_.Begin({PathPaint::Stroke, line.style.color, width, 0}, BoxOf(line.points, 0.5 * width + 1));
   ClippedPath path(sink_, guard_);
   PixelPoint last = mapper_.ToPixel(line.points.front());
   path.MoveTo(last);
@@ -186,7 +196,9 @@ void FramePainter::PaintArc(const CircleArc& arc) {
   const bool full = arc.IsFullCircle();
   const Real a1 = -arc.start, a2 = -(arc.start + arc.sweep);
   const Real low = full ? 0 : std::min(a1, a2), high = full ? 2 * PI : std::max(a1, a2);
-  batch_.Begin({arc.filled ? PathPaint::FillNonZero : PathPaint::Stroke, arc.style.color, arc.filled ? 0 : width, 0});
+  const Real reach = r + (arc.filled ? 0 : 0.5 * width) + 1;
+  batch_.Begin({arc.filled ? PathPaint::FillNonZero : PathPaint::Stroke, arc.style.color, arc.filled ? 0 : width, 0},
+               {c.x - reach, c.y - reach, c.x + reach, c.y + reach});
   if (full) {
     sink_.Circle(c.x, c.y, r);
     return;

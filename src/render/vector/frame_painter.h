@@ -29,6 +29,7 @@ class FramePainter {
   void Paint2d();
   void Paint3d();
   void PaintPolyline(const Polyline& line);
+  BatchedPath::Box BoxOf(const std::vector<P3d>& points, Real margin) const;
   void PaintPolygon(const FilledPolygon& polygon);
   void PaintArc(const CircleArc& arc);
   void PaintArcAsPolyline(const CircleArc& arc);
