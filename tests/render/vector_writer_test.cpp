@@ -296,19 +296,35 @@ TEST(VectorWriter, SvgHasTheColoursAndRoundLines) {
   EXPECT_NE(svg.find("stroke-width=\"1.778\""), std::string::npos);
 }
 
-TEST(VectorWriter, SvgTrianglePolylinesShareOnePath) {
+// The triangle's sides are three items that meet at the corners, where each blends its round
+// cap over the other's (as in the PNG): three paths, which together span the triangle.
+TEST(VectorWriter, SvgTriangleSidesMeetingAtCornersAreSeparatePaths) {
   const std::string svg = Slurp(Write(TestFrame(), VectorFormat::Svg, "triangle.svg"));
   int green = 0;
+  Box all{1e9, 1e9, -1e9, -1e9};
   for (const SvgPath& path : Paths(svg))
     if (path.stroke == Green.Hex()) {
       ++green;
-      const Box box = PathBox(path.d);  // spans A(-4,-3), B(4,-2), C(1,4)
-      EXPECT_NEAR(box.x0, Pixel({-4, 0}).x, 1e-2);
-      EXPECT_NEAR(box.x1, Pixel({4, 0}).x, 1e-2);
-      EXPECT_NEAR(box.y0, Pixel({0, 4}).y, 1e-2);
-      EXPECT_NEAR(box.y1, Pixel({0, -3}).y, 1e-2);
+      const Box box = PathBox(path.d);
+      all = {std::min(all.x0, box.x0), std::min(all.y0, box.y0), std::max(all.x1, box.x1), std::max(all.y1, box.y1)};
     }
-  EXPECT_EQ(green, 1);
+  EXPECT_EQ(green, 3);
+  // A(-4,-3), B(4,-2), C(1,4)
+  EXPECT_NEAR(all.x0, Pixel({-4, 0}).x, 1e-2);
+  EXPECT_NEAR(all.x1, Pixel({4, 0}).x, 1e-2);
+  EXPECT_NEAR(all.y0, Pixel({0, 4}).y, 1e-2);
+  EXPECT_NEAR(all.y1, Pixel({0, -3}).y, 1e-2);
+}
+
+// Items apart on screen share one path.
+TEST(VectorWriter, SvgItemsApartShareOnePath) {
+  Frame frame = TestFrame();
+  frame.items.clear();
+  for (int k = 0; k < 5; ++k) frame.Add(Segment({-10 + 4.0 * k, -5, 0}, {-9 + 4.0 * k, 5, 0}, Blue));
+  const std::string svg = Slurp(Write(frame, VectorFormat::Svg, "apart.svg"));
+  int blue = 0;
+  for (const SvgPath& path : Paths(svg)) blue += path.stroke == Blue.Hex();
+  EXPECT_EQ(blue, 1);
 }
 
 TEST(VectorWriter, SvgLabelIsTextInDejaVuSans) {
