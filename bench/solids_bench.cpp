@@ -5,8 +5,10 @@
 // same run. Counters give where the time of the last step went.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "../src/solids/mesh_kernel.h"
@@ -26,6 +28,7 @@ void Report(benchmark::State& state, const Solid& result) {
   state.counters["check_s"] = t.check;
   state.counters["exact_s"] = t.exact;
   state.counters["from_kernel_s"] = t.from_kernel;
+  state.counters["step_s"] = t.step;
   state.counters["kept_exact"] = t.kept_exact;
   state.counters["rounded_points"] = static_cast<double>(t.rounded_points);
 }
@@ -70,7 +73,7 @@ void BM_SolidsSphereMinusMovedCopy(benchmark::State& state) {
   Report(state, d);
   state.counters["operand_triangles"] = a.NumberOfTriangles();
 }
-BENCHMARK(BM_SolidsSphereMinusMovedCopy)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond)->MinTime(2);
+BENCHMARK(BM_SolidsSphereMinusMovedCopy)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond)->MinTime(2)->UseRealTime();
 
 void BM_SolidsCgalPlainSphereMinusMovedCopy(benchmark::State& state) {
   const TriangleMesh a = GeodesicSphere(static_cast<int>(state.range(0)));
@@ -113,14 +116,27 @@ void BM_SolidsMengerSponge(benchmark::State& state) {
   holes_x.Rotate(Yaxis, 90);
   holes_y.Rotate(Xaxis, 90);
   Solid sponge;
+  // Each of the three differences apart (elapsed seconds, the mean of the iterations), and what
+  // the second one's attempt on doubles cost before it went to exact constructions.
+  const Solid* bars[3] = {&holes, &holes_x, &holes_y};
+  double step[3] = {0, 0, 0}, attempt = 0;
   for (auto _ : state) {
-    sponge = cube - holes - holes_x - holes_y;
+    sponge = cube;
+    for (int i = 0; i < 3; ++i) {
+      const auto start = std::chrono::steady_clock::now();
+      sponge = sponge - *bars[i];
+      step[i] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (i == 1) attempt += solids_detail::LastBooleanTimes().fast;
+    }
     benchmark::DoNotOptimize(sponge.NumberOfTriangles());
   }
   Report(state, sponge);
+  const auto n = static_cast<double>(state.iterations());
+  for (int i = 0; i < 3; ++i) state.counters["step" + std::to_string(i + 1) + "_s"] = step[i] / n;
+  state.counters["step2_fast_s"] = attempt / n;
   state.counters["genus"] = sponge.Genus();
 }
-BENCHMARK(BM_SolidsMengerSponge)->Arg(3)->Unit(benchmark::kMillisecond)->MinTime(2);
+BENCHMARK(BM_SolidsMengerSponge)->Arg(3)->Unit(benchmark::kMillisecond)->MinTime(2)->UseRealTime();
 
 void BM_SolidsCgalPlainMengerSponge(benchmark::State& state) {
   std::vector<std::array<Real, 3>> centres;
@@ -178,7 +194,7 @@ void BM_SolidsMovingBooleanFrame(benchmark::State& state) {
   state.counters["sphere_triangles"] = ball.NumberOfTriangles();
   state.counters["box_triangles"] = block.NumberOfTriangles();
 }
-BENCHMARK(BM_SolidsMovingBooleanFrame)->Unit(benchmark::kMillisecond)->MinTime(2);
+BENCHMARK(BM_SolidsMovingBooleanFrame)->Unit(benchmark::kMillisecond)->MinTime(2)->UseRealTime();
 
 }  // namespace
 }  // namespace og

@@ -16,6 +16,7 @@
 #include <CGAL/Side_of_triangle_mesh.h>
 
 #include <ctime>
+#include <future>
 #include <map>
 
 #include "cgal_types.h"
@@ -34,11 +35,28 @@ constexpr const char* kNode = "v:og_node";
 
 BooleanTimes last_times;
 
-// The thread's processor time: what the step costs, whatever else the machine runs.
+// The thread's processor time: what a stage costs, whatever else the machine runs.
 double Seconds() {
   timespec t;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Operands at least this large (both together, in triangles) are made into CGAL's meshes on two
+// threads at once, and the result's triangles are copied out beside its check: a thread costs
+// tens of microseconds, the copies of a 2 × 131k operation tens of milliseconds.
+constexpr std::size_t kTwoThreads = 40000;
+
+// f() on another thread when `parallel`, else when get() is called; the processor time it took
+// into *seconds.
+template <class F>
+std::future<std::invoke_result_t<F>> Start(bool parallel, double* seconds, F f) {
+  return std::async(parallel ? std::launch::async : std::launch::deferred, [f = std::move(f), seconds] {
+    const double t = Seconds();
+    auto result = f();
+    *seconds = Seconds() - t;
+    return result;
+  });
 }
 
 struct CoplanarFaces {};  // ends the attempt on doubles
@@ -194,15 +212,20 @@ std::vector<bool> RoundedNodes(const FastMesh& mesh, const std::vector<NodeSourc
   return at;
 }
 
-std::shared_ptr<SolidData> FromFast(FastMesh&& mesh) {
-  // The next step numbers its intersection points afresh.
-  if (auto node = mesh.property_map<FastMesh::Vertex_index, std::uint32_t>(kNode); node.second) mesh.remove_property_map(node.first);
+// The triangles and parts of a garbage-free result on doubles.
+std::shared_ptr<SolidData> Arrays(const FastMesh& mesh) {
   auto data = std::make_shared<SolidData>();
   FromMesh(mesh, data->mesh, &data->part);
+  return data;
+}
+
+// The result on doubles kept as the kernel form of `data` (which has its triangles).
+void FromFast(FastMesh&& mesh, SolidData& data) {
+  // The next step numbers its intersection points afresh.
+  if (auto node = mesh.property_map<FastMesh::Vertex_index, std::uint32_t>(kNode); node.second) mesh.remove_property_map(node.first);
   auto kernel = std::make_shared<KernelMesh>();
   kernel->fast = std::move(mesh);
-  data->kernel = std::move(kernel);
-  return data;
+  data.kernel = std::move(kernel);
 }
 
 // The rounded coordinates of an exact result, and the exact ones kept only where rounding makes
@@ -402,8 +425,13 @@ std::shared_ptr<const SolidData> Boolean(const std::shared_ptr<const SolidData>&
     // On doubles, unless rounded intersection points make triangles cross or meet coplanar
     // faces: then with exact constructions. Points that come out exact in doubles (axis-aligned
     // faces on a common grid) need no check at all.
-    KernelMesh ka = KernelCopy(*a, false), kb = KernelCopy(*b, false, &b_parts);
+    const bool parallel = a->mesh.triangles.size() + b->mesh.triangles.size() >= kTwoThreads;
+    double other = 0;  // the processor time of what ran on the other thread
+    auto copy_b = Start(parallel, &other, [&] { return KernelCopy(*b, false, &b_parts); });
+    KernelMesh ka = KernelCopy(*a, false);
     last_times.to_kernel = Seconds() - t;
+    KernelMesh kb = copy_b.get();
+    last_times.to_kernel = parallel ? std::max(last_times.to_kernel, other) : last_times.to_kernel + other;
     t = Seconds();
     FastMesh& fa = *ka.fast;
     std::vector<NodeSource<FastMesh::Point>> sources;
@@ -418,6 +446,8 @@ std::shared_ptr<const SolidData> Boolean(const std::shared_ptr<const SolidData>&
     if (!coplanar) {
       t = Seconds();
       fa.collect_garbage();
+      // The result's triangles are copied out while the check reads the same mesh.
+      auto arrays = Start(parallel, &other, [&] { return Arrays(fa); });
       bool any_rounded = false;
       const std::vector<bool> rounded = RoundedNodes(fa, sources, any_rounded);
       const bool crossing = any_rounded && [&] {
@@ -425,10 +455,13 @@ std::shared_ptr<const SolidData> Boolean(const std::shared_ptr<const SolidData>&
         return FindCrossing(fa, &faces, nullptr);
       }();
       last_times.check = Seconds() - t;
+      t = Seconds();
+      std::shared_ptr<SolidData> result = arrays.get();
       if (!crossing) {
-        t = Seconds();
-        auto result = FromFast(std::move(fa));
-        last_times.from_kernel = Seconds() - t;
+        FromFast(std::move(fa), *result);
+        const double here = Seconds() - t;  // with the copy of the triangles when it ran here
+        last_times.from_kernel = parallel ? other + here : here;
+        last_times.step = last_times.to_kernel + last_times.fast + (parallel ? std::max(last_times.check, other) + here : last_times.check + here);
         return result;
       }
     }

@@ -55,13 +55,16 @@ std::string Diagnose(const SolidData& solid);
 // The triangles of the polygons with holes (even-odd) in a plane of the given normal.
 TriangleMesh TriangulatePolygons(const std::vector<std::vector<P3d>>& loops, const V3d& normal);
 
-// How long the last Boolean took in each stage, for the benchmarks' account of where the time goes.
+// How long the last Boolean took in each stage (processor seconds), for the benchmarks' account of
+// where the time goes. Large operands are copied into CGAL's meshes on two threads at once (the
+// longer copy counts), and the result's triangles are copied out beside its check.
 struct BooleanTimes {
   double to_kernel = 0;  // making CGAL's meshes from the operands
   double fast = 0;       // corefinement with rounded constructions
   double check = 0;      // the validity check of the result
   double exact = 0;      // the step again with exact constructions (0 when not needed)
-  double from_kernel = 0;  // the result's triangles
+  double from_kernel = 0;  // the result's triangles (beside the check on large operands)
+  double step = 0;         // a step kept on doubles: the stages along the longer thread
   std::size_t rounded_points = 0;  // vertices of the result on doubles whose intersection point was rounded
   bool used_exact = false;
   bool kept_exact = false;
