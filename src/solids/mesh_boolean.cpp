@@ -461,7 +461,8 @@ std::shared_ptr<const SolidData> Boolean(const std::shared_ptr<const SolidData>&
         FromFast(std::move(fa), *result);
         const double here = Seconds() - t;  // with the copy of the triangles when it ran here
         last_times.from_kernel = parallel ? other + here : here;
-        last_times.step = last_times.to_kernel + last_times.fast + (parallel ? std::max(last_times.check, other) + here : last_times.check + here);
+        const double checked = parallel ? std::max(last_times.check, other) : last_times.check;
+        last_times.step = last_times.to_kernel + last_times.fast + checked + here;
         return result;
       }
     }

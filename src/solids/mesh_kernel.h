@@ -61,7 +61,7 @@ TriangleMesh TriangulatePolygons(const std::vector<std::vector<P3d>>& loops, con
 struct BooleanTimes {
   double to_kernel = 0;  // making CGAL's meshes from the operands
   double fast = 0;       // corefinement with rounded constructions
-  double check = 0;      // the validity check of the result
+  double check = 0;      // the validity check of the result (of a large one, the half scanned here)
   double exact = 0;      // the step again with exact constructions (0 when not needed)
   double from_kernel = 0;  // the result's triangles (beside the check on large operands)
   double step = 0;         // a step kept on doubles: the stages along the longer thread

@@ -11,7 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <list>
+#include <mutex>
 #include <queue>
 #include <sstream>
 #include <unordered_map>
@@ -28,6 +30,10 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 namespace {
 
 constexpr const char* kPart = "f:og_part";
+
+// Meshes with at least this many faces are scanned on two threads by the crossing test of a
+// Boolean's result (a thread costs tens of microseconds, the scan of 100k faces milliseconds).
+constexpr std::size_t kTwoThreadFaces = 100000;
 
 std::string Format(const P3d& p) {
   std::ostringstream s;
@@ -101,8 +107,9 @@ struct StopSearch {};
 // few look-ups, where sorting all boxes (CGAL's box intersection) costs most of the check. Calls
 // test(s, g) for s among `some`, g any face whose box meets the box of s. False when the boxes
 // of `some` are too uneven for a grid (some would cover very many cells): the caller sorts then.
+// With `two_threads` the faces of the mesh are scanned in two halves at once (test must allow it).
 template <class Mesh, class Box, class Test>
-bool GridPairs(const Mesh& mesh, const std::vector<Box>& some, Test test) {
+bool GridPairs(const Mesh& mesh, const std::vector<Box>& some, Test test, bool two_threads) {
   if (some.empty()) return true;
   CGAL::Bbox_3 all_some;
   double extent = 0;
@@ -134,43 +141,61 @@ bool GridPairs(const Mesh& mesh, const std::vector<Box>& some, Test test) {
   }
   std::int64_t last[3];
   for (int d = 0; d < 3; ++d) last[d] = index(all_some.max(d), d);
-  std::vector<std::uint32_t> met;
-  for (const auto g : mesh.faces()) {
-    CGAL::Bbox_3 box;
-    for (const auto v : vertices_around_face(mesh.halfedge(g), mesh)) box += mesh.point(v).bbox();
-    if (!CGAL::do_overlap(box, all_some)) continue;
-    met.clear();
-    std::int64_t lo[3], hi[3], range = 1;
-    for (int d = 0; d < 3; ++d) {
-      lo[d] = std::max<std::int64_t>(0, index(box.min(d), d));
-      hi[d] = std::min(last[d], index(box.max(d), d));
-      range *= hi[d] - lo[d] + 1;
+  // The faces numbered from `begin` to `end`.
+  auto scan = [&](std::size_t begin, std::size_t end) {
+    std::vector<std::uint32_t> met;
+    for (std::size_t n = begin; n < end; ++n) {
+      const typename Mesh::Face_index g(static_cast<typename Mesh::size_type>(n));
+      if (mesh.is_removed(g)) continue;
+      CGAL::Bbox_3 box;
+      for (const auto v : vertices_around_face(mesh.halfedge(g), mesh)) box += mesh.point(v).bbox();
+      if (!CGAL::do_overlap(box, all_some)) continue;
+      met.clear();
+      std::int64_t lo[3], hi[3], range = 1;
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = std::max<std::int64_t>(0, index(box.min(d), d));
+        hi[d] = std::min(last[d], index(box.max(d), d));
+        range *= hi[d] - lo[d] + 1;
+      }
+      if (range > static_cast<std::int64_t>(some.size())) {
+        // A face far larger than the cells: fewer tests against every box of `some`.
+        for (std::size_t s = 0; s < some.size(); ++s)
+          if (CGAL::do_overlap(box, some[s].bbox())) test(some[s], Box(box, g));
+        continue;
+      }
+      for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+        for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+          for (std::int64_t k = lo[2]; k <= hi[2]; ++k) {
+            const auto it = cells.find(key(i, j, k));
+            if (it == cells.end()) continue;
+            for (const std::uint32_t s : it->second)
+              if (CGAL::do_overlap(box, some[s].bbox())) met.push_back(s);
+          }
+      std::sort(met.begin(), met.end());
+      met.erase(std::unique(met.begin(), met.end()), met.end());
+      for (const std::uint32_t s : met) test(some[s], Box(box, g));
     }
-    if (range > static_cast<std::int64_t>(some.size())) {
-      // A face far larger than the cells: fewer tests against every box of `some`.
-      for (std::size_t s = 0; s < some.size(); ++s)
-        if (CGAL::do_overlap(box, some[s].bbox())) test(some[s], Box(box, g));
-      continue;
-    }
-    for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
-      for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
-        for (std::int64_t k = lo[2]; k <= hi[2]; ++k) {
-          const auto it = cells.find(key(i, j, k));
-          if (it == cells.end()) continue;
-          for (const std::uint32_t s : it->second)
-            if (CGAL::do_overlap(box, some[s].bbox())) met.push_back(s);
-        }
-    std::sort(met.begin(), met.end());
-    met.erase(std::unique(met.begin(), met.end()), met.end());
-    for (const std::uint32_t s : met) test(some[s], Box(box, g));
+  };
+  const std::size_t n = mesh.num_faces();
+  if (!two_threads) {
+    scan(0, n);
+    return true;
   }
+  auto second = std::async(std::launch::async, scan, n / 2, n);
+  try {
+    scan(0, n / 2);
+  } catch (...) {
+    second.wait();
+    throw;
+  }
+  second.get();
   return true;
 }
 
 // Calls found(f, g) for every pair of crossing faces, f among `faces` (all when null); stops when
-// it returns true.
+// it returns true. With `two_threads`, found may be called from two threads at once.
 template <class Mesh, class Found>
-void ForEachCrossing(const Mesh& mesh, const std::vector<typename Mesh::Face_index>* faces, Found found) {
+void ForEachCrossing(const Mesh& mesh, const std::vector<typename Mesh::Face_index>* faces, Found found, bool two_threads = false) {
   using K = typename CGAL::Kernel_traits<typename Mesh::Point>::Kernel;
   using Face = typename Mesh::Face_index;
   using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, Face>;
@@ -193,7 +218,7 @@ void ForEachCrossing(const Mesh& mesh, const std::vector<typename Mesh::Face_ind
     if (faces) {
       some.reserve(faces->size());
       for (const Face f : *faces) some.push_back(box_of(f));
-      if (GridPairs(mesh, some, test)) return;
+      if (GridPairs(mesh, some, test, two_threads)) return;
     }
     std::vector<Box> all;
     all.reserve(mesh.number_of_faces());
@@ -245,11 +270,19 @@ template void FromMesh<ExactMesh>(const ExactMesh&, TriangleMesh&, std::vector<s
 template <class Mesh>
 bool FindCrossing(const Mesh& mesh, const std::vector<typename Mesh::Face_index>* faces, std::string* which) {
   bool crossing = false;
-  ForEachCrossing(mesh, faces, [&](typename Mesh::Face_index f, typename Mesh::Face_index g) {
-    crossing = true;
-    if (which) *which = "triangles " + std::to_string(f.idx() + 1) + " and " + std::to_string(g.idx() + 1) + " cross";
-    return true;
-  });
+  std::mutex first;
+  // The faces near a Boolean's new points against a large result: the scan of the result's faces
+  // (most of the check) in two halves at once.
+  const bool two_threads = std::is_same_v<Mesh, FastMesh> && faces && mesh.number_of_faces() >= kTwoThreadFaces;
+  ForEachCrossing(
+      mesh, faces,
+      [&](typename Mesh::Face_index f, typename Mesh::Face_index g) {
+        const std::lock_guard<std::mutex> lock(first);
+        if (!crossing && which) *which = "triangles " + std::to_string(f.idx() + 1) + " and " + std::to_string(g.idx() + 1) + " cross";
+        crossing = true;
+        return true;
+      },
+      two_threads);
   return crossing;
 }
 template bool FindCrossing<FastMesh>(const FastMesh&, const std::vector<FastMesh::Face_index>*, std::string*);
