@@ -5,8 +5,8 @@
 // same run. Counters give where the time of the last step went.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <map>
 #include <string>
 #include <vector>
@@ -19,6 +19,13 @@
 
 namespace og {
 namespace {
+
+// The thread's processor time (the stage counters' clock).
+double ThreadSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 void Report(benchmark::State& state, const Solid& result) {
   const auto& t = solids_detail::LastBooleanTimes();
@@ -116,16 +123,17 @@ void BM_SolidsMengerSponge(benchmark::State& state) {
   holes_x.Rotate(Yaxis, 90);
   holes_y.Rotate(Xaxis, 90);
   Solid sponge;
-  // Each of the three differences apart (elapsed seconds, the mean of the iterations), and what
-  // the second one's attempt on doubles cost before it went to exact constructions.
+  // Each of the three differences apart (processor seconds, as the stage counters, the mean of the
+  // iterations), and what the second one's attempt on doubles cost before it went to exact
+  // constructions.
   const Solid* bars[3] = {&holes, &holes_x, &holes_y};
   double step[3] = {0, 0, 0}, attempt = 0;
   for (auto _ : state) {
     sponge = cube;
     for (int i = 0; i < 3; ++i) {
-      const auto start = std::chrono::steady_clock::now();
+      const double start = ThreadSeconds();
       sponge = sponge - *bars[i];
-      step[i] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      step[i] += ThreadSeconds() - start;
       if (i == 1) attempt += solids_detail::LastBooleanTimes().fast;
     }
     benchmark::DoNotOptimize(sponge.NumberOfTriangles());
