@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 
+#include "../../src/solids/mesh_kernel.h"
 #include "og/core/error.h"
 #include "og/draw/frame.h"
 #include "og/geo3d/surf_of_revol.h"
@@ -72,6 +73,26 @@ TEST(SolidBoolean, IdenticalOperands) {
   EXPECT_TRUE((s - t).IsEmpty());
   EXPECT_NEAR((s + t).Volume(), s.Volume(), 1e-12);
   ExpectValid(s + t);
+}
+
+// Operands large enough to be copied into CGAL's meshes on two threads at once, with a result
+// large enough that its check scans the faces in two halves: the facts hold as on one thread.
+TEST(SolidBoolean, LargeOperandsOnTwoThreads) {
+  Sphere sphere;
+  sphere.Def(Gray, Origin, 1);
+  Solid a;
+  a.Def(Gray, sphere, MeshTolerance::Length(6e-5));
+  Solid b = a;
+  b.Translate(0.5, 0.5, 0.5);
+  ASSERT_GE(a.NumberOfTriangles() + b.NumberOfTriangles(), 40000u);
+  const Solid d = a - b;
+  EXPECT_GT(solids_detail::LastBooleanTimes().rounded_points, 0u);  // checked, not exact already
+  EXPECT_FALSE(solids_detail::LastBooleanTimes().used_exact);
+  ASSERT_GE(d.NumberOfTriangles(), 100000u);
+  const Solid i = a * b;
+  EXPECT_NEAR(d.Volume() + i.Volume(), a.Volume(), 1e-9);
+  ExpectValid(d);
+  ExpectValid(i);
 }
 
 TEST(SolidBoolean, TouchingAlongAnEdgeOrAtAVertex) {
