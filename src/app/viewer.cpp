@@ -306,13 +306,15 @@ void Viewer::Impl::FollowCanvasSize() {
   if (scene_->SetImageSize(w, h)) redraw_ = true;
 }
 
-// The canvas is drawn again only for a new frame or a new size; ImGui shows it every loop.
+// The canvas is drawn again only for a new frame or a new size, or multisampled once the
+// animation stops on a draft; ImGui shows it every loop.
 void Viewer::Impl::ShowCanvas() {
   const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
   int w, h;
   if (!CanvasPixels(w, h)) return;
-  if (scene_->Revision() != shown_revision_ || w != canvas_.Width() || h != canvas_.Height()) {
-    canvas_.Render(scene_->LastFrame(), w, h);
+  const bool changed = scene_->Revision() != shown_revision_ || w != canvas_.Width() || h != canvas_.Height();
+  if (changed || (!animating_ && canvas_.IsDraft())) {
+    canvas_.Render(scene_->LastFrame(), w, h, animating_ ? ViewerCanvas::Quality::Draft : ViewerCanvas::Quality::Full);
     shown_revision_ = scene_->Revision();
   }
   const ImVec2 from(area_.x, area_.y), to(area_.x + w / scale.x, area_.y + h / scale.y);
@@ -481,7 +483,8 @@ void Viewer::Impl::Export(OutputFormat format) {
       scene_->Info().name + "_" + std::to_string(scene_->LastFrame().number) + suffix + "." + Extension(format));
   try {
     if (format == OutputFormat::Png) {
-      WritePng(canvas_.Read(), path);  // exactly the pixels in the window
+      if (canvas_.IsDraft()) canvas_.Render(scene_->LastFrame(), canvas_.Width(), canvas_.Height());
+      WritePng(canvas_.Read(), path);  // the pixels in the window (multisampled, as when it stands still)
     } else {
       WriteFrame(scene_->LastFrame(), format, canvas_.Width(), canvas_.Height(), path);
     }

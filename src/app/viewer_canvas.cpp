@@ -26,7 +26,8 @@ void ViewerCanvas::Release() {
   glDeleteRenderbuffers(1, &depth_);
   glDeleteFramebuffers(1, &resolved_);
   glDeleteTextures(1, &texture_);
-  multisampled_ = color_ = depth_ = resolved_ = texture_ = 0;
+  glDeleteRenderbuffers(1, &draft_depth_);
+  multisampled_ = color_ = depth_ = resolved_ = texture_ = draft_depth_ = 0;
   width_ = height_ = 0;
 }
 
@@ -52,9 +53,13 @@ void ViewerCanvas::Allocate(int width, int height) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glGenRenderbuffers(1, &draft_depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, draft_depth_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
   glGenFramebuffers(1, &resolved_);
   glBindFramebuffer(GL_FRAMEBUFFER, resolved_);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, draft_depth_);
   const bool resolved_ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (!multisampled_ok || !resolved_ok) {
@@ -65,11 +70,19 @@ void ViewerCanvas::Allocate(int width, int height) {
   height_ = height;
 }
 
-void ViewerCanvas::Render(const Frame& frame, int width, int height) {
+void ViewerCanvas::Render(const Frame& frame, int width, int height, Quality quality) {
   if (width <= 0 || height <= 0) return;
   if (width != width_ || height != height_) Allocate(width, height);
+  if (quality == Quality::Draft && samples_ > 1) {  // no resolve: one sample a pixel already
+    glBindFramebuffer(GL_FRAMEBUFFER, resolved_);
+    renderer_.Draw(frame, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    drawn_samples_ = 1;
+    return;
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, multisampled_);
   renderer_.Draw(frame, width, height);
+  drawn_samples_ = samples_;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, multisampled_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_);
   glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);

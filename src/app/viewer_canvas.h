@@ -1,6 +1,10 @@
 // ViewerCanvas: the scene's picture in the window — GlRenderer draws a frame into a multisampled
 // framebuffer of the drawing area's size, resolved into a texture that ImGui shows between the
 // bars. Drawn only when the frame, the size or the light change, so menus cost no re-render.
+// A frame of a running animation is a draft: drawn with one sample straight into the texture
+// (lines keep their own coverage antialiasing, only the edges of faces step), at about 1.7 times
+// the multisampled rate on llvmpipe; the window draws the last frame again multisampled once it
+// stands still.
 #pragma once
 #include "og/draw/frame.h"
 #include "og/render/gl_renderer.h"
@@ -15,10 +19,13 @@ class ViewerCanvas {
   ViewerCanvas(const ViewerCanvas&) = delete;
   ViewerCanvas& operator=(const ViewerCanvas&) = delete;
 
-  void Render(const Frame& frame, int width, int height);
+  enum class Quality { Draft, Full };
+  void Render(const Frame& frame, int width, int height, Quality quality = Quality::Full);
   unsigned Texture() const { return texture_; }
   int Width() const { return width_; }
   int Height() const { return height_; }
+  // Whether the picture shown was drawn with fewer samples than a still one gets.
+  bool IsDraft() const { return drawn_samples_ < samples_; }
   Image Read() const;  // the picture as shown (for PNG export)
   const GlStats& Stats() const { return renderer_.LastStats(); }
 
@@ -27,10 +34,12 @@ class ViewerCanvas {
   void Release();
 
   GlRenderer renderer_;
-  int samples_ = 4;
+  int samples_ = 4;        // of a still picture
+  int drawn_samples_ = 4;  // of the picture shown
   int width_ = 0, height_ = 0;
   unsigned multisampled_ = 0, color_ = 0, depth_ = 0;  // framebuffer and its renderbuffers
   unsigned resolved_ = 0, texture_ = 0;                 // framebuffer and its texture
+  unsigned draft_depth_ = 0;  // the resolved framebuffer's depth, for drafts drawn straight into it
 };
 
 }  // namespace og

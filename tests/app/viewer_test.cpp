@@ -748,6 +748,54 @@ TEST_F(ViewerXvfb, RunsTheSolidsScenes) {
   }
 }
 
+// Pixels of a face's antialiased border with the white background: neutral greys lighter than
+// cast_shadows' floor (111) and darker than white. With one sample a pixel there are none; the
+// line antialiasing, which stays, makes few of them (the floor lies behind every line).
+int FloorRimPixels(const Pixels& shot, const Area& a) {
+  int rim = 0;
+  for (int y = a.top; y < a.bottom; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const auto p = shot.image.Pixel(x, y);
+      const int lo = std::min({p[0], p[1], p[2]}), hi = std::max({p[0], p[1], p[2]});
+      rim += hi - lo <= 3 && lo >= 125 && hi <= 245;
+    }
+  return rim;
+}
+
+// The animation runs on drafts (one sample a pixel) and the frame it stops on is drawn again
+// multisampled: the floor's edge is stepped while it runs and smooth before and after.
+TEST_F(ViewerXvfb, AnimatesDraftsAndStandsStillMultisampled) {
+  if (!OnPath("import")) GTEST_SKIP() << "needs ImageMagick's import for the screenshots";
+  StartOg("cast_shadows");
+  window_ = FindWindow();
+  ASSERT_FALSE(window_.empty()) << Log();
+  X("xdotool windowfocus --sync " + window_);
+  ASSERT_TRUE(StatusHas("cast_shadows | Perspective | frame 1 |", 60)) << Log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // ImGui settles in a few frames
+  const Pixels first = Screenshot("still1");
+  ASSERT_GT(first.image.width, 0) << "import wrote no screenshot";
+  const Area area = FindArea(first);
+  ASSERT_GT(area.bottom - area.top, 400) << "no drawing area found";
+  Key("ctrl+f");
+  ASSERT_TRUE(WaitFor([&] { return FrameInStatus() > 3; }, 30)) << Log();
+  const Pixels running = Screenshot("running");
+  Key("ctrl+f");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const int stopped = FrameInStatus();
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  ASSERT_EQ(FrameInStatus(), stopped) << "the animation did not stop";
+  const Pixels still = Screenshot("still2");
+  const int rim_first = FloorRimPixels(first, area), rim_running = FloorRimPixels(running, area),
+            rim_still = FloorRimPixels(still, area);
+  std::printf("floor rim pixels: %d at frame 1, %d while running, %d stopped at frame %d\n", rim_first, rim_running,
+              rim_still, stopped);
+  EXPECT_GT(rim_first, 500) << "the first frame is not multisampled";
+  EXPECT_GT(rim_still, 500) << "the frame the animation stopped on is not drawn again multisampled";
+  EXPECT_LT(rim_running, rim_still / 10) << "the running animation is multisampled";
+  Key("ctrl+q");
+  EXPECT_EQ(og_->WaitExit(10), 0) << Log();
+}
+
 // The Image menu hands the 3D frame to POV-Ray: its scene file, and its picture rendered by
 // povray at the size of the drawing area. The menu's places are ImGui's layout of the bar's
 // font: "Image" is the second menu, its POV-Ray items the fifth and sixth lines.
