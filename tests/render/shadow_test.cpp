@@ -98,6 +98,51 @@ TEST(Shadows, OpenGlAndTheCpuRasteriserCastTheSameShadows) {
   }
 }
 
+// A small flat caster at height 2 over (x, 2): inside the bounds of the floor and the cube, so
+// moving it leaves the light's view of the scene as it is.
+void AddTile(Frame& frame, Real x) {
+  frame.Add(Quad({{x, 1.5, 2}, {x + 1, 1.5, 2}, {x + 1, 2.5, 2}, {x, 2.5, 2}}, Color{0.1f, 0.6f, 0.1f}));
+}
+
+// OpenGL keeps its shadow map while the light and every casting triangle stay where they are:
+// drawing the frame again or from another eye reuses it, and the picture is the one a renderer
+// drawing the map afresh makes; a turned light or a moved caster has the map drawn again.
+TEST(Shadows, OpenGlDrawsTheShadowMapAgainOnlyWhenTheLightOrACasterMoves) {
+  HeadlessGl gl(kWidth, kHeight);
+  const auto fresh = [](const Frame& frame) {
+    HeadlessGl other(kWidth, kHeight);
+    return other.Render(frame);
+  };
+  Frame frame = CubeOverFloor(true);
+  AddTile(frame, 2);
+  const Image first = gl.Render(frame);
+  EXPECT_EQ(gl.LastStats().shadow_passes, 1);
+  EXPECT_EQ(gl.Render(frame).rgba, first.rgba);
+  EXPECT_EQ(gl.LastStats().shadow_passes, 0) << "the same frame again";
+
+  Frame turned = frame;
+  turned.view.camera.eye = {14, -18, 12};
+  const Image from_elsewhere = gl.Render(turned);
+  EXPECT_EQ(gl.LastStats().shadow_passes, 0) << "only the eye moved";
+  EXPECT_EQ(from_elsewhere.rgba, fresh(turned).rgba);
+  EXPECT_NE(from_elsewhere.rgba, first.rgba);
+
+  Frame relit = turned;
+  relit.light = V3d(0, 1, 1);
+  const Image relit_image = gl.Render(relit);
+  EXPECT_EQ(gl.LastStats().shadow_passes, 1) << "the light turned";
+  EXPECT_EQ(relit_image.rgba, fresh(relit).rgba);
+
+  Frame moved = CubeOverFloor(true);
+  moved.light = relit.light;
+  moved.view = relit.view;
+  AddTile(moved, 3);
+  const Image moved_image = gl.Render(moved);
+  EXPECT_EQ(gl.LastStats().shadow_passes, 1) << "a caster moved";
+  EXPECT_EQ(moved_image.rgba, fresh(moved).rgba);
+  EXPECT_NE(moved_image.rgba, relit_image.rgba);
+}
+
 // The SVG paints the shadow as one polygon in the floor's colour in the shade, and its corners
 // are those of the exact shadow, the rectangle [−4, 0] × [−1, 1] seen by the camera.
 TEST(Shadows, TheSvgHoldsTheExactShadowPolygon) {

@@ -6,10 +6,12 @@
 #include "og/draw/frame.h"
 
 namespace og {
-/// What the last frame cost OpenGL: draw calls and vertices.
+/// What the last frame cost OpenGL: draw calls and vertices, and whether the shadow map was drawn
+/// (1) or the previous frame's was still right and kept (0).
 struct GlStats {
   int draw_calls = 0;
   long long vertices = 0;
+  int shadow_passes = 0;
 };
 
 class GlRenderer {

@@ -2,7 +2,9 @@
 
 #include <epoxy/gl.h>
 
+#include <cstring>
 #include <string>
+#include <vector>
 
 #include "../frontend/frame_batcher.h"
 #include "../frontend/glyph_atlas.h"
@@ -40,6 +42,8 @@ struct GlRenderer::Impl {
         segments(epoxy_has_gl_extension("GL_ARB_sample_shading")) {}
 
   void Draw(const Frame& frame, int width, int height);
+  void DrawShadowMap(const frontend::FrameBatches& batches, const gl::FrameUniforms& u);
+  bool ShadowMapShows(const frontend::FrameBatches& batches, const gl::FrameUniforms& u) const;
   void Clear(const Color& background) const;
   void DrawOpaque(const gl::FrameUniforms& u);
   void DrawTranslucent(const frontend::FrameBatches& batches, const gl::FrameUniforms& u);
@@ -52,6 +56,10 @@ struct GlRenderer::Impl {
   gl::GlyphPipeline glyphs;
   gl::ImagePipeline images;
   gl::ShadowMap shadow_map;
+  // What the map holds: the light's view and the opaque triangles it was drawn from.
+  bool shadow_map_drawn = false;
+  gl::FrameUniforms shadow_view;
+  std::vector<frontend::TriangleVertex> shadow_triangles;
   GlStats stats;
 };
 
@@ -79,12 +87,7 @@ void GlRenderer::Impl::Draw(const Frame& frame, int width, int height) {
   glyphs.Upload(batches, atlas);
   images.Upload(batches);
 
-  if (u.shadows) {  // the depth pass from the light, into the map the triangle shader reads
-    shadow_map.Begin(u.shadow_size);
-    triangles.DrawShadowCasters(u, stats);
-    shadow_map.End();
-    shadow_map.Bind(gl::FrameUniforms::kShadowMapUnit);
-  }
+  if (u.shadows) DrawShadowMap(batches, u);
   glViewport(0, 0, width, height);
   Clear(frame.background);
   DrawOpaque(u);
@@ -97,6 +100,32 @@ void GlRenderer::Impl::Draw(const Frame& frame, int width, int height) {
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glBindVertexArray(0);
   glUseProgram(0);
+}
+
+// The depth pass from the light, into the map the triangle shader reads — only when the light's
+// view or a triangle that may cast a shadow changed since the map was drawn: a camera that moves
+// around still objects, or a still frame drawn again, reuses it.
+void GlRenderer::Impl::DrawShadowMap(const frontend::FrameBatches& batches, const gl::FrameUniforms& u) {
+  if (!ShadowMapShows(batches, u)) {
+    shadow_map.Begin(u.shadow_size);
+    triangles.DrawShadowCasters(u, stats);
+    shadow_map.End();
+    ++stats.shadow_passes;
+    shadow_map_drawn = true;
+    shadow_view = u;
+    shadow_triangles = batches.opaque_triangles;
+  }
+  shadow_map.Bind(gl::FrameUniforms::kShadowMapUnit);
+}
+
+bool GlRenderer::Impl::ShadowMapShows(const frontend::FrameBatches& batches, const gl::FrameUniforms& u) const {
+  const gl::FrameUniforms& s = shadow_view;
+  const auto same = [](const auto& a, const auto& b) { return std::memcmp(a, b, sizeof a) == 0; };
+  const std::vector<frontend::TriangleVertex>& t = batches.opaque_triangles;
+  return shadow_map_drawn && s.shadow_size == u.shadow_size && same(s.world_to_light, u.world_to_light) &&
+         same(s.light_origin, u.light_origin) && same(s.light_forward, u.light_forward) &&
+         same(s.light_depth, u.light_depth) && t.size() == shadow_triangles.size() &&
+         (t.empty() || std::memcmp(t.data(), shadow_triangles.data(), t.size() * sizeof t[0]) == 0);
 }
 
 void GlRenderer::Impl::Clear(const Color& background) const {
