@@ -100,6 +100,7 @@ struct Viewer::Impl {
   void FollowCanvasSize();
   bool CanvasPixels(int& width, int& height) const;
   void ShowCanvas();
+  void PresentCanvas() const;
   void PublishStatus();
   void TakeReloads();
   void Reload(const SceneInfo& scene, SceneReloader::Clock::time_point saved);
@@ -171,7 +172,7 @@ void Viewer::Impl::Loop() {
   fps_.Update(window_.Time());
   PublishStatus();
   bars_.DrawStatusBar(status_.Line());
-  window_.EndFrame();
+  window_.EndFrame([this] { PresentCanvas(); });
 }
 
 // Blocks while nothing happens: a still scene costs no CPU. ImGui needs a few frames after an
@@ -307,9 +308,8 @@ void Viewer::Impl::FollowCanvasSize() {
 }
 
 // The canvas is drawn again only for a new frame or a new size, or multisampled once the
-// animation stops on a draft; ImGui shows it every loop.
+// animation stops on a draft; PresentCanvas copies it into the window every loop.
 void Viewer::Impl::ShowCanvas() {
-  const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
   int w, h;
   if (!CanvasPixels(w, h)) return;
   const bool changed = scene_->Revision() != shown_revision_ || w != canvas_.Width() || h != canvas_.Height();
@@ -317,9 +317,15 @@ void Viewer::Impl::ShowCanvas() {
     canvas_.Render(scene_->LastFrame(), w, h, animating_ ? ViewerCanvas::Quality::Draft : ViewerCanvas::Quality::Full);
     shown_revision_ = scene_->Revision();
   }
-  const ImVec2 from(area_.x, area_.y), to(area_.x + w / scale.x, area_.y + h / scale.y);
-  const auto texture = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(canvas_.Texture()));
-  ImGui::GetBackgroundDrawList()->AddImage(texture, from, to, ImVec2(0, 1), ImVec2(1, 0));  // GL rows go up
+}
+
+// Under ImGui's windows, at the drawing area's place (GL counts the window's rows from the bottom).
+void Viewer::Impl::PresentCanvas() const {
+  const ImGuiIO& io = ImGui::GetIO();
+  const int x = static_cast<int>(std::lround(area_.x * io.DisplayFramebufferScale.x));
+  const int top = static_cast<int>(std::lround(area_.y * io.DisplayFramebufferScale.y));
+  const int window_height = static_cast<int>(std::lround(io.DisplaySize.y * io.DisplayFramebufferScale.y));
+  canvas_.Present(x, window_height - top - canvas_.Height());
 }
 
 void Viewer::Impl::PublishStatus() {

@@ -89,6 +89,14 @@ void ViewerCanvas::Render(const Frame& frame, int width, int height, Quality qua
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+void ViewerCanvas::Present(int x, int y) const {
+  if (width_ == 0) return;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glBlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 Image ViewerCanvas::Read() const {
   Image image(width_, height_);
   if (width_ == 0) return image;

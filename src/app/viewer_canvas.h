@@ -1,6 +1,6 @@
 // ViewerCanvas: the scene's picture in the window — GlRenderer draws a frame into a multisampled
-// framebuffer of the drawing area's size, resolved into a texture that ImGui shows between the
-// bars. Drawn only when the frame, the size or the light change, so menus cost no re-render.
+// framebuffer of the drawing area's size, resolved into a texture that is copied into the window
+// between the bars, under ImGui's menus. Drawn only when the frame, the size or the light change, so menus cost no re-render.
 // A frame of a running animation is a draft: drawn with one sample straight into the texture
 // (lines keep their own coverage antialiasing, only the edges of faces step), at about 1.7 times
 // the multisampled rate on llvmpipe; the window draws the last frame again multisampled once it
@@ -21,11 +21,13 @@ class ViewerCanvas {
 
   enum class Quality { Draft, Full };
   void Render(const Frame& frame, int width, int height, Quality quality = Quality::Full);
-  unsigned Texture() const { return texture_; }
   int Width() const { return width_; }
   int Height() const { return height_; }
   // Whether the picture shown was drawn with fewer samples than a still one gets.
   bool IsDraft() const { return drawn_samples_ < samples_; }
+  // Copies the picture into the window's framebuffer with its lower left corner at pixel (x, y)
+  // (GL's rows, bottom up): one copy, where an ImGui image would be a blended textured quad.
+  void Present(int x, int y) const;
   Image Read() const;  // the picture as shown (for PNG export)
   const GlStats& Stats() const { return renderer_.LastStats(); }
 

@@ -50,6 +50,8 @@ void ViewerWindow::CreateWindow(int width, int height, const std::string& title)
   // The scene is antialiased in the canvas's own 4x multisampled framebuffer and ImGui smooths its
   // shapes itself: a multisampled window would only double the cost (2x fps with Mesa llvmpipe).
   glfwWindowHint(GLFW_SAMPLES, 0);
+  glfwWindowHint(GLFW_DEPTH_BITS, 0);  // the scene has its own depth buffer, ImGui needs none
+  glfwWindowHint(GLFW_STENCIL_BITS, 0);
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!window_) Fail("no OpenGL 3.3 core context");
   glfwMakeContextCurrent(window_);
@@ -133,14 +135,16 @@ void ViewerWindow::BeginFrame() {
   ImGui::NewFrame();
 }
 
-void ViewerWindow::EndFrame() {
+void ViewerWindow::EndFrame(const std::function<void()>& behind) {
   ImGui::Render();
   int width = 0, height = 0;
   glfwGetFramebufferSize(window_, &width, &height);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, width, height);
   glClearColor(0.85f, 0.85f, 0.85f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glClear(GL_COLOR_BUFFER_BIT);  // ImGui draws without depth
+  if (behind) behind();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   glfwSwapBuffers(window_);
 }

@@ -1,6 +1,7 @@
 // ViewerWindow: the GLFW window with its OpenGL 3.3 core context and the Dear ImGui context
 // drawn into it (private to the viewer; GLFW and ImGui stay out of the public headers).
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -43,7 +44,9 @@ class ViewerWindow {
   std::vector<ViewerKeyPress> TakeKeyPresses();
 
   void BeginFrame();  // a new ImGui frame: menus and dialogs may be drawn until EndFrame
-  void EndFrame();    // clears the window, draws ImGui (with the scene image) and shows it
+  // Clears the window, calls `behind` (which draws what lies under ImGui's windows: the scene's
+  // picture, into the window's framebuffer), draws ImGui and shows it.
+  void EndFrame(const std::function<void()>& behind = {});
 
  private:
   void CreateWindow(int width, int height, const std::string& title);
