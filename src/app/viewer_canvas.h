@@ -1,10 +1,10 @@
 // ViewerCanvas: the scene's picture in the window — GlRenderer draws a frame into a multisampled
 // framebuffer of the drawing area's size, resolved into a texture that is copied into the window
-// between the bars, under ImGui's menus. Drawn only when the frame, the size or the light change, so menus cost no re-render.
-// A frame of a running animation is a draft: drawn with one sample straight into the texture
-// (lines keep their own coverage antialiasing, only the edges of faces step), at about 1.7 times
-// the multisampled rate on llvmpipe; the window draws the last frame again multisampled once it
-// stands still.
+// between the bars, under ImGui's menus. Drawn only when the frame, the size or the light change,
+// so menus cost no re-render. A frame of a running animation is a draft: drawn with one sample
+// straight into the texture (lines keep their own coverage antialiasing, only the edges of faces
+// step), at about 1.7 times the multisampled rate on llvmpipe; the window draws the last frame
+// again multisampled once it stands still.
 #pragma once
 #include "og/draw/frame.h"
 #include "og/render/gl_renderer.h"
