@@ -6,6 +6,7 @@
 
 #include "og/canvas/clip_segment.h"
 #include "og/core/error.h"
+#include "og/core/finite.h"
 #include "og/draw/frame.h"
 
 namespace og {
@@ -38,6 +39,7 @@ void Canvas::lineTo(Real x, Real y) {
   if (!clipSegment(a, b, clip_) || color_.none) return;
   const Style style{color_, static_cast<float>(weight_)};
   const P3d from = map_.Map(a), to = map_.Map(b);
+  if (!Finite(from) || !Finite(to)) return;  // a gap, as the frame leaves at such points
   // A line that goes on from the end of the last one extends it: one polyline, not many segments.
   Frame& frame = CurrentFrame();
   if (!frame.items.empty()) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "og/canvas/canvas.h"
@@ -131,6 +133,31 @@ TEST(Canvas, TurtleAndClippedLinesLandInTheViewport) {
   canvas.moveRel(-5, -40);  // (0, -20): outside
   canvas.lineRel(0, -5);    // entirely outside: nothing drawn
   EXPECT_EQ(frame.Size(), 1u);
+}
+
+// A turtle turned to an infinite heading has nowhere to go: its step is a gap, and the line it was
+// drawing is not continued with a point that is not finite (found by the L-system fuzzer: a turn
+// angle of 1e308 twice).
+TEST(Canvas, AStepToAPointThatIsNotFiniteIsAGap) {
+  Frame frame;
+  ScopedFrame scope(frame);
+  Canvas canvas(640, 480);
+  canvas.setWindow(-10, 10, -10, 10);
+  canvas.setViewport(0, 200, 0, 200);
+  canvas.moveTo(0, 0);
+  canvas.forward(5, true);
+  canvas.turn(1e308);
+  canvas.turn(1e308);  // the heading is infinite
+  canvas.forward(5, true);
+  canvas.lineTo(std::numeric_limits<Real>::quiet_NaN(), 1);
+  ASSERT_EQ(frame.Size(), 1u);
+  const auto& line = std::get<Polyline>(frame.items[0]);
+  ASSERT_EQ(line.points.size(), 2u);
+  for (const P3d& p : line.points) EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y)) << p.x << " " << p.y;
+  canvas.turnTo(0);
+  canvas.moveTo(0, 0);
+  canvas.forward(5, true);  // a new line after the gap
+  EXPECT_EQ(frame.Size(), 2u);
 }
 
 // The Koch generator of the handbook, to compare with the L-system.
