@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "gallery_scene.h"
 #include "og/app/scene_loader.h"
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
@@ -21,7 +22,7 @@ struct Shot {
 
 Shot ShotOf(const std::string& name) {
   const bool file = name.ends_with(".cpp");
-  const SceneInfo info = file ? LoadScene(std::string(OG_BENCH_SCENES) + "/" + name) : *SceneRegistry::Instance().Find(name);
+  const SceneInfo info = file ? LoadScene(std::string(OG_BENCH_SCENES) + "/" + name) : bench::GalleryScene(name);
   SceneRunner runner(info);
   runner.Start();
   return file ? Shot{runner.Draw(), 802, 444} : Shot{runner.Draw(), 1280, 720};

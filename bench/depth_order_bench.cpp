@@ -9,6 +9,7 @@
 #include <cmath>
 #include <variant>
 
+#include "gallery_scene.h"
 #include "../src/render/vector/depth_list.h"
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
@@ -39,7 +40,7 @@ Frame TorusFrame() {
 }
 
 Frame SceneFrame(const char* name) {
-  SceneRunner runner(*SceneRegistry::Instance().Find(name));
+  SceneRunner runner(bench::GalleryScene(name));
   runner.Start();
   return runner.DrawFrame(1);
 }

@@ -4,6 +4,7 @@
 // frame before ffmpeg. Results: bench/README.md.
 #include <benchmark/benchmark.h>
 
+#include "gallery_scene.h"
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
 #include "og/render/headless_gl.h"
@@ -19,12 +20,7 @@ HeadlessGl& Gl() {
 // read_back: the pixels come back to the program (headless output, video); otherwise the frame is
 // only drawn and finished, as in the window.
 void SceneFrames(benchmark::State& state, const char* name, bool read_back) {
-  const SceneInfo* info = SceneRegistry::Instance().Find(name);
-  if (!info) {
-    state.SkipWithError("no such scene");
-    return;
-  }
-  SceneRunner runner(*info);
+  SceneRunner runner(bench::GalleryScene(name));
   runner.Start();
   Gl().Render(runner.Draw());  // warm up: shaders, glyph atlas, textures
   std::size_t primitives = 0;

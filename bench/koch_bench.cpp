@@ -3,6 +3,7 @@
 // 1280×720. Rates are in points per second. Results: bench/README.md.
 #include <benchmark/benchmark.h>
 
+#include "gallery_scene.h"
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
 #include "og/render/headless_gl.h"
@@ -12,7 +13,7 @@ namespace {
 
 constexpr int kLevel = 12;
 
-const SceneInfo& KochCurve() { return *SceneRegistry::Instance().Find("koch_curve"); }
+const SceneInfo& KochCurve() { return bench::GalleryScene("koch_curve"); }
 
 // p(n) = 4 p(n-1) - 3 with p(0) = 2: the points of the teragon of level n.
 double KochPoints(int level) {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "gallery_scene.h"
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
 #include "og/render/headless_gl.h"
@@ -12,7 +13,7 @@
 namespace og {
 namespace {
 
-const SceneInfo& Circumference() { return *SceneRegistry::Instance().Find("circumference"); }
+const SceneInfo& Circumference() { return bench::GalleryScene("circumference"); }
 
 void BM_BuildFrame(benchmark::State& state) {
   SceneRunner runner(Circumference());

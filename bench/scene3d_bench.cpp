@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "gallery_scene.h"
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
 #include "og/geo3d/param_surface.h"
@@ -24,15 +25,9 @@ constexpr int kWidth = 1280, kHeight = 720;
 // so every benchmark below draws this many frames before it measures.
 constexpr int kWarmUpFrames = 300;
 
-const SceneInfo& SceneNamed(const char* name) {
-  const SceneInfo* info = SceneRegistry::Instance().Find(name);
-  if (!info) throw std::runtime_error(std::string("no scene ") + name);
-  return *info;
-}
-
 // The renderer's path: build the frame as the window does every frame, then draw it.
 void BM_SceneFrame(benchmark::State& state, const char* name) {
-  SceneRunner runner(SceneNamed(name));
+  SceneRunner runner(bench::GalleryScene(name));
   runner.Start();
   HeadlessGl gl(kWidth, kHeight);
   gl.Render(runner.Draw());  // shaders, glyph atlas
@@ -52,7 +47,7 @@ BENCHMARK_CAPTURE(BM_SceneFrame, torus_as_locus2, "torus_as_locus2")->Unit(bench
 
 // The renderer alone on a frame built once (batching, upload, draw).
 void BM_SceneGlOnly(benchmark::State& state, const char* name) {
-  SceneRunner runner(SceneNamed(name));
+  SceneRunner runner(bench::GalleryScene(name));
   runner.Start();
   const Frame frame = runner.Draw();
   HeadlessGl gl(kWidth, kHeight);
@@ -152,7 +147,7 @@ void Collect(const Frame& frame, std::vector<BareVertex>& triangles, std::vector
 
 // upload_each_frame: the buffer is filled again every frame, as the renderer streams its batches.
 void BM_BareGl(benchmark::State& state, const char* name, bool upload_each_frame) {
-  SceneRunner runner(SceneNamed(name));
+  SceneRunner runner(bench::GalleryScene(name));
   runner.Start();
   const Frame frame = runner.Draw();
   HeadlessGl gl(kWidth, kHeight);

@@ -4,34 +4,27 @@
 // of the gallery, at their middle frame. Results: bench/README.md.
 #include <benchmark/benchmark.h>
 
+#include "gallery_scene.h"
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
 
 namespace og {
 namespace {
 
-const SceneInfo* Scene(benchmark::State& state, const char* name) {
-  const SceneInfo* info = SceneRegistry::Instance().Find(name);
-  if (!info) state.SkipWithError("no such scene");
-  return info;
-}
-
 // Frame k as og render --frame k draws it: Draw and Animate for frames 1 … k − 1, then Draw.
 void DrawEveryFrame(benchmark::State& state, const char* name, int k) {
-  const SceneInfo* info = Scene(state, name);
-  if (!info) return;
+  const SceneInfo& info = bench::GalleryScene(name);
   for (auto _ : state) {
-    SceneRunner runner(*info);
+    SceneRunner runner(info);
     benchmark::DoNotOptimize(runner.DrawFrame(k).Size());
   }
 }
 
 // The earlier path: Animate only (with Projection::Def) up to frame k, then one Draw.
 void AnimateOnly(benchmark::State& state, const char* name, int k) {
-  const SceneInfo* info = Scene(state, name);
-  if (!info) return;
+  const SceneInfo& info = bench::GalleryScene(name);
   for (auto _ : state) {
-    SceneRunner runner(*info);
+    SceneRunner runner(info);
     runner.Start();
     for (int i = 1; i < k; ++i) runner.Advance();
     benchmark::DoNotOptimize(runner.Draw().Size());

@@ -4,6 +4,7 @@
 // circumference (10 primitives) shows the cost of one round trip. Results: bench/README.md.
 #include <benchmark/benchmark.h>
 
+#include "gallery_scene.h"
 #include "og/app/scene_host.h"
 #include "og/app/scene_registry.h"
 #include "og/app/scene_worker.h"
@@ -11,7 +12,7 @@
 namespace og {
 namespace {
 
-const SceneInfo& Scene(const char* name) { return *SceneRegistry::Instance().Find(name); }
+const SceneInfo& Scene(const char* name) { return bench::GalleryScene(name); }
 
 // Frame k drawn again and again (Draw, not DrawFrame, which returns a frame already drawn as it
 // is): the steady state of an animation or of a window's redraws.

@@ -5,6 +5,7 @@
 // on the same frames; and the exact shadow polygons of the vector output. Results: bench/README.md.
 #include <benchmark/benchmark.h>
 
+#include "gallery_scene.h"
 #include "../src/render/frontend/shadow_polygons.h"
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
@@ -22,12 +23,7 @@ HeadlessGl& Gl() {
 enum class Renderer { Gl, Cpu };
 
 void CastShadowsFrames(benchmark::State& state, Renderer renderer, bool shadows) {
-  const SceneInfo* info = SceneRegistry::Instance().Find("cast_shadows");
-  if (!info) {
-    state.SkipWithError("no scene cast_shadows");
-    return;
-  }
-  SceneRunner runner(*info);
+  SceneRunner runner(bench::GalleryScene("cast_shadows"));
   runner.Start();
   CpuRenderer cpu;
   Gl().Render(runner.Draw());  // warm up: shaders, glyph atlas
@@ -52,12 +48,7 @@ void BM_CastShadowsCpuWithoutShadows(benchmark::State& state) { CastShadowsFrame
 
 // Building the frames alone (Animate, Projection::Def, Draw), what every renderer's figure includes.
 void BM_CastShadowsFrameBuild(benchmark::State& state) {
-  const SceneInfo* info = SceneRegistry::Instance().Find("cast_shadows");
-  if (!info) {
-    state.SkipWithError("no scene cast_shadows");
-    return;
-  }
-  SceneRunner runner(*info);
+  SceneRunner runner(bench::GalleryScene("cast_shadows"));
   runner.Start();
   for (auto _ : state) {
     runner.Advance();
@@ -68,12 +59,7 @@ void BM_CastShadowsFrameBuild(benchmark::State& state) {
 // The vector output's shadow polygons of one frame (every caster projected on the floor, the union
 // traced by GLU's tessellator and cut to the floor).
 void BM_CastShadowsPolygons(benchmark::State& state) {
-  const SceneInfo* info = SceneRegistry::Instance().Find("cast_shadows");
-  if (!info) {
-    state.SkipWithError("no scene cast_shadows");
-    return;
-  }
-  SceneRunner runner(*info);
+  SceneRunner runner(bench::GalleryScene("cast_shadows"));
   runner.Start();
   const Frame& frame = runner.Draw();
   for (auto _ : state) benchmark::DoNotOptimize(frontend::ShadowPolygons(frame).size());

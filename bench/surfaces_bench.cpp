@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "gallery_scene.h"
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
 #include "og/draw/frame.h"
@@ -58,12 +59,7 @@ BENCHMARK(BM_SeaSurfacePoints256)->Unit(benchmark::kMillisecond);
 // scene): one animation step built and drawn by OpenGL into a canvas of the window's size with
 // its 4× multisampling, no read-back. llvmpipe takes a few hundred frames to reach its pace.
 void BM_WindowFrames(benchmark::State& state, const char* name) {
-  const SceneInfo* info = SceneRegistry::Instance().Find(name);
-  if (!info) {
-    state.SkipWithError("no such scene");
-    return;
-  }
-  SceneRunner runner(*info);
+  SceneRunner runner(bench::GalleryScene(name));
   runner.Start();
   HeadlessGl gl(1200, 700, 4);
   gl.Render(runner.Draw());  // shaders, glyph atlas

@@ -13,6 +13,7 @@
 #include <variant>
 #include <vector>
 
+#include "gallery_scene.h"
 #include "../src/render/vector/depth_list.h"
 #include "../src/render/vector/fragment_merge.h"
 #include "../src/render/vector/frame_painter.h"
@@ -27,7 +28,7 @@ namespace {
 constexpr int kWidth = 1280, kHeight = 720;
 
 Frame SceneFrame(const char* name) {
-  SceneRunner runner(*SceneRegistry::Instance().Find(name));
+  SceneRunner runner(bench::GalleryScene(name));
   runner.Start();
   return runner.DrawFrame(1);
 }

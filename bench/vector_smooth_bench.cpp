@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <variant>
 
+#include "gallery_scene.h"
 #include "../src/render/vector/depth_list.h"
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
@@ -16,7 +17,7 @@ namespace og {
 namespace {
 
 Frame SceneFrame(const char* name, bool smooth) {
-  SceneRunner runner(*SceneRegistry::Instance().Find(name));
+  SceneRunner runner(bench::GalleryScene(name));
   runner.Start();
   Frame frame = runner.DrawFrame(1);
   if (!smooth)
