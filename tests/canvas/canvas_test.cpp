@@ -113,12 +113,18 @@ TEST(WindowToViewport, MapsCornersToCornersAndMatchedViewportsKeepTheAspect) {
   EXPECT_THROW(Extent({}), Error);
 }
 
-TEST(Canvas, TurtleAndClippedLinesLandInTheViewport) {
-  Frame frame;
-  ScopedFrame scope(frame);
+// The window [-10, 10]² on the viewport [0, 200]² (10 pixels a unit) of a 640 × 480 canvas.
+Canvas SquareCanvas() {
   Canvas canvas(640, 480);
   canvas.setWindow(-10, 10, -10, 10);
   canvas.setViewport(0, 200, 0, 200);
+  return canvas;
+}
+
+TEST(Canvas, TurtleAndClippedLinesLandInTheViewport) {
+  Frame frame;
+  ScopedFrame scope(frame);
+  Canvas canvas = SquareCanvas();
   canvas.moveTo(0, 0);
   canvas.turnTo(0);
   canvas.forward(5, true);   // to (5, 0)
@@ -141,9 +147,7 @@ TEST(Canvas, TurtleAndClippedLinesLandInTheViewport) {
 TEST(Canvas, AStepToAPointThatIsNotFiniteIsAGap) {
   Frame frame;
   ScopedFrame scope(frame);
-  Canvas canvas(640, 480);
-  canvas.setWindow(-10, 10, -10, 10);
-  canvas.setViewport(0, 200, 0, 200);
+  Canvas canvas = SquareCanvas();
   canvas.moveTo(0, 0);
   canvas.forward(5, true);
   canvas.turn(1e308);
