@@ -11,6 +11,7 @@
 
 #include "gallery_scene.h"
 #include "../src/render/vector/depth_list.h"
+#include "depth_tested_items.h"
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
 #include "og/geo3d/param_surface.h"
@@ -57,10 +58,7 @@ vector::DepthList Project(const Frame& frame, const vector::PixelMapper& mapper)
     return IsSurface(item) && std::visit([](const auto& p) { return p.style.zbuffer; }, item);
   });
   if (surfaces) list.SetMaxSegmentPixels(8);
-  for (const Primitive& item : frame.items)
-    if (!std::holds_alternative<Text>(item) && !std::holds_alternative<PixelImage>(item) &&
-        std::visit([](const auto& p) { return p.style.zbuffer; }, item))
-      list.Add(item);
+  bench::AddDepthTestedItems(frame, list);
   return list;
 }
 

@@ -15,6 +15,7 @@
 
 #include "gallery_scene.h"
 #include "../src/render/vector/depth_list.h"
+#include "depth_tested_items.h"
 #include "../src/render/vector/fragment_merge.h"
 #include "../src/render/vector/frame_painter.h"
 #include "og/app/scene_registry.h"
@@ -63,10 +64,7 @@ const Frame& FrameNamed(const char* name) {
 std::size_t VisibleTriangles(const Frame& frame, std::size_t& sliver_pieces) {
   const vector::PixelMapper mapper(frame.view, kWidth, kHeight);
   vector::DepthList list(mapper, frame.light);
-  for (const Primitive& item : frame.items)
-    if (!std::holds_alternative<Text>(item) && !std::holds_alternative<PixelImage>(item) &&
-        std::visit([](const auto& p) { return p.style.zbuffer; }, item))
-      list.Add(item);
+  bench::AddDepthTestedItems(frame, list);
   list.OrderBackToFront();
   std::set<std::uint32_t> visible;
   sliver_pieces = 0;

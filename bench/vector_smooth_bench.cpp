@@ -9,6 +9,7 @@
 
 #include "gallery_scene.h"
 #include "../src/render/vector/depth_list.h"
+#include "depth_tested_items.h"
 #include "og/app/scene_registry.h"
 #include "og/app/scene_runner.h"
 #include "og/render/vector_writer.h"
@@ -31,10 +32,7 @@ Frame SceneFrame(const char* name, bool smooth) {
 std::size_t VisibleAreas(const Frame& frame, int width, int height) {
   const vector::PixelMapper mapper(frame.view, width, height);
   vector::DepthList list(mapper, frame.light);
-  for (const Primitive& item : frame.items)
-    if (!std::holds_alternative<Text>(item) && !std::holds_alternative<PixelImage>(item) &&
-        std::visit([](const auto& p) { return p.style.zbuffer; }, item))
-      list.Add(item);
+  bench::AddDepthTestedItems(frame, list);
   list.OrderBackToFront();
   std::size_t areas = 0;
   for (const vector::DepthShape& s : list.Shapes()) areas += list.PaintOf(s).op != vector::PathPaint::Stroke;
