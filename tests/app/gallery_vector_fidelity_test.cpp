@@ -34,8 +34,7 @@ struct KnownExcess {
   const char* what;
 };
 const KnownExcess kKnownExcess[] = {
-    {"osculating_sphere", VectorFormat::Pdf, "the translucent sphere and surface, smooth, are opaque in the PDF: its Gouraud shadings carry no opacity"},
-    {"regulus", VectorFormat::Pdf, "the translucent hyperboloid, smooth, is opaque in the PDF: its Gouraud shadings carry no opacity"},
+    {"regulus", VectorFormat::Pdf, "poppler inks the fan of 0.5-pixel lines at the green point darker than the PNG (mutool reads the same file within the bound)"},
 };
 
 bool Known(const std::string& scene, VectorFormat format) {

@@ -16,6 +16,7 @@
 
 #include "../../src/render/vector/flat_shading.h"
 #include "../../src/render/vector/svg_sink.h"
+#include "og/render/cpu_renderer.h"
 #include "og/render/image.h"
 #include "og/render/vector_writer.h"
 
@@ -214,6 +215,37 @@ TEST(SmoothVector, PdfAndSvgHaveNoBandsAcrossTheHighlight) {
     EXPECT_LE(shaded, format == VectorFormat::Pdf ? 8 : 16) << ext << ": shaded across (flat: " << faceted << ")";
     EXPECT_GE(faceted, 20) << ext << ": flat facets (the check can tell them apart)";
   }
+}
+
+// A translucent smooth sphere (half opaque) over a blue square behind its centre, as poppler
+// shows the PDF: the square shows through the sphere as in the CPU renderer's picture of the same
+// frame (viewers paint a plain `sh` opaque whatever the fill's opacity; the runs are transparency
+// groups), and the sphere's disc away from the square has no seams where its runs meet.
+TEST(SmoothVector, PdfTranslucentSmoothSurfaceShowsWhatLiesBehind) {
+  if (!HasTool(Rasteriser(VectorFormat::Pdf))) GTEST_SKIP() << "pdftoppm is missing";
+  Mesh sphere = Sphere(16, true);
+  sphere.style.color.a = 0.5f;
+  Frame frame = SphereFrame(sphere);
+  FilledPolygon square;
+  square.loops = {{P3d(-0.4, -0.4, -2), P3d(0.4, -0.4, -2), P3d(0.4, 0.4, -2), P3d(-0.4, 0.4, -2)}};
+  square.style.color = Color(0.1f, 0.2f, 0.9f);
+  frame.Add(square);
+  const Image pdf = Rasterise(Write(frame, VectorFormat::Pdf, "translucent.pdf"), VectorFormat::Pdf);
+  static CpuRenderer cpu;
+  const Image png = cpu.Render(frame, kWidth, kHeight);
+  const Image alone = Rasterise(Write(SphereFrame(sphere), VectorFormat::Pdf, "translucent_alone.pdf"), VectorFormat::Pdf);
+  ASSERT_EQ(pdf.width, kWidth);
+  // Inside the square (which spans ±0.4 of the 2.5 units' height: ±64 pixels about the centre).
+  for (const auto& [x, y] : {std::pair{200, 200}, {160, 170}, {240, 230}, {175, 235}}) {
+    const auto p = pdf.Pixel(x, y), q = png.Pixel(x, y), a = alone.Pixel(x, y);
+    EXPECT_GE(int{a[0]} - int{p[0]}, 40) << "(" << x << ", " << y << "): red " << int{p[0]} << " over the square, " << int{a[0]}
+                                         << " without it: the square does not show through";
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(p[k], q[k], 16) << "(" << x << ", " << y << ") channel " << k << ": the PDF against the CPU picture";
+  }
+  // Seams: away from the square, the sphere's neighbouring pixels differ by a few levels.
+  const int largest = LargestStep(alone);
+  EXPECT_LE(largest, 12) << "the translucent sphere's largest step between neighbouring pixels";
 }
 
 // ---- SVG ---------------------------------------------------------------------------------------

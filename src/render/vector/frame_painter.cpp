@@ -22,6 +22,9 @@ bool Visible(const Color& c) { return !c.none && c.a > 0; }
 // instead of written as arcs.
 constexpr Real kMaxArcExtent = 1e6;
 
+// Layers kept open at once (each shape is tested against all of them).
+constexpr std::size_t kMaxLayers = 16;
+
 // Lines among surfaces are cut into pieces this long (see DepthList::SetMaxSegmentPixels).
 constexpr Real kMaxSortedSegmentPx = 8;
 
@@ -317,14 +320,14 @@ void FramePainter::PaintMesh(const Mesh& mesh) {
   PaintShapes(list);
 }
 
-bool FramePainter::AddShaded(const DepthList& list, const DepthShape& shape) {
+bool FramePainter::AddShaded(const DepthList& list, const DepthShape& shape, std::size_t under) {
   if (shape.smooth == DepthShape::kNoSmooth || shape.loop_count != 1) return false;
   const std::span<const PixelPoint> points = list.PointsOf(list.LoopsOf(shape)[0]);
   if (points.size() < 3 || !IsConvex(points)) return false;
   for (const PixelPoint& p : points)
     if (!guard_.Contains(p)) return false;
   // A sliver amid a run is dropped (it would end the run); otherwise MergeOrDrop takes it.
-  if (LoopArea(points) < kSliverArea) return !shaded_ranges_.empty();
+  if (LoopArea(points) < kSliverArea) return !run_.Empty();
   if (!list.SmoothColors(shape, points, colors_)) return false;
   // Under a level's change it is written flat, as it was (bytes), unless it continues a run of
   // shaded pieces (where it costs less than ending the run; SVG still writes it flat).
@@ -337,27 +340,53 @@ bool FramePainter::AddShaded(const DepthList& list, const DepthShape& shape) {
     mean.g += c.g / static_cast<float>(colors_.size());
     mean.b += c.b / static_cast<float>(colors_.size());
   }
-  if (std::max({high.r - low.r, high.g - low.g, high.b - low.b}) <= kLevel && shaded_ranges_.empty()) return false;
+  PathPaint flat = list.PaintOf(shape);
+  flat.color = mean;
+  // A translucent piece joins the first open run of its opacity after the layers under it.
+  const bool blended = sink_.BlendsShadedRuns() && !replaying_ && mean.a < 1;
+  std::size_t index = under;
+  while (index < layers_.size() && !(layers_[index].run && layers_[index].area.ranges.front().flat.color.a == mean.a &&
+                                      static_cast<int>(layers_[index].area.ranges.size()) < sink_.MaxShadedPieces()))
+    ++index;
+  const bool continues = blended ? index < layers_.size() : !run_.Empty();
+  if (std::max({high.r - low.r, high.g - low.g, high.b - low.b}) <= kLevel && !continues) return false;
+  if (blended) {
+    if (index == layers_.size()) index = NewLayer(list, true);
+    layers_[index].area.Add(points, colors_, flat, true);
+    return true;
+  }
   // Pieces of one call are opaque, or there is one (a translucent overlap is blended twice). A
   // piece in front of another of the run starts a new one, so that the other's shading does not
   // cover the anti-aliased rim of its underlay.
   Real x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
   for (const PixelPoint& p : points) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
   const bool underlaid = sink_.UnderlaysShadings();
-  if (!shaded_ranges_.empty() && (mean.a < 1 || shaded_ranges_.back().flat.color.a < 1 ||
-                                  (underlaid && OverlapsRun(points, x0, y0, x1, y1))))
+  if (!run_.Empty() && (mean.a < 1 || run_.ranges.back().flat.color.a < 1 || (underlaid && run_.Overlaps(points, x0, y0, x1, y1))))
     PaintShaded();
-  PathPaint flat = list.PaintOf(shape);
-  flat.color = mean;
-  if (underlaid) {
-    const auto index = static_cast<std::uint32_t>(shaded_ranges_.size());
-    ForCells(x0, y0, x1, y1, [&](std::uint64_t key) { run_cells_[key].push_back(index); });
-  }
-  shaded_ranges_.push_back({shaded_points_.size(), points.size(), flat, x0, y0, x1, y1});
-  shaded_points_.insert(shaded_points_.end(), points.begin(), points.end());
-  shaded_colors_.insert(shaded_colors_.end(), colors_.begin(), colors_.end());
-  if (static_cast<int>(shaded_ranges_.size()) >= sink_.MaxShadedPieces()) PaintShaded();
+  run_.Add(points, colors_, flat, underlaid);
+  if (static_cast<int>(run_.ranges.size()) >= sink_.MaxShadedPieces()) PaintShaded();
   return true;
+}
+
+void FramePainter::ShadedRun::Add(std::span<const PixelPoint> piece, std::span<const Color> piece_colors,
+                                  const PathPaint& flat, bool index, const Extent* extent) {
+  Real x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
+  if (extent) x0 = extent->x0, y0 = extent->y0, x1 = extent->x1, y1 = extent->y1;
+  for (const PixelPoint& p : piece) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  if (index) {
+    const auto number = static_cast<std::uint32_t>(ranges.size());
+    ForCells(x0, y0, x1, y1, [&](std::uint64_t key) { cells[key].push_back(number); });
+  }
+  ranges.push_back({points.size(), piece.size(), flat, x0, y0, x1, y1});
+  points.insert(points.end(), piece.begin(), piece.end());
+  colors.insert(colors.end(), piece_colors.begin(), piece_colors.end());
+}
+
+void FramePainter::ShadedRun::Clear() {
+  ranges.clear();
+  cells.clear();
+  points.clear();
+  colors.clear();
 }
 
 template <class F>
@@ -369,16 +398,16 @@ void FramePainter::ForCells(Real x0, Real y0, Real x1, Real y1, F f) {
       f(static_cast<std::uint64_t>(i) << 32 ^ static_cast<std::uint32_t>(j));
 }
 
-bool FramePainter::OverlapsRun(std::span<const PixelPoint> piece, Real x0, Real y0, Real x1, Real y1) const {
+bool FramePainter::ShadedRun::Overlaps(std::span<const PixelPoint> piece, Real x0, Real y0, Real x1, Real y1) const {
   constexpr Real kTouch = 0.05;  // pixels: pieces that share an edge only touch
   bool overlaps = false;
   ForCells(x0, y0, x1, y1, [&](std::uint64_t key) {
-    const auto cell = run_cells_.find(key);
-    if (overlaps || cell == run_cells_.end()) return;
+    const auto cell = cells.find(key);
+    if (overlaps || cell == cells.end()) return;
     for (const std::uint32_t index : cell->second) {
-      const ShadedRange& r = shaded_ranges_[index];
+      const Range& r = ranges[index];
       if (r.x0 >= x1 - kTouch || x0 >= r.x1 - kTouch || r.y0 >= y1 - kTouch || y0 >= r.y1 - kTouch) continue;
-      if (ConvexOverlap(piece, std::span(shaded_points_).subspan(r.first, r.count), kTouch)) {
+      if (piece.empty() || r.count == 0 || ConvexOverlap(piece, std::span(points).subspan(r.first, r.count), kTouch)) {
         overlaps = true;
         return;
       }
@@ -388,18 +417,79 @@ bool FramePainter::OverlapsRun(std::span<const PixelPoint> piece, Real x0, Real 
 }
 
 void FramePainter::PaintShaded() {
-  if (shaded_ranges_.empty()) return;
+  if (run_.Empty()) return;
   FlushMerge();
   batch_.Flush();
   shaded_pieces_.clear();
-  for (const ShadedRange& r : shaded_ranges_)
-    shaded_pieces_.push_back({std::span(shaded_points_).subspan(r.first, r.count),
-                              std::span(shaded_colors_).subspan(r.first, r.count), r.flat});
+  for (const ShadedRun::Range& r : run_.ranges)
+    shaded_pieces_.push_back({std::span(run_.points).subspan(r.first, r.count), std::span(run_.colors).subspan(r.first, r.count), r.flat});
   sink_.Shaded(shaded_pieces_);
-  shaded_ranges_.clear();
-  run_cells_.clear();
-  shaded_points_.clear();
-  shaded_colors_.clear();
+  run_.Clear();
+}
+
+FramePainter::Extent FramePainter::ExtentOf(const DepthList& list, const DepthShape& shape) {
+  // A stroke's box grows by half its width and a pixel of anti-aliasing; a convex fill of one
+  // loop is tested exactly.
+  const PathPaint& paint = list.PaintOf(shape);
+  const Real margin = paint.op == PathPaint::Stroke ? paint.width / 2 + 1 : paint.seam / 2;
+  Extent e{HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, {}};
+  for (const PointRange& range : list.LoopsOf(shape))
+    for (const PixelPoint& p : list.PointsOf(range))
+      e.x0 = std::min(e.x0, p.x), e.y0 = std::min(e.y0, p.y), e.x1 = std::max(e.x1, p.x), e.y1 = std::max(e.y1, p.y);
+  e.x0 -= margin, e.y0 -= margin, e.x1 += margin, e.y1 += margin;
+  if (paint.op != PathPaint::Stroke && shape.loop_count == 1 && margin == 0) {
+    e.convex = list.PointsOf(list.LoopsOf(shape)[0]);
+    if (e.convex.size() < 3 || !IsConvex(e.convex)) e.convex = {};
+  }
+  return e;
+}
+
+std::size_t FramePainter::LayersUnder(const Extent& e) const {
+  if (!(e.x0 <= e.x1)) return 0;
+  for (std::size_t i = layers_.size(); i > 0; --i)
+    if (layers_[i - 1].area.Overlaps(e.convex, e.x0, e.y0, e.x1, e.y1)) return i;
+  return 0;
+}
+
+std::size_t FramePainter::NewLayer(const DepthList& list, bool run) {
+  if (layers_.size() >= kMaxLayers) PaintLayers(list, 1);
+  layers_.emplace_back();
+  layers_.back().run = run;
+  return layers_.size() - 1;
+}
+
+void FramePainter::Defer(const DepthList& list, const DepthShape& shape, const Extent& e, std::size_t under) {
+  std::size_t index = under;
+  while (index < layers_.size() && layers_[index].run) ++index;
+  if (index == layers_.size()) index = NewLayer(list, false);
+  Layer& layer = layers_[index];
+  layer.shapes.push_back(&shape);
+  const PathPaint flat;
+  layer.area.Add(e.convex, {}, flat, true, &e);
+}
+
+void FramePainter::PaintLayers(const DepthList& list, std::size_t count) {
+  count = std::min(count, layers_.size());
+  if (count == 0) return;
+  // Taken off first: the shapes of a layer are painted as they would have been, in order, but
+  // none of them joins a later layer (it may lie on one in between).
+  std::vector<Layer> taken(std::make_move_iterator(layers_.begin()), std::make_move_iterator(layers_.begin() + static_cast<std::ptrdiff_t>(count)));
+  layers_.erase(layers_.begin(), layers_.begin() + static_cast<std::ptrdiff_t>(count));
+  replaying_ = true;
+  for (const Layer& layer : taken) {
+    PaintShaded();  // what was painted at once so far comes first
+    FlushMerge();
+    batch_.Flush();
+    if (!layer.run) {
+      for (const DepthShape* shape : layer.shapes) PaintShape(list, *shape);
+      continue;
+    }
+    shaded_pieces_.clear();
+    for (const ShadedRun::Range& r : layer.area.ranges)
+      shaded_pieces_.push_back({std::span(layer.area.points).subspan(r.first, r.count), std::span(layer.area.colors).subspan(r.first, r.count), r.flat});
+    sink_.Shaded(shaded_pieces_);
+  }
+  replaying_ = false;
 }
 
 namespace {
@@ -415,25 +505,40 @@ Color Quantised(const Color& c) {
 
 void FramePainter::PaintShapes(const DepthList& list) {
   for (const DepthShape& shape : list.Shapes()) {
-    if (AddShaded(list, shape)) continue;
-    PaintShaded();
-    const PathPaint& paint = list.PaintOf(shape);
-    if (paint.op != PathPaint::Stroke && MergeOrDrop(list, shape)) continue;
-    FlushMerge();
-    batch_.Begin(paint);
-    for (const PointRange& range : list.LoopsOf(shape)) {
-      const std::span<const PixelPoint> points = list.PointsOf(range);
-      if (paint.op != PathPaint::Stroke) {
-        AppendClosedLoop(sink_, guard_, points);
-        continue;
-      }
-      ClippedPath path(sink_, guard_);
-      path.MoveTo(points.front());
-      for (std::size_t i = 1; i < points.size(); ++i) path.LineTo(points[i]);
+    const bool translucent = sink_.BlendsShadedRuns() && shape.smooth != DepthShape::kNoSmooth && list.PaintOf(shape).color.a < 1;
+    if (layers_.empty() && !translucent) {
+      PaintShape(list, shape);
+      continue;
     }
+    const Extent extent = ExtentOf(list, shape);
+    const std::size_t under = LayersUnder(extent);
+    if (translucent && AddShaded(list, shape, under)) continue;
+    if (under > 0) Defer(list, shape, extent, under);
+    else PaintShape(list, shape);
   }
   PaintShaded();
+  PaintLayers(list, layers_.size());
+  PaintShaded();
   FlushMerge();
+}
+
+void FramePainter::PaintShape(const DepthList& list, const DepthShape& shape) {
+  if (AddShaded(list, shape, layers_.size())) return;
+  PaintShaded();
+  const PathPaint& paint = list.PaintOf(shape);
+  if (paint.op != PathPaint::Stroke && MergeOrDrop(list, shape)) return;
+  FlushMerge();
+  batch_.Begin(paint);
+  for (const PointRange& range : list.LoopsOf(shape)) {
+    const std::span<const PixelPoint> points = list.PointsOf(range);
+    if (paint.op != PathPaint::Stroke) {
+      AppendClosedLoop(sink_, guard_, points);
+      continue;
+    }
+    ClippedPath path(sink_, guard_);
+    path.MoveTo(points.front());
+    for (std::size_t i = 1; i < points.size(); ++i) path.LineTo(points[i]);
+  }
 }
 
 bool FramePainter::MergeOrDrop(const DepthList& list, const DepthShape& shape) {

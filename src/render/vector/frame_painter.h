@@ -49,10 +49,31 @@ class FramePainter {
   void FlushMerge();
   // Whether the shape is a convex piece of a smooth surface whose colour changes across it by more
   // than one 8-bit level; then its corners and colours are appended to the run of shaded pieces
-  // (which is painted first when the piece overlaps one of it: see PaintUnderlay).
-  bool AddShaded(const DepthList& list, const DepthShape& shape);
+  // (which is painted first when the piece overlaps one of it: see PaintUnderlay), or, if it is
+  // translucent and the sink blends runs, to the pending run of its opacity.
+  // `under`: the open layers that lie under the shape (see below).
+  bool AddShaded(const DepthList& list, const DepthShape& shape, std::size_t under);
   void PaintShaded();
-  bool OverlapsRun(std::span<const PixelPoint> piece, Real x0, Real y0, Real x1, Real y1) const;
+  // A shape as it comes (shaded, merged or batched).
+  void PaintShape(const DepthList& list, const DepthShape& shape);
+  // Where the sink blends runs of translucent pieces (BlendsShadedRuns), a translucent piece is
+  // not painted at once but joins an open layer: the order lets a shape move past those it does
+  // not overlap, so that a translucent surface interleaved with another, with lines in front of
+  // parts of it or with its own far side is a few runs, not a run a piece (the borders between
+  // runs would show). Open layers are runs of translucent pieces of one opacity that do not
+  // overlap, or shapes of any other kind, in painting order. A translucent piece joins the first
+  // run of its opacity after the last layer it overlaps (or starts one at the end); any other
+  // shape that overlaps an open layer joins the first layer of other shapes after the last one
+  // it overlaps (or starts one), and a shape that overlaps none is painted at once.
+  struct Extent {
+    Real x0, y0, x1, y1;
+    std::span<const PixelPoint> convex;  // a convex fill's loop, or empty (its box is used)
+  };
+  static Extent ExtentOf(const DepthList& list, const DepthShape& shape);
+  std::size_t LayersUnder(const Extent& extent) const;  // 1 + the last layer it overlaps, or 0
+  std::size_t NewLayer(const DepthList& list, bool run);
+  void Defer(const DepthList& list, const DepthShape& shape, const Extent& extent, std::size_t under);
+  void PaintLayers(const DepthList& list, std::size_t count);  // the first `count` open layers
   // Calls f(key) for the grid cells the box meets.
   template <class F>
   static void ForCells(Real x0, Real y0, Real x1, Real y1, F f);
@@ -71,17 +92,34 @@ class FramePainter {
   std::vector<PointRange> merged_loops_;
   std::vector<PixelPoint> loop_;  // reused for every polygon loop, to allocate once
   std::vector<std::uint8_t> crop_;  // the visible part of an image
-  // The run of consecutive shaded pieces being gathered: their corners, colours and flat paints.
-  struct ShadedRange {
-    std::size_t first, count;
-    PathPaint flat;
-    Real x0, y0, x1, y1;  // the piece's box
+  // A run of shaded pieces being gathered: their corners, colours and flat paints, and the
+  // pieces by the cells of a coarse grid their boxes meet (for Overlaps).
+  struct ShadedRun {
+    struct Range {
+      std::size_t first, count;
+      PathPaint flat;
+      Real x0, y0, x1, y1;  // the piece's box
+    };
+    std::vector<PixelPoint> points;
+    std::vector<Color> colors;
+    std::vector<Range> ranges;
+    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
+    bool Empty() const { return ranges.empty(); }
+    // `cells`: whether to index the piece for Overlaps.
+    void Add(std::span<const PixelPoint> piece, std::span<const Color> piece_colors, const PathPaint& flat, bool index,
+             const Extent* extent = nullptr);
+    // Whether the box meets a piece's box; with `piece` (convex), whether the piece overlaps one.
+    bool Overlaps(std::span<const PixelPoint> piece, Real x0, Real y0, Real x1, Real y1) const;
+    void Clear();
   };
-  std::vector<PixelPoint> shaded_points_;
-  std::vector<Color> shaded_colors_;
-  std::vector<ShadedRange> shaded_ranges_;
-  // The run's pieces by the cells of a coarse grid their boxes meet (for OverlapsRun).
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> run_cells_;
+  ShadedRun run_;
+  struct Layer {
+    bool run = false;                        // pieces in `area`; otherwise `shapes`, their extents in `area`
+    ShadedRun area;
+    std::vector<const DepthShape*> shapes;
+  };
+  std::vector<Layer> layers_;
+  bool replaying_ = false;  // PaintLayers is painting a layer's shapes
   std::vector<ShadedPiece> shaded_pieces_;
   std::vector<Color> colors_;  // of one piece
 };

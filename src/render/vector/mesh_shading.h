@@ -17,7 +17,11 @@ struct MeshShading {
   static constexpr int kVertexBytes = 1 + 2 + 2 + 3;
 
   // Encodes the pieces; `paper`, when given, is what translucent colours are blended with.
-  MeshShading(std::span<const ShadedPiece> pieces, const Color* paper = nullptr);
+  // `grow` > 0: each triangle reaches that many pixels further out from its centre (at most),
+  // its colours extrapolated along (the same linear shading on a larger triangle), so that
+  // neighbours overlap instead of leaving the gaps some viewers leave between them; for a
+  // shading painted under a clip of the pieces' outline, where the overlap does not show.
+  MeshShading(std::span<const ShadedPiece> pieces, const Color* paper = nullptr, Real grow = 0);
 
   Real x0 = 0, x1 = 1, y0 = 0, y1 = 1;  // the Decode array's ranges of x and y
   std::string data;

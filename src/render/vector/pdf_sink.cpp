@@ -6,6 +6,7 @@
 
 #include "../frontend/png_memory.h"
 #include "deflate.h"
+#include "fragment_merge.h"
 #include "mesh_shading.h"
 #include "pdf_file.h"
 #include "text_layout.h"
@@ -35,6 +36,24 @@ struct StringSink final : frontend::ByteSink {
   std::string bytes;
   void Write(std::string_view more) override { bytes.append(more); }
 };
+
+// The stream's data, deflated (and /Filter added to its dictionary) in builds with zlib.
+std::string Compressed(std::string_view data, OutputBuffer& dictionary) {
+  if (!CanDeflate()) return std::string(data);
+  dictionary << " /Filter /FlateDecode";
+  StringSink compressed;
+  Deflater deflater(compressed, kDeflateLevel);
+  deflater.Write(data);
+  deflater.Finish();
+  return std::move(compressed.bytes);
+}
+
+// Twice the signed area of a loop (positive counterclockwise in y-up terms).
+Real SignedArea(std::span<const PixelPoint> loop) {
+  Real sum = 0;
+  for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) sum += loop[j].x * loop[i].y - loop[i].x * loop[j].y;
+  return sum;
+}
 
 // "12 0 R"
 std::string Reference(int object) { return std::to_string(object) + " 0 R"; }
@@ -267,29 +286,70 @@ void PdfSink::WriteImage(const PendingImage& image) {
   if (image.mask != 0) file_.Stream(image.mask, dictionary("/DeviceGray", 1, 0), image.mask_data);
 }
 
-void PdfSink::Shaded(std::span<const ShadedPiece> pieces) {
-  if (pieces.empty()) return;
-  PaintUnderlay(*this, pieces);
-  const MeshShading mesh(pieces);
+int PdfSink::AddShading(std::span<const ShadedPiece> pieces, Real grow) {
+  const MeshShading mesh(pieces, nullptr, grow);
   PendingShading shading{file_.NewObject(), {}, {}};
   OutputBuffer d;
   d << "/ShadingType 4 /ColorSpace /DeviceRGB /BitsPerCoordinate 16 /BitsPerComponent 8 /BitsPerFlag 8 /Decode [";
   d.Number(mesh.x0, 4).Number(mesh.x1, 4).Number(mesh.y0, 4).Number(mesh.y1, 4) << "0 1 0 1 0 1]";
-  if (CanDeflate()) {
-    d << " /Filter /FlateDecode";
-    StringSink compressed;
-    Deflater deflater(compressed, kDeflateLevel);
-    deflater.Write(mesh.data);
-    deflater.Finish();
-    shading.data = std::move(compressed.bytes);
-  } else {
-    shading.data = mesh.data;
-  }
+  shading.data = Compressed(mesh.data, d);
   shading.dictionary = std::string(d.View());
-  SetAlpha(pieces.front().flat.color.a);  // `sh` paints with the fill's opacity
-  content_ << "/S";
-  content_.Integer(static_cast<long long>(shadings_.size())) << " sh\n";
+  const int object = shading.object;
   shadings_.push_back(std::move(shading));
+  return object;
+}
+
+void PdfSink::Shaded(std::span<const ShadedPiece> pieces) {
+  if (pieces.empty()) return;
+  if (pieces.front().flat.color.a < 1) {
+    TranslucentShaded(pieces);
+    return;
+  }
+  PaintUnderlay(*this, pieces);
+  AddShading(pieces);
+  SetAlpha(1);
+  content_ << "/S";
+  content_.Integer(static_cast<long long>(shadings_.size() - 1)) << " sh\n";
+}
+
+void PdfSink::TranslucentShaded(std::span<const ShadedPiece> pieces) {
+  constexpr Real kGrow = 0.5;  // pixels: poppler leaves gaps between a shading's triangles
+  const PendingPattern pattern{file_.NewObject(), AddShading(pieces, kGrow)};
+  patterns_.push_back(pattern);
+  // The outline of the union; FragmentMerge wants every loop wound the same way.
+  FragmentMerge merge;
+  std::vector<PixelPoint> loop;
+  Real x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
+  for (const ShadedPiece& piece : pieces) {
+    loop.assign(piece.corners.begin(), piece.corners.end());
+    if (SignedArea(loop) < 0) std::reverse(loop.begin(), loop.end());
+    merge.Add(loop);
+    for (const PixelPoint& p : loop) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  }
+  std::vector<PixelPoint> points;
+  std::vector<PointRange> loops;
+  merge.Outline(points, loops);
+  if (loops.empty()) return;
+  OutputBuffer form;
+  form << "/Pattern cs /P scn\n";
+  for (const PointRange& range : loops) {
+    for (std::uint32_t k = 0; k < range.count; ++k)
+      form.Number(points[range.first + k].x, kDecimals).Number(points[range.first + k].y, kDecimals) << (k == 0 ? "m\n" : "l\n");
+    form << "h\n";
+  }
+  form << "f\n";
+  // The group's box: the pieces' box and a pixel for anti-aliasing; its space is the page's at Do.
+  OutputBuffer d;
+  d << "/Type /XObject /Subtype /Form /BBox [";
+  d.Number(x0 - 1, kDecimals).Number(y0 - 1, kDecimals).Number(x1 + 1, kDecimals).Number(y1 + 1, kDecimals);
+  d << "] /Group << /S /Transparency >> /Resources << /Pattern << /P " << Reference(pattern.object) << " >> >>";
+  PendingShading group{file_.NewObject(), {}, {}};
+  group.data = Compressed(form.View(), d);
+  group.dictionary = std::string(d.View());
+  groups_.push_back(std::move(group));
+  SetAlpha(pieces.front().flat.color.a);
+  content_ << "/G";
+  content_.Integer(static_cast<long long>(groups_.size() - 1)) << " Do\n";
 }
 
 void PdfSink::WriteResources(const std::vector<int>& states, const std::vector<int>& fonts) {
@@ -305,6 +365,10 @@ void PdfSink::WriteResources(const std::vector<int>& states, const std::vector<i
   for (std::size_t i = 0; i < images_.size(); ++i) {
     out << " /I";
     out.Integer(static_cast<long long>(i)) << ' ' << Reference(images_[i].object);
+  }
+  for (std::size_t i = 0; i < groups_.size(); ++i) {
+    out << " /G";
+    out.Integer(static_cast<long long>(i)) << ' ' << Reference(groups_[i].object);
   }
   if (!shadings_.empty()) {
     out << " >>\n/Shading <<";
@@ -359,6 +423,11 @@ void PdfSink::End() {
   if (filled_circle_ != 0) WriteCircleForm(filled_circle_, true);
   for (const PendingImage& image : images_) WriteImage(image);
   for (const PendingShading& shading : shadings_) file_.Stream(shading.object, shading.dictionary, shading.data);
+  for (const PendingShading& group : groups_) file_.Stream(group.object, group.dictionary, group.data);
+  for (const PendingPattern& pattern : patterns_) {
+    file_.BeginObject(pattern.object) << "<< /PatternType 2 /Shading " << Reference(pattern.shading) << " >>";
+    file_.EndObject();
+  }
   fonts_.Write(file_, font_objects);
   file_.Finish(catalog_);
 }

@@ -39,10 +39,11 @@ class PdfSink final : public VectorSink {
   void Text(const TextRun& text) override;
   // An image XObject (RGB, with an SMask of its alpha unless it is opaque) placed with `cm`.
   void Image(const ImageRun& image) override;
-  // The pieces as one free-form Gouraud shading (type 4, /S<n> sh), over their outlines
-  // filled flat (PaintUnderlay: anti-aliased edges).
+  // Opaque pieces: one free-form Gouraud shading (type 4, /S<n> sh), over their outlines filled
+  // flat (PaintUnderlay: anti-aliased edges). Translucent ones: see TranslucentShaded.
   void Shaded(std::span<const ShadedPiece> pieces) override;
   bool UnderlaysShadings() const override { return true; }
+  bool BlendsShadedRuns() const override { return true; }
   void End() override;
 
  private:
@@ -54,16 +55,30 @@ class PdfSink final : public VectorSink {
     bool interpolate;
   };
   void WriteImage(const PendingImage& image);
-  // A shading stream to write at the end.
+  // A stream to write at the end (a shading, or a group's form).
   struct PendingShading {
     int object;
     std::string dictionary, data;
+  };
+  // A shading pattern to write at the end: its object and its shading's.
+  struct PendingPattern {
+    int object, shading;
   };
 
   struct PlacedCircle {
     Real x, y, r;
   };
 
+  // The pieces' mesh as a shading stream to write at the end; returns its object.
+  int AddShading(std::span<const ShadedPiece> pieces, Real grow = 0);
+  // Viewers ignore the fill's opacity for `sh` (poppler and Cairo paint the shading opaque, as
+  // they do a fill with a shading pattern), but all of them blend a transparency group with it.
+  // So a run of translucent pieces (which do not overlap) is a group, a form XObject /G<n>
+  // painted under the opacity with Do, that fills the outline of their union with their shading
+  // as a pattern: one object, each pixel blended once, anti-aliased along the outline only. The
+  // shading's triangles are grown by half a pixel (MeshShading's `grow`): poppler leaves gaps
+  // of a pixel here and there between them, which the group would show as holes.
+  void TranslucentShaded(std::span<const ShadedPiece> pieces);
   void Curve(Real x1, Real y1, Real x2, Real y2, Real x3, Real y3);
   void BezierCircle(Real cx, Real cy, Real r);
   // The circles of the path just painted, as placed forms; a stroke's width is divided by the
@@ -88,6 +103,8 @@ class PdfSink final : public VectorSink {
   PdfGlyphFonts fonts_;
   std::vector<PendingImage> images_;  // /I0, /I1, …
   std::vector<PendingShading> shadings_;  // /S0, /S1, …
+  std::vector<PendingShading> groups_;    // /G0, /G1, …
+  std::vector<PendingPattern> patterns_;
   std::map<float, int> alphas_;  // opacity → number of its ExtGState /a<n>
   float alpha_ = 1;
   Color stroke_ = Color::NoneColor(), fill_ = Color::NoneColor();  // current colours (none: unset)

@@ -98,11 +98,16 @@ class VectorSink {
   virtual void Image(const ImageRun& image) = 0;
   // Paints consecutive pieces of smooth surfaces in this order, at once (the painter has painted
   // what came before). Their corners are inside the guard rectangle; the pieces of one call are
-  // opaque, or there is one. Formats without colour gradients paint each piece flat.
+  // opaque, or there is one, or (where BlendsShadedRuns) they share one opacity and do not
+  // overlap. Formats without colour gradients paint each piece flat.
   virtual void Shaded(std::span<const ShadedPiece> pieces);
   // Whether Shaded paints the pieces' outlines beneath them first (PaintUnderlay): then a run
   // ends before a piece that overlaps one of it.
   virtual bool UnderlaysShadings() const { return false; }
+  // Whether Shaded blends translucent pieces of one call as one object, so that the painter may
+  // hand it consecutive ones of one opacity that do not overlap (each pixel of their union is
+  // blended once, as in the raster renderers, with no seams along their shared edges).
+  virtual bool BlendsShadedRuns() const { return false; }
   // Completes the picture (the direct writers write their file here). Throws og::Error.
   virtual void End() = 0;
 };
