@@ -16,7 +16,6 @@
 
 #include "../../src/render/vector/flat_shading.h"
 #include "../../src/render/vector/svg_sink.h"
-#include "og/render/cpu_renderer.h"
 #include "og/render/image.h"
 #include "og/render/vector_writer.h"
 
@@ -218,34 +217,43 @@ TEST(SmoothVector, PdfAndSvgHaveNoBandsAcrossTheHighlight) {
 }
 
 // A translucent smooth sphere (half opaque) over a blue square behind its centre, as poppler
-// shows the PDF: the square shows through the sphere as in the CPU renderer's picture of the same
-// frame (viewers paint a plain `sh` opaque whatever the fill's opacity; the runs are transparency
-// groups), and the sphere's disc away from the square has no seams where its runs meet.
+// shows the PDF. Both of the sphere's layers are blended once each, so over the square a pixel
+// differs from the same pixel without it by (1 − α)² (square − background) exactly (viewers
+// paint a plain `sh` opaque whatever the fill's opacity; the runs are transparency groups). And
+// the sphere's disc has no seams where its runs meet.
 TEST(SmoothVector, PdfTranslucentSmoothSurfaceShowsWhatLiesBehind) {
   if (!HasTool(Rasteriser(VectorFormat::Pdf))) GTEST_SKIP() << "pdftoppm is missing";
   Mesh sphere = Sphere(16, true);
-  sphere.style.color.a = 0.5f;
+  constexpr float kAlpha = 0.5f;
+  sphere.style.color.a = kAlpha;
   Frame frame = SphereFrame(sphere);
   FilledPolygon square;
   square.loops = {{P3d(-0.4, -0.4, -2), P3d(0.4, -0.4, -2), P3d(0.4, 0.4, -2), P3d(-0.4, 0.4, -2)}};
   square.style.color = Color(0.1f, 0.2f, 0.9f);
   frame.Add(square);
   const Image pdf = Rasterise(Write(frame, VectorFormat::Pdf, "translucent.pdf"), VectorFormat::Pdf);
-  static CpuRenderer cpu;
-  const Image png = cpu.Render(frame, kWidth, kHeight);
   const Image alone = Rasterise(Write(SphereFrame(sphere), VectorFormat::Pdf, "translucent_alone.pdf"), VectorFormat::Pdf);
   ASSERT_EQ(pdf.width, kWidth);
-  // Inside the square (which spans ±0.4 of the 2.5 units' height: ±64 pixels about the centre).
-  for (const auto& [x, y] : {std::pair{200, 200}, {160, 170}, {240, 230}, {175, 235}}) {
-    const auto p = pdf.Pixel(x, y), q = png.Pixel(x, y), a = alone.Pixel(x, y);
-    EXPECT_GE(int{a[0]} - int{p[0]}, 40) << "(" << x << ", " << y << "): red " << int{p[0]} << " over the square, " << int{a[0]}
-                                         << " without it: the square does not show through";
-    for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(p[k], q[k], 16) << "(" << x << ", " << y << ") channel " << k << ": the PDF against the CPU picture";
+  ASSERT_EQ(alone.width, kWidth);
+  const auto background = alone.Pixel(2, 2);
+  const float square_levels[3] = {0.1f * 255, 0.2f * 255, 0.9f * 255};
+  // Inside the square, which spans ±0.4 of the view's 2.5 units: ±64 pixels about the centre.
+  for (const auto& [x, y] : {std::pair{200, 200}, {160, 170}, {240, 230}, {175, 235}, {150, 250}}) {
+    const auto p = pdf.Pixel(x, y), a = alone.Pixel(x, y);
+    for (int k = 0; k < 3; ++k) {
+      const float expected = (1 - kAlpha) * (1 - kAlpha) * (square_levels[k] - static_cast<float>(background[k]));
+      EXPECT_NEAR(int{p[k]} - int{a[k]}, expected, 6) << "(" << x << ", " << y << ") channel " << k << ": " << int{p[k]}
+                                                      << " over the square, " << int{a[k]} << " without it";
+    }
   }
-  // Seams: away from the square, the sphere's neighbouring pixels differ by a few levels.
-  const int largest = LargestStep(alone);
-  EXPECT_LE(largest, 12) << "the translucent sphere's largest step between neighbouring pixels";
+  // Seams: the sphere's neighbouring pixels differ by a few levels across its highlight, and its
+  // pieces are painted in a few groups (its far half, its near half), not one a piece.
+  EXPECT_LE(LargestStep(alone), 12) << "the translucent sphere's largest step between neighbouring pixels";
+  const std::string content = InflatePdfStreams(Slurp(Folder() / "translucent_alone.pdf"));
+  const std::regex group(R"(/G\d+ Do)");
+  const auto groups = std::distance(std::sregex_iterator(content.begin(), content.end(), group), std::sregex_iterator());
+  EXPECT_GE(groups, 2);
+  EXPECT_LE(groups, 4) << "groups for the sphere's " << sphere.indices.size() / 3 << " triangles";
 }
 
 // ---- SVG ---------------------------------------------------------------------------------------
