@@ -22,8 +22,9 @@ bool Visible(const Color& c) { return !c.none && c.a > 0; }
 // instead of written as arcs.
 constexpr Real kMaxArcExtent = 1e6;
 
-// Layers kept open at once (each shape is tested against all of them).
-constexpr std::size_t kMaxLayers = 16;
+// Layers kept open at once (each shape is tested against all of them), and the pieces of a
+// translucent run (a run's border shows: as many as a surface has, within reason).
+constexpr std::size_t kMaxLayers = 16, kMaxRunPieces = std::size_t{1} << 18;
 
 // Lines among surfaces are cut into pieces this long (see DepthList::SetMaxSegmentPixels).
 constexpr Real kMaxSortedSegmentPx = 8;
@@ -346,7 +347,7 @@ bool FramePainter::AddShaded(const DepthList& list, const DepthShape& shape, std
   const bool blended = sink_.BlendsShadedRuns() && !replaying_ && mean.a < 1;
   std::size_t index = under;
   while (index < layers_.size() && !(layers_[index].run && layers_[index].area.ranges.front().flat.color.a == mean.a &&
-                                      static_cast<int>(layers_[index].area.ranges.size()) < sink_.MaxShadedPieces()))
+                                      layers_[index].area.ranges.size() < kMaxRunPieces))
     ++index;
   const bool continues = blended ? index < layers_.size() : !run_.Empty();
   if (std::max({high.r - low.r, high.g - low.g, high.b - low.b}) <= kLevel && !continues) return false;
