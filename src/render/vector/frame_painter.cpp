@@ -361,10 +361,11 @@ bool FramePainter::AddShaded(const DepthList& list, const DepthShape& shape, std
   // cover the anti-aliased rim of its underlay.
   Real x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
   for (const PixelPoint& p : points) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-  const bool underlaid = sink_.UnderlaysShadings();
-  if (!run_.Empty() && (mean.a < 1 || run_.ranges.back().flat.color.a < 1 || (underlaid && run_.Overlaps(points, x0, y0, x1, y1))))
+  // Where the sink reorders a run's pieces, likewise.
+  const bool disjoint = sink_.UnderlaysShadings() || sink_.ReordersShadedRuns();
+  if (!run_.Empty() && (mean.a < 1 || run_.ranges.back().flat.color.a < 1 || (disjoint && run_.Overlaps(points, x0, y0, x1, y1))))
     PaintShaded();
-  run_.Add(points, colors_, flat, underlaid);
+  run_.Add(points, colors_, flat, disjoint);
   if (static_cast<int>(run_.ranges.size()) >= sink_.MaxShadedPieces()) PaintShaded();
   return true;
 }

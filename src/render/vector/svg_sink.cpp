@@ -228,7 +228,7 @@ std::size_t SvgSink::Group(std::span<const ShadedPiece> pieces) {
   return count;
 }
 
-void SvgSink::Shaded(std::span<const ShadedPiece> pieces) {
+void SvgSink::Gradients(std::span<const ShadedPiece> pieces) {
   for (std::size_t i = 0; i < pieces.size();) {
     const std::size_t count = Group(pieces.subspan(i));
     if (count == 1) {
@@ -257,11 +257,66 @@ void SvgSink::Shaded(std::span<const ShadedPiece> pieces) {
   }
 }
 
+void SvgSink::Shaded(std::span<const ShadedPiece> pieces) {
+  for (std::size_t i = 0; i < pieces.size();) {
+    if (!(pieces[i].flat.color.a >= 1)) {
+      ShadedAlone(pieces[i++]);
+      continue;
+    }
+    banded_.clear();
+    graded_.clear();
+    for (const float seam = pieces[i].flat.seam; i < pieces.size() && pieces[i].flat.color.a >= 1 && pieces[i].flat.seam == seam; ++i)
+      (ColorBands::Levels(pieces[i]) <= kMaxBandLevels ? banded_ : graded_).push_back(pieces[i]);
+    Bands(banded_);
+    Gradients(graded_);
+  }
+}
+
+void SvgSink::Bands(std::span<const ShadedPiece> pieces) {
+  if (pieces.empty()) return;
+  bands_.Clear();
+  const int primary = ColorBands::Primary(pieces);
+  for (const ShadedPiece& piece : pieces) bands_.Split(piece, primary);
+  for (auto& [rgb, cells] : cells_by_colour_) cells.clear();
+  colours_.clear();
+  const std::vector<ColorBands::Cell>& cells = bands_.Cells();
+  for (std::uint32_t c = 0; c < cells.size(); ++c) {
+    std::vector<std::uint32_t>& same = cells_by_colour_[cells[c].rgb];
+    if (same.empty()) colours_.push_back(cells[c].rgb);
+    same.push_back(c);
+  }
+  const std::span<const PixelPoint> points(bands_.Points());
+  PathPaint paint = pieces.front().flat;
+  paint.op = PathPaint::FillNonZero;
+  for (const std::uint32_t rgb : colours_) {
+    merge_.Clear();
+    for (const std::uint32_t c : cells_by_colour_[rgb]) merge_.Add(points.subspan(cells[c].loop.first, cells[c].loop.count));
+    merge_.Outline(outline_points_, outline_loops_);
+    OutlinePath();
+    paint.color = ColorBands::ColorOf(rgb);
+    Paint(paint);
+  }
+}
+
 void SvgSink::OutlinePath() {
+  // Each loop from its first corner on in relative coordinates (`l` and then pairs), the steps
+  // taken between the corners as written, in hundredths, so that the rounding does not add up.
+  const auto hundredths = [](Real v) { return static_cast<long long>(std::llround(v * 100)); };
+  const auto step = [&](long long d, bool first) {
+    if (!first && d >= 0) out_ << ' ';
+    out_.Fixed(static_cast<Real>(d) / 100, kDecimals);
+  };
   for (const PointRange& loop : outline_loops_) {
-    for (std::uint32_t k = 0; k < loop.count; ++k) {
+    const PixelPoint& start = outline_points_[loop.first];
+    Point('M', start.x, start.y);
+    long long x = hundredths(start.x), y = hundredths(start.y);
+    out_ << 'l';
+    for (std::uint32_t k = 1; k < loop.count; ++k) {
       const PixelPoint& p = outline_points_[loop.first + k];
-      Point(k == 0 ? 'M' : 'L', p.x, p.y);
+      const long long px = hundredths(p.x), py = hundredths(p.y);
+      step(px - x, k == 1);
+      step(py - y, false);
+      x = px, y = py;
     }
     out_ << 'Z';
   }

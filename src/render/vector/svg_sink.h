@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "../frontend/file_writer.h"
+#include "color_bands.h"
 #include "fragment_merge.h"
 #include "output_buffer.h"
 #include "vector_sink.h"
@@ -41,12 +42,17 @@ class SvgSink final : public VectorSink {
   void Text(const TextRun& text) override;
   // <image> with the pixels as a PNG data URI (RGB when opaque), pixelated when magnified.
   void Image(const ImageRun& image) override;
-  // SVG has no Gouraud shading: each piece is filled (and its seam stroked) with a linear
-  // gradient along the direction its colour changes most (see SvgGradient), exact where the
-  // colour changes along one line of RGB (a light on a colour without highlight); equal gradients
-  // are written once. Consecutive opaque pieces that one gradient (or one colour) fits within
-  // kGroupTolerance at every corner are one path, the outline of their union (FragmentMerge).
+  // SVG has no Gouraud shading. Opaque pieces are split into the cells of one 8-bit colour
+  // (ColorBands), and the cells of one colour across the call are one path, the outline of their
+  // union (FragmentMerge), filled and its seam stroked in that colour: the painter hands this
+  // sink opaque pieces that do not overlap (ReordersShadedRuns), so the colours may be painted in
+  // any order. A translucent piece (alone in its call) is filled with a linear gradient along the
+  // direction its colour changes most (see SvgGradient) instead, so that each pixel is blended
+  // once; equal gradients are written once.
   void Shaded(std::span<const ShadedPiece> pieces) override;
+  bool ReordersShadedRuns() const override { return true; }
+  // The more pieces a call, the more cells of one colour share a path.
+  int MaxShadedPieces() const override { return 1 << 16; }
   void End() override;
 
  private:
@@ -55,6 +61,10 @@ class SvgSink final : public VectorSink {
   void Colour(const char* attribute, const Color& c);  // ` fill="#rrggbb"` (+ opacity)
   void SeamWidth(Real width);  // ` stroke-width="…"` unless it is the group's
   void Escaped(std::string_view utf8);
+  // Paints opaque pieces of one seam width as bands of one colour.
+  void Bands(std::span<const ShadedPiece> pieces);
+  // Paints opaque pieces with gradients, consecutive ones that one gradient fits as one path.
+  void Gradients(std::span<const ShadedPiece> pieces);
   // How many of the first pieces form a group (at least one); their corners and colours are
   // left in group_corners_ and group_colors_.
   std::size_t Group(std::span<const ShadedPiece> pieces);
@@ -70,6 +80,11 @@ class SvgSink final : public VectorSink {
   static constexpr float kGroupTolerance = 1.5f / 255;
   // Pieces a group: the fit takes time in the group's corners.
   static constexpr std::size_t kMaxGroup = 48;
+  // Pieces across which the colour changes by at most this many 8-bit levels are bands, the
+  // others gradients: a piece crossed by more level lines costs more bytes as bands than as a
+  // gradient (VectorBytes: 2, 4 and 8 give 187, 164 and 163 bytes a visible triangle on
+  // torus_as_locus2, and 236, 242 and 299 on sweep_frames).
+  static constexpr int kMaxBandLevels = 4;
 
   frontend::FileWriter file_;
   OutputBuffer out_;
@@ -78,6 +93,10 @@ class SvgSink final : public VectorSink {
   OutputBuffer gradient_;  // the text of one gradient
   std::vector<PixelPoint> group_corners_, outline_points_;
   std::vector<Color> group_colors_;
+  std::vector<ShadedPiece> banded_, graded_;
+  ColorBands bands_;
+  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> cells_by_colour_;  // rgb → cells
+  std::vector<std::uint32_t> colours_;  // in the order they first appear
   std::vector<PointRange> outline_loops_;
   FragmentMerge merge_;
 };

@@ -104,6 +104,9 @@ class VectorSink {
   // Whether Shaded paints the pieces' outlines beneath them first (PaintUnderlay): then a run
   // ends before a piece that overlaps one of it.
   virtual bool UnderlaysShadings() const { return false; }
+  // Whether Shaded may paint the opaque pieces of one call in another order than they come (by
+  // colour): then, too, a run ends before a piece that overlaps one of it.
+  virtual bool ReordersShadedRuns() const { return false; }
   // Whether Shaded blends translucent pieces of one call as one object, so that the painter may
   // hand it consecutive ones of one opacity that do not overlap (each pixel of their union is
   // blended once, as in the raster renderers, with no seams along their shared edges).
