@@ -66,7 +66,43 @@ void FragmentMerge::Add(std::span<const PixelPoint> loop) {
   }
 }
 
-void FragmentMerge::Outline(std::vector<PixelPoint>& points, std::vector<PointRange>& loops) {
+namespace {
+
+// The distance of p from the line through a and b (from a, where they coincide).
+Real DistanceFromLine(const PixelPoint& p, const PixelPoint& a, const PixelPoint& b) {
+  const Real dx = b.x - a.x, dy = b.y - a.y, length = std::hypot(dx, dy);
+  if (!(length > 0)) return std::hypot(p.x - a.x, p.y - a.y);
+  return std::abs((p.x - a.x) * dy - (p.y - a.y) * dx) / length;
+}
+
+// Leaves out the corners of a closed loop (from its first corner on) while every corner left out
+// since the last one kept is within `tolerance` of the chord that replaces them; a chord spans at
+// most kMaxSpan corners, which bounds the time.
+void Simplify(const std::vector<PixelPoint>& vertices, std::vector<std::uint32_t>& loop, Real tolerance) {
+  constexpr std::size_t kMaxSpan = 64;
+  if (loop.size() <= 3) return;
+  std::vector<std::uint32_t> kept{loop[0]};
+  const std::size_t n = loop.size();
+  std::size_t from = 0;
+  while (from < n) {
+    // The farthest corner `to` (n: back to the first) that the chord from `from` can reach.
+    std::size_t to = from + 1;
+    for (std::size_t next = from + 2; next <= n && next - from <= kMaxSpan; ++next) {
+      const PixelPoint &a = vertices[loop[from]], &b = vertices[loop[next % n]];
+      bool within = true;
+      for (std::size_t k = from + 1; k < next && within; ++k) within = DistanceFromLine(vertices[loop[k]], a, b) <= tolerance;
+      if (!within) break;
+      to = next;
+    }
+    if (to < n) kept.push_back(loop[to]);
+    from = to;
+  }
+  if (kept.size() >= 3) loop.swap(kept);
+}
+
+}  // namespace
+
+void FragmentMerge::Outline(std::vector<PixelPoint>& points, std::vector<PointRange>& loops, Real tolerance) {
   points.clear();
   loops.clear();
   // The edges left, sorted by their start (and end, so that the result does not depend on the
@@ -138,6 +174,7 @@ void FragmentMerge::Outline(std::vector<PixelPoint>& points, std::vector<PointRa
         changed = true;
       }
     }
+    if (tolerance > kWeld) Simplify(vertices_, kept, tolerance);
     if (kept.size() < 3) continue;
     for (const std::uint32_t v : kept) points.push_back(vertices_[v]);
     loops.push_back({first, static_cast<std::uint32_t>(kept.size())});

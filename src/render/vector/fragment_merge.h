@@ -36,8 +36,10 @@ class FragmentMerge {
   void Add(std::span<const PixelPoint> loop);
   bool Empty() const { return pieces_ == 0; }
   std::size_t Pieces() const { return pieces_; }
-  // The outline as loops of `points` (cleared first), one PointRange each.
-  void Outline(std::vector<PixelPoint>& points, std::vector<PointRange>& loops);
+  // The outline as loops of `points` (cleared first), one PointRange each. `tolerance` > kWeld:
+  // corners are also left out while every corner left out since the last one kept lies within
+  // that many pixels of the line that replaces them (a loop moves by at most that much).
+  void Outline(std::vector<PixelPoint>& points, std::vector<PointRange>& loops, Real tolerance = kWeld);
   // Forgets every loop (keeps the memory).
   void Clear();
 

@@ -291,16 +291,25 @@ void SvgSink::Bands(std::span<const ShadedPiece> pieces) {
   for (const std::uint32_t rgb : colours_) {
     merge_.Clear();
     for (const std::uint32_t c : cells_by_colour_[rgb]) merge_.Add(points.subspan(cells[c].loop.first, cells[c].loop.count));
-    merge_.Outline(outline_points_, outline_loops_);
-    OutlinePath();
+    merge_.Outline(outline_points_, outline_loops_, kBandTolerance);
+    RelativeOutlinePath();
     paint.color = ColorBands::ColorOf(rgb);
     Paint(paint);
   }
 }
 
 void SvgSink::OutlinePath() {
-  // Each loop from its first corner on in relative coordinates (`l` and then pairs), the steps
-  // taken between the corners as written, in hundredths, so that the rounding does not add up.
+  for (const PointRange& loop : outline_loops_) {
+    for (std::uint32_t k = 0; k < loop.count; ++k) {
+      const PixelPoint& p = outline_points_[loop.first + k];
+      Point(k == 0 ? 'M' : 'L', p.x, p.y);
+    }
+    out_ << 'Z';
+  }
+}
+
+void SvgSink::RelativeOutlinePath() {
+  // The steps between the corners as written, in hundredths, so that the rounding does not add up.
   const auto hundredths = [](Real v) { return static_cast<long long>(std::llround(v * 100)); };
   const auto step = [&](long long d, bool first) {
     if (!first && d >= 0) out_ << ' ';

@@ -70,6 +70,9 @@ class SvgSink final : public VectorSink {
   std::size_t Group(std::span<const ShadedPiece> pieces);
   void ShadedAlone(const ShadedPiece& piece);
   void OutlinePath();  // the subpaths of outline_loops_
+  // The same, each from its first corner on in relative coordinates (`l` and pairs): the bands'
+  // many short steps take a third fewer bytes so.
+  void RelativeOutlinePath();
   // Writes the gradient unless an equal one was, and returns its id.
   int GradientId(const SvgGradient& fit);
   // Ends the open path filled (and its seam stroked) with the gradient.
@@ -82,9 +85,13 @@ class SvgSink final : public VectorSink {
   static constexpr std::size_t kMaxGroup = 48;
   // Pieces across which the colour changes by at most this many 8-bit levels are bands, the
   // others gradients: a piece crossed by more level lines costs more bytes as bands than as a
-  // gradient (VectorBytes: 2, 4 and 8 give 187, 164 and 163 bytes a visible triangle on
-  // torus_as_locus2, and 236, 242 and 299 on sweep_frames).
+  // gradient (VectorBytes: 4, 8 and 16 give 154, 136 and 151 bytes a visible triangle on
+  // torus_as_locus2, but 242, 292 and 387 on sweep_frames, 183, 205 and 305 on tube_knot).
   static constexpr int kMaxBandLevels = 4;
+
+  // How far (pixels) a band's outline may be simplified: far under the seam stroke (a quarter
+  // of a pixel on either side of an outline), which covers the gaps this leaves between bands.
+  static constexpr Real kBandTolerance = 0.1;
 
   frontend::FileWriter file_;
   OutputBuffer out_;
