@@ -62,7 +62,6 @@ struct KnownFailure {
 // Each line: a scene, a check it fails today, and what is wrong. Remove a line when the scene is
 // fixed (the test says so); never add one for a scene that passes.
 const std::vector<KnownFailure> kKnownFailures = {
-    {"regulus", Check::Svg, "the thin generators and tangents lying on the translucent hyperboloid: lines thinner than a pixel have no pixel they cover wholly or by half, so nothing of them writes depth and the PNG blends the surface over them, dimmed by its opacity, where the SVG paints them after it (writing their rims' depths instead leaves the surface's tint out around them, 123 px)"},
 };
 
 bool IsKnownFailure(const std::string& scene, Check check) {

@@ -471,6 +471,41 @@ TYPED_TEST(RendererTest, FinelyTracedLineInSpaceIsAsWideAsTheLineItTraces) {
   }
 }
 
+// Darkness against `reference` summed down column x over rows [y0, y1]: a dark line's width in
+// pixels times its strength there.
+double ColumnInkAgainst(const Image& image, int x, int y0, int y1, double reference) {
+  double ink = 0;
+  for (int y = y0; y <= y1; ++y) ink += 1 - Luminance(image.Pixel(x, y)) / reference;
+  return ink;
+}
+
+// A line thinner than a pixel lying on a translucent surface (in front of it by its offset) is
+// painted over the surface at full strength, the surface's tint around it, as the vector files
+// paint it; a line behind the surface stays dimmed by it. Such a line has no pixel it covers
+// wholly or by half, so nothing of it wrote depth and the surface was blended over it.
+TYPED_TEST(RendererTest, ThinLineOnATranslucentSurfaceIsPaintedOverIt) {
+  Frame frame = Frame3d();
+  frame.light = {0, -1, 0};  // toward the eye: the surface shows its own colour
+  const float opacity = 0.7f;
+  Mesh plane;  // y = 0, facing the eye
+  plane.vertices = {{-8, 0, -6}, {8, 0, -6}, {8, 0, 6}, {-8, 0, 6}};
+  plane.indices = {0, 1, 2, 0, 2, 3};
+  plane.style = Colored(Color{0.9f, 0.9f, 0.9f, opacity});
+  frame.Add(plane);
+  Polyline on = Line({{-5, 0, 2}, {5, 0, 2}}, Black, 1);  // a third of a pixel wide
+  on.style.offset = 0.001f;
+  frame.Add(on);
+  frame.Add(Line({{-5, 1, -2}, {5, 1, -2}}, Black, 1));  // a unit behind the surface
+  const Image image = this->target_.Render(frame);
+  Dump(image, "thin_line_on_translucent");
+  const int x = static_cast<int>(PixelOf(frame, {1, 0, 0}).x);
+  const double surface = (opacity * 0.9 + (1 - opacity)) * 255;  // over the white background
+  const int on_y = static_cast<int>(PixelOf(frame, {1, 0, 2}).y), behind_y = static_cast<int>(PixelOf(frame, {1, 1, -2}).y);
+  EXPECT_NEAR(ColumnInkAgainst(image, x, on_y - 3, on_y + 3, surface), 1.0 / 3, 0.06);
+  EXPECT_NEAR(ColumnInkAgainst(image, x, behind_y - 3, behind_y + 3, surface), (1 - opacity) * 255 / surface / 3, 0.04);
+  for (const int y : {on_y - 3, on_y + 3}) EXPECT_NEAR(Luminance(image.Pixel(x, y)), surface, 3) << "row " << y;
+}
+
 TYPED_TEST(RendererTest, NonFinitePointsAreSkipped) {
   Frame frame = WhiteFrame2d();
   frame.Add(Line({{-5, 0, 0}, {kNaN, 0, 0}, {5, 0, 0}}, Black, 10));  // both segments touch NaN

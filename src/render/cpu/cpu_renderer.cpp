@@ -31,6 +31,10 @@ struct CpuRenderer::Impl {
   Image Render(const Frame& frame, int width, int height);
   // Everything GlRenderer draws, as draw calls in its order and with its GL state.
   void PrepareCommands(const frontend::FrameBatches& batches, const frontend::Uniforms& u, const cpu::BandLayout& layout);
+  // The nearest depth of the depth-tested translucent triangles (GlRenderer's TranslucentDepth).
+  void PrepareTranslucentDepth(const frontend::FrameBatches& batches, const frontend::Uniforms& u, const cpu::BandLayout& layout);
+  // The opaque lines in space: cores, rim depths, rims (of the parts in `split`).
+  void PrepareLines3d(const cpu::SegmentStage::Prepared& lines, cpu::TranslucentSplit split);
   void PrepareTranslucentRun(const frontend::FrameBatches& batches, const frontend::BatchRun& run, const frontend::Uniforms& u,
                              const cpu::BandLayout& layout);
 
@@ -97,17 +101,42 @@ void CpuRenderer::Impl::PrepareCommands(const frontend::FrameBatches& b, const f
   // Line rims are blended (alpha = coverage); in 3D cores first, then the depths of the rim pixels
   // covered by half or more, then rims without depth writes (see GlRenderer::Impl::DrawOpaque).
   const auto lines = cpu::SegmentStage::Prepare(b.opaque_segments, 0, b.opaque_segments.size(), u, layout);
-  if (!u.clip_near) {
+  const bool split = u.clip_near && !b.opaque_segments.empty() && b.HasTranslucentSurfaces();
+  if (split) PrepareTranslucentDepth(b, u, layout);
+  if (!u.clip_near)
     commands.push_back(cpu::SegmentStage::Command(lines, Mode::All, samples, {DepthFunc::LessEqual, true, Blend::Alpha}));
-  } else {
-    commands.push_back(cpu::SegmentStage::Command(lines, Mode::Cores, samples, {DepthFunc::LessEqual, true, Blend::Alpha}));
-    commands.push_back(cpu::SegmentStage::Command(lines, Mode::RimDepths, samples, {DepthFunc::LessEqual, true, Blend::DepthOnly}));
-    commands.push_back(cpu::SegmentStage::Command(lines, Mode::Rims, samples, {DepthFunc::LessEqual, false, Blend::Alpha}));
-  }
-  // Truly depth-tested translucent parts first: items on top must blend over them.
-  for (const bool layered : {false, true})
+  else
+    PrepareLines3d(lines, split ? cpu::TranslucentSplit::Behind : cpu::TranslucentSplit::All);
+  // Truly depth-tested translucent parts first: items on top must blend over them; between them
+  // the parts of the lines in space in front of the nearest translucent surface.
+  for (const bool layered : {false, true}) {
+    if (layered && split) PrepareLines3d(lines, cpu::TranslucentSplit::InFront);
     for (const frontend::BatchRun& run : b.translucent_runs)
       if (run.layered == layered) PrepareTranslucentRun(b, run, u, layout);
+  }
+}
+
+void CpuRenderer::Impl::PrepareTranslucentDepth(const frontend::FrameBatches& b, const frontend::Uniforms& u,
+                                                const cpu::BandLayout& layout) {
+  cpu::MergeState state{cpu::DepthFunc::Less, false, cpu::Blend::NearestTranslucent};
+  state.polygon_offset = b.polygon_offset;
+  for (const frontend::BatchRun& run : b.translucent_runs)
+    if (run.kind == frontend::BatchKind::Triangles && !run.layered)
+      commands.push_back(cpu::TriangleStage::Prepare(b.translucent_triangles, run.first, run.count, u, layout, state, nullptr));
+}
+
+void CpuRenderer::Impl::PrepareLines3d(const cpu::SegmentStage::Prepared& lines, cpu::TranslucentSplit split) {
+  using cpu::Blend;
+  using cpu::DepthFunc;
+  using Mode = cpu::SegmentStage::Mode;
+  const auto command = [&](Mode mode, bool depth_write, Blend blend) {
+    cpu::MergeState state{DepthFunc::LessEqual, depth_write, blend};
+    state.translucent_split = split;
+    commands.push_back(cpu::SegmentStage::Command(lines, mode, samples, state));
+  };
+  command(Mode::Cores, true, Blend::Alpha);
+  command(Mode::RimDepths, true, Blend::DepthOnly);
+  command(Mode::Rims, false, Blend::Alpha);
 }
 
 void CpuRenderer::Impl::PrepareTranslucentRun(const frontend::FrameBatches& b, const frontend::BatchRun& run,

@@ -106,6 +106,9 @@ void RasteriseTriangle(const ScreenTriangle& t, const float* attributes, int str
   if (offset) z_0 += state.polygon_offset * 256.0 * std::max(std::fabs(z_dx), std::fabs(z_dy));
   double z_offset[4];
   for (int k = 0; k < n; ++k) z_offset[k] = z_dx * pattern.x[k] + z_dy * pattern.y[k];
+  const double z_centre = (z_dx + z_dy) * 128;
+  std::int64_t centre_offset[3];
+  for (int i = 0; i < 3; ++i) centre_offset[i] = (A[i] + B[i]) * 128;
   // With equal w at the corners (2D, parallel views, screen quads) weights need no division.
   const bool affine = v[0]->inv_w == v[1]->inv_w && v[1]->inv_w == v[2]->inv_w;
 
@@ -130,6 +133,12 @@ void RasteriseTriangle(const ScreenTriangle& t, const float* attributes, int str
     for (int i = 0; i < 3; ++i) e[i] = A[i] * row_x + B[i] * row_y + C[i];
     double z = z_0 + z_dx * static_cast<double>(row_x) + z_dy * static_cast<double>(row_y);
     for (int px = row_x0; px <= row_x1; ++px, z += z_dx * 256) {
+      if (state.blend == Blend::NearestTranslucent) {  // one sample, at the centre
+        if (((e[0] + centre_offset[0]) | (e[1] + centre_offset[1]) | (e[2] + centre_offset[2])) >= 0)
+          target.NoteTranslucentDepth(px, py, static_cast<float>(offset ? std::clamp(z + z_centre, 0.0, 1.0) : z + z_centre));
+        for (int i = 0; i < 3; ++i) e[i] += A[i] << 8;
+        continue;
+      }
       unsigned mask = 0;
       for (int k = 0; k < n; ++k) {
         if (((e[0] + sample_offset[0][k]) | (e[1] + sample_offset[1][k]) | (e[2] + sample_offset[2][k])) < 0) continue;
@@ -139,6 +148,7 @@ void RasteriseTriangle(const ScreenTriangle& t, const float* attributes, int str
       for (int i = 0; i < 3; ++i) e[i] += A[i] << 8;
       if (mask != 0) mask = target.DepthPasses(px, py, mask, depth, state.depth_func);
       if (mask == 0) continue;
+      if (!target.InSplit(px, py, static_cast<float>(z + z_centre), state.translucent_split)) continue;
       const double cx = (static_cast<double>(px) + 0.5) * 256, cy = (static_cast<double>(py) + 0.5) * 256;
       float b[3];
       double sum = 0, w[3];

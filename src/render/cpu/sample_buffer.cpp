@@ -41,6 +41,18 @@ void SampleBuffer::Begin(int y0, int rows, const Color& color, float depth) {
   const std::uint8_t c[4] = {ToUnorm(color.r), ToUnorm(color.g), ToUnorm(color.b), ToUnorm(color.a)};
   for (std::size_t i = 0; i < used; ++i) std::copy(c, c + 4, &color_[i * 4]);
   std::fill(depth_.get(), depth_.get() + used, depth);
+  translucent_noted_ = false;
+}
+
+void SampleBuffer::NoteTranslucentDepth(int x, int y, float depth) {
+  const std::size_t pixels = static_cast<std::size_t>(width_) * rows_;
+  if (!translucent_noted_) {
+    if (!translucent_depth_) translucent_depth_.reset(new float[pixels]);
+    std::fill(translucent_depth_.get(), translucent_depth_.get() + pixels, 1.0f);
+    translucent_noted_ = true;
+  }
+  float& nearest = translucent_depth_[static_cast<std::size_t>(y - y0_) * width_ + x];
+  nearest = std::min(nearest, depth);
 }
 
 void SampleBuffer::Merge(int x, int y, unsigned mask, const float (&depth)[4], const float (&rgba)[4],
@@ -57,7 +69,7 @@ void SampleBuffer::Merge(int x, int y, unsigned mask, const float (&depth)[4], c
     float& stored = depth_[first + s];
     if (!Passes(depth[s], stored, state.depth_func)) continue;
     if (state.depth_write) stored = depth[s];
-    if (state.blend == Blend::DepthOnly) continue;
+    if (state.blend == Blend::DepthOnly || state.blend == Blend::NearestTranslucent) continue;
     std::uint8_t* out = &color_[(first + s) * 4];
     if (state.blend == Blend::None) {
       std::copy(plain, plain + 3, out);

@@ -32,6 +32,7 @@ struct FrameUniforms {
   void ApplyShadowTo(ShaderProgram& program) const;  // the shadow map's uniforms only
 
   static constexpr int kShadowMapUnit = 1;  // the texture unit of the shadow map
+  static constexpr int kTranslucentDepthUnit = 2;  // of the translucent surfaces' depth (TranslucentDepth)
 };
 
 }  // namespace og::gl

@@ -14,6 +14,7 @@
 #include "og/core/error.h"
 #include "segment_pipeline.h"
 #include "shadow_map.h"
+#include "translucent_depth.h"
 #include "triangle_pipeline.h"
 
 namespace og {
@@ -44,9 +45,11 @@ struct GlRenderer::Impl {
   void Draw(const Frame& frame, int width, int height);
   void DrawShadowMap(const frontend::FrameBatches& batches, const gl::FrameUniforms& u);
   bool ShadowMapShows(const frontend::FrameBatches& batches, const gl::FrameUniforms& u) const;
+  void DrawTranslucentDepth(const frontend::FrameBatches& batches, const gl::FrameUniforms& u, int width, int height);
   void Clear(const Color& background) const;
-  void DrawOpaque(const gl::FrameUniforms& u);
-  void DrawTranslucent(const frontend::FrameBatches& batches, const gl::FrameUniforms& u);
+  void DrawOpaque(const gl::FrameUniforms& u, bool split);
+  void DrawLines3d(const gl::FrameUniforms& u, int split);
+  void DrawTranslucent(const frontend::FrameBatches& batches, const gl::FrameUniforms& u, bool split);
   void DrawRun(const frontend::BatchRun& run, const gl::FrameUniforms& u);
 
   frontend::GlyphAtlas atlas;
@@ -56,6 +59,7 @@ struct GlRenderer::Impl {
   gl::GlyphPipeline glyphs;
   gl::ImagePipeline images;
   gl::ShadowMap shadow_map;
+  gl::TranslucentDepth translucent_depth;
   // What the map holds: the light's view and the opaque triangles it was drawn from.
   bool shadow_map_drawn = false;
   gl::FrameUniforms shadow_view;
@@ -88,10 +92,13 @@ void GlRenderer::Impl::Draw(const Frame& frame, int width, int height) {
   images.Upload(batches);
 
   if (u.shadows) DrawShadowMap(batches, u);
+  // Only frames with both lines in space and translucent surfaces pay for the split.
+  const bool split = u.clip_near && !batches.opaque_segments.empty() && batches.HasTranslucentSurfaces();
+  if (split) DrawTranslucentDepth(batches, u, width, height);
   glViewport(0, 0, width, height);
   Clear(frame.background);
-  DrawOpaque(u);
-  DrawTranslucent(batches, u);
+  DrawOpaque(u, split);
+  DrawTranslucent(batches, u, split);
 
   // Leave the state as a GL user would expect it (e.g. a GUI drawn over the frame).
   glDisable(GL_DEPTH_TEST);
@@ -128,6 +135,18 @@ bool GlRenderer::Impl::ShadowMapShows(const frontend::FrameBatches& batches, con
          (t.empty() || std::memcmp(t.data(), shadow_triangles.data(), t.size() * sizeof t[0]) == 0);
 }
 
+// The nearest depth of the depth-tested translucent triangles at each pixel's centre, which the
+// line shader reads to draw each part of a line before or after them.
+void GlRenderer::Impl::DrawTranslucentDepth(const frontend::FrameBatches& batches, const gl::FrameUniforms& u,
+                                            int width, int height) {
+  translucent_depth.Begin(width, height);
+  for (const frontend::BatchRun& run : batches.translucent_runs)
+    if (run.kind == frontend::BatchKind::Triangles && !run.layered)
+      triangles.DrawTranslucentDepth(u, run.first, run.count, stats);
+  translucent_depth.End();
+  translucent_depth.Bind(gl::FrameUniforms::kTranslucentDepthUnit);
+}
+
 void GlRenderer::Impl::Clear(const Color& background) const {
   const Color c = background.none ? PureWhite : background;
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -139,7 +158,7 @@ void GlRenderer::Impl::Clear(const Color& background) const {
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
 }
 
-void GlRenderer::Impl::DrawOpaque(const gl::FrameUniforms& u) {
+void GlRenderer::Impl::DrawOpaque(const gl::FrameUniforms& u, bool split) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_TRUE);
@@ -159,24 +178,37 @@ void GlRenderer::Impl::DrawOpaque(const gl::FrameUniforms& u) {
   // 3D: along a line that recedes from the eye each segment lies a little deeper than the one
   // before, so a rim written first would punch holes into its neighbour: the cores (the pixels a
   // line covers wholly, solid), then the depths of the rim pixels covered by half or more (a
-  // farther line, or a translucent surface the line lies on, does not show over them), then the
-  // rims, antialiased exactly over whatever lies behind.
-  segments.DrawOpaque(u, stats, 1);
+  // farther line does not show over them), then the rims, antialiased exactly over whatever lies
+  // behind. With translucent surfaces in the frame only the parts behind the nearest of them are
+  // drawn now (the surfaces tint them), the parts in front after the surfaces.
+  DrawLines3d(u, split ? 1 : 0);
+}
+
+void GlRenderer::Impl::DrawLines3d(const gl::FrameUniforms& u, int split) {
+  segments.DrawOpaque(u, stats, 1, split);
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-  segments.DrawOpaque(u, stats, 3);
+  segments.DrawOpaque(u, stats, 3, split);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
   glDepthMask(GL_FALSE);
-  segments.DrawOpaque(u, stats, 2);
+  segments.DrawOpaque(u, stats, 2, split);
   glDepthMask(GL_TRUE);
 }
 
-void GlRenderer::Impl::DrawTranslucent(const frontend::FrameBatches& batches, const gl::FrameUniforms& u) {
+void GlRenderer::Impl::DrawTranslucent(const frontend::FrameBatches& batches, const gl::FrameUniforms& u, bool split) {
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   // Truly depth-tested parts first: items on top (layered) must blend over them, not hide them.
-  for (const bool layered : {false, true})
+  // Between them the parts of opaque lines in space in front of the nearest translucent surface,
+  // painted over it (and whatever lies behind it) at full strength, its tint around them.
+  for (const bool layered : {false, true}) {
+    if (layered && split) {
+      glDepthFunc(GL_LEQUAL);
+      glDepthMask(GL_TRUE);
+      DrawLines3d(u, 2);
+    }
     for (const frontend::BatchRun& run : batches.translucent_runs)
       if (run.layered == layered) DrawRun(run, u);
+  }
 }
 
 void GlRenderer::Impl::DrawRun(const frontend::BatchRun& run, const gl::FrameUniforms& u) {

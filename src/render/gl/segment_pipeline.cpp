@@ -35,8 +35,8 @@ void SegmentPipeline::Upload(const frontend::FrameBatches& batches) {
   buffer_.Upload(batches.opaque_segments, batches.translucent_segments);
 }
 
-void SegmentPipeline::DrawOpaque(const FrameUniforms& u, GlStats& stats, int pass) {
-  Draw(opaque_, u, 0, opaque_count_, stats, pass);
+void SegmentPipeline::DrawOpaque(const FrameUniforms& u, GlStats& stats, int pass, int split) {
+  Draw(opaque_, u, 0, opaque_count_, stats, pass, split);
 }
 
 void SegmentPipeline::DrawTranslucent(const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats) {
@@ -44,10 +44,12 @@ void SegmentPipeline::DrawTranslucent(const FrameUniforms& u, std::size_t first,
 }
 
 void SegmentPipeline::Draw(ShaderProgram& program, const FrameUniforms& u, std::size_t first, std::size_t count,
-                           GlStats& stats, int pass) {
+                           GlStats& stats, int pass, int split) {
   if (count == 0) return;
   u.ApplyTo(program);
   glUniform1i(program.Uniform("u_coverage_pass"), pass);
+  glUniform1i(program.Uniform("u_translucent_split"), split);
+  glUniform1i(program.Uniform("u_translucent_depth"), FrameUniforms::kTranslucentDepthUnit);
   glBindVertexArray(vao_);
   buffer_.Bind();
   // GL 3.3 has no base instance, so a range of instances is selected by where the attributes point.

@@ -85,6 +85,11 @@ uniform int u_samples;
 // writing depth, so that the faint rim of one segment never hides the core of a farther
 // neighbour at a join. 0 (2D): everything in one pass.
 uniform int u_coverage_pass;
+// Opaque lines in 3D over depth-tested translucent surfaces: 1 only what lies behind the nearest
+// of them (or where none is), drawn before them; 2 only what lies in front, drawn after them at
+// full strength; 0 everything.
+uniform int u_translucent_split;
+uniform sampler2D u_translucent_depth;  // TranslucentDepth: the nearest one's, 1 where none is
 out vec4 o_color;
 
 void main() {
@@ -95,6 +100,11 @@ void main() {
   float coverage = clamp(max(v_half_width, 0.5) + 0.5 - d, 0.0, 1.0) * min(1.0, 2.0 * v_half_width);
   if (coverage <= 0.0) discard;
 #if !OG_TRANSLUCENT
+  if (u_translucent_split != 0) {
+    float nearest = texelFetch(u_translucent_depth, ivec2(gl_FragCoord.xy), 0).r;
+    bool in_front = nearest < 1.0 && gl_FragCoord.z <= nearest;
+    if (in_front != (u_translucent_split == 2)) discard;
+  }
   if ((u_coverage_pass == 1 && coverage < 1.0) || (u_coverage_pass >= 2 && coverage >= 1.0)) discard;
   if (u_coverage_pass == 3 && coverage < 0.5) discard;
 #endif
@@ -167,6 +177,12 @@ void main() {
   }
   o_color = vec4(min(color.rgb, vec3(1.0)), color.a);
 }
+)";
+
+// The depth-only pass of the translucent surfaces (TranslucentDepth): the triangle vertex shader's
+// depth, no colour.
+inline constexpr const char* kDepthOnlyFragment = R"(
+void main() {}
 )";
 
 // The shadow test of lit fragments (cpu::ShadowMap::LitFraction is the same in C++): the

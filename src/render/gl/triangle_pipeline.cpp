@@ -17,6 +17,7 @@ std::string Source(const char* body, const char* before = "") {
 
 TrianglePipeline::TrianglePipeline()
     : program_("triangle", Source(shaders::kTriangleVertex), Source(shaders::kTriangleFragment, shaders::kShadowLookup)),
+      depth_program_("translucent depth", Source(shaders::kTriangleVertex), Source(shaders::kDepthOnlyFragment)),
       shadow_program_("shadow", Source(shaders::kShadowVertex), Source(shaders::kShadowFragment)) {
   glGenVertexArrays(1, &vao_);
   glBindVertexArray(vao_);
@@ -49,15 +50,21 @@ void TrianglePipeline::DrawShadowCasters(const FrameUniforms& u, GlStats& stats)
   stats.vertices += static_cast<long long>(opaque_count_);
 }
 
-void TrianglePipeline::DrawOpaque(const FrameUniforms& u, GlStats& stats) { Draw(u, 0, opaque_count_, stats); }
+void TrianglePipeline::DrawOpaque(const FrameUniforms& u, GlStats& stats) { Draw(program_, u, 0, opaque_count_, stats); }
 
 void TrianglePipeline::DrawTranslucent(const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats) {
-  Draw(u, opaque_count_ + first, count, stats);
+  Draw(program_, u, opaque_count_ + first, count, stats);
 }
 
-void TrianglePipeline::Draw(const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats) {
+void TrianglePipeline::DrawTranslucentDepth(const FrameUniforms& u, std::size_t first, std::size_t count,
+                                            GlStats& stats) {
+  Draw(depth_program_, u, opaque_count_ + first, count, stats);
+}
+
+void TrianglePipeline::Draw(ShaderProgram& program, const FrameUniforms& u, std::size_t first, std::size_t count,
+                            GlStats& stats) {
   if (count == 0) return;
-  u.ApplyTo(program_);
+  u.ApplyTo(program);
   glBindVertexArray(vao_);
   glEnable(GL_CLIP_DISTANCE0);  // the near plane, since the shader rewrites clip-space depth
   // Slope-scaled only: layered triangles have one depth each, so their places are kept.

@@ -20,11 +20,14 @@ class TrianglePipeline {
   // The depth pass from the light: the opaque triangles that cast shadows, into the bound map.
   void DrawShadowCasters(const FrameUniforms& u, GlStats& stats);
   void DrawTranslucent(const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats);
+  // The same translucent triangles' depths only (their TranslucentDepth), with the same offset.
+  void DrawTranslucentDepth(const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats);
 
  private:
-  void Draw(const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats);
+  void Draw(ShaderProgram& program, const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats);
 
   ShaderProgram program_;
+  ShaderProgram depth_program_;
   ShaderProgram shadow_program_;
   StreamBuffer buffer_;
   GLuint vao_ = 0;
