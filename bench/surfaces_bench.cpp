@@ -2,6 +2,8 @@
 // curvature evaluation — numerically for a surface that only writes SurfacePoint, and with exact
 // derivatives — each beside the bare cost of SurfacePoint on the same grid. Results:
 // bench/README.md.
+#include <sys/resource.h>
+
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -55,29 +57,44 @@ void BM_SeaSurfacePoints256(benchmark::State& state) {
 }
 BENCHMARK(BM_SeaSurfacePoints256)->Unit(benchmark::kMillisecond);
 
+// The CPU time of the whole process (this thread and llvmpipe's), in seconds: with a loaded
+// machine the real time varies by tens of percent, the work done much less.
+double ProcessCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
 // stormy_ocean as the window animates it, beside cast_shadows (the window's other measured 3D
-// scene): one animation step built and drawn by OpenGL into a canvas of the window's size with
-// its 4× multisampling, no read-back. llvmpipe takes a few hundred frames to reach its pace.
-void BM_WindowFrames(benchmark::State& state, const char* name) {
+// scene): one animation step built and drawn by OpenGL into a canvas of the window's size, no
+// read-back; with 4× multisampling (the still frame) or one sample (the running animation's
+// drafts). llvmpipe takes a few hundred frames to reach its pace.
+void BM_WindowFrames(benchmark::State& state, const char* name, int samples) {
   SceneRunner runner(bench::GalleryScene(name));
   runner.Start();
-  HeadlessGl gl(1200, 700, 4);
+  HeadlessGl gl(1200, 670, samples);
   gl.Render(runner.Draw());  // shaders, glyph atlas
   for (int i = 0; i < 200; ++i) {
     runner.Advance();
     gl.Draw(runner.Draw());
     gl.Finish();
   }
+  const double cpu = ProcessCpuSeconds();
   for (auto _ : state) {
     runner.Advance();
     gl.Draw(runner.Draw());
     gl.Finish();
   }
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  const auto frames = static_cast<double>(state.iterations());
+  state.counters["fps"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
+  state.counters["cpu_ms"] = 1e3 * (ProcessCpuSeconds() - cpu) / frames;  // a frame, all threads
   state.counters["vertices"] = static_cast<double>(gl.LastStats().vertices);
 }
-BENCHMARK_CAPTURE(BM_WindowFrames, stormy_ocean, "stormy_ocean")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_WindowFrames, cast_shadows, "cast_shadows")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_WindowFrames, stormy_ocean, "stormy_ocean", 4)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_WindowFrames, cast_shadows, "cast_shadows", 4)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_WindowFrames, stormy_ocean_draft, "stormy_ocean", 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_WindowFrames, cast_shadows_draft, "cast_shadows", 1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 class UserTorus : public ParamSurface {  // what a user writes: SurfacePoint only
  public:

@@ -166,13 +166,20 @@ void main() {
     if (dot(n, v) < 0.0) n = -n;  // surfaces are two-sided: light the side that is seen
     vec3 l = u_central_light ? normalize(u_light_point - v_world) : u_light;
     float diffuse = max(dot(n, l), 0.0);
+#if OG_SHADOWS
     // A fragment turned away from the light has no diffuse light to shadow: without a highlight
     // its colour does not depend on the map, and llvmpipe skips the nine look-ups.
     float lit = u_shadows && (diffuse > 0.0 || v_shading > 1.5) ? LitFraction(v_world, n, l) : 1.0;
+#else
+    // Frames without shadows draw with this variant: the look-ups, even never taken, cost
+    // llvmpipe a third of stormy_ocean's frame.
+    const float lit = 1.0;
+#endif
     color.rgb *= kAmbient + (1.0 - kAmbient) * diffuse * lit;
     if (v_shading > 1.5) {
-      vec3 h = normalize(l + v);
-      color.rgb += vec3(0.45 * pow(max(dot(n, h), 0.0), 40.0) * lit);
+      // pow( x, 40.0 ) by squaring, as cpu::TriangleStage computes it, cheaper than exp2 and log2
+      float x = max(dot(n, normalize(l + v)), 0.0), x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
+      color.rgb += vec3(0.45 * (x8 * x8 * x8 * x8) * x8 * lit);
     }
   }
   o_color = vec4(min(color.rgb, vec3(1.0)), color.a);

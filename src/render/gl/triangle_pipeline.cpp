@@ -9,16 +9,19 @@ namespace og::gl {
 
 namespace {
 
-std::string Source(const char* body, const char* before = "") {
-  return std::string(shaders::kVersion) + shaders::kCommon + before + body;
+std::string Source(const char* body, const char* before = "", bool shadows = false) {
+  return std::string(shaders::kVersion) + "#define OG_SHADOWS " + (shadows ? "1" : "0") + "\n" + shaders::kCommon + before +
+         body;
 }
 
 }  // namespace
 
 TrianglePipeline::TrianglePipeline()
     : program_("triangle", Source(shaders::kTriangleVertex), Source(shaders::kTriangleFragment, shaders::kShadowLookup)),
+      shadow_program_("shadowed triangle", Source(shaders::kTriangleVertex),
+                      Source(shaders::kTriangleFragment, shaders::kShadowLookup, true)),
       depth_program_("translucent depth", Source(shaders::kTriangleVertex), Source(shaders::kDepthOnlyFragment)),
-      shadow_program_("shadow", Source(shaders::kShadowVertex), Source(shaders::kShadowFragment)) {
+      caster_program_("shadow", Source(shaders::kShadowVertex), Source(shaders::kShadowFragment)) {
   glGenVertexArrays(1, &vao_);
   glBindVertexArray(vao_);
   buffer_.Bind();
@@ -43,17 +46,17 @@ void TrianglePipeline::Upload(const frontend::FrameBatches& batches) {
 
 void TrianglePipeline::DrawShadowCasters(const FrameUniforms& u, GlStats& stats) {
   if (opaque_count_ == 0) return;
-  u.ApplyShadowTo(shadow_program_);
+  u.ApplyShadowTo(caster_program_);
   glBindVertexArray(vao_);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(opaque_count_));
   ++stats.draw_calls;
   stats.vertices += static_cast<long long>(opaque_count_);
 }
 
-void TrianglePipeline::DrawOpaque(const FrameUniforms& u, GlStats& stats) { Draw(program_, u, 0, opaque_count_, stats); }
+void TrianglePipeline::DrawOpaque(const FrameUniforms& u, GlStats& stats) { Draw(Lit(u), u, 0, opaque_count_, stats); }
 
 void TrianglePipeline::DrawTranslucent(const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats) {
-  Draw(program_, u, opaque_count_ + first, count, stats);
+  Draw(Lit(u), u, opaque_count_ + first, count, stats);
 }
 
 void TrianglePipeline::DrawTranslucentDepth(const FrameUniforms& u, std::size_t first, std::size_t count,

@@ -26,9 +26,13 @@ class TrianglePipeline {
  private:
   void Draw(ShaderProgram& program, const FrameUniforms& u, std::size_t first, std::size_t count, GlStats& stats);
 
-  ShaderProgram program_;
-  ShaderProgram depth_program_;
-  ShaderProgram shadow_program_;
+  // The lit triangles' program for the frame: with the shadow map's look-ups only when it casts shadows.
+  ShaderProgram& Lit(const FrameUniforms& u) { return u.shadows ? shadow_program_ : program_; }
+
+  ShaderProgram program_;         // without shadows
+  ShaderProgram shadow_program_;  // with them
+  ShaderProgram depth_program_;   // the translucent triangles' depths
+  ShaderProgram caster_program_;  // the casters' depths from the light
   StreamBuffer buffer_;
   GLuint vao_ = 0;
   std::size_t opaque_count_ = 0;
