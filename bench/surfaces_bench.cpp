@@ -73,7 +73,7 @@ double ProcessCpuSeconds() {
 void BM_WindowFrames(benchmark::State& state, const char* name, int samples) {
   SceneRunner runner(bench::GalleryScene(name));
   runner.Start();
-  HeadlessGl gl(1200, 670, samples);
+  HeadlessGl gl(1200, 700, samples);
   gl.Render(runner.Draw());  // shaders, glyph atlas
   for (int i = 0; i < 200; ++i) {
     runner.Advance();
