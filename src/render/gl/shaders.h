@@ -85,6 +85,11 @@ uniform int u_samples;
 // writing depth, so that the faint rim of one segment never hides the core of a farther
 // neighbour at a join. 0 (2D): everything in one pass.
 uniform int u_coverage_pass;
+// Opaque lines in 3D over depth-tested translucent surfaces: 1 only what lies behind the nearest
+// of them (or where none is), drawn before them; 2 only what lies in front, drawn after them at
+// full strength; 0 everything.
+uniform int u_translucent_split;
+uniform sampler2D u_translucent_depth;  // TranslucentDepth: the nearest one's, 1 where none is
 out vec4 o_color;
 
 void main() {
@@ -95,6 +100,11 @@ void main() {
   float coverage = clamp(max(v_half_width, 0.5) + 0.5 - d, 0.0, 1.0) * min(1.0, 2.0 * v_half_width);
   if (coverage <= 0.0) discard;
 #if !OG_TRANSLUCENT
+  if (u_translucent_split != 0) {
+    float nearest = texelFetch(u_translucent_depth, ivec2(gl_FragCoord.xy), 0).r;
+    bool in_front = nearest < 1.0 && gl_FragCoord.z <= nearest;
+    if (in_front != (u_translucent_split == 2)) discard;
+  }
   if ((u_coverage_pass == 1 && coverage < 1.0) || (u_coverage_pass >= 2 && coverage >= 1.0)) discard;
   if (u_coverage_pass == 3 && coverage < 0.5) discard;
 #endif
@@ -156,17 +166,30 @@ void main() {
     if (dot(n, v) < 0.0) n = -n;  // surfaces are two-sided: light the side that is seen
     vec3 l = u_central_light ? normalize(u_light_point - v_world) : u_light;
     float diffuse = max(dot(n, l), 0.0);
+#if OG_SHADOWS
     // A fragment turned away from the light has no diffuse light to shadow: without a highlight
     // its colour does not depend on the map, and llvmpipe skips the nine look-ups.
     float lit = u_shadows && (diffuse > 0.0 || v_shading > 1.5) ? LitFraction(v_world, n, l) : 1.0;
+#else
+    // Frames without shadows draw with this variant: the look-ups, even never taken, cost
+    // llvmpipe a third of stormy_ocean's frame.
+    const float lit = 1.0;
+#endif
     color.rgb *= kAmbient + (1.0 - kAmbient) * diffuse * lit;
     if (v_shading > 1.5) {
-      vec3 h = normalize(l + v);
-      color.rgb += vec3(0.45 * pow(max(dot(n, h), 0.0), 40.0) * lit);
+      // pow( x, 40.0 ) by squaring, as cpu::TriangleStage computes it, cheaper than exp2 and log2
+      float x = max(dot(n, normalize(l + v)), 0.0), x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
+      color.rgb += vec3(0.45 * (x8 * x8 * x8 * x8) * x8 * lit);
     }
   }
   o_color = vec4(min(color.rgb, vec3(1.0)), color.a);
 }
+)";
+
+// The depth-only pass of the translucent surfaces (TranslucentDepth): the triangle vertex shader's
+// depth, no colour.
+inline constexpr const char* kDepthOnlyFragment = R"(
+void main() {}
 )";
 
 // The shadow test of lit fragments (cpu::ShadowMap::LitFraction is the same in C++): the
