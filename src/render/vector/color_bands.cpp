@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace og::vector {
 
@@ -108,7 +109,8 @@ void ColorBands::Slice(const Polygon& polygon, int channel, int low, int high, u
   // Slabs k − ½ ≤ 255 v < k + ½ sliced off from below, each cut further along the others.
   Polygon& below = below_[depth];
   Polygon& above = above_[depth];
-  Polygon rest = polygon;
+  Polygon& rest = rest_[depth];
+  rest.assign(polygon.begin(), polygon.end());
   for (int k = low; k < high && rest.size() >= 3; ++k) {
     const Real t = k + 0.5;
     below.clear();
@@ -130,7 +132,7 @@ void ColorBands::Slice(const Polygon& polygon, int channel, int low, int high, u
     }
     levels[channel] = k;
     Cut(below, fixed, levels, depth + 1);  // which uses the next depth's buffers
-    rest = above;
+    std::swap(rest, above);
   }
   levels[channel] = high;
   Cut(rest, fixed, levels, depth + 1);

@@ -64,7 +64,7 @@ class ColorBands {
   int primary_ = 0;
   std::vector<PixelPoint> points_;
   std::vector<Cell> cells_;
-  std::array<Polygon, 6> below_, above_;  // reused, one pair a depth of Cut
+  std::array<Polygon, 6> below_, above_, rest_;  // reused, one set a depth of Slice
 };
 
 }  // namespace og::vector

@@ -79,7 +79,7 @@ Real DistanceFromLine(const PixelPoint& p, const PixelPoint& a, const PixelPoint
 // since the last one kept is within `tolerance` of the chord that replaces them; a chord spans at
 // most kMaxSpan corners, which bounds the time.
 void Simplify(const std::vector<PixelPoint>& vertices, std::vector<std::uint32_t>& loop, Real tolerance) {
-  constexpr std::size_t kMaxSpan = 64;
+  constexpr std::size_t kMaxSpan = 16;
   if (loop.size() <= 3) return;
   std::vector<std::uint32_t> kept{loop[0]};
   const std::size_t n = loop.size();
