@@ -289,9 +289,11 @@ void SvgSink::Bands(std::span<const ShadedPiece> pieces) {
   PathPaint paint = pieces.front().flat;
   paint.op = PathPaint::FillNonZero;
   for (const std::uint32_t rgb : colours_) {
-    merge_.Clear();
-    for (const std::uint32_t c : cells_by_colour_[rgb]) merge_.Add(points.subspan(cells[c].loop.first, cells[c].loop.count));
-    merge_.Outline(outline_points_, outline_loops_, kBandTolerance);
+    // A merge of its own for each colour: clearing one that a large colour grew costs its whole
+    // hash table each time, and a run has thousands of colours.
+    FragmentMerge merge;
+    for (const std::uint32_t c : cells_by_colour_[rgb]) merge.Add(points.subspan(cells[c].loop.first, cells[c].loop.count));
+    merge.Outline(outline_points_, outline_loops_, kBandTolerance);
     RelativeOutlinePath();
     paint.color = ColorBands::ColorOf(rgb);
     Paint(paint);
