@@ -89,21 +89,47 @@ std::uint64_t PlyTypeBytes(const std::string& type) {
   return 4;  // int, uint, float and their sized names
 }
 
+// The PLY header's lines up to the one that is just "end_header" (the offset after it in `end`).
+// Every line must start with one of the header's keywords: assimp's reader loops for ever on a
+// header whose last line only contains "end_header" (e.g. "end_hend_header").
+std::vector<std::string> PlyHeaderLines(const std::string& who, const std::string& file, const std::string& head,
+                                        std::size_t& end) {
+  std::vector<std::string> lines;
+  std::size_t at = 0;
+  while (at < head.size()) {
+    std::size_t stop = head.find('\n', at);
+    if (stop == std::string::npos) break;
+    std::string line = head.substr(at, stop - at);
+    at = stop + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string keyword, rest;
+    words >> keyword >> rest;
+    if (keyword == "end_header" && rest.empty()) {
+      end = at;
+      return lines;
+    }
+    const bool known = keyword == "ply" || keyword == "format" || keyword == "comment" || keyword == "obj_info" ||
+                       keyword == "element" || keyword == "property";
+    if (!known || (keyword == "ply") != lines.empty())
+      Refuse(who, file, "has a PLY header line that is not one of ply, format, comment, obj_info, element, property "
+                        "or end_header: '" + line.substr(0, 80) + "'");
+    lines.push_back(line);
+  }
+  Refuse(who, file, "has no PLY end_header within its first " + std::to_string(kMaxHeaderBytes / 1024) + " KB");
+}
+
 // PLY: every element's count times the fewest bytes one of it takes (a byte and a separator a
 // value in ASCII, the sizes of its scalars and list counts in binary) must fit after the header.
 void CheckPly(const std::string& who, const std::string& file, const std::string& head, std::uint64_t size) {
-  const std::size_t end = head.find("end_header");
-  if (end == std::string::npos)
-    Refuse(who, file, "has no PLY end_header within its first " + std::to_string(kMaxHeaderBytes / 1024) + " KB");
-  std::istringstream lines(head.substr(0, end));
+  std::size_t end = 0;
   bool ascii = true;
   struct Element {
     std::string name;
     std::uint64_t count = 0, bytes = 0;
   };
   std::vector<Element> elements;
-  std::string line;
-  while (std::getline(lines, line)) {
+  for (const std::string& line : PlyHeaderLines(who, file, head, end)) {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;

@@ -165,6 +165,13 @@ TEST(Cad3Data, LyingCountsAreRefusedBeforeReading) {
                 "claims 2000000 face elements");
   ExpectRefused("count.ply", "ply\nformat ascii 1.0\nelement vertex many\nend_header\n", "a PLY element line without a count");
   ExpectRefused("endless.ply", "ply\nformat ascii 1.0\n" + std::string(70000, ' '), "has no PLY end_header");
+  // assimp's reader never returns from a header whose last line only contains "end_header".
+  ExpectRefused("end.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\nend_hend_header\n0  0\n",
+                "has a PLY header line that is not one of ply, format, comment, obj_info, element, property or end_header: "
+                "'end_hend_header'");
+  ExpectRefused("typo.ply", "ply\nformat ascii 1.0\nelemenroperty list uchar int vertex_indices\nend_header\n",
+                "header line that is not one of");
+  ExpectRefused("late.ply", "format ascii 1.0\nply\nend_header\n", "header line that is not one of");
   // 84 + 50 · (2^31 + 1) is 134 in 32 bits: the reader would take these 134 bytes for 2^31 + 1 triangles.
   std::string stl(134, '\0');
   stl[80] = 1, stl[83] = static_cast<char>(0x80);
