@@ -471,6 +471,30 @@ TYPED_TEST(RendererTest, FinelyTracedLineInSpaceIsAsWideAsTheLineItTraces) {
   }
 }
 
+// A surface seen at a grazing angle whose smooth normals lean away from the eye on the side that
+// is seen (near a wave's crest, or an outline) is lit on that side: the side is the face's, not
+// the interpolated normal's, which turned round lit the top of the floor from beneath.
+TYPED_TEST(RendererTest, SmoothNormalsLeaningAwayFromTheEyeLightTheSideSeen) {
+  Frame frame = Frame3d();
+  frame.light = {0, -0.3, 1};
+  Mesh floor;  // z = -2, seen from above
+  floor.vertices = {{-8, -10, -2}, {8, -10, -2}, {8, 20, -2}, {-8, 20, -2}};
+  const V3d leaning = V3d(0, 0.5, 1).Normalized();  // on the side seen, but away from the eye
+  floor.normals = {leaning, leaning, leaning, leaning};
+  floor.indices = {0, 1, 2, 0, 2, 3};
+  const float grey = 0.8f;
+  floor.style = Colored(Color{grey, grey, grey});
+  frame.Add(floor);
+  const Image image = this->target_.Render(frame);
+  Dump(image, "leaning_normals");
+  const V3d l = V3d(0, -0.3, 1).Normalized();
+  const double lit = grey * (0.3 + 0.7 * (leaning * l)) * 255;
+  for (const Real y : {0.0, 5.0, 10.0}) {
+    const P3d pixel = PixelOf(frame, {1, y, -2});
+    EXPECT_NEAR(Luminance(At(image, pixel)), lit, 6) << "at y = " << y;
+  }
+}
+
 // Darkness against `reference` summed down column x over rows [y0, y1]: a dark line's width in
 // pixels times its strength there.
 double ColumnInkAgainst(const Image& image, int x, int y0, int y1, double reference) {

@@ -36,6 +36,8 @@ class TriangleWeights {
     for (int i = 0; i < 3; ++i) b[i] = static_cast<float>(sum != 0 ? w[i] / sum : 1.0 / 3);
   }
   float Attr(const float (&b)[3], int k) const { return b[0] * attr_[0][k] + b[1] * attr_[1][k] + b[2] * attr_[2][k]; }
+  // Attribute k of corner i (0, 1, 2).
+  float Corner(int i, int k) const { return attr_[i][k]; }
 
  private:
   const ScreenCorner* const (&v_)[3];

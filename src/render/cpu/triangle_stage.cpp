@@ -53,6 +53,17 @@ struct Shade {
         shadow(std::move(map)) {}
 
   static float Dot(const float (&a)[3], const float (&b)[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+  // The triangle's normal, either way round: the cross product of its sides in the world.
+  static void Face(const TriangleWeights& w, float (&face)[3]) {
+    float e1[3], e2[3];
+    for (int k = 0; k < 3; ++k) {
+      e1[k] = w.Corner(1, k) - w.Corner(0, k);
+      e2[k] = w.Corner(2, k) - w.Corner(0, k);
+    }
+    face[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    face[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    face[2] = e1[0] * e2[1] - e1[1] * e2[0];
+  }
   static void Normalize(float (&a)[3]) {
     const float scale = 1.0f / std::sqrt(Dot(a, a));
     for (float& c : a) c *= scale;
@@ -73,7 +84,12 @@ struct Shade {
           std::copy(d, d + 3, view);
         }
       }
-      if (Dot(n, view) < 0)  // surfaces are two-sided: light the side that is seen
+      // Surfaces are two-sided: light the side of the face that is seen (the shader's rule).
+      float face[3];
+      Face(w, face);
+      if (Dot(face, view) < 0)
+        for (float& c : face) c = -c;
+      if (Dot(n, face) < 0)
         for (float& c : n) c = -c;
       const float p[3] = {w.Attr(b, 0), w.Attr(b, 1), w.Attr(b, 2)};
       float l[3] = {light[0], light[1], light[2]};

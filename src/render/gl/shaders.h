@@ -163,7 +163,13 @@ void main() {
   if (v_shading > 0.5) {
     vec3 n = normalize(v_normal);
     vec3 v = TowardEye(v_world);
-    if (dot(n, v) < 0.0) n = -n;  // surfaces are two-sided: light the side that is seen
+    // Surfaces are two-sided: light the side that is seen. That is the side of the face (its
+    // normal from the position's derivatives, turned to the eye), not of the interpolated normal:
+    // near a fold (a wave's crest) or an outline that may lean away from the eye on the side
+    // seen, and turned round it lit the surface from behind (dark specks along the crests).
+    vec3 face = cross(dFdx(v_world), dFdy(v_world));
+    if (dot(face, v) < 0.0) face = -face;
+    if (dot(n, face) < 0.0) n = -n;
     vec3 l = u_central_light ? normalize(u_light_point - v_world) : u_light;
     float diffuse = max(dot(n, l), 0.0);
 #if OG_SHADOWS
