@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "../render/vector_tools.h"
 #include "og/app/scene_registry.h"
@@ -33,9 +34,8 @@ struct KnownExcess {
   VectorFormat format;
   const char* what;
 };
-const KnownExcess kKnownExcess[] = {
-    {"regulus", VectorFormat::Pdf, "poppler inks the fan of 0.5-pixel lines at the green point darker than the PNG (mutool reads the same file within the bound)"},
-};
+// Empty since the lines in front of translucent surfaces are drawn after them in the PNG too.
+const std::vector<KnownExcess> kKnownExcess = {};
 
 bool Known(const std::string& scene, VectorFormat format) {
   for (const KnownExcess& k : kKnownExcess)
