@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -89,6 +91,13 @@ std::uint64_t PlyTypeBytes(const std::string& type) {
   return 4;  // int, uint, float and their sized names
 }
 
+// A PLY element as its header line and property lines declare it.
+struct PlyElement {
+  std::string name;
+  std::uint64_t count = 0, bytes = 0;
+  std::vector<bool> lists;  // a property a list (a count, then that many values), else one value
+};
+
 // The PLY header's lines up to the one that is just "end_header" (the offset after it in `end`).
 // Every line must start with one of the header's keywords: assimp's reader loops for ever on a
 // header whose last line only contains "end_header" (e.g. "end_hend_header").
@@ -121,14 +130,9 @@ std::vector<std::string> PlyHeaderLines(const std::string& who, const std::strin
 
 // PLY: every element's count times the fewest bytes one of it takes (a byte and a separator a
 // value in ASCII, the sizes of its scalars and list counts in binary) must fit after the header.
-void CheckPly(const std::string& who, const std::string& file, const std::string& head, std::uint64_t size) {
-  std::size_t end = 0;
-  bool ascii = true;
-  struct Element {
-    std::string name;
-    std::uint64_t count = 0, bytes = 0;
-  };
-  std::vector<Element> elements;
+void CheckPly(const std::string& who, const std::string& file, const std::string& head, std::uint64_t size,
+              std::vector<PlyElement>& elements, std::size_t& end, bool& ascii) {
+  ascii = true;
   for (const std::string& line : PlyHeaderLines(who, file, head, end)) {
     std::istringstream words(line);
     std::string keyword;
@@ -138,7 +142,7 @@ void CheckPly(const std::string& who, const std::string& file, const std::string
       words >> kind;
       ascii = kind == "ascii";
     } else if (keyword == "element") {
-      Element e;
+      PlyElement e;
       std::string count;
       words >> e.name >> count;
       std::size_t at = 0;
@@ -150,13 +154,49 @@ void CheckPly(const std::string& who, const std::string& file, const std::string
       words >> type;
       if (type == "list") words >> count_type;
       elements.back().bytes += ascii ? 2 : PlyTypeBytes(type == "list" ? count_type : type);
+      elements.back().lists.push_back(type == "list");
     }
   }
   std::uint64_t left = size > end ? size - end : 0;
-  for (const Element& e : elements) {
+  for (const PlyElement& e : elements) {
     CheckElements(who, file, e.name + " elements", e.count, e.bytes, left);
     left -= std::min(left, e.count * e.bytes);
   }
+}
+
+bool IsNumber(const std::string& token) {
+  char* stop = nullptr;
+  std::strtod(token.c_str(), &stop);
+  return !token.empty() && stop == token.c_str() + token.size();
+}
+
+// ASCII PLY: every value the header declares is a number and every list count a whole number of
+// at most 1000 values (assimp's reader crashes later on a word among a face's indices).
+void CheckPlyValues(const std::string& who, const std::string& file, const std::vector<PlyElement>& elements,
+                    std::size_t end) {
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(end));
+  std::string token;
+  const auto next = [&](const PlyElement& e, std::uint64_t row) {
+    if (!(in >> token))
+      Refuse(who, file, "ends in " + e.name + " element " + std::to_string(row + 1) + " of the " +
+                            std::to_string(e.count) + " its PLY header declares");
+    if (!IsNumber(token))
+      Refuse(who, file, "has a PLY value that is not a number in " + e.name + " element " + std::to_string(row + 1) +
+                            ": '" + token.substr(0, 40) + "'");
+  };
+  for (const PlyElement& e : elements)
+    for (std::uint64_t row = 0; row < e.count; ++row)
+      for (const bool list : e.lists) {
+        next(e, row);
+        if (!list) continue;
+        std::size_t at = 0;
+        std::uint64_t n = 0;
+        if (!ReadCount(token, at, n) || at != token.size() || n > 1000)
+          Refuse(who, file, "has a PLY list count that is not a whole number up to 1000 in " + e.name + " element " +
+                                std::to_string(row + 1) + ": '" + token.substr(0, 40) + "'");
+        for (std::uint64_t i = 0; i < n; ++i) next(e, row);
+      }
 }
 
 // Binary STL: 80 bytes of text, a 32-bit triangle count, 50 bytes a triangle. The reader takes a
@@ -190,7 +230,13 @@ void CheckCounts(const std::string& who, const std::string& file, const std::str
     Refuse(who, file, "has " + std::to_string(size) + " bytes, more than the " + std::to_string(kMaxFileBytes >> 20) +
                           " MB a model file may have");
   if (format == "off") CheckOff(who, file, head, size);
-  if (format == "ply") CheckPly(who, file, head, size);
+  if (format == "ply") {
+    std::vector<PlyElement> elements;
+    std::size_t end = 0;
+    bool ascii = true;
+    CheckPly(who, file, head, size, elements, end, ascii);
+    if (ascii) CheckPlyValues(who, file, elements, end);
+  }
   if (format == "stl") CheckStl(who, file, head, size);
 }
 

@@ -18,7 +18,9 @@ std::string ModelFormat(const std::string& who, const std::string& file);
 
 // Throws og::Error naming `who` and the file when `head` (the first kMaxHeaderBytes of the file,
 // or all of it) with the file's `size` breaks a limit: too large a file, more elements than
-// kMaxElements, or more than the rest of the file can hold.
+// kMaxElements, or more than the rest of the file can hold; a PLY header with a line that is not
+// one of its keywords; in an ASCII PLY file (read whole from `file`), a value that is not a number
+// or a list count that is not a whole number up to 1000.
 void CheckCounts(const std::string& who, const std::string& file, const std::string& format, const std::string& head,
                  std::uint64_t size);
 

@@ -172,6 +172,15 @@ TEST(Cad3Data, LyingCountsAreRefusedBeforeReading) {
   ExpectRefused("typo.ply", "ply\nformat ascii 1.0\nelemenroperty list uchar int vertex_indices\nend_header\n",
                 "header line that is not one of");
   ExpectRefused("late.ply", "format ascii 1.0\nply\nend_header\n", "header line that is not one of");
+  // assimp's reader crashes (SIGBUS) on a word among a face's indices followed by more lines.
+  const std::string cube_head =
+      "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 6\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 2 0\n1 2 0\n0 0 3\n1 0 3\n0 2 3\n1 2 3\n";
+  ExpectRefused("word.ply", cube_head + "4 x\ny\n0 0 0\n1 0 0\n0 2 0\n1 2 0\n 1 3 7 5\n",
+                "has a PLY value that is not a number in face element 1: 'x'");
+  ExpectRefused("count.ply", cube_head + "4.5 0 1 2 3\n", "a PLY list count that is not a whole number up to 1000 in face element 1");
+  ExpectRefused("short.ply", cube_head + "4 0 1 2 3\n" + std::string(20, ' '), "ends in face element 2 of the 6 its PLY header declares");
   // 84 + 50 · (2^31 + 1) is 134 in 32 bits: the reader would take these 134 bytes for 2^31 + 1 triangles.
   std::string stl(134, '\0');
   stl[80] = 1, stl[83] = static_cast<char>(0x80);
