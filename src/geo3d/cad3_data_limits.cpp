@@ -95,7 +95,8 @@ std::uint64_t PlyTypeBytes(const std::string& type) {
 struct PlyElement {
   std::string name;
   std::uint64_t count = 0, bytes = 0;
-  std::vector<bool> lists;  // a property a list (a count, then that many values), else one value
+  std::vector<bool> lists;          // a property a list (a count, then that many values), else one value
+  std::vector<std::string> names;   // the properties' names
 };
 
 // The PLY header's lines up to the one that is just "end_header" (the offset after it in `end`).
@@ -152,9 +153,12 @@ void CheckPly(const std::string& who, const std::string& file, const std::string
     } else if (keyword == "property" && !elements.empty()) {
       std::string type, count_type;
       words >> type;
-      if (type == "list") words >> count_type;
+      std::string value_type, name;
+      if (type == "list") words >> count_type >> value_type;
+      words >> name;
       elements.back().bytes += ascii ? 2 : PlyTypeBytes(type == "list" ? count_type : type);
       elements.back().lists.push_back(type == "list");
+      elements.back().names.push_back(name);
     }
   }
   std::uint64_t left = size > end ? size - end : 0;
@@ -170,33 +174,51 @@ bool IsNumber(const std::string& token) {
   return !token.empty() && stop == token.c_str() + token.size();
 }
 
-// ASCII PLY: every value the header declares is a number and every list count a whole number of
-// at most 1000 values (assimp's reader crashes later on a word among a face's indices).
+// ASCII PLY, as assimp's reader takes it: each element a line of the values its header declares,
+// each a number, each list count a whole number up to 1000, each of a face's vertex indices one of
+// the vertices (the reader crashes later on a word among a face's indices, or on a face whose
+// line holds more or fewer values than its count).
 void CheckPlyValues(const std::string& who, const std::string& file, const std::vector<PlyElement>& elements,
                     std::size_t end) {
   std::ifstream in(file, std::ios::binary);
   in.seekg(static_cast<std::streamoff>(end));
-  std::string token;
-  const auto next = [&](const PlyElement& e, std::uint64_t row) {
-    if (!(in >> token))
-      Refuse(who, file, "ends in " + e.name + " element " + std::to_string(row + 1) + " of the " +
-                            std::to_string(e.count) + " its PLY header declares");
-    if (!IsNumber(token))
-      Refuse(who, file, "has a PLY value that is not a number in " + e.name + " element " + std::to_string(row + 1) +
-                            ": '" + token.substr(0, 40) + "'");
-  };
+  std::uint64_t vertices = 0;
   for (const PlyElement& e : elements)
-    for (std::uint64_t row = 0; row < e.count; ++row)
-      for (const bool list : e.lists) {
-        next(e, row);
-        if (!list) continue;
+    if (e.name == "vertex") vertices = e.count;
+  std::string line, token;
+  for (const PlyElement& e : elements)
+    for (std::uint64_t row = 0; row < e.count; ++row) {
+      const std::string where = e.name + " element " + std::to_string(row + 1);
+      if (!std::getline(in, line))
+        Refuse(who, file, "ends in " + where + " of the " + std::to_string(e.count) + " its PLY header declares");
+      std::istringstream values(line);
+      const auto next = [&]() {
+        if (!(values >> token))
+          Refuse(who, file, "has fewer values in PLY " + where + " than its header declares: '" + line.substr(0, 40) + "'");
+        if (!IsNumber(token))
+          Refuse(who, file, "has a PLY value that is not a number in " + where + ": '" + token.substr(0, 40) + "'");
+      };
+      for (std::size_t p = 0; p < e.lists.size(); ++p) {
+        next();
+        if (!e.lists[p]) continue;
         std::size_t at = 0;
         std::uint64_t n = 0;
         if (!ReadCount(token, at, n) || at != token.size() || n > 1000)
-          Refuse(who, file, "has a PLY list count that is not a whole number up to 1000 in " + e.name + " element " +
-                                std::to_string(row + 1) + ": '" + token.substr(0, 40) + "'");
-        for (std::uint64_t i = 0; i < n; ++i) next(e, row);
+          Refuse(who, file, "has a PLY list count that is not a whole number up to 1000 in " + where + ": '" +
+                                token.substr(0, 40) + "'");
+        const bool indices = e.name == "face" && (e.names[p] == "vertex_indices" || e.names[p] == "vertex_index");
+        for (std::uint64_t i = 0; i < n; ++i) {
+          next();
+          std::uint64_t index = 0;
+          at = 0;
+          if (indices && (!ReadCount(token, at, index) || at != token.size() || index >= vertices))
+            Refuse(who, file, "has a vertex index in PLY " + where + " that is not one of its " +
+                                  std::to_string(vertices) + " vertices: '" + token.substr(0, 40) + "'");
+        }
       }
+      if (values >> token)
+        Refuse(who, file, "has more values in PLY " + where + " than its header declares: '" + line.substr(0, 40) + "'");
+    }
 }
 
 // Binary STL: 80 bytes of text, a 32-bit triangle count, 50 bytes a triangle. The reader takes a

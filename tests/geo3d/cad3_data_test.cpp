@@ -180,7 +180,11 @@ TEST(Cad3Data, LyingCountsAreRefusedBeforeReading) {
   ExpectRefused("word.ply", cube_head + "4 x\ny\n0 0 0\n1 0 0\n0 2 0\n1 2 0\n 1 3 7 5\n",
                 "has a PLY value that is not a number in face element 1: 'x'");
   ExpectRefused("count.ply", cube_head + "4.5 0 1 2 3\n", "a PLY list count that is not a whole number up to 1000 in face element 1");
-  ExpectRefused("short.ply", cube_head + "4 0 1 2 3\n" + std::string(20, ' '), "ends in face element 2 of the 6 its PLY header declares");
+  ExpectRefused("short.ply", cube_head + "4 0 1 2 3\n" + std::string(20, ' '), "fewer values in PLY face element 2");
+  ExpectRefused("ends.ply", cube_head + "4 0 1 2 3\n4 0 1 2 3\n", "ends in face element 3 of the 6 its PLY header declares");
+  // ... and on a face whose line holds the values of several, or indices beyond the vertices.
+  ExpectRefused("long.ply", cube_head + "4 0 2 3 1 5\n" + std::string(20, ' '), "more values in PLY face element 1 than its header declares");
+  ExpectRefused("index.ply", cube_head + "4 0 2 3 8\n" + std::string(20, ' '), "a vertex index in PLY face element 1 that is not one of its 8 vertices: '8'");
   // 84 + 50 · (2^31 + 1) is 134 in 32 bits: the reader would take these 134 bytes for 2^31 + 1 triangles.
   std::string stl(134, '\0');
   stl[80] = 1, stl[83] = static_cast<char>(0x80);
