@@ -101,7 +101,7 @@ void CpuRenderer::Impl::PrepareCommands(const frontend::FrameBatches& b, const f
   // Line rims are blended (alpha = coverage); in 3D cores first, then the depths of the rim pixels
   // covered by half or more, then rims without depth writes (see GlRenderer::Impl::DrawOpaque).
   const auto lines = cpu::SegmentStage::Prepare(b.opaque_segments, 0, b.opaque_segments.size(), u, layout);
-  const bool split = u.clip_near && !b.opaque_segments.empty() && b.HasTranslucentSurfaces();
+  const bool split = b.SplitsLinesAtTranslucentSurfaces(u.clip_near);
   if (split) PrepareTranslucentDepth(b, u, layout);
   if (!u.clip_near)
     commands.push_back(cpu::SegmentStage::Command(lines, Mode::All, samples, {DepthFunc::LessEqual, true, Blend::Alpha}));

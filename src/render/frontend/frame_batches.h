@@ -73,10 +73,12 @@ struct FrameBatches {
   // 0 without such lines, so that frames of surfaces alone are drawn as they are.
   float polygon_offset = 0;
 
-  // Whether a depth-tested (not layered) translucent triangle is in the frame. Opaque lines in
-  // space are then drawn in two parts, what lies behind the nearest such surface before the
-  // surfaces (they tint it) and what lies in front of it after them, at full strength.
-  bool HasTranslucentSurfaces() const {
+  // Whether opaque lines and a depth-tested (not layered) translucent triangle are both in the
+  // frame. Opaque lines in space are then drawn in two parts, what lies behind the nearest such
+  // surface before the surfaces (they tint it) and what lies in front of it after them, at full
+  // strength; `in_space` is whether the frame's lines are in space (the uniforms' clip_near).
+  bool SplitsLinesAtTranslucentSurfaces(bool in_space) const {
+    if (!in_space || opaque_segments.empty()) return false;
     for (const BatchRun& run : translucent_runs)
       if (run.kind == BatchKind::Triangles && !run.layered) return true;
     return false;

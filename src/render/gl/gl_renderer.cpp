@@ -93,7 +93,7 @@ void GlRenderer::Impl::Draw(const Frame& frame, int width, int height) {
 
   if (u.shadows) DrawShadowMap(batches, u);
   // Only frames with both lines in space and translucent surfaces pay for the split.
-  const bool split = u.clip_near && !batches.opaque_segments.empty() && batches.HasTranslucentSurfaces();
+  const bool split = batches.SplitsLinesAtTranslucentSurfaces(u.clip_near);
   if (split) DrawTranslucentDepth(batches, u, width, height);
   glViewport(0, 0, width, height);
   Clear(frame.background);
