@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -89,21 +91,50 @@ std::uint64_t PlyTypeBytes(const std::string& type) {
   return 4;  // int, uint, float and their sized names
 }
 
+// A PLY element as its header line and property lines declare it.
+struct PlyElement {
+  std::string name;
+  std::uint64_t count = 0, bytes = 0;
+  std::vector<bool> lists;          // a property a list (a count, then that many values), else one value
+  std::vector<std::string> names;   // the properties' names
+};
+
+// The PLY header's lines up to the one that is just "end_header" (the offset after it in `end`).
+// Every line must start with one of the header's keywords: assimp's reader loops for ever on a
+// header whose last line only contains "end_header" (e.g. "end_hend_header").
+std::vector<std::string> PlyHeaderLines(const std::string& who, const std::string& file, const std::string& head,
+                                        std::size_t& end) {
+  std::vector<std::string> lines;
+  std::size_t at = 0;
+  while (at < head.size()) {
+    std::size_t stop = head.find('\n', at);
+    if (stop == std::string::npos) break;
+    std::string line = head.substr(at, stop - at);
+    at = stop + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string keyword, rest;
+    words >> keyword >> rest;
+    if (keyword == "end_header" && rest.empty()) {
+      end = at;
+      return lines;
+    }
+    const bool known = keyword == "ply" || keyword == "format" || keyword == "comment" || keyword == "obj_info" ||
+                       keyword == "element" || keyword == "property";
+    if (!known || (keyword == "ply") != lines.empty())
+      Refuse(who, file, "has a PLY header line that is not one of ply, format, comment, obj_info, element, property "
+                        "or end_header: '" + line.substr(0, 80) + "'");
+    lines.push_back(line);
+  }
+  Refuse(who, file, "has no PLY end_header within its first " + std::to_string(kMaxHeaderBytes / 1024) + " KB");
+}
+
 // PLY: every element's count times the fewest bytes one of it takes (a byte and a separator a
 // value in ASCII, the sizes of its scalars and list counts in binary) must fit after the header.
-void CheckPly(const std::string& who, const std::string& file, const std::string& head, std::uint64_t size) {
-  const std::size_t end = head.find("end_header");
-  if (end == std::string::npos)
-    Refuse(who, file, "has no PLY end_header within its first " + std::to_string(kMaxHeaderBytes / 1024) + " KB");
-  std::istringstream lines(head.substr(0, end));
-  bool ascii = true;
-  struct Element {
-    std::string name;
-    std::uint64_t count = 0, bytes = 0;
-  };
-  std::vector<Element> elements;
-  std::string line;
-  while (std::getline(lines, line)) {
+void CheckPly(const std::string& who, const std::string& file, const std::string& head, std::uint64_t size,
+              std::vector<PlyElement>& elements, std::size_t& end, bool& ascii) {
+  ascii = true;
+  for (const std::string& line : PlyHeaderLines(who, file, head, end)) {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
@@ -112,7 +143,7 @@ void CheckPly(const std::string& who, const std::string& file, const std::string
       words >> kind;
       ascii = kind == "ascii";
     } else if (keyword == "element") {
-      Element e;
+      PlyElement e;
       std::string count;
       words >> e.name >> count;
       std::size_t at = 0;
@@ -122,15 +153,72 @@ void CheckPly(const std::string& who, const std::string& file, const std::string
     } else if (keyword == "property" && !elements.empty()) {
       std::string type, count_type;
       words >> type;
-      if (type == "list") words >> count_type;
+      std::string value_type, name;
+      if (type == "list") words >> count_type >> value_type;
+      words >> name;
       elements.back().bytes += ascii ? 2 : PlyTypeBytes(type == "list" ? count_type : type);
+      elements.back().lists.push_back(type == "list");
+      elements.back().names.push_back(name);
     }
   }
   std::uint64_t left = size > end ? size - end : 0;
-  for (const Element& e : elements) {
+  for (const PlyElement& e : elements) {
     CheckElements(who, file, e.name + " elements", e.count, e.bytes, left);
     left -= std::min(left, e.count * e.bytes);
   }
+}
+
+bool IsNumber(const std::string& token) {
+  char* stop = nullptr;
+  std::strtod(token.c_str(), &stop);
+  return !token.empty() && stop == token.c_str() + token.size();
+}
+
+// ASCII PLY, as assimp's reader takes it: each element a line of the values its header declares,
+// each a number, each list count a whole number up to 1000, each of a face's vertex indices one of
+// the vertices (the reader crashes later on a word among a face's indices, or on a face whose
+// line holds more or fewer values than its count).
+void CheckPlyValues(const std::string& who, const std::string& file, const std::vector<PlyElement>& elements,
+                    std::size_t end) {
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(end));
+  std::uint64_t vertices = 0;
+  for (const PlyElement& e : elements)
+    if (e.name == "vertex") vertices = e.count;
+  std::string line, token;
+  for (const PlyElement& e : elements)
+    for (std::uint64_t row = 0; row < e.count; ++row) {
+      const std::string where = e.name + " element " + std::to_string(row + 1);
+      if (!std::getline(in, line))
+        Refuse(who, file, "ends in " + where + " of the " + std::to_string(e.count) + " its PLY header declares");
+      std::istringstream values(line);
+      const auto next = [&]() {
+        if (!(values >> token))
+          Refuse(who, file, "has fewer values in PLY " + where + " than its header declares: '" + line.substr(0, 40) + "'");
+        if (!IsNumber(token))
+          Refuse(who, file, "has a PLY value that is not a number in " + where + ": '" + token.substr(0, 40) + "'");
+      };
+      for (std::size_t p = 0; p < e.lists.size(); ++p) {
+        next();
+        if (!e.lists[p]) continue;
+        std::size_t at = 0;
+        std::uint64_t n = 0;
+        if (!ReadCount(token, at, n) || at != token.size() || n > 1000)
+          Refuse(who, file, "has a PLY list count that is not a whole number up to 1000 in " + where + ": '" +
+                                token.substr(0, 40) + "'");
+        const bool indices = e.name == "face" && (e.names[p] == "vertex_indices" || e.names[p] == "vertex_index");
+        for (std::uint64_t i = 0; i < n; ++i) {
+          next();
+          std::uint64_t index = 0;
+          at = 0;
+          if (indices && (!ReadCount(token, at, index) || at != token.size() || index >= vertices))
+            Refuse(who, file, "has a vertex index in PLY " + where + " that is not one of its " +
+                                  std::to_string(vertices) + " vertices: '" + token.substr(0, 40) + "'");
+        }
+      }
+      if (values >> token)
+        Refuse(who, file, "has more values in PLY " + where + " than its header declares: '" + line.substr(0, 40) + "'");
+    }
 }
 
 // Binary STL: 80 bytes of text, a 32-bit triangle count, 50 bytes a triangle. The reader takes a
@@ -164,7 +252,13 @@ void CheckCounts(const std::string& who, const std::string& file, const std::str
     Refuse(who, file, "has " + std::to_string(size) + " bytes, more than the " + std::to_string(kMaxFileBytes >> 20) +
                           " MB a model file may have");
   if (format == "off") CheckOff(who, file, head, size);
-  if (format == "ply") CheckPly(who, file, head, size);
+  if (format == "ply") {
+    std::vector<PlyElement> elements;
+    std::size_t end = 0;
+    bool ascii = true;
+    CheckPly(who, file, head, size, elements, end, ascii);
+    if (ascii) CheckPlyValues(who, file, elements, end);
+  }
   if (format == "stl") CheckStl(who, file, head, size);
 }
 

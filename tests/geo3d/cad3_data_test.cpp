@@ -165,6 +165,26 @@ TEST(Cad3Data, LyingCountsAreRefusedBeforeReading) {
                 "claims 2000000 face elements");
   ExpectRefused("count.ply", "ply\nformat ascii 1.0\nelement vertex many\nend_header\n", "a PLY element line without a count");
   ExpectRefused("endless.ply", "ply\nformat ascii 1.0\n" + std::string(70000, ' '), "has no PLY end_header");
+  // assimp's reader never returns from a header whose last line only contains "end_header".
+  ExpectRefused("end.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\nend_hend_header\n0  0\n",
+                "has a PLY header line that is not one of ply, format, comment, obj_info, element, property or end_header: "
+                "'end_hend_header'");
+  ExpectRefused("typo.ply", "ply\nformat ascii 1.0\nelemenroperty list uchar int vertex_indices\nend_header\n",
+                "header line that is not one of");
+  ExpectRefused("late.ply", "format ascii 1.0\nply\nend_header\n", "header line that is not one of");
+  // assimp's reader crashes (SIGBUS) on a word among a face's indices followed by more lines.
+  const std::string cube_head =
+      "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 6\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 2 0\n1 2 0\n0 0 3\n1 0 3\n0 2 3\n1 2 3\n";
+  ExpectRefused("word.ply", cube_head + "4 x\ny\n0 0 0\n1 0 0\n0 2 0\n1 2 0\n 1 3 7 5\n",
+                "has a PLY value that is not a number in face element 1: 'x'");
+  ExpectRefused("count.ply", cube_head + "4.5 0 1 2 3\n", "a PLY list count that is not a whole number up to 1000 in face element 1");
+  ExpectRefused("short.ply", cube_head + "4 0 1 2 3\n" + std::string(20, ' '), "fewer values in PLY face element 2");
+  ExpectRefused("ends.ply", cube_head + "4 0 1 2 3\n4 0 1 2 3\n", "ends in face element 3 of the 6 its PLY header declares");
+  // ... and on a face whose line holds the values of several, or indices beyond the vertices.
+  ExpectRefused("long.ply", cube_head + "4 0 2 3 1 5\n" + std::string(20, ' '), "more values in PLY face element 1 than its header declares");
+  ExpectRefused("index.ply", cube_head + "4 0 2 3 8\n" + std::string(20, ' '), "a vertex index in PLY face element 1 that is not one of its 8 vertices: '8'");
   // 84 + 50 · (2^31 + 1) is 134 in 32 bits: the reader would take these 134 bytes for 2^31 + 1 triangles.
   std::string stl(134, '\0');
   stl[80] = 1, stl[83] = static_cast<char>(0x80);
