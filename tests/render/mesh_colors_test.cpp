@@ -8,6 +8,7 @@
 
 #include "og/render/cpu_renderer.h"
 #include "og/render/vector_writer.h"
+#include "vector_svg_fills.h"
 
 namespace og {
 namespace {
@@ -50,18 +51,23 @@ TEST(MeshColors, SvgShadesTheSquareFromItsRedToItsBlueSide) {
   text << in.rdbuf();
   std::remove(path.c_str());
   const std::string svg = text.str();
-  const auto count = [&](const std::string& part) {
-    std::size_t n = 0;
-    for (std::size_t at = svg.find(part); at != std::string::npos; at = svg.find(part, at + 1)) ++n;
-    return n;
-  };
   // The mesh is smooth and its colour changes linearly across the whole square, red on the left,
   // blue on the right, lit head-on at full strength: one gradient covers both triangles exactly,
   // so they are one path, the square's outline, filled with it.
-  EXPECT_EQ(count("<linearGradient"), 1u) << svg;
-  EXPECT_EQ(count("stop-color=\"#ff0000\""), 1u) << "the gradient ends in pure red";
-  EXPECT_EQ(count("stop-color=\"#0000ff\""), 1u) << "and in pure blue";
-  EXPECT_NE(svg.find("<path d=\"M150 50L150 150L50 150L50 50Z\" fill=\"url(#g0)\""), std::string::npos) << svg;
+  const std::vector<vector_tools::SvgFill> fills = vector_tools::SvgFills(svg);
+  ASSERT_EQ(fills.size(), 1u) << svg;
+  const vector_tools::SvgFill& square = fills[0];
+  ASSERT_FALSE(square.gradient.empty()) << svg;
+  ASSERT_EQ(square.loops.size(), 1u) << svg;
+  const std::vector<vector_tools::SvgPoint> corners = {{150, 50}, {150, 150}, {50, 150}, {50, 50}};
+  EXPECT_EQ(square.loops[0], corners) << svg;
+  for (const Real y : {50.0, 100.0, 150.0}) {
+    EXPECT_EQ(square.linear.At(50, y), (std::array<Real, 3>{255, 0, 0})) << "pure red on the left";
+    EXPECT_EQ(square.linear.At(150, y), (std::array<Real, 3>{0, 0, 255})) << "and pure blue on the right";
+  }
+  const std::array<Real, 3> middle = square.linear.At(100, 100);
+  EXPECT_NEAR(middle[0], 127.5, 0.5);
+  EXPECT_NEAR(middle[2], 127.5, 0.5);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "og/render/cpu_renderer.h"
 #include "og/render/headless_gl.h"
 #include "og/render/image.h"
+#include "vector_svg_fills.h"
 #include "vector_tools.h"
 
 namespace og {
@@ -206,16 +207,6 @@ TEST(Shadows, ShadowPolygonsAreCutToTheirReceiver) {
     }
 }
 
-// The grey of an SVG linear gradient (gradientUnits userSpaceOnUse, two stops) at a point.
-struct SvgGreyGradient {
-  Real x1, y1, x2, y2;
-  int from, to;
-  Real At(Real x, Real y) const {
-    const Real t = std::clamp(((x - x1) * (x2 - x1) + (y - y1) * (y2 - y1)) / ((x2 - x1) * (x2 - x1) + (y2 - y1) * (y2 - y1)), 0.0, 1.0);
-    return from + t * (to - from);
-  }
-};
-
 // Under a lamp, a flat face takes one shade in the vector files: each triangle lit from its own
 // centroid would give the floor's two triangles two shades and a seam along their diagonal. With
 // smooth normals it is shaded across instead, as in the raster pictures: each triangle a gradient,
@@ -236,30 +227,29 @@ TEST(Shadows, UnderALampAFlatFaceOfTwoTrianglesHasOneShadeInSvg) {
     WriteVector(frame, kWidth, kHeight, VectorFormat::Svg, path.string());
     const std::string svg = vector_tools::Slurp(path);
     if (normals) {
-      const std::regex gradient(
-          R"re(x1="([-0-9.]+)" y1="([-0-9.]+)" x2="([-0-9.]+)" y2="([-0-9.]+)"><stop stop-color="#([0-9a-f]{2})[0-9a-f]{4}"/><stop offset="1" stop-color="#([0-9a-f]{2})[0-9a-f]{4}"/>)re");
-      std::vector<SvgGreyGradient> gradients;
-      for (auto it = std::sregex_iterator(svg.begin(), svg.end(), gradient); it != std::sregex_iterator(); ++it)
-        gradients.push_back({std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]), std::stod((*it)[4]),
-                             std::stoi((*it)[5], nullptr, 16), std::stoi((*it)[6], nullptr, 16)});
-      ASSERT_EQ(gradients.size(), 2u) << svg;
-      const std::regex corner(R"([ML]([-0-9.]+) ([-0-9.]+))");
+      const std::vector<vector_tools::SvgFill> fills = vector_tools::SvgFills(svg);
+      std::vector<vector_tools::SvgLinear> gradients;
       std::vector<std::pair<Real, Real>> corners;
-      for (auto it = std::sregex_iterator(svg.begin(), svg.end(), corner); it != std::sregex_iterator(); ++it)
-        corners.push_back({std::stod((*it)[1]), std::stod((*it)[2])});
+      for (const vector_tools::SvgFill& f : fills) {
+        if (f.gradient.empty()) continue;
+        gradients.push_back(f.linear);
+        for (const auto& loop : f.loops) corners.insert(corners.end(), loop.begin(), loop.end());
+      }
+      ASSERT_EQ(gradients.size(), 2u) << svg;
+      // Corners as written, to 1/20 pixel: the same point in both triangles is the same pair.
+      for (auto& c : corners) c = {std::round(c.first * 20) / 20, std::round(c.second * 20) / 20};
       int shared = 0;
       for (const auto& a : corners)
         if (std::count(corners.begin(), corners.end(), a) == 2) {
           ++shared;
-          EXPECT_NEAR(gradients[0].At(a.first, a.second), gradients[1].At(a.first, a.second), 1.5) << a.first << " " << a.second;
+          EXPECT_NEAR(gradients[0].At(a.first, a.second)[0], gradients[1].At(a.first, a.second)[0], 1.5) << a.first << " " << a.second;
         }
       EXPECT_EQ(shared, 4) << "two corners, each in both triangles";
       continue;
     }
-    const std::regex fill("<path [^>]*fill=\"(#[0-9a-f]{6})\"");
     std::set<std::string> fills;
-    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), fill); it != std::sregex_iterator(); ++it)
-      fills.insert((*it)[1]);
+    for (const vector_tools::SvgFill& f : vector_tools::SvgFills(svg))
+      if (!f.colour.empty()) fills.insert(f.colour);
     ASSERT_FALSE(fills.empty()) << svg;
     EXPECT_EQ(fills.size(), 1u) << "normals " << normals << ": " << svg.substr(0, 2000);
   }

@@ -19,6 +19,7 @@
 #include "../../src/render/vector/frame_painter.h"
 #include "og/render/vector_writer.h"
 
+#include "vector_svg_fills.h"
 #include "vector_tools.h"
 
 namespace og {
@@ -181,49 +182,11 @@ class AreaSink final : public vector::VectorSink {
   std::vector<std::vector<PixelPoint>> path_;
 };
 
-// The loops of an SVG path's d (M, L, l with implicit pairs, Z), in pixels.
-std::vector<std::vector<PixelPoint>> Loops(const std::string& d) {
-  std::vector<std::vector<PixelPoint>> loops;
-  std::size_t at = 0;
-  char command = 'M';
-  Real x = 0, y = 0;
-  const auto number = [&] {
-    std::size_t used = 0;
-    const Real v = std::stod(d.substr(at), &used);
-    at += used;
-    return v;
-  };
-  while (at < d.size()) {
-    const char c = d[at];
-    if (c == ' ') {
-      ++at;
-      continue;
-    }
-    if (std::isalpha(static_cast<unsigned char>(c))) {
-      command = c;
-      ++at;
-      if (c == 'Z') command = 'M';
-      continue;
-    }
-    const Real a = number();
-    while (at < d.size() && d[at] == ' ') ++at;
-    const Real b = number();
-    if (command == 'M') {
-      x = a, y = b;
-      loops.push_back({{x, y}});
-      command = 'L';
-    } else if (command == 'L') {
-      x = a, y = b;
-      loops.back().push_back({x, y});
-    } else if (command == 'l') {
-      x += a, y += b;
-      loops.back().push_back({x, y});
-    } else {
-      ADD_FAILURE() << "unexpected command " << command;
-      return loops;
-    }
-  }
-  return loops;
+// The same of a loop read back from an SVG file.
+Real SignedArea(const std::vector<vector_tools::SvgPoint>& loop) {
+  std::vector<PixelPoint> points;
+  for (const auto& [x, y] : loop) points.push_back({x, y, 0});
+  return SignedArea(points);
 }
 
 // A finely meshed sphere (each piece crossed by a few level lines at most): its SVG is bands of
@@ -236,16 +199,14 @@ TEST(SvgBands, TheUnionOfASmoothSpheresBandsHasTheAreaOfItsPieces) {
   const fs::path file = Folder() / "bands_sphere.svg";
   WriteVector(frame, kWidth, kHeight, VectorFormat::Svg, file.string());
   const std::string svg = Slurp(file);
-  const std::regex path(R"re(<path d="([^"]*)" fill="(#[0-9a-f]{6}|url\(#g\d+\))")re");
   Real area = 0;
   std::size_t bands = 0;
   std::set<std::string> colours;
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path); it != std::sregex_iterator(); ++it) {
-    const std::string d = (*it)[1];
+  for (const vector_tools::SvgFill& f : vector_tools::SvgFills(svg)) {
     Real signed_area = 0;
-    for (const auto& loop : Loops(d)) signed_area += SignedArea(loop);
+    for (const auto& loop : f.loops) signed_area += SignedArea(loop);
     area += std::abs(signed_area);
-    if (d.find('l') != std::string::npos) ++bands, colours.insert((*it)[2]);
+    if (!f.colour.empty()) ++bands, colours.insert(f.colour);
   }
   EXPECT_GT(bands, 100u);
   EXPECT_LT(bands, sink.pieces / 10) << "many pieces to a band";

@@ -18,6 +18,7 @@
 #include "og/render/image.h"
 #include "og/render/vector_writer.h"
 
+#include "vector_svg_fills.h"
 #include "vector_tools.h"
 
 namespace og {
@@ -178,11 +179,11 @@ TEST(VectorMerge, AFlatPlaneOfTwentyThousandTrianglesIsOnePathOfFourCorners) {
   Frame frame = PlaneFrame();
   frame.Add(Plane(100, 1, 0, Color(0.2f, 0.5f, 0.8f)));
   const std::string svg = Slurp(Write(frame, VectorFormat::Svg, "plane.svg"));
-  const std::regex fill(R"re(<path d="([^"]*)" fill="#)re");
-  std::vector<std::string> paths;
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), fill); it != std::sregex_iterator(); ++it) paths.push_back((*it)[1]);
-  ASSERT_EQ(paths.size(), 1u) << svg.substr(0, 2000);
-  EXPECT_EQ(std::count(paths[0].begin(), paths[0].end(), 'L'), 3) << paths[0];
+  const std::vector<vector_tools::SvgFill> fills = vector_tools::SvgFills(svg);
+  ASSERT_EQ(fills.size(), 1u) << svg.substr(0, 2000);
+  ASSERT_FALSE(fills[0].colour.empty()) << svg.substr(0, 2000);
+  ASSERT_EQ(fills[0].loops.size(), 1u) << svg.substr(0, 2000);
+  EXPECT_EQ(fills[0].loops[0].size(), 4u) << svg.substr(0, 2000);
   EXPECT_LT(svg.size(), 1000u);
   // The same in PDF: one fill of four corners.
   const std::string pdf = InflatePdfStreams(Slurp(Write(frame, VectorFormat::Pdf, "plane.pdf")));

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "og/render/image.h"
 #include "og/render/vector_writer.h"
 
+#include "vector_svg_fills.h"
 #include "vector_tools.h"
 
 namespace og {
@@ -163,8 +165,8 @@ TEST(SmoothVector, FlatMeshHasNoShadingAndOneColourATriangle) {
   const std::string svg = Slurp(Write(frame, VectorFormat::Svg, "flat.svg"));
   EXPECT_EQ(svg.find("Gradient"), std::string::npos);
   // One colour a triangle: many paths of plain fills.
-  const std::regex fill("fill=\"#([0-9a-f]{6})\"");
-  const auto paths = std::distance(std::sregex_iterator(svg.begin(), svg.end(), fill), std::sregex_iterator());
+  const std::vector<vector_tools::SvgFill> fills = vector_tools::SvgFills(svg);
+  const auto paths = std::count_if(fills.begin(), fills.end(), [](const vector_tools::SvgFill& f) { return !f.colour.empty(); });
   EXPECT_GT(paths, 200);
 }
 
@@ -298,45 +300,39 @@ TEST(SmoothVector, SvgGradientsCarryTheColoursAtTheExtremeCorners) {
   const Mesh sphere = Sphere(12, false);
   const Frame frame = SphereFrame(sphere);
   const std::string svg = Slurp(Write(frame, VectorFormat::Svg, "sphere.svg"));
-  const std::regex gradient(
-      R"re(<linearGradient id="(g\d+)" gradientUnits="userSpaceOnUse" x1="([-0-9.]+)" y1="([-0-9.]+)" x2="([-0-9.]+)" y2="([-0-9.]+)"><stop stop-color="#([0-9a-f]{6})"/><stop offset="1" stop-color="#([0-9a-f]{6})"/></linearGradient>)re");
-  const std::regex path(R"re(<path d="([^"]*)Z" fill="url\(#(g\d+)\)")re");
-  std::map<std::string, std::array<Real, 4>> ends;
-  std::map<std::string, std::array<std::string, 2>> stops;
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), gradient); it != std::sregex_iterator(); ++it) {
-    const std::smatch& m = *it;
-    ends[m[1]] = {std::stod(m[2]), std::stod(m[3]), std::stod(m[4]), std::stod(m[5])};
-    stops[m[1]] = {m[6], m[7]};
-  }
-  ASSERT_GT(ends.size(), 100u);
-  const auto hex = [](const std::string& h, int k) { return std::stoi(h.substr(2 * k, 2), nullptr, 16); };
+  const std::vector<vector_tools::SvgFill> fills = vector_tools::SvgFills(svg);
+  std::set<std::string> gradients;
+  for (const vector_tools::SvgFill& f : fills)
+    if (!f.gradient.empty()) gradients.insert(f.gradient);
+  ASSERT_GT(gradients.size(), 100u);
   int checked = 0;
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path); it != std::sregex_iterator(); ++it) {
-    const std::string id = (*it)[2];
-    ASSERT_TRUE(ends.count(id)) << id;
-    const auto [x1, y1, x2, y2] = ends[id];
+  for (const vector_tools::SvgFill& f : fills) {
+    if (f.gradient.empty()) continue;
+    const std::string& id = f.gradient;
+    const auto [x1, y1, x2, y2] = std::array<Real, 4>{f.linear.x1, f.linear.y1, f.linear.x2, f.linear.y2};
     // The path's corners, and which lie lowest and highest along the gradient.
     std::vector<std::pair<Real, Real>> corners;
-    const std::string d = (*it)[1];
-    const std::regex point(R"([ML]([-0-9.]+) ([-0-9.]+))");
-    for (auto p = std::sregex_iterator(d.begin(), d.end(), point); p != std::sregex_iterator(); ++p)
-      corners.push_back({std::stod((*p)[1]), std::stod((*p)[2])});
+    for (const auto& loop : f.loops) corners.insert(corners.end(), loop.begin(), loop.end());
     ASSERT_GE(corners.size(), 3u);
     const auto t = [&](const std::pair<Real, Real>& c) { return (c.first - x1) * (x2 - x1) + (c.second - y1) * (y2 - y1); };
     const auto [low, high] = std::minmax_element(corners.begin(), corners.end(), [&](auto& a, auto& b) { return t(a) < t(b); });
-    // In pixels along the gradient (the corners have two decimals, the gradient's ends three).
+    // In pixels along the gradient: it spans the corners (its own ends at the extreme ones, or a
+    // template's line of colours beyond them), so that no corner takes a padded colour.
     const Real length = std::hypot(x2 - x1, y2 - y1);
-    EXPECT_NEAR(t(*low) / length, 0, 0.03) << id << ": starts at the lowest corner";
-    EXPECT_NEAR(t(*high) / length, length, 0.03) << id << ": ends at the highest corner";
+    EXPECT_GE(t(*low) / length, -0.05) << id << ": starts at or before the lowest corner";
+    EXPECT_LE(t(*high) / length, length + 0.05) << id << ": ends at or after the highest corner";
     const V3d* n_low = VertexAt(sphere, frame.view, low->first, low->second);
     const V3d* n_high = VertexAt(sphere, frame.view, high->first, high->second);
     if (!n_low || !n_high) continue;
     ++checked;
     const Color c_low = Expected(sphere, *n_low), c_high = Expected(sphere, *n_high);
-    EXPECT_NEAR(hex(stops[id][0], 0), Level(c_low.r), 1) << id;
-    EXPECT_NEAR(hex(stops[id][0], 1), Level(c_low.g), 1) << id;
-    EXPECT_NEAR(hex(stops[id][1], 0), Level(c_high.r), 1) << id;
-    EXPECT_NEAR(hex(stops[id][1], 2), Level(c_high.b), 1) << id;
+    // Within a level of its own stops, and half a level more where it takes a template's line of
+    // colours (SvgSink::kLineSlack).
+    const std::array<Real, 3> at_low = f.linear.At(low->first, low->second), at_high = f.linear.At(high->first, high->second);
+    EXPECT_NEAR(at_low[0], Level(c_low.r), 1.5) << id;
+    EXPECT_NEAR(at_low[1], Level(c_low.g), 1.5) << id;
+    EXPECT_NEAR(at_high[0], Level(c_high.r), 1.5) << id;
+    EXPECT_NEAR(at_high[2], Level(c_high.b), 1.5) << id;
   }
   EXPECT_GT(checked, 100);
 }

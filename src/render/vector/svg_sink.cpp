@@ -26,6 +26,65 @@ void Hex(OutputBuffer& out, const Color& c) {
   out << std::string_view(text, 7);
 }
 
+// Surfaces are written in units of 1/20 pixel: integers (a vertex moves by at most 1/40 pixel,
+// a tenth of the seam stroke on either side of an outline).
+constexpr Real kSurfaceScale = 20;
+
+long long Scaled(Real v) { return std::llround(v * kSurfaceScale); }
+
+int Byte(float v) { return static_cast<int>(std::clamp(v, 0.0f, 1.0f) * 255 + 0.5f); }
+
+// `#rgb` where each byte repeats its digit, else `#rrggbb` (as Hex).
+void ShortHex(OutputBuffer& out, const Color& c) {
+  const int bytes[3] = {Byte(c.r), Byte(c.g), Byte(c.b)};
+  if (std::all_of(bytes, bytes + 3, [](int b) { return b % 17 == 0; })) {
+    static constexpr char kDigits[] = "0123456789abcdef";
+    const char text[4] = {'#', kDigits[bytes[0] / 17], kDigits[bytes[1] / 17], kDigits[bytes[2] / 17]};
+    out << std::string_view(text, 4);
+    return;
+  }
+  Hex(out, c);
+}
+
+// A colour as the file writes it back (each channel to 8 bits).
+Color Written(const Color& c) {
+  return {static_cast<float>(Byte(c.r)) / 255, static_cast<float>(Byte(c.g)) / 255, static_cast<float>(Byte(c.b)) / 255, c.a};
+}
+
+float Channel(const Color& c, int k) { return k == 0 ? c.r : k == 1 ? c.g : c.b; }
+
+// The channel that changes most from a to b.
+int MainChannel(const Color& a, const Color& b) {
+  int k = 0;
+  for (int c = 1; c < 3; ++c)
+    if (std::abs(Channel(b, c) - Channel(a, c)) > std::abs(Channel(b, k) - Channel(a, k))) k = c;
+  return k;
+}
+
+// The largest difference (0 to 1) between the colours at the corners and what a linear
+// gradient from p (colour low) to q (colour high), padded beyond, paints there.
+float PaintedError(const PixelPoint& p, const PixelPoint& q, const Color& low, const Color& high,
+                   std::span<const PixelPoint> corners, std::span<const Color> colors) {
+  const Real dx = q.x - p.x, dy = q.y - p.y, length2 = dx * dx + dy * dy;
+  float error = 0;
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const auto t = static_cast<float>(length2 > 0 ? std::clamp(((corners[i].x - p.x) * dx + (corners[i].y - p.y) * dy) / length2, 0.0, 1.0) : 0.0);
+    for (int k = 0; k < 3; ++k)
+      error = std::max(error, std::abs(Channel(low, k) + (Channel(high, k) - Channel(low, k)) * t - Channel(colors[i], k)));
+  }
+  return error;
+}
+
+// Ids in base 62, a letter first (an XML name).
+void Id(OutputBuffer& out, int id) {
+  static constexpr char kDigits[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+  out << kDigits[id % 52];
+  char rest[8];
+  int n = 0;
+  for (int r = id / 52; r > 0; r /= 62) rest[n++] = kDigits[r % 62];
+  while (n > 0) out << rest[--n];
+}
+
 }  // namespace
 
 void SvgSink::Begin(int width, int height, const Color& background) {
@@ -46,32 +105,29 @@ void SvgSink::Begin(int width, int height, const Color& background) {
   out_.Fixed(kGroupStrokeWidth, 3) << "\">\n";
 }
 
-void SvgSink::Point(char command, Real x, Real y) {
-  if (!path_open_) {
-    out_ << "<path d=\"";
-    path_open_ = true;
+void SvgSink::PlainPath() {
+  out_ << "<path d=\"";
+  for (const Step& step : path_) {
+    out_ << step.command;
+    if (step.command == 'Z') continue;
+    if (step.command == 'A') {
+      // rx ry rotation large-arc sweep: sweep 1 turns toward increasing angles, as the sink's
+      // arcs do. The viewer finds the centre from the end points and the radius. For half a
+      // turn that is ill-conditioned: with the numbers rounded to 1/100 pixel, a radius 0.005
+      // too large for the chord moves the centre by sqrt(2 r 0.005), 0.7 pixels for r = 50. Up
+      // to a quarter turn the centre moves by about the rounding, so arcs are written in
+      // quarters at most.
+      out_.Fixed(step.r, kDecimals) << ' ';
+      out_.Fixed(step.r, kDecimals) << " 0 0 1 ";
+    }
+    out_.Fixed(step.x, kDecimals) << ' ';
+    out_.Fixed(step.y, kDecimals);
   }
-  out_ << command;
-  out_.Fixed(x, kDecimals) << ' ';
-  out_.Fixed(y, kDecimals);
 }
 
 void SvgSink::MoveTo(Real x, Real y) { Point('M', x, y); }
 
 void SvgSink::LineTo(Real x, Real y) { Point('L', x, y); }
-
-void SvgSink::ArcTo(Real r, Real x, Real y) {
-  // rx ry rotation large-arc sweep: sweep 1 turns toward increasing angles, as the sink's arcs do.
-  // The viewer finds the centre from the end points and the radius. For half a turn that is
-  // ill-conditioned: with the numbers rounded to 1/100 pixel, a radius 0.005 too large for the
-  // chord moves the centre by sqrt(2 r 0.005), 0.7 pixels for r = 50. Up to a quarter turn the
-  // centre moves by about the rounding, so arcs are written in quarters at most.
-  out_ << 'A';
-  out_.Fixed(r, kDecimals) << ' ';
-  out_.Fixed(r, kDecimals) << " 0 0 1 ";
-  out_.Fixed(x, kDecimals) << ' ';
-  out_.Fixed(y, kDecimals);
-}
 
 void SvgSink::Arc(Real cx, Real cy, Real r, Real a1, Real a2, bool connect) {
   Point(connect ? 'L' : 'M', cx + r * std::cos(a1), cy + r * std::sin(a1));
@@ -88,11 +144,11 @@ void SvgSink::Circle(Real cx, Real cy, Real r) {
   ArcTo(r, cx - r, cy);
   ArcTo(r, cx, cy - r);
   ArcTo(r, cx + r, cy);
-  out_ << 'Z';
+  path_.push_back({'Z'});
 }
 
 void SvgSink::ClosePath() {
-  if (path_open_) out_ << 'Z';
+  if (!path_.empty()) path_.push_back({'Z'});
 }
 
 void SvgSink::Colour(const char* attribute, const Color& c) {
@@ -112,8 +168,17 @@ void SvgSink::SeamWidth(Real width) {
 }
 
 void SvgSink::Paint(const PathPaint& paint) {
-  if (!path_open_) return;  // every point was clipped away
-  path_open_ = false;
+  if (path_.empty()) return;  // every point was clipped away
+  if (paint.op != PathPaint::Stroke && paint.seam > 0 &&
+      std::none_of(path_.begin(), path_.end(), [](const Step& s) { return s.command == 'A'; })) {
+    SurfacePath();
+    path_.clear();
+    SurfacePaint(paint);
+    return;
+  }
+  LeaveSurfaces();
+  PlainPath();
+  path_.clear();
   out_ << '"';
   if (paint.op == PathPaint::Stroke) {
     out_ << " fill=\"none\"";
@@ -129,6 +194,98 @@ void SvgSink::Paint(const PathPaint& paint) {
     SeamWidth(paint.seam);
   }
   out_ << "/>\n";
+}
+
+void SvgSink::EnterSurfaces() {
+  if (surfaces_) return;
+  surfaces_ = true;
+  out_ << "<g transform=\"scale(.05)\" stroke-width=\"";
+  out_.Fixed(kGroupStrokeWidth * kSurfaceScale, 3) << "\" fill=\"currentColor\" stroke=\"currentColor\">\n";
+}
+
+void SvgSink::LeaveSurfaces() {
+  if (!surfaces_) return;
+  surfaces_ = false;
+  out_ << "</g>\n";
+}
+
+void SvgSink::BeginSurfacePath() {
+  if (path_open_) return;
+  EnterSurfaces();
+  out_ << "<path d=\"";
+  path_open_ = true;
+}
+
+void SvgSink::Loop(std::span<const PixelPoint> corners, bool closed) {
+  if (corners.empty()) return;
+  // A minus sign separates two numbers as well as a space does.
+  const auto number = [&](long long v, bool first) {
+    if (!first && v >= 0) out_ << ' ';
+    out_.Integer(v);
+  };
+  long long x = Scaled(corners[0].x), y = Scaled(corners[0].y);
+  if (!path_open_ || !loop_closed_) {
+    BeginSurfacePath();
+    out_ << 'M';
+    number(x, true);
+    number(y, false);
+  } else {
+    // After `z` the current point is the last loop's first corner.
+    out_ << 'm';
+    number(x - loop_x_, true);
+    number(y - loop_y_, false);
+  }
+  loop_x_ = x, loop_y_ = y, loop_closed_ = closed;
+  bool first = true;
+  for (std::size_t k = 1; k < corners.size(); ++k) {
+    const long long px = Scaled(corners[k].x), py = Scaled(corners[k].y);
+    if (px == x && py == y) continue;
+    if (first) out_ << 'l';
+    number(px - x, first);
+    number(py - y, false);
+    first = false;
+    x = px, y = py;
+  }
+  if (closed) out_ << 'z';
+}
+
+void SvgSink::SurfacePath() {
+  loop_points_.clear();
+  bool closed = false;
+  for (const Step& step : path_) {
+    if (step.command == 'M' && !loop_points_.empty()) {
+      Loop(loop_points_, false);
+      loop_points_.clear();
+    }
+    if (step.command == 'Z') {
+      Loop(loop_points_, true);
+      loop_points_.clear();
+      closed = true;
+      continue;
+    }
+    loop_points_.push_back({step.x, step.y});
+  }
+  if (!loop_points_.empty() || !closed) Loop(loop_points_, false);
+}
+
+void SvgSink::SurfacePaint(const PathPaint& paint) {
+  if (!path_open_) return;
+  path_open_ = false;
+  out_ << "\" color=\"";
+  ShortHex(out_, paint.color);
+  out_ << '"';
+  if (paint.op == PathPaint::FillEvenOdd) out_ << " fill-rule=\"evenodd\"";
+  SurfaceSeam(paint.seam);
+  out_ << "/>\n";
+}
+
+void SvgSink::SurfaceSeam(Real width) {
+  if (!(width > 0)) {
+    out_ << " stroke=\"none\"";
+  } else if (width != kGroupStrokeWidth) {
+    out_ << " stroke-width=\"";
+    out_.Fixed(width * kSurfaceScale, 3) << '"';
+  }
 }
 
 SvgGradient::SvgGradient(const ShadedPiece& piece) {
@@ -246,9 +403,9 @@ void SvgSink::Gradients(std::span<const ShadedPiece> pieces) {
         PathPaint paint = pieces[i].flat;
         paint.color = mean;
         OutlinePath();
-        Paint(paint);
+        SurfacePaint(paint);
       } else {
-        const int id = GradientId(fit);
+        const int id = GradientId(fit, group_corners_, group_colors_);
         OutlinePath();
         GradientPaint(id, pieces[i].flat);
       }
@@ -294,82 +451,156 @@ void SvgSink::Bands(std::span<const ShadedPiece> pieces) {
     FragmentMerge merge;
     for (const std::uint32_t c : cells_by_colour_[rgb]) merge.Add(points.subspan(cells[c].loop.first, cells[c].loop.count));
     merge.Outline(outline_points_, outline_loops_, kBandTolerance);
-    RelativeOutlinePath();
+    OutlinePath();
     paint.color = ColorBands::ColorOf(rgb);
-    Paint(paint);
+    SurfacePaint(paint);
   }
 }
 
 void SvgSink::OutlinePath() {
-  for (const PointRange& loop : outline_loops_) {
-    for (std::uint32_t k = 0; k < loop.count; ++k) {
-      const PixelPoint& p = outline_points_[loop.first + k];
-      Point(k == 0 ? 'M' : 'L', p.x, p.y);
-    }
-    out_ << 'Z';
-  }
+  for (const PointRange& loop : outline_loops_) Loop(std::span(outline_points_).subspan(loop.first, loop.count), true);
 }
 
-void SvgSink::RelativeOutlinePath() {
-  // The steps between the corners as written, in hundredths, so that the rounding does not add up.
-  const auto hundredths = [](Real v) { return static_cast<long long>(std::llround(v * 100)); };
-  const auto step = [&](long long d, bool first) {
-    if (!first && d >= 0) out_ << ' ';
-    out_.Fixed(static_cast<Real>(d) / 100, kDecimals);
+namespace {
+
+// Whether the colour lies within `tolerance` of the line of colours from low to high.
+bool OnLine(const Color& c, const Color& low, const Color& high, float tolerance) {
+  const int k = MainChannel(low, high);
+  const float span = Channel(high, k) - Channel(low, k);
+  if (!(std::abs(span) > 0)) return false;
+  const float u = (Channel(c, k) - Channel(low, k)) / span;
+  if (!(u >= -tolerance && u <= 1 + tolerance)) return false;
+  for (int j = 0; j < 3; ++j)
+    if (!(std::abs(Channel(low, j) + (Channel(high, j) - Channel(low, j)) * u - Channel(c, j)) <= tolerance)) return false;
+  return true;
+}
+
+}  // namespace
+
+int SvgSink::LineTemplate(const SvgGradient& fit) {
+  const auto fits = [&](const Line& line) {
+    return OnLine(fit.from, line.low, line.high, kLineTolerance) && OnLine(fit.to, line.low, line.high, kLineTolerance);
   };
-  for (const PointRange& loop : outline_loops_) {
-    const PixelPoint& start = outline_points_[loop.first];
-    Point('M', start.x, start.y);
-    long long x = hundredths(start.x), y = hundredths(start.y);
-    out_ << 'l';
-    for (std::uint32_t k = 1; k < loop.count; ++k) {
-      const PixelPoint& p = outline_points_[loop.first + k];
-      const long long px = hundredths(p.x), py = hundredths(p.y);
-      step(px - x, k == 1);
-      step(py - y, false);
-      x = px, y = py;
-    }
-    out_ << 'Z';
-  }
+  // Most recent first: a surface's pieces come together.
+  for (std::ptrdiff_t i = std::ssize(lines_) - 1; i >= 0 && i >= std::ssize(lines_) - kLinesSearched; --i)
+    if (fits(lines_[static_cast<std::size_t>(i)])) return static_cast<int>(i);
+  // A new line: the colours where the main channel is 0 and 1, if they are colours.
+  const int k = MainChannel(fit.from, fit.to);
+  const float span = Channel(fit.to, k) - Channel(fit.from, k);
+  if (!(std::abs(span) >= 1.0f / 255)) return -1;
+  const auto at = [&](float m, Color& c) {
+    const float s = (m - Channel(fit.from, k)) / span;
+    const float v[3] = {fit.from.r + (fit.to.r - fit.from.r) * s, fit.from.g + (fit.to.g - fit.from.g) * s, fit.from.b + (fit.to.b - fit.from.b) * s};
+    for (const float x : v)
+      if (!(x >= -0.5f / 255 && x <= 1 + 0.5f / 255)) return false;
+    c = Written(Color(v[0], v[1], v[2]));
+    return true;
+  };
+  Line line;
+  if (!at(0, line.low) || !at(1, line.high) || !fits(line)) return -1;
+  line.id = next_id_++;
+  lines_.push_back(line);
+  out_ << "<linearGradient id=\"";
+  Id(out_, line.id);
+  out_ << "\" gradientUnits=\"userSpaceOnUse\"><stop stop-color=\"";
+  ShortHex(out_, line.low);
+  out_ << "\"/><stop offset=\"1\" stop-color=\"";
+  ShortHex(out_, line.high);
+  out_ << "\"/></linearGradient>\n";
+  return static_cast<int>(lines_.size() - 1);
 }
 
-int SvgSink::GradientId(const SvgGradient& fit) {
+int SvgSink::GradientId(const SvgGradient& fit, std::span<const PixelPoint> corners, std::span<const Color> colors) {
+  // On a line of colours (a surface of one base colour lit diffusely), the gradient takes the
+  // line's stops from its template and runs from where the line is at its low end to where it is
+  // at its high end (beyond the piece: padded, the piece sees only its part).
+  PixelPoint p{fit.x1, fit.y1}, q{fit.x2, fit.y2};
+  Color low = Written(fit.from), high = Written(fit.to);
+  int line = -1;
+  if (const int l = LineTemplate(fit); l >= 0) {
+    const Line& t = lines_[static_cast<std::size_t>(l)];
+    const int k = MainChannel(t.low, t.high);
+    const float span = Channel(t.high, k) - Channel(t.low, k);
+    const Real u1 = (Channel(fit.from, k) - Channel(t.low, k)) / span, u2 = (Channel(fit.to, k) - Channel(t.low, k)) / span;
+    if (std::abs(u2 - u1) > 1e-6) {
+      const auto along = [&](Real u) {
+        const Real s = (u - u1) / (u2 - u1);
+        return PixelPoint{fit.x1 + s * (fit.x2 - fit.x1), fit.y1 + s * (fit.y2 - fit.y1)};
+      };
+      const PixelPoint a = along(0), b = along(1);
+      const bool near = std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)}) < kFarthestEnd;
+      // Unlike the piece's own gradient, the line's goes on changing past the piece's corners,
+      // under the outer half of the seam: only where it changes slowly there.
+      const Real levels_a_pixel = 255 * std::abs(span) / std::max(std::hypot(b.x - a.x, b.y - a.y), 1e-9);
+      if (near && levels_a_pixel * kGroupStrokeWidth / 2 <= kOuterSeamLevels && PaintedError(a, b, t.low, t.high, corners, colors) <= PaintedError(p, q, low, high, corners, colors) + kLineSlack) {
+        p = a, q = b, low = t.low, high = t.high;
+        line = t.id;
+      }
+    }
+  }
+  // The ends to the precision the colour at the corners needs: a thin piece's gradient is short
+  // across it and its corners far along it.
+  const float exact = PaintedError(p, q, low, high, corners, colors);
+  int decimals = 0;
+  const auto rounded = [&](Real v) { return std::round(v * kSurfaceScale * std::pow(10, decimals)) / (kSurfaceScale * std::pow(10, decimals)); };
+  for (; decimals < 3; ++decimals) {
+    const PixelPoint rp{rounded(p.x), rounded(p.y)}, rq{rounded(q.x), rounded(q.y)};
+    if (PaintedError(rp, rq, low, high, corners, colors) <= exact + kEndTolerance) break;
+  }
   gradient_ = OutputBuffer();
-  // A thin piece's gradient is short across it and its corners far along: one more decimal
-  // keeps the direction, and so the colour at those corners, within a hundredth of a pixel.
-  constexpr int decimals = kDecimals + 1;
-  gradient_ << "gradientUnits=\"userSpaceOnUse\" x1=\"";
-  gradient_.Fixed(fit.x1, decimals) << "\" y1=\"";
-  gradient_.Fixed(fit.y1, decimals) << "\" x2=\"";
-  gradient_.Fixed(fit.x2, decimals) << "\" y2=\"";
-  gradient_.Fixed(fit.y2, decimals) << "\"><stop stop-color=\"";
-  Hex(gradient_, fit.from);
-  gradient_ << "\"/><stop offset=\"1\" stop-color=\"";
-  Hex(gradient_, fit.to);
-  gradient_ << "\"/>";
-  const auto [it, added] = gradients_.try_emplace(std::string(gradient_.View()), static_cast<int>(gradients_.size()));
+  gradient_ << " x1=\"";
+  gradient_.Fixed(p.x * kSurfaceScale, decimals) << "\" y1=\"";
+  gradient_.Fixed(p.y * kSurfaceScale, decimals) << "\" x2=\"";
+  gradient_.Fixed(q.x * kSurfaceScale, decimals) << "\" y2=\"";
+  gradient_.Fixed(q.y * kSurfaceScale, decimals) << '"';
+  if (line >= 0) {
+    gradient_ << "/>";
+  } else {
+    gradient_ << "><stop stop-color=\"";
+    ShortHex(gradient_, low);
+    gradient_ << "\"/><stop offset=\"1\" stop-color=\"";
+    ShortHex(gradient_, high);
+    gradient_ << "\"/></linearGradient>";
+    if (units_id_ < 0) {
+      units_id_ = next_id_++;
+      out_ << "<linearGradient id=\"";
+      Id(out_, units_id_);
+      out_ << "\" gradientUnits=\"userSpaceOnUse\"/>\n";
+    }
+  }
+  const int from = line >= 0 ? line : units_id_;
+  std::string key = std::to_string(from);
+  key += gradient_.View();
+  const auto [it, added] = gradients_.try_emplace(std::move(key), 0);
   if (added) {
-    out_ << "<linearGradient id=\"g";
-    out_.Integer(it->second) << "\" " << gradient_.View() << "</linearGradient>\n";
+    it->second = next_id_++;
+    EnterSurfaces();
+    out_ << "<linearGradient id=\"";
+    Id(out_, it->second);
+    out_ << "\" href=\"#";
+    Id(out_, from);
+    out_ << '"' << gradient_.View() << '\n';
   }
   return it->second;
 }
 
 void SvgSink::GradientPaint(int id, const PathPaint& flat) {
   if (!path_open_) return;
-  out_ << "\" fill=\"url(#g";
-  out_.Integer(id) << ")\"";
+  path_open_ = false;
+  out_ << "\" fill=\"url(#";
+  Id(out_, id);
+  out_ << ")\"";
   if (flat.color.a < 1) {
     out_ << " fill-opacity=\"";
     out_.Fixed(std::max(0.0f, flat.color.a), 3) << '"';
   }
   if (flat.seam > 0) {
-    out_ << " stroke=\"url(#g";
-    out_.Integer(id) << ")\"";
-    SeamWidth(flat.seam);
+    out_ << " stroke=\"url(#";
+    Id(out_, id);
+    out_ << ")\"";
   }
+  SurfaceSeam(flat.seam);
   out_ << "/>\n";
-  path_open_ = false;
 }
 
 void SvgSink::ShadedAlone(const ShadedPiece& piece) {
@@ -378,9 +609,8 @@ void SvgSink::ShadedAlone(const ShadedPiece& piece) {
     PaintFlat(*this, piece);
     return;
   }
-  const int id = GradientId(fit);
-  for (std::size_t i = 0; i < piece.corners.size(); ++i) Point(i == 0 ? 'M' : 'L', piece.corners[i].x, piece.corners[i].y);
-  out_ << 'Z';
+  const int id = GradientId(fit, piece.corners, piece.colors);
+  Loop(piece.corners, true);
   GradientPaint(id, piece.flat);
 }
 
@@ -399,6 +629,7 @@ void SvgSink::Escaped(std::string_view utf8) {
 }
 
 void SvgSink::Text(const TextRun& text) {
+  LeaveSurfaces();
   out_ << "<text x=\"";
   out_.Fixed(text.x, kDecimals) << "\" y=\"";
   out_.Fixed(text.y, kDecimals) << "\" font-size=\"";
@@ -412,6 +643,7 @@ void SvgSink::Text(const TextRun& text) {
 }
 
 void SvgSink::Image(const ImageRun& image) {
+  LeaveSurfaces();
   out_ << "<image";
   if (image.Upright()) {
     out_ << " x=\"";
@@ -440,6 +672,7 @@ void SvgSink::Image(const ImageRun& image) {
 }
 
 void SvgSink::End() {
+  LeaveSurfaces();
   out_ << "</g>\n</svg>\n";
   out_.Flush();
   file_.Close();

@@ -24,9 +24,17 @@ struct SvgGradient {
 };
 
 // One <path> a painted batch (d with M, L, A and Z; a circle is four quarter arcs), stroke and fill
-// as presentation attributes; round caps and joins, the seams' stroke width, the font and
-// whitespace handling are set once on the enclosing group. Text stays text (searchable, and rendered by the viewer's own
-// DejaVu Sans).
+// as presentation attributes; round caps and joins, the font and whitespace handling are set once
+// on the enclosing group. Text stays text (searchable, and rendered by the viewer's own DejaVu
+// Sans).
+//
+// Surfaces (fills with a seam, and every shaded piece) are most of a 3D frame's bytes and are
+// written compactly, in a group of their own scaled to 1/20 pixel (SurfaceGroup): integer
+// coordinates, each loop's corners after the first as relative `l` steps with implicit
+// repetition, the colour as `color` (the group fills and strokes with currentColor), the seam's
+// width set on the group, gradients inheriting their units (and, on a line of colours, their
+// stops) through `href` from a template, ids in base 62. librsvg 2.54 and Chromium draw all of it
+// alike. Lines, text, images and 2D fills stay in pixels, to 1/100.
 class SvgSink final : public VectorSink {
  public:
   // Creates the file. Throws og::Error(reason).
@@ -56,8 +64,26 @@ class SvgSink final : public VectorSink {
   void End() override;
 
  private:
-  void Point(char command, Real x, Real y);  // "M12.5 3"
-  void ArcTo(Real r, Real x, Real y);         // a clockwise arc of at most a quarter turn
+  // A step of the path being built (MoveTo, LineTo, ClosePath and the arcs): the path is written
+  // when it is painted, in pixels or, if it is a surface, in the surfaces' group.
+  struct Step {
+    char command;  // 'M', 'L', 'A' (a clockwise arc of at most a quarter turn, radius r) or 'Z'
+    Real x = 0, y = 0, r = 0;
+  };
+  void Point(char command, Real x, Real y) { path_.push_back({command, x, y}); }
+  void ArcTo(Real r, Real x, Real y) { path_.push_back({'A', x, y, r}); }
+  void PlainPath();    // path_ as `<path d="M12.5 3L…Z"` in pixels
+  void SurfacePath();  // path_'s loops in the surfaces' group (it has no arcs)
+  // Opens the surfaces' group unless it is open; closes it before anything else is written.
+  void EnterSurfaces();
+  void LeaveSurfaces();
+  // `<path d="` in the surfaces' group, then each loop from its first corner on in relative
+  // steps of 1/20 pixel; Loop ends with `z` if `closed`.
+  void BeginSurfacePath();
+  void Loop(std::span<const PixelPoint> corners, bool closed);
+  // Ends the surface path filled, and its seam stroked, in one colour.
+  void SurfacePaint(const PathPaint& paint);
+  void SurfaceSeam(Real width);  // the seam's stroke unless it is the group's (none for 0)
   void Colour(const char* attribute, const Color& c);  // ` fill="#rrggbb"` (+ opacity)
   void SeamWidth(Real width);  // ` stroke-width="…"` unless it is the group's
   void Escaped(std::string_view utf8);
@@ -69,12 +95,14 @@ class SvgSink final : public VectorSink {
   // left in group_corners_ and group_colors_.
   std::size_t Group(std::span<const ShadedPiece> pieces);
   void ShadedAlone(const ShadedPiece& piece);
-  void OutlinePath();  // the subpaths of outline_loops_
-  // The same, each from its first corner on in relative coordinates (`l` and pairs): the bands'
-  // many short steps take a third fewer bytes so.
-  void RelativeOutlinePath();
-  // Writes the gradient unless an equal one was, and returns its id.
-  int GradientId(const SvgGradient& fit);
+  void OutlinePath();  // the subpaths of outline_loops_, as a surface path
+  // Writes the gradient unless an equal one was, and returns its id. `corners`: where the
+  // gradient's colour counts, so that its ends are written only as precisely as it needs there.
+  int GradientId(const SvgGradient& fit, std::span<const PixelPoint> corners, std::span<const Color> colors);
+  // The id of a template of stops on the line of colours through the fit's ends, whose colours
+  // are within a level of that line; -1 if there is none (see GradientId).
+  int LineTemplate(const SvgGradient& fit);
+
   // Ends the open path filled (and its seam stroked) with the gradient.
   void GradientPaint(int id, const PathPaint& flat);
 
@@ -92,10 +120,38 @@ class SvgSink final : public VectorSink {
   // How far (pixels) a band's outline may be simplified: far under the seam stroke (a quarter
   // of a pixel on either side of an outline), which covers the gaps this leaves between bands.
   static constexpr Real kBandTolerance = 0.1;
+  // A fit's ends lie within a level of a template's line of colours to share its stops (and the
+  // colours painted at the corners are checked, see kLineSlack).
+  static constexpr float kLineTolerance = 1.0f / 255;
+  // How much farther than the piece's own gradient a template's may be from the corners' colours.
+  static constexpr float kLineSlack = 0.5f / 255;
+  // Templates tried for a gradient, the most recent first.
+  static constexpr std::ptrdiff_t kLinesSearched = 16;
+  // A gradient on a template runs between the line's ends, which may lie far off the piece: no
+  // farther than this from the page's origin (pixels), where viewers' numbers stay exact.
+  static constexpr Real kFarthestEnd = 30000;
+  // How many levels a template's gradient may change across the outer half of a seam.
+  static constexpr Real kOuterSeamLevels = 6;
+  // The ends are rounded (to 1/20 pixel or finer) while the colour at the corners moves by at
+  // most a quarter of a level.
+  static constexpr float kEndTolerance = 0.25f / 255;
 
   frontend::FileWriter file_;
   OutputBuffer out_;
-  bool path_open_ = false;  // `<path d="` is written and awaits its paint
+  std::vector<Step> path_;  // the path being built
+  bool surfaces_ = false;   // the surfaces' group is open
+  bool path_open_ = false;  // a surface path's `<path d="` is written and awaits its paint
+  long long loop_x_ = 0, loop_y_ = 0;  // the last loop's first corner (1/20 pixel)
+  bool loop_closed_ = false;
+  std::vector<PixelPoint> loop_points_;
+  int next_id_ = 0;
+  int units_id_ = -1;  // the template of userSpaceOnUse, once written
+  // Templates of two stops: their ends' colours (0 to 1, as written) and id.
+  struct Line {
+    Color low, high;
+    int id;
+  };
+  std::vector<Line> lines_;
   std::unordered_map<std::string, int> gradients_;  // the text of each gradient written → its id
   OutputBuffer gradient_;  // the text of one gradient
   std::vector<PixelPoint> group_corners_, outline_points_;
