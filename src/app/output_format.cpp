@@ -71,10 +71,11 @@ std::size_t PrimitiveEstimate(const Frame& frame) {
 
 // One backend of each name for the whole run: the CPU renderer keeps its glyph atlas and image
 // mipmaps between frames, and the offscreen OpenGL context costs far more to make than a frame.
-// They are never destroyed, so no EGL teardown races the driver's own exit handlers.
+// They are never destroyed, so no EGL teardown races the driver's own exit handlers; the map is
+// never destroyed either, so they stay reachable to the end (no leak for LeakSanitizer).
 Backend& SharedBackend(const BackendInfo& info) {
-  static std::map<std::string_view, Backend*> backends;
-  Backend*& backend = backends[info.name];
+  static auto* const backends = new std::map<std::string_view, Backend*>;
+  Backend*& backend = (*backends)[info.name];
   if (!backend) backend = info.make().release();
   return *backend;
 }

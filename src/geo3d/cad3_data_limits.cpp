@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -84,11 +86,32 @@ void CheckOff(const std::string& who, const std::string& file, const std::string
   CheckElements(who, file, "faces", faces, 2, left);
 }
 
+// The bytes of one of PLY's scalar types in a binary file; 0 for a name that is not one of them.
 std::uint64_t PlyTypeBytes(const std::string& type) {
   if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
   if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" || type == "float32") return 4;
   if (type == "double" || type == "float64") return 8;
-  return 4;  // int, uint, float and their sized names
+  return 0;
+}
+
+// One binary value of a PLY scalar type (known to PlyTypeBytes) at `at`, as a double.
+double PlyBinaryValue(const unsigned char* at, const std::string& type, bool big_endian) {
+  const std::uint64_t n = PlyTypeBytes(type);
+  unsigned char bytes[8];
+  for (std::uint64_t i = 0; i < n; ++i) bytes[i] = at[big_endian ? n - 1 - i : i];
+  const auto as = [&](auto value) {
+    std::memcpy(&value, bytes, sizeof value);
+    return static_cast<double>(value);
+  };
+  if (type == "char" || type == "int8") return as(std::int8_t{});
+  if (type == "uchar" || type == "uint8") return as(std::uint8_t{});
+  if (type == "short" || type == "int16") return as(std::int16_t{});
+  if (type == "ushort" || type == "uint16") return as(std::uint16_t{});
+  if (type == "int" || type == "int32") return as(std::int32_t{});
+  if (type == "uint" || type == "uint32") return as(std::uint32_t{});
+  if (type == "float" || type == "float32") return as(float{});
+  return as(double{});
 }
 
 // A PLY element as its header line and property lines declare it.
@@ -97,6 +120,8 @@ struct PlyElement {
   std::uint64_t count = 0, bytes = 0;
   std::vector<bool> lists;          // a property a list (a count, then that many values), else one value
   std::vector<std::string> names;   // the properties' names
+  std::vector<std::string> types;   // a scalar's type, or a list's count type
+  std::vector<std::string> values;  // a list's value type (empty for a scalar)
 };
 
 // The PLY header's lines up to the one that is just "end_header" (the offset after it in `end`).
@@ -132,16 +157,14 @@ std::vector<std::string> PlyHeaderLines(const std::string& who, const std::strin
 // PLY: every element's count times the fewest bytes one of it takes (a byte and a separator a
 // value in ASCII, the sizes of its scalars and list counts in binary) must fit after the header.
 void CheckPly(const std::string& who, const std::string& file, const std::string& head, std::uint64_t size,
-              std::vector<PlyElement>& elements, std::size_t& end, bool& ascii) {
-  ascii = true;
+              std::vector<PlyElement>& elements, std::size_t& end, std::string& kind) {
+  kind = "ascii";
   for (const std::string& line : PlyHeaderLines(who, file, head, end)) {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
     if (keyword == "format") {
-      std::string kind;
       words >> kind;
-      ascii = kind == "ascii";
     } else if (keyword == "element") {
       PlyElement e;
       std::string count;
@@ -156,9 +179,16 @@ void CheckPly(const std::string& who, const std::string& file, const std::string
       std::string value_type, name;
       if (type == "list") words >> count_type >> value_type;
       words >> name;
-      elements.back().bytes += ascii ? 2 : PlyTypeBytes(type == "list" ? count_type : type);
-      elements.back().lists.push_back(type == "list");
-      elements.back().names.push_back(name);
+      for (const std::string& t : type == "list" ? std::vector{count_type, value_type} : std::vector{type})
+        if (PlyTypeBytes(t) == 0)
+          Refuse(who, file, "has a PLY property of a type that is not one of PLY's (char, uchar, short, ushort, int, "
+                            "uint, float, double and their sized names): '" + line.substr(0, 80) + "'");
+      PlyElement& e = elements.back();
+      e.bytes += kind == "ascii" ? 2 : PlyTypeBytes(type == "list" ? count_type : type);
+      e.lists.push_back(type == "list");
+      e.names.push_back(name);
+      e.types.push_back(type == "list" ? count_type : type);
+      e.values.push_back(value_type);
     }
   }
   std::uint64_t left = size > end ? size - end : 0;
@@ -174,6 +204,17 @@ bool IsNumber(const std::string& token) {
   return !token.empty() && stop == token.c_str() + token.size();
 }
 
+std::uint64_t PlyVertexCount(const std::vector<PlyElement>& elements) {
+  for (const PlyElement& e : elements)
+    if (e.name == "vertex") return e.count;
+  return 0;
+}
+
+// The list of a face's vertex indices, the one list whose values assimp uses as indices.
+bool IsFaceIndices(const PlyElement& e, std::size_t p) {
+  return e.name == "face" && (e.names[p] == "vertex_indices" || e.names[p] == "vertex_index");
+}
+
 // ASCII PLY, as assimp's reader takes it: each element a line of the values its header declares,
 // each a number, each list count a whole number up to 1000, each of a face's vertex indices one of
 // the vertices (the reader crashes later on a word among a face's indices, or on a face whose
@@ -182,9 +223,7 @@ void CheckPlyValues(const std::string& who, const std::string& file, const std::
                     std::size_t end) {
   std::ifstream in(file, std::ios::binary);
   in.seekg(static_cast<std::streamoff>(end));
-  std::uint64_t vertices = 0;
-  for (const PlyElement& e : elements)
-    if (e.name == "vertex") vertices = e.count;
+  const std::uint64_t vertices = PlyVertexCount(elements);
   std::string line, token;
   for (const PlyElement& e : elements)
     for (std::uint64_t row = 0; row < e.count; ++row) {
@@ -206,7 +245,7 @@ void CheckPlyValues(const std::string& who, const std::string& file, const std::
         if (!ReadCount(token, at, n) || at != token.size() || n > 1000)
           Refuse(who, file, "has a PLY list count that is not a whole number up to 1000 in " + where + ": '" +
                                 token.substr(0, 40) + "'");
-        const bool indices = e.name == "face" && (e.names[p] == "vertex_indices" || e.names[p] == "vertex_index");
+        const bool indices = IsFaceIndices(e, p);
         for (std::uint64_t i = 0; i < n; ++i) {
           next();
           std::uint64_t index = 0;
@@ -219,6 +258,53 @@ void CheckPlyValues(const std::string& who, const std::string& file, const std::
       if (values >> token)
         Refuse(who, file, "has more values in PLY " + where + " than its header declares: '" + line.substr(0, 40) + "'");
     }
+}
+
+// Binary PLY, walked as assimp's reader walks it: an element without lists takes its fixed bytes,
+// an element with lists is read row by row, each list count a whole number up to 1000 and each of
+// a face's vertex indices one of the vertices; the file must hold every element it declares.
+void CheckPlyBinary(const std::string& who, const std::string& file, const std::vector<PlyElement>& elements,
+                    std::size_t end, std::uint64_t size, bool big_endian) {
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(end));
+  const std::uint64_t vertices = PlyVertexCount(elements);
+  std::uint64_t at = end;
+  std::vector<unsigned char> bytes;
+  // Where a refusal is, made only for the message: a name for every row would cost more than the walk.
+  const auto where = [](const PlyElement& e, std::uint64_t row) { return "PLY " + e.name + " element " + std::to_string(row + 1); };
+  const auto skip = [&](std::uint64_t n, const PlyElement& e, std::uint64_t row) {
+    if (n > size - std::min(size, at))
+      Refuse(who, file, "ends in " + where(e, row) + " of the binary data its PLY header declares");
+    at += n;
+  };
+  const auto read = [&](std::uint64_t n, const PlyElement& e, std::uint64_t row) {
+    skip(n, e, row);
+    bytes.resize(n);
+    in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(n));
+  };
+  for (const PlyElement& e : elements) {
+    if (std::find(e.lists.begin(), e.lists.end(), true) == e.lists.end()) {
+      skip(e.count * e.bytes, e, e.count - 1);  // CheckPly has bounded the product
+      in.seekg(static_cast<std::streamoff>(at));
+      continue;
+    }
+    for (std::uint64_t row = 0; row < e.count; ++row)
+      for (std::size_t p = 0; p < e.lists.size(); ++p) {
+        read(PlyTypeBytes(e.types[p]), e, row);
+        if (!e.lists[p]) continue;
+        const double n = PlyBinaryValue(bytes.data(), e.types[p], big_endian);
+        if (!(n >= 0 && n <= 1000 && n == std::floor(n)))
+          Refuse(who, file, "has a list count that is not a whole number up to 1000 in " + where(e, row));
+        const std::uint64_t each = PlyTypeBytes(e.values[p]);
+        read(static_cast<std::uint64_t>(n) * each, e, row);
+        for (std::uint64_t i = 0; IsFaceIndices(e, p) && i < static_cast<std::uint64_t>(n); ++i) {
+          const double index = PlyBinaryValue(bytes.data() + i * each, e.values[p], big_endian);
+          if (!(index >= 0 && index < static_cast<double>(vertices) && index == std::floor(index)))
+            Refuse(who, file, "has a vertex index in " + where(e, row) + " that is not one of its " +
+                                  std::to_string(vertices) + " vertices");
+        }
+      }
+  }
 }
 
 // Binary STL: 80 bytes of text, a 32-bit triangle count, 50 bytes a triangle. The reader takes a
@@ -255,9 +341,15 @@ void CheckCounts(const std::string& who, const std::string& file, const std::str
   if (format == "ply") {
     std::vector<PlyElement> elements;
     std::size_t end = 0;
-    bool ascii = true;
-    CheckPly(who, file, head, size, elements, end, ascii);
-    if (ascii) CheckPlyValues(who, file, elements, end);
+    std::string kind;
+    CheckPly(who, file, head, size, elements, end, kind);
+    if (kind == "ascii")
+      CheckPlyValues(who, file, elements, end);
+    else if (kind == "binary_little_endian" || kind == "binary_big_endian")
+      CheckPlyBinary(who, file, elements, end, size, kind == "binary_big_endian");
+    else
+      Refuse(who, file, "has a PLY format that is not ascii, binary_little_endian or binary_big_endian: '" +
+                            kind.substr(0, 40) + "'");
   }
   if (format == "stl") CheckStl(who, file, head, size);
 }

@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <vector>
 #include <set>
@@ -134,6 +136,30 @@ std::string ModelFile(const std::string& name, const std::string& bytes) {
   return path;
 }
 
+// A binary PLY file of the four corners of a tetrahedron and the faces given (as uchar counts and
+// int indices; a face's first number is its count, an int where `int_counts`), little or big endian.
+std::string BinaryPly(bool big_endian, const std::vector<std::vector<int>>& faces, bool int_counts = false) {
+  std::string out = std::string("ply\nformat binary_") + (big_endian ? "big" : "little") +
+                    "_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+                    std::to_string(faces.size()) + "\nproperty list " + (int_counts ? "int" : "uchar") +
+                    " int vertex_indices\nend_header\n";
+  const auto put = [&](auto value) {
+    char bytes[sizeof value];
+    std::memcpy(bytes, &value, sizeof value);
+    if (big_endian) std::reverse(bytes, bytes + sizeof value);
+    out.append(bytes, sizeof value);
+  };
+  for (const float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f}) put(v);
+  for (const std::vector<int>& face : faces) {
+    if (int_counts)
+      put(static_cast<std::int32_t>(face[0]));
+    else
+      out += static_cast<char>(face[0]);
+    for (std::size_t i = 1; i < face.size(); ++i) put(static_cast<std::int32_t>(face[i]));
+  }
+  return out;
+}
+
 void ExpectRefused(const std::string& name, const std::string& bytes, const std::string& needle) {
   SCOPED_TRACE(name);
   const std::string message = ErrorOf(ModelFile(name, bytes));
@@ -185,6 +211,19 @@ TEST(Cad3Data, LyingCountsAreRefusedBeforeReading) {
   // ... and on a face whose line holds the values of several, or indices beyond the vertices.
   ExpectRefused("long.ply", cube_head + "4 0 2 3 1 5\n" + std::string(20, ' '), "more values in PLY face element 1 than its header declares");
   ExpectRefused("index.ply", cube_head + "4 0 2 3 8\n" + std::string(20, ' '), "a vertex index in PLY face element 1 that is not one of its 8 vertices: '8'");
+  // Binary PLY is walked the same way: list counts, indices, and the data the header declares.
+  ExpectRefused("index_binary.ply", BinaryPly(false, {{3, 0, 1, 8}}), "a vertex index in PLY face element 1 that is not one of its 4 vertices");
+  ExpectRefused("count_binary.ply", BinaryPly(true, {{3, 0, 1, 2}, {5000, 0, 1, 2}}, true),
+                "a list count that is not a whole number up to 1000 in PLY face element 2");
+  ExpectRefused("ends_binary.ply", BinaryPly(false, {{3, 0, 1, 2}, {90, 0, 1, 2}}),
+                "ends in PLY face element 2 of the binary data its PLY header declares");
+  std::string vertices_short = BinaryPly(false, {});
+  vertices_short.resize(vertices_short.size() - 5);
+  ExpectRefused("vertices_binary.ply", vertices_short + std::string(3, '\0'), "the file lies about its counts");
+  ExpectRefused("type.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty flaot x\nend_header\n1234",
+                "has a PLY property of a type that is not one of PLY's");
+  ExpectRefused("format.ply", "ply\nformat binary_middle_endian 1.0\nelement vertex 1\nproperty float x\nend_header\n1234",
+                "has a PLY format that is not ascii, binary_little_endian or binary_big_endian: 'binary_middle_endian'");
   // 84 + 50 · (2^31 + 1) is 134 in 32 bits: the reader would take these 134 bytes for 2^31 + 1 triangles.
   std::string stl(134, '\0');
   stl[80] = 1, stl[83] = static_cast<char>(0x80);
@@ -197,8 +236,11 @@ TEST(Cad3Data, TheLimitsKeepHonestFiles) {
   Cad3Data d;
   d.ReadNewMember(ModelFile("upper.OFF", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2"));  // no line end at the end
   d.ReadNewMember(ModelFile("comments.off", "# a triangle\nOFF # the keyword\n# counts next\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
-  EXPECT_EQ(d.NumberOfMembers(), 2);
-  EXPECT_EQ(d.NumberOfFaces(), 2);
+  const std::vector<std::vector<int>> tetrahedron = {{3, 0, 2, 1}, {3, 0, 1, 3}, {3, 1, 2, 3}, {3, 0, 3, 2}};
+  d.ReadNewMember(ModelFile("little.ply", BinaryPly(false, tetrahedron)));
+  d.ReadNewMember(ModelFile("big.ply", BinaryPly(true, tetrahedron)));
+  EXPECT_EQ(d.NumberOfMembers(), 4);
+  EXPECT_EQ(d.NumberOfFaces(), 10);
 }
 
 // The reader opens the model file and nothing else: a material library it names is not read.
