@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace og::vector {
 
@@ -17,7 +18,10 @@ std::uint64_t CellKey(std::int64_t i, std::int64_t j) {
 bool Straight(const PixelPoint& a, const PixelPoint& b, const PixelPoint& c) {
   const Real ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
   const Real cross = ux * vy - uy * vx, dot = ux * vx + uy * vy;
-  return dot > 0 && std::abs(cross) <= FragmentMerge::kWeld * std::hypot(c.x - a.x, c.y - a.y);
+  // sqrt, not hypot: pixel coordinates neither overflow nor underflow, and hypot was a tenth of
+  // the merges' time.
+  const Real wx = c.x - a.x, wy = c.y - a.y;
+  return dot > 0 && std::abs(cross) <= FragmentMerge::kWeld * std::sqrt(wx * wx + wy * wy);
 }
 
 }  // namespace
@@ -32,14 +36,21 @@ Real LoopArea(std::span<const PixelPoint> loop) {
 }
 
 std::uint32_t FragmentMerge::Vertex(const PixelPoint& p) {
-  const std::int64_t i = static_cast<std::int64_t>(std::floor(p.x / kWeld)), j = static_cast<std::int64_t>(std::floor(p.y / kWeld));
-  for (std::int64_t di = -1; di <= 1; ++di)
-    for (std::int64_t dj = -1; dj <= 1; ++dj) {
-      const auto cell = cells_.find(CellKey(i + di, j + dj));
-      if (cell == cells_.end()) continue;
-      const PixelPoint& q = vertices_[cell->second];
-      if ((di == 0 && dj == 0) || (std::abs(q.x - p.x) <= kWeld && std::abs(q.y - p.y) <= kWeld)) return cell->second;
-    }
+  // Cells of twice the weld distance: a point within kWeld of p lies in p's cell or in one of the
+  // three beside it toward the nearer sides (four look-ups, not nine).
+  constexpr Real kCell = 2 * kWeld;
+  const Real u = p.x / kCell, v = p.y / kCell;
+  const Real fi = std::floor(u), fj = std::floor(v);
+  const auto i = static_cast<std::int64_t>(fi), j = static_cast<std::int64_t>(fj);
+  // Its own cell first: most points are computed alike on either side of an edge, to the bit.
+  if (const auto own = cells_.find(CellKey(i, j)); own != cells_.end()) return own->second;
+  const std::int64_t si = u - fi < 0.5 ? -1 : 1, sj = v - fj < 0.5 ? -1 : 1;
+  for (const auto& [di, dj] : {std::pair<std::int64_t, std::int64_t>{si, 0}, {0, sj}, {si, sj}}) {
+    const auto cell = cells_.find(CellKey(i + di, j + dj));
+    if (cell == cells_.end()) continue;
+    const PixelPoint& q = vertices_[cell->second];
+    if (std::abs(q.x - p.x) <= kWeld && std::abs(q.y - p.y) <= kWeld) return cell->second;
+  }
   const auto index = static_cast<std::uint32_t>(vertices_.size());
   vertices_.push_back(p);
   cells_.emplace(CellKey(i, j), index);
@@ -70,8 +81,8 @@ namespace {
 
 // The distance of p from the line through a and b (from a, where they coincide).
 Real DistanceFromLine(const PixelPoint& p, const PixelPoint& a, const PixelPoint& b) {
-  const Real dx = b.x - a.x, dy = b.y - a.y, length = std::hypot(dx, dy);
-  if (!(length > 0)) return std::hypot(p.x - a.x, p.y - a.y);
+  const Real dx = b.x - a.x, dy = b.y - a.y, length = std::sqrt(dx * dx + dy * dy);  // see Straight
+  if (!(length > 0)) return std::sqrt((p.x - a.x) * (p.x - a.x) + (p.y - a.y) * (p.y - a.y));
   return std::abs((p.x - a.x) * dy - (p.y - a.y) * dx) / length;
 }
 

@@ -27,7 +27,8 @@ Real LoopArea(std::span<const PixelPoint> loop);
 // outline goes straight on are dropped as well.
 //
 // Points are welded within kWeld pixels (far under what any format writes), so that a point
-// computed twice along a shared cut matches itself.
+// computed twice along a shared cut matches itself; points in one welding cell (2 kWeld square)
+// are welded too, at most 3 kWeld apart.
 class FragmentMerge {
  public:
   static constexpr Real kWeld = 1.0 / 4096;

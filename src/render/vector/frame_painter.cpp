@@ -57,7 +57,7 @@ bool ConvexOverlap(std::span<const PixelPoint> a, std::span<const PixelPoint> b,
   for (const std::span<const PixelPoint> loop : {a, b})
     for (std::size_t i = 0; i < loop.size(); ++i) {
       const PixelPoint &p = loop[i], &q = loop[(i + 1) % loop.size()];
-      const Real nx = q.y - p.y, ny = p.x - q.x, length = std::hypot(nx, ny);
+      const Real nx = q.y - p.y, ny = p.x - q.x, length = std::sqrt(nx * nx + ny * ny);  // sqrt: hypot is slow, and pixels do not overflow
       if (!(length > 0)) continue;
       Real a0 = HUGE_VAL, a1 = -HUGE_VAL, b0 = HUGE_VAL, b1 = -HUGE_VAL;
       for (const PixelPoint& v : a) a0 = std::min(a0, (v.x * nx + v.y * ny) / length), a1 = std::max(a1, (v.x * nx + v.y * ny) / length);
@@ -377,7 +377,7 @@ void FramePainter::ShadedRun::Add(std::span<const PixelPoint> piece, std::span<c
   for (const PixelPoint& p : piece) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
   if (index) {
     const auto number = static_cast<std::uint32_t>(ranges.size());
-    ForCells(x0, y0, x1, y1, [&](std::uint64_t key) { cells[key].push_back(number); });
+    ForCells(cell, x0, y0, x1, y1, [&](std::uint64_t key) { cells[key].push_back(number); });
   }
   ranges.push_back({points.size(), piece.size(), flat, x0, y0, x1, y1});
   points.insert(points.end(), piece.begin(), piece.end());
@@ -392,9 +392,8 @@ void FramePainter::ShadedRun::Clear() {
 }
 
 template <class F>
-void FramePainter::ForCells(Real x0, Real y0, Real x1, Real y1, F f) {
-  constexpr Real kCell = 32;  // pixels: a few pieces across
-  const auto cell = [](Real v) { return static_cast<std::int64_t>(std::floor(v / kCell)); };
+void FramePainter::ForCells(Real size, Real x0, Real y0, Real x1, Real y1, F f) {
+  const auto cell = [size](Real v) { return static_cast<std::int64_t>(std::floor(v / size)); };
   for (std::int64_t i = cell(x0); i <= cell(x1); ++i)
     for (std::int64_t j = cell(y0); j <= cell(y1); ++j)
       f(static_cast<std::uint64_t>(i) << 32 ^ static_cast<std::uint32_t>(j));
@@ -403,10 +402,10 @@ void FramePainter::ForCells(Real x0, Real y0, Real x1, Real y1, F f) {
 bool FramePainter::ShadedRun::Overlaps(std::span<const PixelPoint> piece, Real x0, Real y0, Real x1, Real y1) const {
   constexpr Real kTouch = 0.05;  // pixels: pieces that share an edge only touch
   bool overlaps = false;
-  ForCells(x0, y0, x1, y1, [&](std::uint64_t key) {
-    const auto cell = cells.find(key);
-    if (overlaps || cell == cells.end()) return;
-    for (const std::uint32_t index : cell->second) {
+  ForCells(cell, x0, y0, x1, y1, [&](std::uint64_t key) {
+    const auto found = cells.find(key);
+    if (overlaps || found == cells.end()) return;
+    for (const std::uint32_t index : found->second) {
       const Range& r = ranges[index];
       if (r.x0 >= x1 - kTouch || x0 >= r.x1 - kTouch || r.y0 >= y1 - kTouch || y0 >= r.y1 - kTouch) continue;
       if (piece.empty() || r.count == 0 || ConvexOverlap(piece, std::span(points).subspan(r.first, r.count), kTouch)) {

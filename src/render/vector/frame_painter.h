@@ -74,9 +74,9 @@ class FramePainter {
   std::size_t NewLayer(const DepthList& list, bool run);
   void Defer(const DepthList& list, const DepthShape& shape, const Extent& extent, std::size_t under);
   void PaintLayers(const DepthList& list, std::size_t count);  // the first `count` open layers
-  // Calls f(key) for the grid cells the box meets.
+  // Calls f(key) for the grid cells (`size` pixels square) the box meets.
   template <class F>
-  static void ForCells(Real x0, Real y0, Real x1, Real y1, F f);
+  static void ForCells(Real size, Real x0, Real y0, Real x1, Real y1, F f);
 
   VectorSink& sink_;
   const Frame& frame_;
@@ -95,6 +95,12 @@ class FramePainter {
   // A run of shaded pieces being gathered: their corners, colours and flat paints, and the
   // pieces by the cells of a coarse grid their boxes meet (for Overlaps).
   struct ShadedRun {
+    // The side of the grid's cells (pixels) that Overlaps looks pieces up in: a few pieces across.
+    // A layer's shapes (lines, labels) are larger than a run's pieces of a smooth surface, whose
+    // cells are smaller (kPieceCell): with 32-pixel cells the pieces of a fine mesh were hundreds
+    // to a cell, and the boxes tested made a tenth of the SVG's time.
+    explicit ShadedRun(Real cell_size = 32) : cell(cell_size) {}
+    Real cell;
     struct Range {
       std::size_t first, count;
       PathPaint flat;
@@ -112,7 +118,8 @@ class FramePainter {
     bool Overlaps(std::span<const PixelPoint> piece, Real x0, Real y0, Real x1, Real y1) const;
     void Clear();
   };
-  ShadedRun run_;
+  static constexpr Real kPieceCell = 8;
+  ShadedRun run_ = ShadedRun(kPieceCell);
   struct Layer {
     bool run = false;                        // pieces in `area`; otherwise `shapes`, their extents in `area`
     ShadedRun area;
