@@ -337,5 +337,46 @@ TEST(SmoothVector, SvgGradientsCarryTheColoursAtTheExtremeCorners) {
   EXPECT_GT(checked, 100);
 }
 
+// The figure reached (656,695 bytes for 4,512 visible triangles, 145.5 B; the SVG grows past it
+// only if the encoding or the choice between bands and gradients gets worse).
+constexpr double kSphereBytesATriangle = 150;
+
+// The triangles of a sphere seen in the orthographic top view that face the eye (a convex
+// surface: those whose centroid is on the near half).
+std::size_t FrontTriangles(const Mesh& mesh) {
+  std::size_t count = 0;
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+    count += mesh.vertices[mesh.indices[t]].z + mesh.vertices[mesh.indices[t + 1]].z + mesh.vertices[mesh.indices[t + 2]].z > 0;
+  return count;
+}
+
+// A diffusely lit surface of one base colour has its colours on one line in RGB (one scalar times
+// the base): its gradients take their stops from one template and write only their ends.
+TEST(SmoothVector, SvgGradientsOfOneBaseColourInheritTheStopsOfOneLine) {
+  const std::string svg = Slurp(Write(SphereFrame(Sphere(24, false)), VectorFormat::Svg, "line_sphere.svg"));
+  const std::regex own(R"re(<linearGradient id="[A-Za-z0-9]+" href="#[A-Za-z0-9]+" x1[^>]*><stop)re");
+  const std::regex inherited(R"re(<linearGradient id="[A-Za-z0-9]+" href="#[A-Za-z0-9]+" x1[^>]*/>)re");
+  const std::regex line(R"re(<linearGradient id="[A-Za-z0-9]+" gradientUnits="userSpaceOnUse"><stop)re");
+  const auto count = [&](const std::regex& r) { return std::distance(std::sregex_iterator(svg.begin(), svg.end(), r), std::sregex_iterator()); };
+  const auto with_stops = count(own), without = count(inherited);
+  EXPECT_GT(without, 100) << "gradients on the line";
+  // Those with their own stops are steep ones along the silhouette, where the line's gradient
+  // would go on darkening under the seam beyond the piece.
+  EXPECT_LE(with_stops * 5, without) << with_stops << " gradients with stops of their own";
+  EXPECT_LE(count(line), 2) << "one line (two where the rounded stops of the first miss a piece)";
+}
+
+// The bytes the SVG of a shaded sphere with a highlight takes a visible triangle (the figure this
+// encoding reaches: gradients on one line of colours and of their own in the highlight, bands
+// where the colour changes by at most four levels across a piece).
+TEST(SmoothVector, SvgOfAShadedSphereTakesAtMostItsBytesAVisibleTriangle) {
+  const Mesh sphere = Sphere(48, true);
+  const fs::path file = Write(SphereFrame(sphere), VectorFormat::Svg, "budget_sphere.svg");
+  const auto bytes = static_cast<double>(fs::file_size(file));
+  const auto triangles = static_cast<double>(FrontTriangles(sphere));
+  ASSERT_GT(triangles, 4000);
+  EXPECT_LE(bytes / triangles, kSphereBytesATriangle) << bytes << " bytes, " << triangles << " visible triangles";
+}
+
 }  // namespace
 }  // namespace og
