@@ -29,7 +29,7 @@ struct SvgGradient {
 // Sans).
 //
 // Surfaces (fills with a seam, and every shaded piece) are most of a 3D frame's bytes and are
-// written compactly, in a group of their own scaled to 1/20 pixel (SurfaceGroup): integer
+// written compactly, in a group of their own scaled to 1/20 pixel (EnterSurfaces): integer
 // coordinates, each loop's corners after the first as relative `l` steps with implicit
 // repetition, the colour as `color` (the group fills and strokes with currentColor), the seam's
 // width set on the group, gradients inheriting their units (and, on a line of colours, their
@@ -50,9 +50,10 @@ class SvgSink final : public VectorSink {
   void Text(const TextRun& text) override;
   // <image> with the pixels as a PNG data URI (RGB when opaque), pixelated when magnified.
   void Image(const ImageRun& image) override;
-  // SVG has no Gouraud shading. Opaque pieces are split into the cells of one 8-bit colour
-  // (ColorBands), and the cells of one colour across the call are one path, the outline of their
-  // union (FragmentMerge), filled and its seam stroked in that colour: the painter hands this
+  // SVG has no Gouraud shading. Opaque pieces crossed by few 8-bit levels (kMaxBandLevels) are
+  // split into the cells of one 8-bit colour (ColorBands), and the cells of one colour across the
+  // call are one path, the outline of their union (FragmentMerge), filled and its seam stroked in
+  // that colour; the others keep gradients, consecutive ones that one fits sharing it. The painter hands this
   // sink opaque pieces that do not overlap (ReordersShadedRuns), so the colours may be painted in
   // any order. A translucent piece (alone in its call) is filled with a linear gradient along the
   // direction its colour changes most (see SvgGradient) instead, so that each pixel is blended
