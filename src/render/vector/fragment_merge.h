@@ -27,7 +27,8 @@ Real LoopArea(std::span<const PixelPoint> loop);
 // outline goes straight on are dropped as well.
 //
 // Points are welded within kWeld pixels (far under what any format writes), so that a point
-// computed twice along a shared cut matches itself.
+// computed twice along a shared cut matches itself; points in one welding cell (2 kWeld square)
+// are welded too, at most 3 kWeld apart.
 class FragmentMerge {
  public:
   static constexpr Real kWeld = 1.0 / 4096;
@@ -36,8 +37,10 @@ class FragmentMerge {
   void Add(std::span<const PixelPoint> loop);
   bool Empty() const { return pieces_ == 0; }
   std::size_t Pieces() const { return pieces_; }
-  // The outline as loops of `points` (cleared first), one PointRange each.
-  void Outline(std::vector<PixelPoint>& points, std::vector<PointRange>& loops);
+  // The outline as loops of `points` (cleared first), one PointRange each. `tolerance` > kWeld:
+  // corners are also left out while every corner left out since the last one kept lies within
+  // that many pixels of the line that replaces them (a loop moves by at most that much).
+  void Outline(std::vector<PixelPoint>& points, std::vector<PointRange>& loops, Real tolerance = kWeld);
   // Forgets every loop (keeps the memory).
   void Clear();
 
