@@ -23,6 +23,9 @@ Vec4 ClipToNear(const Vec4& p, const Vec4& other, bool clip_near) {
   return {p.x + t * (other.x - p.x), p.y + t * (other.y - p.y), p.z + t * (other.z - p.z), p.w + t * (other.w - p.w)};
 }
 
+// On which side of the cut through (ox, oy) with the normal n a pixel centre lies.
+double Side(double x, double y, double ox, double oy, const double (&n)[2]) { return (x - ox) * n[0] + (y - oy) * n[1]; }
+
 // The fragment shader; the flat value is the segment's index among the capsules.
 struct Shade {
   std::shared_ptr<const std::vector<Capsule>> capsules;
@@ -33,6 +36,9 @@ struct Shade {
                   std::uint32_t index) const {
     const Capsule& k = (*capsules)[index];
     const double x = px + 0.5, y = py + 0.5;
+    // The same expressions at both sides of a joint, so that its two segments split it exactly.
+    if (k.cut_a && Side(x, y, k.ax, k.ay, k.cut0) < 0) return false;
+    if (k.cut_b && Side(x, y, k.bx, k.by, k.cut1) >= 0) return false;
     const double abx = k.bx - k.ax, aby = k.by - k.ay;
     const double t = std::clamp(((x - k.ax) * abx + (y - k.ay) * aby) / std::max(abx * abx + aby * aby, 1e-12), 0.0, 1.0);
     const double dx = x - (k.ax + t * abx), dy = y - (k.ay + t * aby);
@@ -67,6 +73,10 @@ void AddSegment(const frontend::SegmentInstance& s, const frontend::Uniforms& u,
   k.by = (n1.y / n1.w * 0.5 + 0.5) * u.viewport[1];
   k.half_width = s.half_width;
   for (int i = 0; i < 4; ++i) k.rgba[i] = Unorm(s.color[i]);
+  for (int i = 0; i < 2; ++i) k.cut0[i] = s.cut0[i], k.cut1[i] = s.cut1[i];
+  // An end moved onto the near plane is no longer at its joint.
+  k.cut_a = (s.cut0[0] != 0 || s.cut0[1] != 0) && !(u.clip_near && c0.z + c0.w < 0);
+  k.cut_b = (s.cut1[0] != 0 || s.cut1[1] != 0) && !(u.clip_near && c1.z + c1.w < 0);
   if (!std::isfinite(k.ax) || !std::isfinite(k.ay) || !std::isfinite(k.bx) || !std::isfinite(k.by)) return;
 
   // The quad covers the capsule plus one pixel for the antialiased rim.

@@ -1,5 +1,6 @@
 // SegmentStage: the CPU twin of the segment pipeline — every segment a screen-space quad around a
-// capsule with round caps, its coverage an antialiased distance at the pixel centre.
+// capsule with round caps, cut where it meets its neighbours at gentle joints, its coverage an
+// antialiased distance at the pixel centre.
 #pragma once
 #include <cstddef>
 #include <memory>
@@ -25,6 +26,9 @@ class SegmentStage {
     double ax, ay, bx, by;
     double half_width;
     float rgba[4];
+    // SegmentInstance's cuts through a and b; an end that is not cut has the normal (0, 0).
+    double cut0[2], cut1[2];
+    bool cut_a, cut_b;
   };
 
   // The quads of segments [first, first + count), to be drawn by one or more Commands.

@@ -107,7 +107,35 @@ void FrameBatcher::NoteTranslucent(BatchKind kind, bool layered, std::size_t bef
 
 // ---- lines ----
 
-void FrameBatcher::AddSegment(const P3d& a, const P3d& b, const ItemStyle& s, float half_width) {
+namespace {
+
+// Joints turning by more than this keep round caps on both segments (their overlap blends twice);
+// gentler ones are cut, below the 60° of a hexagon or a Koch curve, so that those are one or the
+// other wholly and not by rounding.
+const Real kCosMaxCutTurn = std::cos(50 * PI / 180);
+constexpr Real kMinCutLength = 1e-3;  // pixels: shorter segments have no direction to cut along
+
+}  // namespace
+
+// The chain's points are on screen with y down, the cut is with y up. A cut line leans from the
+// perpendicular at b by half the turn, so `reach` pixels from the line (its rim included) it lies
+// reach · tan(turn / 2) further along one segment and as much back along the other: it must stay
+// within half of each, so that the cuts at a segment's two ends never cross inside its strip.
+std::array<float, 2> FrameBatcher::JointCut(const ChainPoint& a, const ChainPoint& b, const ChainPoint& c, Real reach) {
+  if (!a.ok || !b.ok || !c.ok) return {};
+  const Real ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
+  const Real lu = std::hypot(ux, uy), lv = std::hypot(vx, vy);
+  if (!(lu > kMinCutLength) || !(lv > kMinCutLength)) return {};
+  const Real dot = ux * vx + uy * vy, cross = ux * vy - uy * vx;
+  if (!(dot >= kCosMaxCutTurn * lu * lv)) return {};
+  const Real tan_half_turn = std::fabs(cross) / (lu * lv + dot);
+  if (reach * tan_half_turn > 0.5 * std::min(lu, lv)) return {};
+  const Real nx = ux / lu + vx / lv, ny = uy / lu + vy / lv, length = std::hypot(nx, ny);
+  return {static_cast<float>(nx / length), static_cast<float>(-ny / length)};
+}
+
+void FrameBatcher::AddSegment(const P3d& a, const P3d& b, const ItemStyle& s, float half_width, std::array<float, 2> cut0,
+                              std::array<float, 2> cut1) {
   SegmentInstance seg;
   if (!ToFloats(a, seg.p0) || !ToFloats(b, seg.p1)) return;
   std::copy(std::begin(s.color), std::end(s.color), seg.color);
@@ -116,42 +144,79 @@ void FrameBatcher::AddSegment(const P3d& a, const P3d& b, const ItemStyle& s, fl
     batches_.polygon_offset = std::max(batches_.polygon_offset, std::max(half_width, 0.5f) + 1.0f);
   seg.layer = s.layer;
   seg.offset = s.offset;
+  std::copy(cut0.begin(), cut0.end(), seg.cut0);
+  std::copy(cut1.begin(), cut1.end(), seg.cut1);
   (s.translucent ? batches_.translucent_segments : batches_.opaque_segments).push_back(seg);
+}
+
+FrameBatcher::ChainPoint FrameBatcher::MakeChainPoint(const P3d& p) const {
+  ChainPoint c{p, 0, 0, false};
+  Real z;
+  c.ok = Project(p, c.x, c.y, z);
+  return c;
+}
+
+// Where two capsules of a chain overlap, their antialiased rims blend twice: beads every few
+// pixels along a curve. So neighbours meet at the line halving the joint's angle, each painting
+// its own side; each keeps its round end beyond the other's cut, which fills the outside of the
+// joint as the vector files' round join does.
+void FrameBatcher::AddKeptChain(bool closed, const ItemStyle& s, float half_width) {
+  const std::size_t n = chain_.size();
+  if (n < 2) return;
+  const Real reach = std::max(half_width, 0.5f) + 1.0;
+  const P3d &first = chain_.front().p, &last = chain_.back().p;
+  const bool cyclic = closed && n > 3 && first.x == last.x && first.y == last.y && first.z == last.z;
+  const std::array<float, 2> start = cyclic ? JointCut(chain_[n - 2], chain_[0], chain_[1], reach) : std::array<float, 2>{};
+  std::array<float, 2> in = start;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const std::array<float, 2> out = i + 2 < n ? JointCut(chain_[i], chain_[i + 1], chain_[i + 2], reach)
+                                     : cyclic  ? start
+                                               : std::array<float, 2>{};
+    AddSegment(chain_[i].p, chain_[i + 1].p, s, half_width, in, out);
+    in = out;
+  }
 }
 
 void FrameBatcher::AddChain(const std::vector<P3d>& points, bool closed, const ItemStyle& s, float half_width) {
   const std::size_t before = batches_.translucent_segments.size();
-  if (points.size() == 1) AddSegment(points[0], points[0], s, half_width);  // a dot
-  if (!is_2d_) {
-    AddChain3d(points, s, half_width);
-    if (closed && points.size() > 2) AddSegment(points.back(), points.front(), s, half_width);
+  if (points.empty()) return;
+  if (points.size() == 1) {
+    AddSegment(points[0], points[0], s, half_width);  // a dot
     NoteTranslucent(BatchKind::Segments, s.layered, before);
     return;
   }
-  // In 2D, points closer than a third of a pixel to the last one drawn add nothing visible: a
-  // level-12 Koch curve (16 million points) becomes a few hundred thousand segments.
-  const Real skip = kChainTolerancePixels / std::max(std::fabs(world_to_clip_.m[0][0]) * 0.5 * width_, 1e-300);
-  std::size_t last = 0;
-  for (std::size_t i = 1; i < points.size(); ++i) {
-    const bool final_point = i + 1 == points.size();
-    if (!final_point && std::fabs(points[i].x - points[last].x) < skip &&
-        std::fabs(points[i].y - points[last].y) < skip)
-      continue;
-    AddSegment(points[last], points[i], s, half_width);
-    last = i;
+  closed = closed && points.size() > 2;
+  if (!is_2d_) {
+    AddChain3d(points);
+  } else {
+    // In 2D, points closer than a third of a pixel to the last one drawn add nothing visible: a
+    // level-12 Koch curve (16 million points) becomes a few hundred thousand segments.
+    const Real skip = kChainTolerancePixels / std::max(std::fabs(world_to_clip_.m[0][0]) * 0.5 * width_, 1e-300);
+    chain_.clear();
+    chain_.push_back(MakeChainPoint(points[0]));
+    for (std::size_t i = 1; i < points.size(); ++i) {
+      const bool final_point = i + 1 == points.size();
+      const P3d& last = chain_.back().p;
+      if (!final_point && std::fabs(points[i].x - last.x) < skip && std::fabs(points[i].y - last.y) < skip) continue;
+      chain_.push_back(MakeChainPoint(points[i]));
+    }
   }
-  if (closed && points.size() > 2) AddSegment(points.back(), points.front(), s, half_width);
+  const P3d &first = chain_.front().p, &last = chain_.back().p;
+  if (closed && !(first.x == last.x && first.y == last.y && first.z == last.z)) {
+    const ChainPoint start = chain_.front();
+    chain_.push_back(start);
+  }
+  AddKeptChain(closed, s, half_width);
   NoteTranslucent(BatchKind::Segments, s.layered, before);
 }
 
-// Each segment blends its rims over its neighbours' where their round caps overlap, and a curve
-// traced with a fine step (dozens of points a pixel, as a curvature line to 1e-8 is) would blend
-// every rim pixel dozens of times, at depths a float cannot tell apart, until the line is solid.
-// So points within a tenth of a pixel of the last one kept are dropped, and then a run of points
-// becomes one segment while every point of it lies within a tenth of a pixel of the segment on
-// screen and near its depth there (the depth after the divide is affine along a projected line,
-// so interpolating it is exact), for at most kChainRun points.
-void FrameBatcher::AddChain3d(const std::vector<P3d>& points, const ItemStyle& s, float half_width) {
+// Points traced with a fine step (dozens a pixel, as a curvature line to 1e-8 is) would make
+// segments shorter than their width, and cuts need room (JointCut), so points within a tenth of a
+// pixel of the last one kept are dropped, and then a run of points becomes one segment while
+// every point of it lies within a tenth of a pixel of the segment on screen and near its depth
+// there (the depth after the divide is affine along a projected line, so interpolating it is
+// exact), for at most kChainRun points.
+void FrameBatcher::AddChain3d(const std::vector<P3d>& points) {
   constexpr Real kDeviation = 0.1, kDepthDeviation = 1e-6;
   constexpr std::size_t kChainRun = 32;
   const std::size_t n = points.size();
@@ -180,14 +245,19 @@ void FrameBatcher::AddChain3d(const std::vector<P3d>& points, const ItemStyle& s
     return true;
   };
   const std::size_t m = projected_.size();
-  const auto add = [&](std::size_t a, std::size_t b) { AddSegment(points[projected_[a].index], points[projected_[b].index], s, half_width); };
+  chain_.clear();
+  const auto keep = [&](std::size_t a) {
+    const Projected& p = projected_[a];
+    chain_.push_back({points[p.index], p.x, p.y, p.ok});
+  };
+  keep(0);
   std::size_t last = 0;
   for (std::size_t i = 2; i < m; ++i)
     if (i - last > kChainRun || !fits(last, i)) {
-      add(last, i - 1);
+      keep(i - 1);
       last = i - 1;
     }
-  if (m > 1) add(last, m - 1);
+  if (m > 1) keep(m - 1);
 }
 
 void FrameBatcher::Add(const Polyline& line, const ItemStyle& s, const Style& style) {

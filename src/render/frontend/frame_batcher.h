@@ -1,6 +1,7 @@
 // FrameBatcher: turns a Frame into FrameBatches — tessellates arcs and polygons, lays out text,
 // and gives every item the depth that keeps the frame's drawing order. CPU only.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <unordered_map>
@@ -43,8 +44,25 @@ class FrameBatcher {
   void AddChain(const std::vector<P3d>& points, bool closed, const ItemStyle& s, float half_width);
   // The open chain of points in space as the fewest segments that leave none of its points off
   // by more than a tenth of a pixel on screen, or off in depth.
-  void AddChain3d(const std::vector<P3d>& points, const ItemStyle& s, float half_width);
-  void AddSegment(const P3d& a, const P3d& b, const ItemStyle& s, float half_width);
+  // Leaves the segments' ends in chain_.
+  void AddChain3d(const std::vector<P3d>& points);
+  // A point of a chain as drawn: where it lies, and on screen (pixels, y down; ok false when it
+  // does not project).
+  struct ChainPoint {
+    P3d p;
+    Real x, y;
+    bool ok;
+  };
+  ChainPoint MakeChainPoint(const P3d& p) const;
+  // The cut at the joint b of the chain a b c (SegmentInstance's cut1 of a b and cut0 of b c), or
+  // none; `reach` is how far the line's fragments reach from its centre, in pixels.
+  static std::array<float, 2> JointCut(const ChainPoint& a, const ChainPoint& b, const ChainPoint& c, Real reach);
+  // The segments between consecutive points of chain_, cut where they meet at gentle joints; a
+  // closed chain (its last point its first) is cut at that joint too.
+  void AddKeptChain(bool closed, const ItemStyle& s, float half_width);
+  // cut0 and cut1 as SegmentInstance's; none (0, 0) by default.
+  void AddSegment(const P3d& a, const P3d& b, const ItemStyle& s, float half_width, std::array<float, 2> cut0 = {},
+                  std::array<float, 2> cut1 = {});
   // `colors`, when given, replaces the style's red, green and blue at the three corners.
   void AddTriangle(const P3d (&corners)[3], const V3d (&normals)[3], const ItemStyle& s, float shading,
                    const Color* colors = nullptr);
@@ -63,6 +81,7 @@ class FrameBatcher {
     bool ok;
   };
   std::vector<Projected> projected_;  // AddChain3d's, kept to allocate once
+  std::vector<ChainPoint> chain_;      // the points of a chain that become segment ends
   int width_ = 0, height_ = 0;
   bool is_2d_ = true;
   bool translucent_below_ = false;  // a translucent item other than text was added

@@ -12,7 +12,8 @@ namespace og::frontend {
 // The `layer` of an item that is hidden by true 3D depth instead of by its place in the frame.
 inline constexpr float kTrueDepth = 2.0f;
 
-// One line segment, drawn as an instanced screen-space quad (a capsule with round caps).
+// One line segment, drawn as an instanced screen-space quad: a capsule with round caps, or, where
+// it meets its neighbour in a polyline at a gentle joint, a strip cut at the joint's bisector.
 struct SegmentInstance {
   float p0[3];
   float p1[3];
@@ -20,6 +21,12 @@ struct SegmentInstance {
   float half_width;  // pixels
   float layer;       // clip-space depth in [-1, 1], or kTrueDepth
   float offset;      // world units toward the eye
+  // The unit normals (pixels, y up, pointing along the chain) of the lines through p0 and p1 that
+  // halve the joints' angles on screen: the segment keeps the pixels whose centre lies on its
+  // side, on the line itself at p0 and not at p1, so that the two strips meeting at a joint
+  // paint every pixel once. (0, 0) where the end is a round cap: a chain's ends, sharp joints.
+  float cut0[2];
+  float cut1[2];
 };
 
 // One corner of a triangle: flat-coloured (2D fills) or lit (meshes).

@@ -59,7 +59,9 @@ void SegmentPipeline::Draw(ShaderProgram& program, const FrameUniforms& u, std::
                  {2, 4, GL_UNSIGNED_BYTE, offsetof(S, color)},
                  {3, 1, GL_FLOAT, offsetof(S, half_width)},
                  {4, 1, GL_FLOAT, offsetof(S, layer)},
-                 {5, 1, GL_FLOAT, offsetof(S, offset)}},
+                 {5, 1, GL_FLOAT, offsetof(S, offset)},
+                 {6, 2, GL_FLOAT, offsetof(S, cut0)},
+                 {7, 2, GL_FLOAT, offsetof(S, cut1)}},
                 sizeof(S), first * sizeof(S), 1);
   glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(count));
   ++stats.draw_calls;

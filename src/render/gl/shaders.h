@@ -33,10 +33,13 @@ layout(location = 2) in vec4 a_color;
 layout(location = 3) in float a_half_width;
 layout(location = 4) in float a_layer;
 layout(location = 5) in float a_offset;
+layout(location = 6) in vec2 a_cut0;
+layout(location = 7) in vec2 a_cut1;
 flat out vec2 v_a;
 flat out vec2 v_b;
 flat out float v_half_width;
 flat out vec4 v_color;
+flat out vec4 v_cuts;     // the normals of the cuts through v_a and v_b; (0, 0) for a round cap
 
 // Moves a clip-space end point that lies in front of the near plane onto it, along the segment.
 vec4 ClipToNear(vec4 p, vec4 other) {
@@ -54,6 +57,8 @@ void main() {
     return;
   }
   vec4 n0 = ClipToNear(c0, c1), n1 = ClipToNear(c1, c0);
+  // An end moved onto the near plane is no longer at its joint.
+  v_cuts = vec4(u_clip_near && c0.z + c0.w < 0.0 ? vec2(0.0) : a_cut0, u_clip_near && c1.z + c1.w < 0.0 ? vec2(0.0) : a_cut1);
   vec3 d0 = n0.xyz / n0.w, d1 = n1.xyz / n1.w;
   v_a = (d0.xy * 0.5 + 0.5) * u_viewport;
   v_b = (d1.xy * 0.5 + 0.5) * u_viewport;
@@ -79,6 +84,7 @@ flat in vec2 v_a;
 flat in vec2 v_b;
 flat in float v_half_width;
 flat in vec4 v_color;
+flat in vec4 v_cuts;
 uniform int u_samples;
 // Opaque lines in 3D are drawn in three passes: 1 the cores (the pixels covered wholly), writing
 // depth; 3 the depths of the rim pixels covered by half or more; 2 the rims, blended without
@@ -92,8 +98,14 @@ uniform int u_translucent_split;
 uniform sampler2D u_translucent_depth;  // TranslucentDepth: the nearest one's, 1 where none is
 out vec4 o_color;
 
+// On which side of the cut through o with the normal n a pixel centre lies.
+float Side(vec2 p, vec2 o, vec2 n) { return (p.x - o.x) * n.x + (p.y - o.y) * n.y; }
+
 void main() {
   vec2 p = gl_FragCoord.xy, ab = v_b - v_a;
+  // The same expressions at both sides of a joint, so that its two segments split it exactly.
+  if (v_cuts.xy != vec2(0.0) && Side(p, v_a, v_cuts.xy) < 0.0) discard;
+  if (v_cuts.zw != vec2(0.0) && Side(p, v_b, v_cuts.zw) >= 0.0) discard;
   float t = clamp(dot(p - v_a, ab) / max(dot(ab, ab), 1e-12), 0.0, 1.0);
   float d = length(p - (v_a + t * ab));
   // Lines thinner than a pixel are drawn one pixel wide and correspondingly fainter.
