@@ -124,13 +124,13 @@ constexpr Real kMinCutLength = 1e-3;  // pixels: shorter segments have no direct
 std::array<float, 2> FrameBatcher::JointCut(const ChainPoint& a, const ChainPoint& b, const ChainPoint& c, Real reach) {
   if (!a.ok || !b.ok || !c.ok) return {};
   const Real ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
-  const Real lu = std::hypot(ux, uy), lv = std::hypot(vx, vy);
+  const Real lu = std::sqrt(ux * ux + uy * uy), lv = std::sqrt(vx * vx + vy * vy);
   if (!(lu > kMinCutLength) || !(lv > kMinCutLength)) return {};
   const Real dot = ux * vx + uy * vy, cross = ux * vy - uy * vx;
   if (!(dot >= kCosMaxCutTurn * lu * lv)) return {};
   const Real tan_half_turn = std::fabs(cross) / (lu * lv + dot);
   if (reach * tan_half_turn > 0.5 * std::min(lu, lv)) return {};
-  const Real nx = ux / lu + vx / lv, ny = uy / lu + vy / lv, length = std::hypot(nx, ny);
+  const Real nx = ux / lu + vx / lv, ny = uy / lu + vy / lv, length = std::sqrt(nx * nx + ny * ny);
   return {static_cast<float>(nx / length), static_cast<float>(-ny / length)};
 }
 
