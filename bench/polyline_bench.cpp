@@ -42,6 +42,7 @@ void BM_DenseChainsInSpaceGl(benchmark::State& state) {
   HeadlessGl gl(kWidth, kHeight);
   gl.Render(frame);  // shaders
   for (auto _ : state) benchmark::DoNotOptimize(gl.Render(frame).rgba.data());
+  state.counters["vertices"] = static_cast<double>(gl.LastStats().vertices);  // 4 a segment and pass
 }
 BENCHMARK(BM_DenseChainsInSpaceGl)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -216,6 +216,13 @@ void FrameBatcher::AddChain(const std::vector<P3d>& points, bool closed, const I
 // every point of it lies within a tenth of a pixel of the segment on screen and near its depth
 // there (the depth after the divide is affine along a projected line, so interpolating it is
 // exact), for at most kChainRun points.
+//  kDepthDeviation, in clip-space depth, is a few steps of a 24-bit depth buffer: a chord of a
+// line traced on a convex surface runs inside it, and deeper than that it would be hidden there.
+// kChainRun bounds the fit test, which checks the whole run for each point added (the cost grows
+// with the square of the run). Since the segments are cut at their joints, the run's length no
+// longer shows; a longer one only trades that test for fewer segments (bench/README.md: 64 and
+// 128 points give 39% and 51% fewer, for 19% and 48% more time on the drawing thread, and no gain
+// in the frame's time that stood out of the noise).
 void FrameBatcher::AddChain3d(const std::vector<P3d>& points) {
   constexpr Real kDeviation = 0.1, kDepthDeviation = 1e-6;
   constexpr std::size_t kChainRun = 32;
