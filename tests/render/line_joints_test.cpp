@@ -154,30 +154,35 @@ Excess AgainstTheStroke(const Image& image, const std::vector<P3d>& pixels, doub
 // times its width, and the two half discs of its ends; the mitered stroke's and the round-joined
 // one's differ by 1e-5 px² a joint), and every pixel is as dark as the stroke's coverage.
 TYPED_TEST(LineJointsTest, PolygonalArcHasTheInkOfItsStrokeAndNoDarkerRims) {
-  Frame frame = WhiteFrame2d();
-  std::vector<P3d> points;
-  const Real radius = 7;  // 76 px
-  for (int degrees = 30; degrees <= 150; degrees += 3)
-    points.emplace_back(radius * std::cos(degrees * PI / 180), radius * std::sin(degrees * PI / 180) - 4, 0);
-  const float weight = 18;  // 6 px wide at 240 px height
-  frame.Add(Line(points, false, weight));
-  const Image image = this->target_.Render(frame);
-  Dump(image, "joints_arc");
+  for (const bool in_space : {false, true}) {
+    SCOPED_TRACE(in_space ? "in space, facing the eye" : "in the plane");
+    Frame frame = in_space ? WhiteFrame3d() : WhiteFrame2d();
+    std::vector<P3d> points;
+    const Real radius = 7;  // 76 px in the plane
+    for (int degrees = 30; degrees <= 150; degrees += 3) {
+      const Real c = radius * std::cos(degrees * PI / 180), s = radius * std::sin(degrees * PI / 180) - 4;
+      points.push_back(in_space ? P3d(c, 0, s) : P3d(c, s, 0));
+    }
+    const float weight = 18;  // 6 px wide at 240 px height
+    frame.Add(Line(points, false, weight));
+    const Image image = this->target_.Render(frame);
+    Dump(image, in_space ? "joints_arc_3d" : "joints_arc");
 
-  std::vector<P3d> pixels;
-  double length = 0;
-  for (const P3d& p : points) {
-    pixels.push_back(frame.view.ToPixel(p, kWidth, kHeight));
-    if (pixels.size() > 1) length += (pixels.back() - pixels[pixels.size() - 2]).Length();
+    std::vector<P3d> pixels;
+    double length = 0;
+    for (const P3d& p : points) {
+      pixels.push_back(frame.view.ToPixel(p, kWidth, kHeight));
+      if (pixels.size() > 1) length += (pixels.back() - pixels[pixels.size() - 2]).Length();
+    }
+    const double half_width = weight * kHeight / 720.0 / 2;
+    const double area = length * 2 * half_width + PI * half_width * half_width;
+    EXPECT_NEAR(Ink(image), area, 0.01 * area) << "stroke " << length << " px long, " << 2 * half_width << " px wide";
+
+    // Where two segments blended their rims twice, a pixel was up to 64 levels darker.
+    const Excess e = AgainstTheStroke(image, pixels, half_width, 0, kWidth, 0, kHeight);
+    EXPECT_LE(e.darker, 2) << "levels darker than the stroke at pixel " << e.x << ", " << e.y;
+    EXPECT_LE(e.lighter, 2);
   }
-  const double half_width = weight * kHeight / 720.0 / 2;
-  const double area = length * 2 * half_width + PI * half_width * half_width;
-  EXPECT_NEAR(Ink(image), area, 0.01 * area) << "stroke " << length << " px long, " << 2 * half_width << " px wide";
-
-  // Where two segments blended their rims twice, a pixel was up to 64 levels darker.
-  const Excess e = AgainstTheStroke(image, pixels, half_width, 0, kWidth, 0, kHeight);
-  EXPECT_LE(e.darker, 2) << "levels darker than the stroke at pixel " << e.x << ", " << e.y;
-  EXPECT_LE(e.lighter, 2);
 }
 
 TYPED_TEST(LineJointsTest, CircleOfManyPointsIsCutAtEveryJointAndItsClosingOne) {
