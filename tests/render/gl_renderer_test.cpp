@@ -14,6 +14,7 @@
 #include "og/render/cpu_renderer.h"
 #include "og/render/headless_gl.h"
 #include "og/render/image.h"
+#include "renderer_targets.h"
 
 namespace og {
 namespace {
@@ -86,36 +87,12 @@ class GlRendererTest : public ::testing::Test {
 };
 
 // The facts below hold for both renderers: OpenGL, and the CPU rasteriser that follows its rules.
-struct GlTarget {
-  HeadlessGl gl{kWidth, kHeight};
-  Image Render(const Frame& frame) { return gl.Render(frame); }
-  void Draw(const Frame& frame) { gl.Draw(frame); }
-  void Resize(int width, int height) { gl.Resize(width, height); }
-};
-struct CpuTarget {
-  CpuRenderer cpu;
-  int width = kWidth, height = kHeight;
-  Image Render(const Frame& frame) { return cpu.Render(frame, width, height); }
-  void Draw(const Frame& frame) { Render(frame); }
-  void Resize(int w, int h) {
-    width = w;
-    height = h;
-  }
-};
-
 template <class Target>
 class RendererTest : public ::testing::Test {
  protected:
   Target target_;
 };
-using Targets = ::testing::Types<GlTarget, CpuTarget>;
-class TargetNames {
- public:
-  template <class T>
-  static std::string GetName(int) {
-    return std::is_same_v<T, GlTarget> ? "Gl" : "Cpu";
-  }
-};
+using Targets = RendererTargets<kWidth, kHeight>;
 TYPED_TEST_SUITE(RendererTest, Targets, TargetNames);
 
 // Darkness summed down one column is the line's thickness in pixels; its centroid is where it is.

@@ -13,34 +13,19 @@
 #include "og/render/cpu_renderer.h"
 #include "og/render/headless_gl.h"
 #include "og/render/image.h"
+#include "renderer_targets.h"
 
 namespace og {
 namespace {
 
 constexpr int kWidth = 320, kHeight = 240;
 
-struct GlTarget {
-  HeadlessGl gl{kWidth, kHeight};
-  Image Render(const Frame& frame) { return gl.Render(frame); }
-};
-struct CpuTarget {
-  CpuRenderer cpu;
-  Image Render(const Frame& frame) { return cpu.Render(frame, kWidth, kHeight); }
-};
-
 template <class Target>
 class LineJointsTest : public ::testing::Test {
  protected:
   Target target_;
 };
-using Targets = ::testing::Types<GlTarget, CpuTarget>;
-class TargetNames {
- public:
-  template <class T>
-  static std::string GetName(int) {
-    return std::is_same_v<T, GlTarget> ? "Gl" : "Cpu";
-  }
-};
+using Targets = RendererTargets<kWidth, kHeight>;
 TYPED_TEST_SUITE(LineJointsTest, Targets, TargetNames);
 
 Frame WhiteFrame2d() {

@@ -19,6 +19,8 @@
 #include "../../src/render/vector/frame_painter.h"
 #include "og/render/vector_writer.h"
 
+#include "pixel_loops.h"
+#include "sphere_mesh.h"
 #include "vector_svg_fills.h"
 #include "vector_tools.h"
 
@@ -27,18 +29,10 @@ namespace {
 
 using namespace vector_tools;
 using vector::PixelPoint;
+using vector_tools::SignedArea;  // beside the overload for loops read back from SVG below
 namespace fs = std::filesystem;
 
 constexpr int kWidth = 400, kHeight = 400;
-
-Real SignedArea(std::span<const PixelPoint> loop) {
-  Real twice = 0;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const PixelPoint &a = loop[i], &b = loop[(i + 1) % loop.size()];
-    twice += a.x * b.y - b.x * a.y;
-  }
-  return twice / 2;
-}
 
 std::span<const PixelPoint> LoopOf(const vector::ColorBands& bands, const vector::ColorBands::Cell& cell) {
   return std::span(bands.Points()).subspan(cell.loop.first, cell.loop.count);
@@ -133,22 +127,7 @@ Frame SphereFrame(int rings) {
   frame.view.camera.ortho_height = 2.5;
   frame.light = V3d(0.3, 0.5, 0.8).Normalized();
   frame.background = White;
-  Mesh mesh;
-  const int segments = 2 * rings;
-  for (int i = 0; i <= rings; ++i)
-    for (int j = 0; j <= segments; ++j) {
-      const Real theta = PI * i / rings, phi = 2 * PI * j / segments;
-      const V3d n(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
-      mesh.vertices.push_back(P3d(n));
-      mesh.normals.push_back(n);
-    }
-  const auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * (segments + 1) + j); };
-  for (int i = 0; i < rings; ++i)
-    for (int j = 0; j < segments; ++j) {
-      if (i > 0) mesh.indices.insert(mesh.indices.end(), {at(i, j), at(i + 1, j), at(i, j + 1)});
-      if (i + 1 < rings) mesh.indices.insert(mesh.indices.end(), {at(i, j + 1), at(i + 1, j), at(i + 1, j + 1)});
-    }
-  mesh.style.color = Color(0.9f, 0.5f, 0.2f);
+  Mesh mesh = SphereMesh(rings, V3d(0, 0, 1), V3d(1, 0, 0), V3d(0, 1, 0));
   frame.Add(mesh);
   return frame;
 }

@@ -18,6 +18,7 @@
 #include "og/render/image.h"
 #include "og/render/vector_writer.h"
 
+#include "pixel_loops.h"
 #include "vector_svg_fills.h"
 #include "vector_tools.h"
 
@@ -29,15 +30,6 @@ using vector::PixelPoint;
 namespace fs = std::filesystem;
 
 constexpr int kWidth = 400, kHeight = 400;
-
-Real SignedArea(std::span<const PixelPoint> loop) {
-  Real twice = 0;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const PixelPoint &a = loop[i], &b = loop[(i + 1) % loop.size()];
-    twice += a.x * b.y - b.x * a.y;
-  }
-  return twice / 2;
-}
 
 // The cells (i, j) of an n × n grid over [x0, x0 + n·h]², each two triangles wound alike; `keep`
 // says which triangles (2·(i·n + j) and the one after) are added.

@@ -20,6 +20,7 @@
 #include "og/render/image.h"
 #include "og/render/vector_writer.h"
 
+#include "sphere_mesh.h"
 #include "vector_svg_fills.h"
 #include "vector_tools.h"
 
@@ -48,22 +49,7 @@ View TopView() {
 // faces it; normals at the vertices (SMOOTH) unless `flat`.
 Mesh Sphere(int rings, bool reflecting, bool flat = false) {
   const V3d w = kLight, u = (w ^ V3d(0, 0, 1)).Normalized(), v = w ^ u;
-  Mesh mesh;
-  const int segments = 2 * rings;
-  for (int i = 0; i <= rings; ++i)
-    for (int j = 0; j <= segments; ++j) {
-      const Real theta = PI * i / rings, phi = 2 * PI * j / segments;
-      const V3d n = std::cos(theta) * w + std::sin(theta) * (std::cos(phi) * u + std::sin(phi) * v);
-      mesh.vertices.push_back(P3d(n));
-      if (!flat) mesh.normals.push_back(n);
-    }
-  const auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * (segments + 1) + j); };
-  for (int i = 0; i < rings; ++i)
-    for (int j = 0; j < segments; ++j) {
-      if (i > 0) mesh.indices.insert(mesh.indices.end(), {at(i, j), at(i + 1, j), at(i, j + 1)});
-      if (i + 1 < rings) mesh.indices.insert(mesh.indices.end(), {at(i, j + 1), at(i + 1, j), at(i + 1, j + 1)});
-    }
-  mesh.style.color = Color(0.9f, 0.5f, 0.2f);
+  Mesh mesh = vector_tools::SphereMesh(rings, w, u, v, flat);
   mesh.reflecting = reflecting;
   return mesh;
 }
