@@ -169,7 +169,8 @@ Real SignedArea(const std::vector<vector_tools::SvgPoint>& loop) {
 }
 
 // A finely meshed sphere (each piece crossed by a few level lines at most): its SVG is bands of
-// one colour, one path a colour, and their union has the area of the visible pieces.
+// one colour, one path a colour, with no loop under a hundredth of a square pixel, and their union
+// has the area of the visible pieces.
 TEST(SvgBands, TheUnionOfASmoothSpheresBandsHasTheAreaOfItsPieces) {
   const Frame frame = SphereFrame(60);
   AreaSink sink;
@@ -181,12 +182,17 @@ TEST(SvgBands, TheUnionOfASmoothSpheresBandsHasTheAreaOfItsPieces) {
   Real area = 0;
   std::size_t bands = 0;
   std::set<std::string> colours;
+  std::size_t slivers = 0;  // loops under a hundredth of a square pixel: level lines cutting corners
   for (const vector_tools::SvgFill& f : vector_tools::SvgFills(svg)) {
     Real signed_area = 0;
-    for (const auto& loop : f.loops) signed_area += SignedArea(loop);
+    for (const auto& loop : f.loops) {
+      signed_area += SignedArea(loop);
+      slivers += std::abs(SignedArea(loop)) < vector::kSliverArea * (1 - 1e-9);  // exactly 0.01 is none
+    }
     area += std::abs(signed_area);
     if (!f.colour.empty()) ++bands, colours.insert(f.colour);
   }
+  EXPECT_EQ(slivers, 0u);
   EXPECT_GT(bands, 100u);
   EXPECT_LT(bands, sink.pieces / 10) << "many pieces to a band";
   EXPECT_NEAR(area, sink.area, 1e-3 * sink.area);

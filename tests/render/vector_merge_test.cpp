@@ -255,6 +255,28 @@ TEST(VectorMerge, NoPieceUnderAHundredthOfAPixelIsPaintedAndNoneIsLost) {
   EXPECT_NEAR(painted, pieces, 1e-3 * pieces) << slivers << " slivers of " << list.Shapes().size();
 }
 
+// A sliver that joins the path of a piece of its paint it does not touch is not painted as a loop
+// of its own (tube_knot had one such loop of 0.0056 square pixels).
+TEST(VectorMerge, ASliverBesideAPieceItDoesNotTouchIsNoLoopOfItsOwn) {
+  Frame frame = PlaneFrame();
+  const Real pixel = 2.5 / kHeight;  // world units a pixel in TopView
+  Mesh mesh;
+  mesh.vertices = {{0, 0, 0}, {20 * pixel, 0, 0}, {0, 20 * pixel, 0},
+                   {-50 * pixel, -50 * pixel, 0}, {-49.9 * pixel, -50 * pixel, 0}, {-50 * pixel, -49.9 * pixel, 0}};
+  mesh.indices = {0, 1, 2, 3, 4, 5};
+  mesh.style.color = Color(0.2f, 0.5f, 0.8f);
+  frame.Add(mesh);
+  RecordingSink sink;
+  vector::FramePainter(sink, frame, kWidth, kHeight).Paint();
+  std::size_t loops = 0;
+  for (const RecordingSink::Fill& fill : sink.fills)
+    for (const auto& loop : fill.loops) {
+      EXPECT_GE(vector::LoopArea(loop), vector::kSliverArea);
+      ++loops;
+    }
+  EXPECT_EQ(loops, 1u);
+}
+
 // A smooth triangle whose corners are red, green and blue, facing the eye and the light: the
 // Cairo PNG shades it across (a mesh pattern), so near each corner that corner's colour leads.
 TEST(VectorMerge, CairoPngShadesSmoothMeshesAcross) {

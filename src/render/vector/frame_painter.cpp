@@ -582,8 +582,24 @@ void FramePainter::FlushMerge() {
   merge_.Outline(merged_points_, merged_loops_);
   merge_.Clear();
   if (merged_loops_.empty()) return;  // pieces of no area
+  // A sliver that joined pieces it does not touch is a loop of its own, and so is a pinhole where
+  // pieces do not quite meet: such loops are left out while what is left out adds up to less than
+  // a sliver (never the largest loop).
+  std::size_t largest = 0;
+  loop_areas_.clear();
+  for (std::size_t i = 0; i < merged_loops_.size(); ++i) {
+    const PointRange& range = merged_loops_[i];
+    loop_areas_.push_back(LoopArea(std::span(merged_points_).subspan(range.first, range.count)));
+    if (loop_areas_[i] > loop_areas_[largest]) largest = i;
+  }
+  Real left_out = 0;
   batch_.Begin(merge_paint_);
-  for (const PointRange& range : merged_loops_) {
+  for (std::size_t i = 0; i < merged_loops_.size(); ++i) {
+    if (i != largest && loop_areas_[i] < kSliverArea && left_out + loop_areas_[i] < kSliverArea) {
+      left_out += loop_areas_[i];
+      continue;
+    }
+    const PointRange& range = merged_loops_[i];
     const std::span<const PixelPoint> points = std::span(merged_points_).subspan(range.first, range.count);
     sink_.MoveTo(points[0].x, points[0].y);
     for (std::size_t i = 1; i < points.size(); ++i) sink_.LineTo(points[i].x, points[i].y);

@@ -90,6 +90,7 @@ class FramePainter {
   Real merge_area_ = 0;
   std::vector<PixelPoint> merged_points_;
   std::vector<PointRange> merged_loops_;
+  std::vector<Real> loop_areas_;  // FlushMerge's, kept to allocate once
   std::vector<PixelPoint> loop_;  // reused for every polygon loop, to allocate once
   std::vector<std::uint8_t> crop_;  // the visible part of an image
   // A run of shaded pieces being gathered: their corners, colours and flat paints, and the

@@ -217,7 +217,7 @@ void SvgSink::BeginSurfacePath() {
 }
 
 void SvgSink::Loop(std::span<const PixelPoint> corners, bool closed) {
-  if (corners.empty()) return;
+  if (corners.empty() || (closed && Collapses(corners))) return;
   // A minus sign separates two numbers as well as a space does.
   const auto number = [&](long long v, bool first) {
     if (!first && v >= 0) out_ << ' ';
@@ -247,6 +247,18 @@ void SvgSink::Loop(std::span<const PixelPoint> corners, bool closed) {
     x = px, y = py;
   }
   if (closed) out_ << 'z';
+}
+
+// Whether a closed loop's corners rounded to the surfaces' grid enclose less than kSliverArea: a
+// sliver the outlines' simplification or the rounding made (a thin spike, three corners in one
+// point), which the seams of the pieces around it cover.
+bool SvgSink::Collapses(std::span<const PixelPoint> corners) {
+  long long twice = 0;
+  const long long x0 = Scaled(corners[0].x), y0 = Scaled(corners[0].y);
+  for (std::size_t i = 1; i + 1 < corners.size(); ++i)
+    twice += (Scaled(corners[i].x) - x0) * (Scaled(corners[i + 1].y) - y0) -
+             (Scaled(corners[i + 1].x) - x0) * (Scaled(corners[i].y) - y0);
+  return static_cast<Real>(std::llabs(twice)) < 2 * kSliverArea * kSurfaceScale * kSurfaceScale;
 }
 
 void SvgSink::SurfacePath() {
@@ -433,13 +445,18 @@ void SvgSink::Bands(std::span<const ShadedPiece> pieces) {
   if (pieces.empty()) return;
   bands_.Clear();
   const int primary = ColorBands::Primary(pieces);
-  for (const ShadedPiece& piece : pieces) bands_.Split(piece, primary);
+  cell_colours_.clear();
+  for (const ShadedPiece& piece : pieces) {
+    const std::size_t first = bands_.Cells().size();
+    bands_.Split(piece, primary);
+    AbsorbSliverCells(first);
+  }
   for (auto& [rgb, cells] : cells_by_colour_) cells.clear();
   colours_.clear();
   const std::vector<ColorBands::Cell>& cells = bands_.Cells();
   for (std::uint32_t c = 0; c < cells.size(); ++c) {
-    std::vector<std::uint32_t>& same = cells_by_colour_[cells[c].rgb];
-    if (same.empty()) colours_.push_back(cells[c].rgb);
+    std::vector<std::uint32_t>& same = cells_by_colour_[cell_colours_[c]];
+    if (same.empty()) colours_.push_back(cell_colours_[c]);
     same.push_back(c);
   }
   const std::span<const PixelPoint> points(bands_.Points());
@@ -455,6 +472,19 @@ void SvgSink::Bands(std::span<const ShadedPiece> pieces) {
     paint.color = ColorBands::ColorOf(rgb);
     SurfacePaint(paint);
   }
+}
+
+// A piece's cells are strips along its level lines, each beside the one before it. A cell under
+// kSliverArea (a level line just cutting a corner) would be a loop of its own in its colour's
+// path, so it takes the colour of the strip beside it (a level away) and merges with it.
+void SvgSink::AbsorbSliverCells(std::size_t first) {
+  const std::vector<ColorBands::Cell>& cells = bands_.Cells();
+  const std::span<const PixelPoint> points(bands_.Points());
+  for (std::size_t c = first; c < cells.size(); ++c) cell_colours_.push_back(cells[c].rgb);
+  if (cells.size() - first < 2) return;
+  for (std::size_t c = first; c < cells.size(); ++c)
+    if (LoopArea(points.subspan(cells[c].loop.first, cells[c].loop.count)) < kSliverArea)
+      cell_colours_[c] = c > first ? cell_colours_[c - 1] : cells[c + 1].rgb;
 }
 
 void SvgSink::OutlinePath() {

@@ -82,6 +82,7 @@ class SvgSink final : public VectorSink {
   // steps of 1/20 pixel; Loop ends with `z` if `closed`.
   void BeginSurfacePath();
   void Loop(std::span<const PixelPoint> corners, bool closed);
+  static bool Collapses(std::span<const PixelPoint> corners);  // a closed loop rounds to a sliver
   // Ends the surface path filled, and its seam stroked, in one colour.
   void SurfacePaint(const PathPaint& paint);
   void SurfaceSeam(Real width);  // the seam's stroke unless it is the group's (none for 0)
@@ -90,6 +91,9 @@ class SvgSink final : public VectorSink {
   void Escaped(std::string_view utf8);
   // Paints opaque pieces of one seam width as bands of one colour.
   void Bands(std::span<const ShadedPiece> pieces);
+  // The colours of the cells from `first` on (one piece's) into cell_colours_, a sliver cell's
+  // its neighbour's.
+  void AbsorbSliverCells(std::size_t first);
   // Paints opaque pieces with gradients, consecutive ones that one gradient fits as one path.
   void Gradients(std::span<const ShadedPiece> pieces);
   // How many of the first pieces form a group (at least one); their corners and colours are
@@ -161,6 +165,7 @@ class SvgSink final : public VectorSink {
   ColorBands bands_;
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> cells_by_colour_;  // rgb → cells
   std::vector<std::uint32_t> colours_;  // in the order they first appear
+  std::vector<std::uint32_t> cell_colours_;  // each cell's colour, a sliver's its neighbour's
   std::vector<PointRange> outline_loops_;
   FragmentMerge merge_;
 };
