@@ -76,15 +76,21 @@ Mesh ToMesh(const TriangleMesh& m) {
 // overlap, folded onto each other) or a common corner (then only when an edge of one passes
 // through the other). Sharing is by position, so pieces that touch at duplicated vertices do not
 // count as crossing there; otherwise this is CGAL's self-intersection test.
+// Each corner of either triangle is matched once at most: where a triangle has two corners in one
+// point (a degenerate face) they would both match one corner of the other, and the shared corners
+// would not be distinct (AddressSanitizer found the read past `a` this made on menger_sponge).
 template <class K>
 bool Cross(const typename K::Point_3 (&a)[3], const typename K::Point_3 (&b)[3]) {
   int sa[3], sb[3], shared = 0;
+  bool matched[3] = {false, false, false};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      if (a[i] == b[j]) {
+      if (!matched[j] && a[i] == b[j]) {
         sa[shared] = i;
         sb[shared] = j;
         ++shared;
+        matched[j] = true;
+        break;
       }
   if (shared >= 3) return true;  // the same triangle twice
   typename K::Triangle_3 ta(a[0], a[1], a[2]), tb(b[0], b[1], b[2]);
