@@ -15,7 +15,7 @@ option(OG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" 
 option(OG_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(OG_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(OG_WITH_WINDOW "Build the interactive window (GLFW, Dear ImGui)" ON)
-option(OG_FUZZ "Build the libraries and the fuzz harnesses of tests/fuzz only (clang, ASan + UBSan)" OFF)
+option(OG_FUZZ "Build the libraries, og and the fuzz harnesses of tests/fuzz only (clang, ASan + UBSan)" OFF)
 option(OG_INSTALL "Install og, the libraries, headers and data with cmake --install" ${PROJECT_IS_TOP_LEVEL})
 
 include(GNUInstallDirs)
@@ -24,13 +24,15 @@ include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
 add_subdirectory(src)
+add_subdirectory(examples)
+add_subdirectory(tools)
 if(OG_FUZZ)
+  # The harnesses, and og itself with the same instrumentation: scripts/sanitize-scenes can render
+  # the gallery with it, so one sanitizer build serves both short runs of scripts/test.
   enable_testing()
   add_subdirectory(tests/fuzz)
   return()
 endif()
-add_subdirectory(examples)
-add_subdirectory(tools)
 include(cmake/OpengeomScene.cmake)
 if(OG_INSTALL)
   include(cmake/Install.cmake)
