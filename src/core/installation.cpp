@@ -85,6 +85,7 @@ Installation Installation::Find(const std::string& prefix) {
 }
 
 std::string Installation::SceneFile(const std::string& built_path) const {
+  if (!built_path.empty() && fs::path(built_path).is_relative()) return (fs::path(examples_dir) / built_path).string();
   const std::size_t at = built_path.rfind("/examples/");
   if (!installed || at == std::string::npos) return built_path;
   const fs::path here = fs::path(examples_dir) / built_path.substr(at + 10);

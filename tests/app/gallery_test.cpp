@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "og/app/frame_json.h"
 #include "og/app/scene_registry.h"
+#include "og/core/installation.h"
 #include "og/core/rand_num.h"
 #include "og/app/scene_runner.h"
 #include "og/render/cpu_renderer.h"
@@ -104,6 +106,16 @@ TEST_P(GalleryScene, RunsTheSameTheSecondTime) {
     json = Fingerprint(runner.DrawFrame(2));
   }
   EXPECT_TRUE(frames[0] == frames[1]) << "the second run draws another frame 2";
+}
+
+// A scene is registered by its path under examples/, the same in every checkout (so a build of
+// another clone finds its compiled wrapper in ccache), and the installation finds the file: the
+// window's source view and the gallery page show it.
+TEST_P(GalleryScene, ItsSourceFileIsFound) {
+  const SceneInfo* info = SceneRegistry::Instance().Find(GetParam());
+  ASSERT_NE(info, nullptr);
+  EXPECT_TRUE(std::filesystem::path(info->source).is_relative()) << info->source;
+  EXPECT_TRUE(std::filesystem::is_regular_file(Installation::Current().SceneFile(info->source))) << info->source;
 }
 
 // The CPU rasteriser makes the same picture as OpenGL: both take the same batches, and it follows

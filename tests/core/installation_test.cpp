@@ -33,6 +33,9 @@ TEST(Installation, APrefixWithItsShareFolderIsInstalledThere) {
   // a gallery scene registered with a path of a build tree that is gone
   EXPECT_EQ(at.SceneFile("/gone/tree/examples/handbook/circumcircle.cpp"),
             (prefix / "share" / "opengeom" / "examples" / "handbook" / "circumcircle.cpp").string());
+  // a gallery scene, registered by its path under examples/
+  EXPECT_EQ(at.SceneFile("handbook/circumcircle.cpp"),
+            (prefix / "share" / "opengeom" / "examples" / "handbook" / "circumcircle.cpp").string());
   fs::remove_all(prefix);
 }
 
@@ -49,6 +52,7 @@ TEST(Installation, WithoutAShareFolderTheBuildTreeIsUsed) {
   EXPECT_FALSE(og::Installation::Current().installed);
   const std::string here = std::string(OG_SOURCE_DIR) + "/examples/handbook/circumcircle.cpp";
   EXPECT_EQ(og::Installation::Current().SceneFile(here), here);
+  EXPECT_EQ(og::Installation::Current().SceneFile("handbook/circumcircle.cpp"), here);
 }
 
 }  // namespace

@@ -17,8 +17,9 @@ struct Installation {
   std::string data_dir;       // the scenes' models and pictures
   std::string compiler;       // the C++ compiler user scenes are compiled with
 
-  // A gallery scene's file, registered with the path it was built from: for an installation the
-  // same file under examples_dir (an installed og never reads its build tree), else that path.
+  // A gallery scene's file, registered by its path under examples/: that path under examples_dir.
+  // An absolute path (opengeom_add_scene's) in a tree's examples/ is the same file under
+  // examples_dir for an installation (an installed og never reads its build tree), else itself.
   std::string SceneFile(const std::string& built_path) const;
 
   // The installation of the running program, found once.
