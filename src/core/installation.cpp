@@ -84,13 +84,13 @@ Installation Installation::Find(const std::string& prefix) {
   return at;
 }
 
-std::string Installation::SceneFile(const std::string& built_path) const {
-  if (!built_path.empty() && fs::path(built_path).is_relative()) return (fs::path(examples_dir) / built_path).string();
-  const std::size_t at = built_path.rfind("/examples/");
-  if (!installed || at == std::string::npos) return built_path;
-  const fs::path here = fs::path(examples_dir) / built_path.substr(at + 10);
+std::string Installation::SceneFile(const std::string& registered) const {
+  if (!registered.empty() && fs::path(registered).is_relative()) return (fs::path(examples_dir) / registered).string();
+  const std::size_t at = registered.rfind("/examples/");
+  if (!installed || at == std::string::npos) return registered;
+  const fs::path here = fs::path(examples_dir) / registered.substr(at + 10);
   std::error_code ec;
-  return fs::exists(here, ec) ? here.string() : built_path;
+  return fs::exists(here, ec) ? here.string() : registered;
 }
 
 const Installation& Installation::Current() {

@@ -20,7 +20,7 @@ struct Installation {
   // A gallery scene's file, registered by its path under examples/: that path under examples_dir.
   // An absolute path (opengeom_add_scene's) in a tree's examples/ is the same file under
   // examples_dir for an installation (an installed og never reads its build tree), else itself.
-  std::string SceneFile(const std::string& built_path) const;
+  std::string SceneFile(const std::string& registered) const;
 
   // The installation of the running program, found once.
   static const Installation& Current();

@@ -585,11 +585,13 @@ void FramePainter::FlushMerge() {
   // A sliver that joined pieces it does not touch is a loop of its own, and so is a pinhole where
   // pieces do not quite meet: such loops are left out while what is left out adds up to less than
   // a sliver (never the largest loop).
+  const auto loop = [&](std::size_t i) {
+    return std::span<const PixelPoint>(merged_points_).subspan(merged_loops_[i].first, merged_loops_[i].count);
+  };
   std::size_t largest = 0;
   loop_areas_.clear();
   for (std::size_t i = 0; i < merged_loops_.size(); ++i) {
-    const PointRange& range = merged_loops_[i];
-    loop_areas_.push_back(LoopArea(std::span(merged_points_).subspan(range.first, range.count)));
+    loop_areas_.push_back(LoopArea(loop(i)));
     if (loop_areas_[i] > loop_areas_[largest]) largest = i;
   }
   Real left_out = 0;
@@ -599,10 +601,9 @@ void FramePainter::FlushMerge() {
       left_out += loop_areas_[i];
       continue;
     }
-    const PointRange& range = merged_loops_[i];
-    const std::span<const PixelPoint> points = std::span(merged_points_).subspan(range.first, range.count);
+    const std::span<const PixelPoint> points = loop(i);
     sink_.MoveTo(points[0].x, points[0].y);
-    for (std::size_t i = 1; i < points.size(); ++i) sink_.LineTo(points[i].x, points[i].y);
+    for (std::size_t k = 1; k < points.size(); ++k) sink_.LineTo(points[k].x, points[k].y);
     sink_.ClosePath();
   }
 }
